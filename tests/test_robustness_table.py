@@ -288,8 +288,11 @@ def build_workspace(ws: Path) -> None:
     (_copy_run(ws, "run_ok", "r_trunc") / "fcd.parquet").write_bytes(
         (ok / "fcd.parquet").read_bytes()[:3000])
     fcd_xml = (ws / "run_xml" / "fcd.xml").read_bytes()
-    # cuts are counted from the end: the header SUMO writes holds the (varying) paths
-    (_copy_run(ws, "run_xml", "r_xmltrunc") / "fcd.xml").write_bytes(fcd_xml[:-700])
+    # cut in the middle of the last time step's opening tag: the message then names a
+    # line and column that depend on the number of samples, not on how their values print
+    # (the header SUMO writes holds varying paths, so the cut is found from the end)
+    cut = fcd_xml.rindex(b"<timestep") + len(b"<timestep time")
+    (_copy_run(ws, "run_xml", "r_xmltrunc") / "fcd.xml").write_bytes(fcd_xml[:cut])
     (_copy_run(ws, "run_ok", "r_nofcd") / "fcd.parquet").unlink()
     instant = (ok / "instant_600.xml").read_bytes()
     (_copy_run(ws, "run_ok", "r_inst") / "instant_600.xml").write_bytes(instant[:-200])

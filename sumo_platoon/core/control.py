@@ -1,76 +1,232 @@
-"""Decide: gather the delayed states each law needs and call the laws, for all vehicles.
+"""Decide: every law of the corridor evaluated as one weighted sum of history samples.
 
-``Controller`` turns the topology's delays into steps once and plans their look-ups once per
-history; each call then costs one gather and one law evaluation per law family, whatever
-the number of platoons.
+The laws of ``core/laws.py`` are affine in the states they read: a command is a constant
+(gains times desired spacings) plus a gain times each delayed position, speed and
+acceleration it looks at, and so is a spacing error. ``affine_coefficients`` reads those
+gains off a law once, by evaluating it on unit states; ``Controller`` lays them out in
+slots, slot t of vehicle v being one history sample (whose vehicle, which quantity, how
+many steps old) with its weight in v's command and in v's spacing error. A step is then
+one gather of every slot of every vehicle and one weighted sum over the slots: the same
+few numpy calls for one platoon or five hundred, for any mix of laws.
+
+The laws stay the definition: the layout is built from them alone, and is checked against
+a direct evaluation of each law on random states when it is built.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import numpy as np
 
-from sumo_platoon.core.history import StateHistory, delay_in_steps
+from sumo_platoon.core.history import ACCEL, POSITION, SPEED, StateHistory, delay_in_steps, split_delay
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
 from sumo_platoon.core.topology import Topology
+from sumo_platoon.errors import ParameterError
+
+_AFFINE_CHECK_TOLERANCE = 1e-9  # relative, on random states of order 1e3
+
+
+@dataclass(frozen=True)
+class StateInput:
+    """One state argument of a law: where each of its entries comes from in the history."""
+
+    name: str  # the law's keyword
+    vehicle: np.ndarray  # index of the vehicle looked at, shaped like the argument
+    quantity: int  # POSITION, SPEED or ACCEL
+    delay_steps: np.ndarray  # shaped like the argument (float: may be fractional)
+
+
+@dataclass(frozen=True)
+class AffineTerms:
+    """u[row] += command_weight * x and e[row] += error_weight * x, for each term's sample x
+    (the quantity of ``vehicle`` ``delay_steps`` steps ago); all arrays (k,)."""
+
+    row: np.ndarray
+    vehicle: np.ndarray
+    quantity: np.ndarray
+    delay_steps: np.ndarray
+    command_weight: np.ndarray
+    error_weight: np.ndarray
+
+
+def affine_coefficients(law: Callable, states: dict[str, tuple[int, ...]], parameters: dict):
+    """The constant and the coefficient of every state entry of a law affine in its states.
+
+    ``states`` maps each state keyword to its shape ((m,) or (m, R)); ``parameters`` holds
+    the other keywords. Returns ``(constant, coefficients)``: ``constant`` is the pair
+    (command, spacing error) at zero states, each (m,); ``coefficients[name]`` the pair of
+    arrays shaped like that state. Refuses a law that is not affine.
+    """
+    zeros = {name: np.zeros(shape) for name, shape in states.items()}
+    constant = np.array(law(**zeros, **parameters))
+    coefficients = {}
+    for name, shape in states.items():
+        pair = np.empty((2, *shape))
+        columns = pair.reshape(2, shape[0], -1)  # a view: (m,) states as one column
+        for column in range(columns.shape[2]):
+            unit = np.zeros(shape)
+            unit.reshape(shape[0], -1)[:, column] = 1.0  # one column of every row: rows do not mix
+            columns[:, :, column] = np.array(law(**{**zeros, name: unit}, **parameters)) - constant
+        coefficients[name] = pair
+    _check_affine(law, states, parameters, constant, coefficients)
+    return constant, coefficients
+
+
+def _check_affine(law, states, parameters, constant, coefficients) -> None:
+    rng = np.random.default_rng(0)
+    sample = {name: rng.uniform(-1e3, 1e3, shape) for name, shape in states.items()}
+    direct = np.array(law(**sample, **parameters))
+    rebuilt = constant.copy()
+    for name, values in sample.items():
+        pair = coefficients[name]
+        rebuilt += (pair * values).reshape(2, values.shape[0], -1).sum(axis=2)
+    scale = 1e3 * max(1.0, float(np.abs(np.concatenate(list(coefficients.values()), axis=None)).max(
+        initial=0.0)))
+    if not np.allclose(direct, rebuilt, rtol=0.0, atol=_AFFINE_CHECK_TOLERANCE * scale):
+        raise ValueError(f"{law.__name__} is not affine in its states {', '.join(states)}")
+
+
+def law_terms(law: Callable, rows: np.ndarray, inputs: list[StateInput], parameters: dict):
+    """The affine terms and the constant (2, m) of one law over the vehicles ``rows``."""
+    m = rows.size
+    states = {s.name: s.vehicle.shape for s in inputs}
+    constant, coefficients = affine_coefficients(law, states, parameters)
+    parts = []
+    for s in inputs:
+        pair = coefficients[s.name]
+        parts.append((np.broadcast_to(rows.reshape(m, *([1] * (s.vehicle.ndim - 1))),
+                                      s.vehicle.shape).ravel(),
+                      s.vehicle.ravel(), np.full(s.vehicle.size, s.quantity),
+                      np.broadcast_to(s.delay_steps, s.vehicle.shape).ravel(),
+                      pair[0].ravel(), pair[1].ravel()))
+    columns = [np.concatenate(c) for c in zip(*parts)]
+    return AffineTerms(*columns), constant
+
+
+def topology_terms(topology: Topology, step_s: float, interpolate: bool):
+    """The terms of every law of the corridor, and the constant (2, n): NaN for vehicles
+    no law drives (their command and spacing error are undefined)."""
+    ctg, cs = topology.ctg, topology.cs
+    constant = np.full((2, topology.n_vehicles), np.nan)
+    terms = []
+    if ctg.vehicle.size:
+        delay = delay_in_steps(ctg.delay_s, step_s, interpolate)
+        own = np.zeros(ctg.vehicle.shape)
+        t, c = law_terms(ctg_command_mps2, ctg.vehicle, [
+            StateInput("pred_pos_m", ctg.pred, POSITION, delay),
+            StateInput("pred_speed_mps", ctg.pred, SPEED, delay),
+            StateInput("pred_accel_mps2", ctg.pred, ACCEL, delay),
+            StateInput("own_pos_m", ctg.vehicle, POSITION, own),
+            StateInput("own_speed_mps", ctg.vehicle, SPEED, own),
+            StateInput("own_accel_mps2", ctg.vehicle, ACCEL, own),
+        ], dict(spacing_m=ctg.spacing_m, time_gap_s=ctg.time_gap_s, accel_weight=ctg.accel_weight,
+                active=ctg.active, k_s=ctg.k_s, k_v=ctg.k_v, k_a=ctg.k_a))
+        terms.append(t)
+        constant[:, ctg.vehicle] = c
+    if cs.vehicle.size:
+        pred_delay = delay_in_steps(cs.pred_delay_s, step_s, interpolate)
+        lead_delay = delay_in_steps(cs.leader_delay_s, step_s, interpolate)
+        own = np.zeros(cs.vehicle.shape)
+        coefficients = cs_coefficients(cs.q1, cs.q3, cs.q4, cs.lam, cs.pred_accel_weight,
+                                       cs.leader_accel_weight)
+        t, c = law_terms(cs_command_mps2, cs.vehicle, [
+            StateInput("pred_pos_m", cs.pred, POSITION, pred_delay),
+            StateInput("pred_speed_mps", cs.pred, SPEED, pred_delay),
+            StateInput("pred_accel_mps2", cs.pred, ACCEL, pred_delay),
+            StateInput("lead_pos_m", cs.leader, POSITION, lead_delay),
+            StateInput("lead_speed_mps", cs.leader, SPEED, lead_delay),
+            StateInput("lead_accel_mps2", cs.leader, ACCEL, lead_delay),
+            StateInput("own_pos_m", cs.vehicle, POSITION, own),
+            StateInput("own_speed_mps", cs.vehicle, SPEED, own),
+        ], dict(pred_spacing_m=cs.pred_spacing_m, lead_spacing_m=cs.leader_spacing_m,
+                coefficients=coefficients))
+        terms.append(t)
+        constant[:, cs.vehicle] = c
+    return terms, constant
+
+
+def _interpolated(terms: AffineTerms) -> AffineTerms:
+    """Fractional delays as two whole-step terms: (1 - f) of the newer, f of the older."""
+    whole, fraction = split_delay(terms.delay_steps)
+    split = fraction > 0
+    newer = np.where(split, 1.0 - fraction, 1.0)
+    older = fraction[split]
+
+    def both(a, b):
+        return np.concatenate([a, b])
+
+    return AffineTerms(
+        row=both(terms.row, terms.row[split]),
+        vehicle=both(terms.vehicle, terms.vehicle[split]),
+        quantity=both(terms.quantity, terms.quantity[split]),
+        delay_steps=both(whole, whole[split] + 1).astype(float),
+        command_weight=both(terms.command_weight * newer, terms.command_weight[split] * older),
+        error_weight=both(terms.error_weight * newer, terms.error_weight[split] * older),
+    )
 
 
 class Controller:
-    def __init__(self, topology: Topology, step_s: float, interpolate_delays: bool = False):
-        self.topology = topology
-        ctg, cs = topology.ctg, topology.cs
-        self._ctg_delay = delay_in_steps(ctg.delay_s, step_s, interpolate_delays)
-        self._cs_pred_delay = delay_in_steps(cs.pred_delay_s, step_s, interpolate_delays)
-        self._cs_lead_delay = delay_in_steps(cs.leader_delay_s, step_s, interpolate_delays)
-        self._cs_coefficients = cs_coefficients(
-            cs.q1, cs.q3, cs.q4, cs.lam, cs.pred_accel_weight, cs.leader_accel_weight
-        )
-        self._history: StateHistory | None = None
-        n = topology.n_vehicles
-        self._command = np.full(n, np.nan)
-        self._spacing_error = np.full(n, np.nan)
+    """Commands and spacing errors of every vehicle of ``topology`` from ``history``."""
 
-    def _plan(self, history: StateHistory) -> None:
-        # every delayed look-up of every law in one plan: one gather per step
-        ctg, cs = self.topology.ctg, self.topology.cs
-        indices = np.concatenate([ctg.pred.ravel(), cs.pred, cs.leader])
-        delays = np.concatenate([self._ctg_delay.ravel(), self._cs_pred_delay, self._cs_lead_delay])
-        self._plan_all = history.plan(indices, delays)
-        m_ctg, m_cs = ctg.pred.size, cs.pred.size
-        self._ctg_part = slice(0, m_ctg)
-        self._cs_pred_part = slice(m_ctg, m_ctg + m_cs)
-        self._cs_lead_part = slice(m_ctg + m_cs, m_ctg + 2 * m_cs)
+    def __init__(self, topology: Topology, history: StateHistory, step_s: float,
+                 interpolate_delays: bool = False):
+        families, self._constant = topology_terms(topology, step_s, interpolate_delays)
+        n = topology.n_vehicles
+        terms = AffineTerms(*(np.concatenate(c) for c in zip(*(
+            (t.row, t.vehicle, t.quantity, t.delay_steps, t.command_weight, t.error_weight)
+            for t in families)))) if families else None
+        if terms is not None:
+            terms = _interpolated(terms)
+            keep = (terms.command_weight != 0) | (terms.error_weight != 0)
+            terms = AffineTerms(*(a[keep] for a in (terms.row, terms.vehicle, terms.quantity,
+                                                   terms.delay_steps, terms.command_weight,
+                                                   terms.error_weight)))
+        self.terms = terms
+        self._deepest = int(terms.delay_steps.max(initial=0)) if terms is not None else 0
+        if self._deepest > history.capacity - 1:
+            raise ParameterError(f"a delay of {self._deepest} steps exceeds the history of "
+                                 f"{history.capacity - 1}")
+        self._layout(history, n)
+
+    def _layout(self, history: StateHistory, n: int) -> None:
+        # slot t of vehicle v: its t-th term; vehicles with fewer terms pad with weight 0 on
+        # their own current position (always there, finite whenever the vehicle's state is)
+        t = self.terms
+        rows = t.row if t is not None else np.zeros(0, np.intp)
+        order = np.argsort(rows, kind="stable")
+        count = np.bincount(rows, minlength=n)
+        first = np.concatenate([[0], np.cumsum(count)[:-1]])
+        slot = np.empty(rows.size, np.intp)
+        slot[order] = np.arange(rows.size) - np.repeat(first, count)
+        n_slots = max(1, int(count.max(initial=0)))
+        self._offsets = np.broadcast_to(history.plan(np.arange(n), POSITION, 0), (n_slots, n)).copy()
+        self._weights = np.zeros((2, n_slots, n))
+        if t is not None:
+            whole = t.delay_steps.astype(np.intp)
+            self._offsets[slot, rows] = history.plan(t.vehicle, t.quantity, whole)
+            self._weights[0, slot, rows] = t.command_weight
+            self._weights[1, slot, rows] = t.error_weight
+        self._samples = np.empty((n_slots, n))
+        self._scratch = np.empty((n_slots, n), dtype=np.intp)
+        self._out = np.empty((2, n))
         self._history = history
 
-    def __call__(self, history: StateHistory, pos_m, speed_mps, accel_mps2):
-        """Commands and spacing errors over all vehicles (NaN for exogenous vehicles).
+    @property
+    def n_slots(self) -> int:
+        return self._weights.shape[1]
+
+    def __call__(self, history: StateHistory) -> tuple[np.ndarray, np.ndarray]:
+        """(command, spacing error) over all vehicles, NaN for vehicles no law drives.
 
         The returned arrays are reused on the next call: copy them to keep them.
         """
         if history is not self._history:
-            self._plan(history)
-        ctg, cs = self.topology.ctg, self.topology.cs
-        delayed_pos, delayed_speed, delayed_accel = history.gather(self._plan_all)
-        if ctg.vehicle.size:
-            part, shape = self._ctg_part, ctg.pred.shape
-            own = ctg.vehicle
-            u, e = ctg_command_mps2(
-                delayed_pos[part].reshape(shape), delayed_speed[part].reshape(shape),
-                delayed_accel[part].reshape(shape),
-                pos_m[own], speed_mps[own], accel_mps2[own],
-                ctg.spacing_m, ctg.time_gap_s, ctg.accel_weight, ctg.active,
-                ctg.k_s, ctg.k_v, ctg.k_a,
-            )
-            self._command[own] = u
-            self._spacing_error[own] = e
-        if cs.vehicle.size:
-            pred, lead = self._cs_pred_part, self._cs_lead_part
-            own = cs.vehicle
-            u, e = cs_command_mps2(
-                delayed_pos[pred], delayed_speed[pred], delayed_accel[pred],
-                delayed_pos[lead], delayed_speed[lead], delayed_accel[lead],
-                pos_m[own], speed_mps[own],
-                cs.pred_spacing_m, cs.leader_spacing_m, self._cs_coefficients,
-            )
-            self._command[own] = u
-            self._spacing_error[own] = e
-        return self._command, self._spacing_error
+            raise ValueError("this controller was laid out for another history")
+        if history.count <= self._deepest:
+            raise ParameterError("a delayed look-up reaches past the start of the history")
+        history.take(self._offsets, out=self._samples, scratch=self._scratch)
+        np.einsum("qtn,tn->qn", self._weights, self._samples, out=self._out)
+        self._out += self._constant
+        return self._out[0], self._out[1]

@@ -4,21 +4,23 @@ Its length is set by the longest delay, not by the run: a 120 s run and a 2 h ru
 same memory. Delays that are not a whole number of steps are interpolated linearly when
 ``interpolate`` is on and refused otherwise.
 
-The samples are stored as one (3, capacity * n) array, a time row after another, so that
-the look-ups of a law family, whose vehicles and delays never change, become one
-``np.take`` of offsets planned once (``plan``) and gathered every step (``gather``).
+A time row holds position, speed and acceleration of every vehicle, (3, n), and every row
+is written twice, at ``r`` and at ``r + capacity``: any sample up to ``capacity - 1`` steps
+old then sits at a fixed distance below the newest copy, so a look-up whose vehicles,
+quantities and delays never change is one offset array planned once (``plan``) and one
+``np.take`` per step (``take``), with no wrap-around to mend.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from sumo_platoon.errors import ParameterError
 
 _WHOLE_STEP_TOLERANCE = 1e-9
+POSITION, SPEED, ACCEL = 0, 1, 2  # the quantities of a time row, in order
 
 
 def delay_in_steps(delay_s: np.ndarray, step_s: float, interpolate: bool) -> np.ndarray:
@@ -39,14 +41,13 @@ def delay_in_steps(delay_s: np.ndarray, step_s: float, interpolate: bool) -> np.
     return steps
 
 
-@dataclass(frozen=True)
-class LookupPlan:
-    """Where the samples of (vehicle, delay) pairs sit relative to the newest row."""
-
-    offset: np.ndarray  # vehicle index - whole delay steps * n
-    fraction: np.ndarray | None  # interpolation weight of the next older sample, or None
-    oldest_step: int  # the deepest sample this plan reaches
-    flat: np.ndarray  # scratch for the absolute offsets, reused every gather
+def split_delay(delay_steps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A delay of d steps as whole steps w and the weight f of the sample one step older:
+    x(t - d) = (1 - f) x[k - w] + f x[k - w - 1] (linear interpolation; f = 0 when whole)."""
+    delay_steps = np.asarray(delay_steps, dtype=float)
+    whole = np.floor(delay_steps + _WHOLE_STEP_TOLERANCE)
+    fraction = np.clip(delay_steps - whole, 0.0, None)
+    return whole.astype(np.intp), fraction
 
 
 class StateHistory:
@@ -59,60 +60,79 @@ class StateHistory:
         self.interpolate = bool(interpolate)
         self.capacity = int(math.ceil(max_delay_s / step_s - _WHOLE_STEP_TOLERANCE)) + 2
         self.n_vehicles = int(n_vehicles)
-        self._data = np.zeros((3, self.capacity * self.n_vehicles))  # position, speed, accel
+        self._rows = np.zeros((2 * self.capacity, 3, self.n_vehicles))
+        self._flat = self._rows.reshape(-1)
+        self._row_size = 3 * self.n_vehicles
         self._newest = -1  # row of the newest sample; -1: empty
         self._count = 0
+
+    @property
+    def count(self) -> int:
+        """How many steps the buffer holds (at most ``capacity``)."""
+        return self._count
 
     def fill_steady(self, position_m: np.ndarray, speed_mps: np.ndarray) -> None:
         """Fill the buffer with the past of vehicles that reach ``position_m`` now,
         cruising at constant speed."""
         # the newest filled sample is one step before now: the first push() is "now"
         ages = np.arange(self.capacity, 0, -1, dtype=float)[:, None]  # oldest first
-        self._data[0] = (position_m[None, :] - ages * self.step_s * speed_mps[None, :]).ravel()
-        self._data[1] = np.tile(speed_mps, self.capacity)
-        self._data[2] = 0.0
+        rows = self._rows[: self.capacity]
+        rows[:, POSITION] = position_m[None, :] - ages * self.step_s * speed_mps[None, :]
+        rows[:, SPEED] = speed_mps
+        rows[:, ACCEL] = 0.0
+        self._rows[self.capacity :] = rows
         self._newest = self.capacity - 1
         self._count = self.capacity
 
     def push(self, position_m: np.ndarray, speed_mps: np.ndarray, accel_mps2: np.ndarray) -> None:
         row = (self._newest + 1) % self.capacity
-        cols = slice(row * self.n_vehicles, (row + 1) * self.n_vehicles)
-        self._data[0, cols] = position_m
-        self._data[1, cols] = speed_mps
-        self._data[2, cols] = accel_mps2
+        sample = self._rows[row]
+        sample[POSITION] = position_m
+        sample[SPEED] = speed_mps
+        sample[ACCEL] = accel_mps2
+        self._rows[row + self.capacity] = sample
         self._newest = row
         self._count = min(self._count + 1, self.capacity)
 
-    def plan(self, indices: np.ndarray, delay_steps: np.ndarray) -> LookupPlan:
-        """Plan the look-up of vehicles ``indices`` ``delay_steps`` steps ago (arrays of one
-        shape; ``delay_steps`` from ``delay_in_steps``; the newest sample is 0 steps old)."""
-        indices = np.asarray(indices, dtype=np.intp)
-        delay_steps = np.broadcast_to(np.asarray(delay_steps, dtype=float), indices.shape)
-        whole = np.floor(delay_steps).astype(np.intp)
-        fraction = delay_steps - whole if self.interpolate else None
-        oldest = int(np.ceil(delay_steps).max(initial=0))
-        if oldest > self.capacity - 1:
+    def plan(self, indices: np.ndarray, quantity: np.ndarray | int,
+             whole_steps: np.ndarray | int) -> np.ndarray:
+        """Offsets of the samples of ``quantity`` of vehicles ``indices`` ``whole_steps``
+        steps old (the newest sample is 0 steps old), for ``take``; arrays broadcast."""
+        indices, quantity, whole_steps = np.broadcast_arrays(
+            np.asarray(indices, dtype=np.intp), np.asarray(quantity, dtype=np.intp),
+            np.asarray(whole_steps, dtype=np.intp))
+        if whole_steps.size and (whole_steps.min() < 0 or whole_steps.max() > self.capacity - 1):
             raise ParameterError(
-                f"a delayed look-up of {oldest} steps exceeds the history of {self.capacity - 1}"
+                f"a delayed look-up of {int(whole_steps.max())} steps exceeds the history "
+                f"of {self.capacity - 1}"
             )
-        return LookupPlan(indices - whole * self.n_vehicles, fraction, oldest,
-                          np.empty(indices.shape, dtype=np.intp))
+        return (self.capacity - whole_steps) * self._row_size + quantity * self.n_vehicles + indices
 
-    def gather(self, plan: LookupPlan) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(position, speed, accel) of a planned look-up, each shaped like its indices."""
-        if plan.oldest_step > self._count - 1:
-            raise ParameterError("a delayed look-up reaches past the start of the history")
-        size = self.capacity * self.n_vehicles
-        flat = plan.flat
-        np.add(plan.offset, self._newest * self.n_vehicles, out=flat)
-        flat[flat < 0] += size  # one wrap at most: offsets reach back capacity - 1 rows
-        got = np.take(self._data, flat, axis=1)
-        if plan.fraction is not None:
-            older = flat - self.n_vehicles
-            older[older < 0] += size
-            got = got + plan.fraction * (np.take(self._data, older, axis=1) - got)
-        return got[0], got[1], got[2]
+    def take(self, offsets: np.ndarray, out: np.ndarray, scratch: np.ndarray) -> np.ndarray:
+        """The samples at planned ``offsets`` into ``out`` (``scratch``: intp, same shape)."""
+        np.add(offsets, self._newest * self._row_size, out=scratch)
+        return np.take(self._flat, scratch, out=out)
 
     def lookup(self, indices: np.ndarray, delay_steps: np.ndarray):
-        """Plan and gather in one call (for one-off look-ups)."""
-        return self.gather(self.plan(indices, delay_steps))
+        """(position, speed, accel) of vehicles ``indices`` ``delay_steps`` steps ago, each
+        shaped like ``indices``: a one-off look-up (the laws use ``plan`` and ``take``)."""
+        indices = np.asarray(indices, dtype=np.intp)
+        delay_steps = np.broadcast_to(np.asarray(delay_steps, dtype=float), indices.shape)
+        whole, fraction = split_delay(delay_steps)
+        if np.any(fraction > 0) and not self.interpolate:
+            raise ParameterError("fractional delays need a history with interpolation on")
+        deepest = int(np.max(whole + (fraction > 0), initial=0))
+        if deepest > self._count - 1:
+            raise ParameterError("a delayed look-up reaches past the start of the history")
+        values = []
+        for quantity in (POSITION, SPEED, ACCEL):
+            newer = self._sample(self.plan(indices, quantity, whole))
+            if np.any(fraction > 0):
+                older = self._sample(self.plan(indices, quantity, np.minimum(
+                    whole + 1, self.capacity - 1)))
+                newer = (1.0 - fraction) * newer + fraction * older
+            values.append(newer)
+        return tuple(values)
+
+    def _sample(self, offsets: np.ndarray) -> np.ndarray:
+        return self._flat[offsets + self._newest * self._row_size]

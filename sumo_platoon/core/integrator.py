@@ -76,19 +76,21 @@ def integrate(
     shape = (n_steps + 1, topology.n_vehicles)
     out = {key: np.empty(shape) for key in ("position_m", "speed_mps", "accel_mps2",
                                             "command_mps2", "spacing_error_m")}
+    positions, speeds = out["position_m"], out["speed_mps"]
+    positions[0], speeds[0] = pos, speed
     for k in range(n_steps + 1):
-        result = loop.step(pos, speed)
-        out["position_m"][k] = pos
-        out["speed_mps"][k] = speed
+        # the state of step k is already in its row; the loop reads it there
+        result = loop.step(positions[k], speeds[k])
         out["accel_mps2"][k] = result.accel_mps2
         out["command_mps2"][k] = result.command_mps2
         out["spacing_error_m"][k] = result.spacing_error_m
         if k == n_steps:
             break
-        new_speed = result.next_speed_mps.copy()
+        new_speed = speeds[k + 1]
+        new_speed[:] = result.next_speed_mps
         new_speed[exo] = leader_speeds[k + 1]
-        pos = next_position_m(pos, speed, new_speed, step_s, step_method)
-        speed = new_speed
+        next_position_m(positions[k], speeds[k], new_speed, step_s, step_method,
+                        out=positions[k + 1])
     out["time_s"] = times
     return out
 

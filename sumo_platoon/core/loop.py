@@ -17,7 +17,7 @@ import numpy as np
 from sumo_platoon.core.control import Controller
 from sumo_platoon.core.history import StateHistory
 from sumo_platoon.core.topology import Topology
-from sumo_platoon.core.vehicle import LagMethod, lag_factor, next_acceleration_mps2
+from sumo_platoon.core.vehicle import LagMethod, lag_factor
 from sumo_platoon.errors import NumericsError
 
 
@@ -42,16 +42,20 @@ class ControlLoop:
         self.topology = topology
         self.step_s = float(step_s)
         self.lag_method = lag_method
-        self.controller = Controller(topology, step_s, interpolate_delays)
         self.history = StateHistory(
             topology.n_vehicles, topology.max_delay_s, step_s, interpolate_delays
         )
+        self.controller = Controller(topology, self.history, step_s, interpolate_delays)
         self._controlled = topology.controlled
-        self._alpha = lag_factor(topology.lag_s[self._controlled], step_s, lag_method)
+        # v[k+1] = v[k] + dt a[k+1] = v[k] + dt alpha a[k] + dt (1 - alpha) u[k], per vehicle
+        alpha = lag_factor(topology.lag_s, step_s, lag_method)
+        self._accel_to_speed = self.step_s * alpha
+        self._command_to_speed = self.step_s * (1.0 - alpha)
         n = topology.n_vehicles
         self._prev_speed = np.zeros(n)
         self._accel = np.zeros(n)
         self._next_speed = np.full(n, np.nan)
+        self._command_part = np.zeros(n)
         self.steps = 0
 
     def start(self, positions_m: np.ndarray, speeds_mps: np.ndarray) -> None:
@@ -64,18 +68,21 @@ class ControlLoop:
         np.subtract(speeds_mps, self._prev_speed, out=self._accel)
         self._accel /= self.step_s
         self.history.push(positions_m, speeds_mps, self._accel)
-        command, spacing_error = self.controller(
-            self.history, positions_m, speeds_mps, self._accel
-        )
-        ctrl = self._controlled
-        accel_next = next_acceleration_mps2(self._accel[ctrl], command[ctrl], self._alpha)
+        command, spacing_error = self.controller(self.history)
+        # actuate: the lag of Eq. 3 over one step, then the speed it leads to; the command
+        # is NaN for exogenous vehicles, so is their next speed
+        next_speed = self._next_speed
+        np.multiply(self._accel_to_speed, self._accel, out=next_speed)
+        np.multiply(self._command_to_speed, command, out=self._command_part)
+        next_speed += self._command_part
+        next_speed += speeds_mps
         # a speed cannot go below zero: SUMO reads a negative setSpeed as "give control back"
-        self._next_speed[ctrl] = np.maximum(speeds_mps[ctrl] + accel_next * self.step_s, 0.0)
-        if not np.all(np.isfinite(self._next_speed[ctrl])):
+        np.maximum(next_speed, 0.0, out=next_speed)
+        if np.count_nonzero(np.isfinite(next_speed)) != self._controlled.size:
             self._raise_non_finite(positions_m, speeds_mps, command)
         self._prev_speed[:] = speeds_mps
         self.steps += 1
-        return StepResult(self._accel, command, spacing_error, self._next_speed)
+        return StepResult(self._accel, command, spacing_error, next_speed)
 
     def _raise_non_finite(self, positions_m, speeds_mps, command) -> None:
         for name, values in (

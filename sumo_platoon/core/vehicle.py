@@ -61,9 +61,19 @@ def next_position_m(
     speed_new_mps: np.ndarray,
     step_s: float,
     step_method: StepMethod = "ballistic",
+    out: np.ndarray | None = None,
 ) -> np.ndarray:
+    """x[k+1] (into ``out`` when given, which may not be ``pos_m``'s or a speed's memory)."""
+    if out is None:
+        out = np.empty_like(pos_m, dtype=float)
     if step_method == "ballistic":
-        return pos_m + 0.5 * (speed_old_mps + speed_new_mps) * step_s
-    if step_method == "euler":
-        return pos_m + speed_new_mps * step_s
-    raise ParameterError(f"step_method {step_method!r}: must be one of {', '.join(STEP_METHODS)}")
+        # (v + v') * (dt / 2): bit-identical to (v + v') / 2 * dt, halving being exact
+        np.add(speed_old_mps, speed_new_mps, out=out)
+        out *= 0.5 * step_s
+    elif step_method == "euler":
+        np.multiply(speed_new_mps, step_s, out=out)
+    else:
+        raise ParameterError(
+            f"step_method {step_method!r}: must be one of {', '.join(STEP_METHODS)}")
+    out += pos_m
+    return out
