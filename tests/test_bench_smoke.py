@@ -109,11 +109,17 @@ def test_no_python_loop_over_vehicles_in_the_step(quick_report):
 def test_sensing_memory_and_postprocessing_sections(quick_report):
     doc, md, _ = quick_report
     patterns = doc["sensing"]["us_per_vehicle_step"]
-    assert set(patterns) == {"getters-listcomp", "getters-map", "builtins-map", "lanepos-map",
-                             "subscriptions", "lane-context"}
+    assert set(patterns) == {"getters-listcomp", "getters-map", "builtins-map", "builtins-fromiter",
+                             "lanepos-map", "subscriptions", "lane-context"}
     for name, rec in patterns.items():
         for key in ("sense", "set", "step", "wall", "total"):
             _check_spread(rec[key], f"{name}.{key}")
+    # the adapter's own pattern, once per benchmarked size
+    scaling = doc["sensing_scaling"]
+    assert [s["vehicles"] for s in scaling] == [v["vehicles"] for v in doc["sizes"]]
+    for s in scaling:
+        _check_spread(s["us_per_vehicle_step"]["builtins-map"]["total"], "scaling.total")
+    assert "### The adapter's coupling" in md
     assert [m["fcd_parquet"] for m in doc["memory"]] == [False, True]
     for m in doc["memory"]:
         assert math.isfinite(m["traced_growth_kb_per_1000_steps"])

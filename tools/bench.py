@@ -81,6 +81,8 @@ from sumo_platoon.sumo.adapter import SumoAdapter, sumo_version  # noqa: E402
 from sumo_platoon.sumo.engine import Engine, RunOptions  # noqa: E402
 from sumo_platoon.sumo.fast_io import SENSE_PATTERNS, SensingAdapter  # noqa: E402
 
+ADAPTER_PATTERN = "builtins-map"  # what SumoAdapter.sense does
+
 PLATOON_SIZE = 10
 STEP_S = 0.1
 SYSTEM_PRESETS = {"hybrid": "hybrid-5.2", "ctg": "ctg-r2-5.2", "cs": "cs-5.2"}
@@ -451,7 +453,8 @@ def ratios(modes: dict) -> dict:
 
 
 # -- sensing patterns --------------------------------------------------------------------
-def bench_sensing(size: Size, steps: int, repeats: int, work: Path) -> dict:
+def bench_sensing(size: Size, steps: int, repeats: int, work: Path,
+                  patterns: tuple[str, ...] = SENSE_PATTERNS) -> dict:
     """Per pattern, one SUMO run of ``steps`` steps: sense, setSpeed and step, each timed."""
     sc = scenario_for(size, "hybrid")
     net = read_network(sc.network, sc.route_edges)
@@ -460,10 +463,10 @@ def bench_sensing(size: Size, steps: int, repeats: int, work: Path) -> dict:
     pos = topo.equilibrium_positions_m(sc.start_position_m, size.speed_mps)
     result: dict[str, dict] = {}
     samples: dict[str, dict[str, list]] = {
-        p: {"sense": [], "set": [], "step": [], "wall": []} for p in SENSE_PATTERNS}
+        p: {"sense": [], "set": [], "step": [], "wall": []} for p in patterns}
     failed: dict[str, str] = {}
     for r in range(repeats):
-        for pattern in SENSE_PATTERNS if r % 2 == 0 else tuple(reversed(SENSE_PATTERNS)):
+        for pattern in patterns if r % 2 == 0 else tuple(reversed(patterns)):
             if pattern in failed:
                 continue
             run_dir = Path(tempfile.mkdtemp(dir=work, prefix="sense-"))
@@ -822,6 +825,18 @@ def markdown(doc: dict) -> str:
                 lines.append(f"| {p} | failed: {v['error']} | | | |")
                 continue
             lines.append(f"| {p} | {_fmt(v['sense'])} | {_fmt(v['set'])} | {_fmt(v['step'])} | {_fmt(v['total'])} |")
+    if isinstance(doc.get("sensing_scaling"), list):
+        lines += ["", f"### The adapter's coupling ({ADAPTER_PATTERN}) at every size: process CPU "
+                      "µs per vehicle-step, median (min–max)", "",
+                  "| vehicles | steps | sense (2 getters) | setSpeed | simulationStep | total |",
+                  "|---:|---:|---:|---:|---:|---:|"]
+        for sn in doc["sensing_scaling"]:
+            v = sn["us_per_vehicle_step"][ADAPTER_PATTERN]
+            if "error" in v:
+                lines.append(f"| {sn['vehicles']} | {sn['steps']} | failed: {v['error']} | | | |")
+                continue
+            lines.append(f"| {sn['vehicles']} | {sn['steps']} | {_fmt(v['sense'])} | {_fmt(v['set'])} "
+                         f"| {_fmt(v['step'])} | {_fmt(v['total'])} |")
     if isinstance(doc.get("memory"), list):
         lines += ["", "### Memory growth with the run (engine, hybrid, under tracemalloc)", "",
                   "| vehicles | steps | FCD | traced growth (kB / 1000 steps) | RSS growth (MB / 1000 steps) | RSS first → last (MB) |",
@@ -877,7 +892,7 @@ def parse_args(argv=None) -> argparse.Namespace:
     ap.add_argument("--repeats", type=int, default=5, help="interleaved rounds (default 5)")
     ap.add_argument("--vehicle-steps", type=float, default=1.5e6,
                     help="vehicle-steps per run; steps = this / vehicles, clamped (default 1.5e6)")
-    ap.add_argument("--min-steps", type=int, default=300)
+    ap.add_argument("--min-steps", type=int, default=600)
     ap.add_argument("--max-steps", type=int, default=3000)
     ap.add_argument("--speed", type=float, default=20.0, help="cruise speed in m/s (default 20)")
     ap.add_argument("--modes", default=",".join(ALL_MODES), help="comma-separated subset of " + ",".join(ALL_MODES))
@@ -969,6 +984,11 @@ def main(argv=None) -> int:
             sz = plan_size(args.sensing_platoons, 300, args.speed, args.cache)
             log(f"sensing patterns at {sz.n_vehicles} vehicles")
             section("sensing", lambda: bench_sensing(sz, 200 if args.quick else 500, args.repeats, work))
+            log("the adapter's sensing at every size")
+            section("sensing_scaling", lambda: [
+                bench_sensing(plan_size(k, 300, args.speed, args.cache), 100 if args.quick else 300,
+                              min(args.repeats, 3), work, patterns=(ADAPTER_PATTERN,))
+                for k in sizes_k])
         if not args.no_memory:
             sm = plan_size(args.memory_platoons, args.memory_steps, args.speed, args.cache)
             log(f"memory probe at {sm.n_vehicles} vehicles, {sm.steps} steps")

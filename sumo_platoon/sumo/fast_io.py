@@ -63,6 +63,13 @@ class SensingAdapter(SumoAdapter):
             def sense(od, sp):
                 od[:] = list(map(get_distance, ids))
                 sp[:] = list(map(get_speed, ids))
+        elif pattern == "builtins-fromiter":  # the same calls, no list: numpy reads the map
+            get_distance, get_speed = _builtins(t)
+            n = len(ids)
+
+            def sense(od, sp):
+                od[:] = np.fromiter(map(get_distance, ids), float, count=n)
+                sp[:] = np.fromiter(map(get_speed, ids), float, count=n)
         elif pattern == "lanepos-map":  # lane position instead of odometer: no cheaper
             def sense(od, sp):
                 od[:] = list(map(v.getLanePosition, ids))
@@ -92,5 +99,5 @@ class SensingAdapter(SumoAdapter):
         return sense
 
 
-SENSE_PATTERNS = ("getters-listcomp", "getters-map", "builtins-map", "lanepos-map", "subscriptions",
-                  "lane-context")
+SENSE_PATTERNS = ("getters-listcomp", "getters-map", "builtins-map", "builtins-fromiter",
+                  "lanepos-map", "subscriptions", "lane-context")
