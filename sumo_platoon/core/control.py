@@ -16,16 +16,24 @@ a direct evaluation of each law on random states when it is built.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from sumo_platoon.core.history import ACCEL, POSITION, SPEED, StateHistory, delay_in_steps, split_delay
+from sumo_platoon.core.history import (
+    ACCEL,
+    POSITION,
+    SPEED,
+    StateHistory,
+    delay_in_steps,
+    split_delay,
+)
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
 from sumo_platoon.core.topology import Topology
 from sumo_platoon.errors import ParameterError
 
-_AFFINE_CHECK_TOLERANCE = 1e-9  # relative, on random states of order 1e3
+_AFFINE_CHECK_STATE = 1e3  # the random states of the check are of this order
+_AFFINE_CHECK_TOLERANCE = 1e-9  # relative to the state times the largest coefficient
 
 
 @dataclass(frozen=True)
@@ -49,6 +57,16 @@ class AffineTerms:
     delay_steps: np.ndarray
     command_weight: np.ndarray
     error_weight: np.ndarray
+
+    def _columns(self) -> tuple[np.ndarray, ...]:
+        return tuple(getattr(self, f.name) for f in fields(self))
+
+    @classmethod
+    def concatenate(cls, parts: list[AffineTerms]) -> AffineTerms:
+        return cls(*(np.concatenate(c) for c in zip(*(p._columns() for p in parts), strict=True)))
+
+    def select(self, mask: np.ndarray) -> AffineTerms:
+        return AffineTerms(*(c[mask] for c in self._columns()))
 
 
 def affine_coefficients(law: Callable, states: dict[str, tuple[int, ...]], parameters: dict):
@@ -76,15 +94,16 @@ def affine_coefficients(law: Callable, states: dict[str, tuple[int, ...]], param
 
 def _check_affine(law, states, parameters, constant, coefficients) -> None:
     rng = np.random.default_rng(0)
-    sample = {name: rng.uniform(-1e3, 1e3, shape) for name, shape in states.items()}
+    sample = {name: rng.uniform(-_AFFINE_CHECK_STATE, _AFFINE_CHECK_STATE, shape)
+              for name, shape in states.items()}
     direct = np.array(law(**sample, **parameters))
     rebuilt = constant.copy()
     for name, values in sample.items():
         pair = coefficients[name]
         rebuilt += (pair * values).reshape(2, values.shape[0], -1).sum(axis=2)
-    scale = 1e3 * max(1.0, float(np.abs(np.concatenate(list(coefficients.values()), axis=None)).max(
-        initial=0.0)))
-    if not np.allclose(direct, rebuilt, rtol=0.0, atol=_AFFINE_CHECK_TOLERANCE * scale):
+    largest = max((float(np.abs(c).max(initial=0.0)) for c in coefficients.values()), default=0.0)
+    tolerance = _AFFINE_CHECK_TOLERANCE * _AFFINE_CHECK_STATE * max(1.0, largest)
+    if not np.allclose(direct, rebuilt, rtol=0.0, atol=tolerance):
         raise ValueError(f"{law.__name__} is not affine in its states {', '.join(states)}")
 
 
@@ -96,13 +115,16 @@ def law_terms(law: Callable, rows: np.ndarray, inputs: list[StateInput], paramet
     parts = []
     for s in inputs:
         pair = coefficients[s.name]
-        parts.append((np.broadcast_to(rows.reshape(m, *([1] * (s.vehicle.ndim - 1))),
-                                      s.vehicle.shape).ravel(),
-                      s.vehicle.ravel(), np.full(s.vehicle.size, s.quantity),
-                      np.broadcast_to(s.delay_steps, s.vehicle.shape).ravel(),
-                      pair[0].ravel(), pair[1].ravel()))
-    columns = [np.concatenate(c) for c in zip(*parts)]
-    return AffineTerms(*columns), constant
+        row_of_entry = rows.reshape(m, *([1] * (s.vehicle.ndim - 1)))
+        parts.append(AffineTerms(
+            row=np.broadcast_to(row_of_entry, s.vehicle.shape).ravel(),
+            vehicle=s.vehicle.ravel(),
+            quantity=np.full(s.vehicle.size, s.quantity),
+            delay_steps=np.broadcast_to(s.delay_steps, s.vehicle.shape).ravel(),
+            command_weight=pair[0].ravel(),
+            error_weight=pair[1].ravel(),
+        ))
+    return AffineTerms.concatenate(parts), constant
 
 
 def topology_terms(topology: Topology, step_s: float, interpolate: bool):
@@ -150,21 +172,13 @@ def topology_terms(topology: Topology, step_s: float, interpolate: bool):
 def _interpolated(terms: AffineTerms) -> AffineTerms:
     """Fractional delays as two whole-step terms: (1 - f) of the newer, f of the older."""
     whole, fraction = split_delay(terms.delay_steps)
-    split = fraction > 0
-    newer = np.where(split, 1.0 - fraction, 1.0)
-    older = fraction[split]
-
-    def both(a, b):
-        return np.concatenate([a, b])
-
-    return AffineTerms(
-        row=both(terms.row, terms.row[split]),
-        vehicle=both(terms.vehicle, terms.vehicle[split]),
-        quantity=both(terms.quantity, terms.quantity[split]),
-        delay_steps=both(whole, whole[split] + 1).astype(float),
-        command_weight=both(terms.command_weight * newer, terms.command_weight[split] * older),
-        error_weight=both(terms.error_weight * newer, terms.error_weight[split] * older),
-    )
+    newer = replace(terms, delay_steps=whole.astype(float),
+                    command_weight=terms.command_weight * (1.0 - fraction),
+                    error_weight=terms.error_weight * (1.0 - fraction))
+    older = replace(terms, delay_steps=(whole + 1).astype(float),
+                    command_weight=terms.command_weight * fraction,
+                    error_weight=terms.error_weight * fraction)
+    return AffineTerms.concatenate([newer, older.select(fraction > 0)])
 
 
 class Controller:
@@ -174,15 +188,10 @@ class Controller:
                  interpolate_delays: bool = False):
         families, self._constant = topology_terms(topology, step_s, interpolate_delays)
         n = topology.n_vehicles
-        terms = AffineTerms(*(np.concatenate(c) for c in zip(*(
-            (t.row, t.vehicle, t.quantity, t.delay_steps, t.command_weight, t.error_weight)
-            for t in families)))) if families else None
-        if terms is not None:
-            terms = _interpolated(terms)
-            keep = (terms.command_weight != 0) | (terms.error_weight != 0)
-            terms = AffineTerms(*(a[keep] for a in (terms.row, terms.vehicle, terms.quantity,
-                                                   terms.delay_steps, terms.command_weight,
-                                                   terms.error_weight)))
+        terms = None
+        if families:
+            terms = _interpolated(AffineTerms.concatenate(families))
+            terms = terms.select((terms.command_weight != 0) | (terms.error_weight != 0))
         self.terms = terms
         self._deepest = int(terms.delay_steps.max(initial=0)) if terms is not None else 0
         if self._deepest > history.capacity - 1:
