@@ -4,9 +4,16 @@ controller's gain layout against a direct evaluation of the laws on random histo
 import numpy as np
 import pytest
 
-from sumo_platoon.core.control import Controller, affine_coefficients
-from sumo_platoon.core.history import StateHistory, delay_in_steps
+from sumo_platoon.core.control import (
+    AffineTerms,
+    Controller,
+    _require_translation_invariance,
+    affine_coefficients,
+)
+from sumo_platoon.core.history import POSITION, StateHistory, delay_in_steps
+from sumo_platoon.core.integrator import integrate
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
+from sumo_platoon.core.profiles import ConstantSpeed
 from sumo_platoon.core.topology import build_topology
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import DelayParams
@@ -147,3 +154,22 @@ def test_one_gain_layout_serves_any_number_of_platoons():
 def _pair(platoons):
     topology = build_topology(platoons)
     return topology, StateHistory(topology.n_vehicles, topology.max_delay_s, 0.1), 0.1
+
+
+def test_an_equilibrium_far_down_the_corridor_stays_one():
+    """Positions of 100 km: the layout weighs position differences, not absolute positions
+    (weighing absolute positions let the spacing errors wander to 1e-9 m in 60 s)."""
+    topology = build_topology([preset("hybrid-5.2", size=10)] * 20)
+    out = integrate(topology, ConstantSpeed(speed=13.7), 60.0, 0.1, start_position_m=98_765.4)
+    errors = out["spacing_error_m"][:, topology.controlled]
+    speeds = out["speed_mps"][:, topology.controlled]
+    assert np.abs(errors).max() < 1e-10
+    assert np.abs(speeds - 13.7).max() < 1e-10
+
+
+def test_a_law_of_absolute_positions_is_refused():
+    terms = AffineTerms(row=np.array([0, 0]), vehicle=np.array([0, 1]),
+                        quantity=np.array([POSITION, POSITION]), delay_steps=np.zeros(2),
+                        command_weight=np.array([0.5, -0.4]), error_weight=np.zeros(2))
+    with pytest.raises(ValueError, match="absolute positions"):
+        _require_translation_invariance(terms, 2)

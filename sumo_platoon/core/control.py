@@ -200,23 +200,28 @@ class Controller:
         self._layout(history, n)
 
     def _layout(self, history: StateHistory, n: int) -> None:
-        # slot t of vehicle v: its t-th term; vehicles with fewer terms pad with weight 0 on
-        # their own current position (always there, finite whenever the vehicle's state is)
+        # slot t of vehicle v: its t-th term, the position terms first, in slots 0..P-1 for
+        # every vehicle. Vehicles with fewer terms pad with weight 0 on their own current
+        # position (always there, finite whenever the vehicle's state is).
         t = self.terms
-        rows = t.row if t is not None else np.zeros(0, np.intp)
-        order = np.argsort(rows, kind="stable")
-        count = np.bincount(rows, minlength=n)
-        first = np.concatenate([[0], np.cumsum(count)[:-1]])
-        slot = np.empty(rows.size, np.intp)
-        slot[order] = np.arange(rows.size) - np.repeat(first, count)
-        n_slots = max(1, int(count.max(initial=0)))
-        self._offsets = np.broadcast_to(history.plan(np.arange(n), POSITION, 0), (n_slots, n)).copy()
+        if t is None:
+            t = AffineTerms(*(np.zeros(0, dtype) for dtype in (np.intp, np.intp, np.intp,
+                                                                 float, float, float)))
+        _require_translation_invariance(t, n)
+        is_position = t.quantity == POSITION
+        position_slot = _rank_within_row(t.row, is_position, n)
+        other_slot = _rank_within_row(t.row, ~is_position, n)
+        n_positions = int(position_slot.max(initial=-1)) + 1
+        slot = np.where(is_position, position_slot, n_positions + other_slot)
+        n_slots = max(1, int(slot.max(initial=-1)) + 1)
+        own_position = history.plan(np.arange(n), POSITION, 0)
+        self._offsets = np.broadcast_to(own_position, (n_slots, n)).copy()
         self._weights = np.zeros((2, n_slots, n))
-        if t is not None:
-            whole = t.delay_steps.astype(np.intp)
-            self._offsets[slot, rows] = history.plan(t.vehicle, t.quantity, whole)
-            self._weights[0, slot, rows] = t.command_weight
-            self._weights[1, slot, rows] = t.error_weight
+        self._offsets[slot, t.row] = history.plan(t.vehicle, t.quantity,
+                                                  t.delay_steps.astype(np.intp))
+        self._weights[0, slot, t.row] = t.command_weight
+        self._weights[1, slot, t.row] = t.error_weight
+        self._n_position_slots = n_positions
         self._samples = np.empty((n_slots, n))
         self._scratch = np.empty((n_slots, n), dtype=np.intp)
         self._out = np.empty((2, n))
@@ -235,7 +240,36 @@ class Controller:
             raise ValueError("this controller was laid out for another history")
         if history.count <= self._deepest:
             raise ParameterError("a delayed look-up reaches past the start of the history")
-        history.take(self._offsets, out=self._samples, scratch=self._scratch)
-        np.einsum("qtn,tn->qn", self._weights, self._samples, out=self._out)
+        samples = history.take(self._offsets, out=self._samples, scratch=self._scratch)
+        # positions relative to the vehicle's own: the laws depend on position differences
+        # only, and differences of nearby positions are exact where the products of gains
+        # and absolute positions of several km would cancel only to 1e-12 of them
+        relative = samples[: self._n_position_slots]
+        np.subtract(relative, history.newest(POSITION), out=relative)
+        np.einsum("qtn,tn->qn", self._weights, samples, out=self._out)
         self._out += self._constant
         return self._out[0], self._out[1]
+
+
+def _rank_within_row(row: np.ndarray, selected: np.ndarray, n: int) -> np.ndarray:
+    """0, 1, 2, ... for the selected terms of each row, in their order (-1 elsewhere)."""
+    rank = np.full(row.size, -1, dtype=np.intp)
+    chosen = np.flatnonzero(selected)
+    order = chosen[np.argsort(row[chosen], kind="stable")]
+    count = np.bincount(row[order], minlength=n)
+    first = np.concatenate([[0], np.cumsum(count)[:-1]]).astype(np.intp)
+    rank[order] = np.arange(order.size) - np.repeat(first, count)
+    return rank
+
+
+def _require_translation_invariance(terms: AffineTerms, n: int) -> None:
+    """Every row's position weights must add up to zero (to rounding): a spacing policy
+    sees positions only as differences, which is what lets the layout subtract each
+    vehicle's own position before it weighs the others."""
+    is_position = terms.quantity == POSITION
+    for weights in (terms.command_weight, terms.error_weight):
+        w = np.where(is_position, weights, 0.0)
+        total = np.bincount(terms.row, weights=w, minlength=n)
+        size = np.bincount(terms.row, weights=np.abs(w), minlength=n)
+        if np.any(np.abs(total) > 1e-9 * np.maximum(size, 1e-300)):
+            raise ValueError("a law depends on absolute positions, not only on their differences")

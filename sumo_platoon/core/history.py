@@ -94,6 +94,10 @@ class StateHistory:
         self._newest = row
         self._count = min(self._count + 1, self.capacity)
 
+    def newest(self, quantity: int) -> np.ndarray:
+        """A view of ``quantity`` (POSITION, SPEED or ACCEL) of every vehicle, newest sample."""
+        return self._rows[self._newest, quantity]
+
     def plan(self, indices: np.ndarray, quantity: np.ndarray | int,
              whole_steps: np.ndarray | int) -> np.ndarray:
         """Offsets of the samples of ``quantity`` of vehicles ``indices`` ``whole_steps``
