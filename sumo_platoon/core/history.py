@@ -132,6 +132,7 @@ class StateHistory:
         for quantity in (POSITION, SPEED, ACCEL):
             newer = self._sample(self.plan(indices, quantity, whole))
             if np.any(fraction > 0):
+                # whole entries may sit at the deepest row: their older sample has weight 0
                 older = self._sample(self.plan(indices, quantity, np.minimum(
                     whole + 1, self.capacity - 1)))
                 newer = (1.0 - fraction) * newer + fraction * older

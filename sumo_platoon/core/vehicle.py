@@ -51,10 +51,6 @@ def lag_factor(actuation_lag_s: np.ndarray | float, step_s: float, method: LagMe
     raise ParameterError(f"lag_method {method!r}: must be one of {', '.join(LAG_METHODS)}")
 
 
-def next_acceleration_mps2(accel_mps2: np.ndarray, command_mps2: np.ndarray, alpha) -> np.ndarray:
-    return alpha * accel_mps2 + (1.0 - alpha) * command_mps2
-
-
 def next_position_m(
     pos_m: np.ndarray,
     speed_old_mps: np.ndarray,
