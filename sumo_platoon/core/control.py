@@ -6,8 +6,9 @@ acceleration it looks at, and so is a spacing error. ``affine_coefficients`` rea
 gains off a law once, by evaluating it on unit states; ``Controller`` lays them out in
 slots, slot t of vehicle v being one history sample (whose vehicle, which quantity, how
 many steps old) with its weight in v's command and in v's spacing error. A step is then
-one gather of every slot of every vehicle and one weighted sum over the slots: the same
-few numpy calls for one platoon or five hundred, for any mix of laws.
+one gather of every slot of every vehicle, positions made relative to each vehicle's own,
+and one weighted sum over the slots: the same few numpy calls for one platoon or five
+hundred, for any mix of laws.
 
 The laws stay the definition: the layout is built from them alone, and is checked against
 a direct evaluation of each law on random states when it is built.
@@ -127,6 +128,15 @@ def law_terms(law: Callable, rows: np.ndarray, inputs: list[StateInput], paramet
     return AffineTerms.concatenate(parts), constant
 
 
+_STATE_NAMES = {POSITION: "pos_m", SPEED: "speed_mps", ACCEL: "accel_mps2"}
+
+
+def _states_of(who: str, vehicle: np.ndarray, delay_steps: np.ndarray,
+               quantities: tuple[int, ...] = (POSITION, SPEED, ACCEL)) -> list[StateInput]:
+    """The law arguments ``{who}_pos_m``, ``{who}_speed_mps``, ... of ``vehicle``."""
+    return [StateInput(f"{who}_{_STATE_NAMES[q]}", vehicle, q, delay_steps) for q in quantities]
+
+
 def topology_terms(topology: Topology, step_s: float, interpolate: bool):
     """The terms of every law of the corridor, and the constant (2, n): NaN for vehicles
     no law drives (their command and spacing error are undefined)."""
@@ -137,12 +147,7 @@ def topology_terms(topology: Topology, step_s: float, interpolate: bool):
         delay = delay_in_steps(ctg.delay_s, step_s, interpolate)
         own = np.zeros(ctg.vehicle.shape)
         t, c = law_terms(ctg_command_mps2, ctg.vehicle, [
-            StateInput("pred_pos_m", ctg.pred, POSITION, delay),
-            StateInput("pred_speed_mps", ctg.pred, SPEED, delay),
-            StateInput("pred_accel_mps2", ctg.pred, ACCEL, delay),
-            StateInput("own_pos_m", ctg.vehicle, POSITION, own),
-            StateInput("own_speed_mps", ctg.vehicle, SPEED, own),
-            StateInput("own_accel_mps2", ctg.vehicle, ACCEL, own),
+            *_states_of("pred", ctg.pred, delay), *_states_of("own", ctg.vehicle, own),
         ], dict(spacing_m=ctg.spacing_m, time_gap_s=ctg.time_gap_s, accel_weight=ctg.accel_weight,
                 active=ctg.active, k_s=ctg.k_s, k_v=ctg.k_v, k_a=ctg.k_a))
         terms.append(t)
@@ -154,14 +159,8 @@ def topology_terms(topology: Topology, step_s: float, interpolate: bool):
         coefficients = cs_coefficients(cs.q1, cs.q3, cs.q4, cs.lam, cs.pred_accel_weight,
                                        cs.leader_accel_weight)
         t, c = law_terms(cs_command_mps2, cs.vehicle, [
-            StateInput("pred_pos_m", cs.pred, POSITION, pred_delay),
-            StateInput("pred_speed_mps", cs.pred, SPEED, pred_delay),
-            StateInput("pred_accel_mps2", cs.pred, ACCEL, pred_delay),
-            StateInput("lead_pos_m", cs.leader, POSITION, lead_delay),
-            StateInput("lead_speed_mps", cs.leader, SPEED, lead_delay),
-            StateInput("lead_accel_mps2", cs.leader, ACCEL, lead_delay),
-            StateInput("own_pos_m", cs.vehicle, POSITION, own),
-            StateInput("own_speed_mps", cs.vehicle, SPEED, own),
+            *_states_of("pred", cs.pred, pred_delay), *_states_of("lead", cs.leader, lead_delay),
+            *_states_of("own", cs.vehicle, own, (POSITION, SPEED)),  # Eq. 10 has no own a_i
         ], dict(pred_spacing_m=cs.pred_spacing_m, lead_spacing_m=cs.leader_spacing_m,
                 coefficients=coefficients))
         terms.append(t)
