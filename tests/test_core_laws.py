@@ -108,7 +108,7 @@ def test_controller_layout_equals_the_laws_on_random_histories(corridor, step_s,
         history.push(rng.uniform(0, 8000, n), rng.uniform(0, 40, n), rng.uniform(-5, 3, n))
         if step < history.capacity - 1:
             continue  # not yet as deep as the longest delay
-        command, error = controller(history)
+        command, error = controller()
         want_command, want_error = _direct(topology, history, step_s, interpolate)
         np.testing.assert_allclose(command, want_command, rtol=1e-9, atol=1e-8)
         np.testing.assert_allclose(error, want_error, rtol=1e-9, atol=1e-8)
@@ -124,7 +124,7 @@ def test_fractional_delays_are_really_interpolated():
     controller = Controller(topology, history, 0.04, interpolate_delays=True)
     for k in range(history.capacity):  # vehicle 0 advances 1 m per step, the others stand
         history.push(a(float(k), -100.0, -200.0), a(0, 0, 0), a(0, 0, 0))
-    _, error = controller(history)
+    _, error = controller()
     newest = history.capacity - 1
     # vehicle 1 sees vehicle 0 at 2.5 steps ago: position newest - 2.5
     np.testing.assert_allclose(error[1], (newest - 2.5) - (-100.0) - 10.0, rtol=1e-12)

@@ -181,7 +181,8 @@ def _interpolated(terms: AffineTerms) -> AffineTerms:
 
 
 class Controller:
-    """Commands and spacing errors of every vehicle of ``topology`` from ``history``."""
+    """Commands and spacing errors of every vehicle of ``topology`` from ``history``, the
+    state history the controller is laid out for (its look-ups are planned on it)."""
 
     def __init__(self, topology: Topology, history: StateHistory, step_s: float,
                  interpolate_delays: bool = False):
@@ -230,13 +231,13 @@ class Controller:
     def n_slots(self) -> int:
         return self._weights.shape[1]
 
-    def __call__(self, history: StateHistory) -> tuple[np.ndarray, np.ndarray]:
-        """(command, spacing error) over all vehicles, NaN for vehicles no law drives.
+    def __call__(self) -> tuple[np.ndarray, np.ndarray]:
+        """(command, spacing error) over all vehicles from the history this controller was
+        laid out for, NaN for vehicles no law drives.
 
         The returned arrays are reused on the next call: copy them to keep them.
         """
-        if history is not self._history:
-            raise ValueError("this controller was laid out for another history")
+        history = self._history
         if history.count <= self._deepest:
             raise ParameterError("a delayed look-up reaches past the start of the history")
         samples = history.take(self._offsets, out=self._samples, scratch=self._scratch)

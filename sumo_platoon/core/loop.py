@@ -68,7 +68,7 @@ class ControlLoop:
         np.subtract(speeds_mps, self._prev_speed, out=self._accel)
         self._accel /= self.step_s
         self.history.push(positions_m, speeds_mps, self._accel)
-        command, spacing_error = self.controller(self.history)
+        command, spacing_error = self.controller()
         # actuate: the lag of Eq. 3 over one step, then the speed it leads to; the command
         # is NaN for exogenous vehicles, so is their next speed
         next_speed = self._next_speed
