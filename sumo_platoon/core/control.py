@@ -273,3 +273,98 @@ def _require_translation_invariance(terms: AffineTerms, n: int) -> None:
         size = np.bincount(terms.row, weights=np.abs(w), minlength=n)
         if np.any(np.abs(total) > 1e-9 * np.maximum(size, 1e-300)):
             raise ValueError("a law depends on absolute positions, not only on their differences")
+
+
+class SlotController:
+    """The controller of a fleet whose members and laws change while it runs.
+
+    Column v of the layout is slot v of the fleet; ``assign`` lays one role's terms
+    (``core.roles.RowLayout``) into it with the slots of its targets, ``clear`` empties
+    it (NaN command: no law drives the slot). A step is the same gather, subtraction and
+    einsum as ``Controller``; a membership change touches only the columns that changed.
+    """
+
+    def __init__(self, history: StateHistory, n_positions: int = 4, n_others: int = 8):
+        self._history = history
+        self._capacity = 0
+        self._n_positions = 0
+        self._n_others = 0
+        self._resize(history.n_vehicles, n_positions, n_others)
+
+    @property
+    def n_slots(self) -> int:
+        return self._n_positions + self._n_others
+
+    def _resize(self, capacity: int, n_positions: int, n_others: int) -> None:
+        old = (self._capacity, self._n_positions, self._n_others)
+        shape = (n_positions + n_others, capacity)
+        target = np.broadcast_to(np.arange(capacity, dtype=np.intp)[None, :], shape).copy()
+        quantity = np.full(shape, POSITION, dtype=np.intp)
+        delay = np.zeros(shape, dtype=np.intp)
+        weights = np.zeros((2, *shape))
+        constant = np.full((2, capacity), np.nan)
+        sensitivity = np.zeros((2, capacity))
+        if old[0]:
+            c, p, o = old
+            for new_rows, old_rows in ((slice(0, p), slice(0, p)),
+                                       (slice(n_positions, n_positions + o), slice(p, p + o))):
+                target[new_rows, :c] = self._target[old_rows]
+                quantity[new_rows, :c] = self._quantity[old_rows]
+                delay[new_rows, :c] = self._delay[old_rows]
+                weights[:, new_rows, :c] = self._weights[:, old_rows]
+            constant[:, :c] = self._constant
+            sensitivity[:, :c] = self.gap_sensitivity
+        self._target, self._quantity, self._delay = target, quantity, delay
+        self._weights, self._constant, self.gap_sensitivity = weights, constant, sensitivity
+        self._capacity, self._n_positions, self._n_others = capacity, n_positions, n_others
+        self._offsets = self._history.plan(target, quantity, delay)
+        self._samples = np.empty(shape)
+        self._scratch = np.empty(shape, dtype=np.intp)
+        self._out = np.empty((2, capacity))
+
+    def grow(self) -> None:
+        """Follow the history after it was resized to more vehicles."""
+        self._resize(self._history.n_vehicles, self._n_positions, self._n_others)
+
+    def assign(self, slot: int, layout, targets: np.ndarray, anchors_m: np.ndarray) -> None:
+        """Slot ``slot`` runs ``layout``; ``targets[t]`` is the slot of the role's target t
+        (``targets[0]`` = ``slot`` itself) and ``anchors_m[t]`` what to add to the target's
+        position relative to the slot's own (positions are each vehicle's odometer)."""
+        n_pos = layout.n_positions
+        n_other = layout.target.size - n_pos
+        if n_pos > self._n_positions or n_other > self._n_others:
+            self._resize(self._capacity, max(n_pos, self._n_positions),
+                         max(n_other, self._n_others))
+        self.clear(slot)
+        rows = np.concatenate([np.arange(n_pos), self._n_positions + np.arange(n_other)])
+        self._target[rows, slot] = np.asarray(targets, dtype=np.intp)[layout.target]
+        self._quantity[rows, slot] = layout.quantity
+        self._delay[rows, slot] = layout.delay_steps
+        self._weights[0, rows, slot] = layout.command_weight
+        self._weights[1, rows, slot] = layout.error_weight
+        is_position = layout.quantity == POSITION
+        anchor = np.asarray(anchors_m, dtype=float)[layout.target[is_position]]
+        self._constant[0, slot] = layout.constant[0] + layout.command_weight[is_position] @ anchor
+        self._constant[1, slot] = layout.constant[1] + layout.error_weight[is_position] @ anchor
+        self.gap_sensitivity[:, slot] = layout.gap_sensitivity
+        self._offsets[:, slot] = self._history.plan(
+            self._target[:, slot], self._quantity[:, slot], self._delay[:, slot])
+
+    def clear(self, slot: int) -> None:
+        self._target[:, slot] = slot
+        self._quantity[:, slot] = POSITION
+        self._delay[:, slot] = 0
+        self._weights[:, :, slot] = 0.0
+        self._constant[:, slot] = np.nan
+        self.gap_sensitivity[:, slot] = 0.0
+        self._offsets[:, slot] = self._history.plan(slot, POSITION, 0)
+
+    def __call__(self) -> tuple[np.ndarray, np.ndarray]:
+        """(command, spacing error) of every slot, NaN where no law drives it; reused arrays."""
+        history = self._history
+        samples = history.take(self._offsets, out=self._samples, scratch=self._scratch)
+        relative = samples[: self._n_positions]
+        np.subtract(relative, history.newest(POSITION), out=relative)
+        np.einsum("qtn,tn->qn", self._weights, samples, out=self._out)
+        self._out += self._constant
+        return self._out[0], self._out[1]

@@ -141,3 +141,34 @@ class StateHistory:
 
     def _sample(self, offsets: np.ndarray) -> np.ndarray:
         return self._flat[offsets + self._newest * self._row_size]
+
+    # -- a fleet whose vehicles come and go (the dynamic engine) ------------------------
+    def resize(self, n_vehicles: int) -> None:
+        """Room for ``n_vehicles`` (>= today's); stored samples keep their values. Offsets
+        planned before are void: plan again."""
+        if n_vehicles < self.n_vehicles:
+            raise ValueError("a history does not shrink")
+        rows = np.zeros((2 * self.capacity, 3, int(n_vehicles)))
+        rows[:, :, : self.n_vehicles] = self._rows
+        self._rows = rows
+        self._flat = rows.reshape(-1)
+        self.n_vehicles = int(n_vehicles)
+        self._row_size = 3 * self.n_vehicles
+
+    def fill_steady_columns(self, columns: np.ndarray, position_m: np.ndarray,
+                            speed_mps: np.ndarray) -> None:
+        """The steady past of vehicles that reach ``position_m`` at the coming push, for
+        the given columns only (a vehicle taken over mid-run)."""
+        if self._newest < 0:
+            raise ValueError("fill_steady first: the history has no time base yet")
+        ages = np.arange(1, self.capacity + 1, dtype=float)[:, None]  # row newest - j: age j+1
+        rows = (self._newest - np.arange(self.capacity)) % self.capacity
+        past = position_m[None, :] - ages * self.step_s * speed_mps[None, :]
+        for copy in (rows, rows + self.capacity):
+            self._rows[copy[:, None], POSITION, columns[None, :]] = past
+            self._rows[copy[:, None], SPEED, columns[None, :]] = speed_mps[None, :]
+            self._rows[copy[:, None], ACCEL, columns[None, :]] = 0.0
+
+    def shift_positions(self, column: int, delta_m: float) -> None:
+        """Every stored position of one vehicle moved by ``delta_m`` (its frame re-anchored)."""
+        self._rows[:, POSITION, column] += delta_m

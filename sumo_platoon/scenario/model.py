@@ -103,3 +103,8 @@ class Scenario:
     # TOML path, where the engine creates the vehicles and names them p{platoon}.v{member}.
     vehicle_map: tuple[VehicleBinding, ...] = ()
     description: str = ""  # free text from the scenario file, for the manifest
+    # User-sumocfg path: the CAVs, by vType id and by vehicle (or flow) id with own params
+    cav_types: tuple[tuple[str, PlatoonParams], ...] = ()
+    cav_vehicles: tuple[tuple[str, PlatoonParams], ...] = ()
+    formation_range_m: float = 150.0  # how far a CAV looks for the vehicle ahead
+    lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)

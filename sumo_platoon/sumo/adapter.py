@@ -30,6 +30,7 @@ from sumo_platoon.errors import SimulationError
 SenseMethod = Literal["getters", "subscriptions"]
 SPEED_MODE_NO_CHECKS = 32  # every safety check of SUMO off: the control law owns the speed
 LANE_CHANGE_MODE_NONE = 0  # a CAV never leaves its lane
+SPEED_MODE_SUMO_DEFAULT = 31
 _ERROR_NAMES = ("TraCIException", "FatalTraCIError")
 
 
@@ -120,6 +121,8 @@ class SumoAdapter:
         self._get_distance = getattr(raw, "vehicle_getDistance", v.getDistance)
         self._get_speed = getattr(raw, "vehicle_getSpeed", v.getSpeed)
         self._set_speed = getattr(raw, "vehicle_setSpeed", v.setSpeed)
+        self._get_leader = getattr(raw, "vehicle_getLeader", v.getLeader)
+        self._lane_change_mode_before: dict[str, int] = {}
 
     # -- life cycle ---------------------------------------------------------------------
     def start(self, command: Sequence[str], step_s: float) -> None:
@@ -164,15 +167,63 @@ class SumoAdapter:
     def arrived_ids(self) -> tuple[str, ...]:
         return tuple(self._t.simulation.getArrivedIDList())
 
-    def take_control(self, vehicle_ids: Sequence[str]) -> None:
-        """Speed mode 32 and lane change mode 0: SUMO moves them only as told."""
+    def starting_teleport_ids(self) -> tuple[str, ...]:
+        return tuple(self._t.simulation.getStartingTeleportIDList())
+
+    def ending_teleport_ids(self) -> tuple[str, ...]:
+        return tuple(self._t.simulation.getEndingTeleportIDList())
+
+    def parking_starting_ids(self) -> tuple[str, ...]:
+        return tuple(self._t.simulation.getParkingStartingVehiclesIDList())
+
+    def parking_ending_ids(self) -> tuple[str, ...]:
+        return tuple(self._t.simulation.getParkingEndingVehiclesIDList())
+
+    def take_control(self, vehicle_ids: Sequence[str],
+                     lane_change_mode: int = LANE_CHANGE_MODE_NONE) -> None:
+        """Speed mode 32 and the given lane change mode: SUMO moves them only as told."""
         v = self._t.vehicle
         try:
             for vid in vehicle_ids:
+                self._lane_change_mode_before.setdefault(vid, v.getLaneChangeMode(vid))
                 v.setSpeedMode(vid, SPEED_MODE_NO_CHECKS)
-                v.setLaneChangeMode(vid, LANE_CHANGE_MODE_NONE)
+                v.setLaneChangeMode(vid, lane_change_mode)
         except self._errors as exc:
             raise SimulationError(f"cannot take control of a vehicle: {exc}") from exc
+
+    def release_control(self, vehicle_ids: Sequence[str]) -> None:
+        """Back to SUMO's own model: speed -1, SUMO's safety checks, its lane changes."""
+        v = self._t.vehicle
+        try:
+            for vid in vehicle_ids:
+                v.setSpeed(vid, -1.0)
+                v.setSpeedMode(vid, SPEED_MODE_SUMO_DEFAULT)
+                v.setLaneChangeMode(vid, self._lane_change_mode_before.pop(vid, 1621))
+        except self._errors as exc:
+            raise SimulationError(f"cannot hand a vehicle back to SUMO: {exc}") from exc
+
+    def forget(self, vehicle_id: str) -> None:
+        self._lane_change_mode_before.pop(vehicle_id, None)
+
+    def leaders(self, vehicle_ids: Sequence[str], range_m: float) -> list[tuple[str, float]]:
+        """SUMO's leader of each vehicle and the gap to it (bumper to bumper minus the
+        follower's minGap), ('', -1) when none within ``range_m``."""
+        try:
+            return list(map(self._get_leader, vehicle_ids, [range_m] * len(vehicle_ids)))
+        except self._errors as exc:
+            raise SimulationError(f"getLeader failed at t = {self.time_s():g} s: {exc}") from exc
+
+    def vehicle_geometry(self, vehicle_id: str) -> tuple[float, float, float, float]:
+        """(length, minGap, accel, decel) of one vehicle, from its vType."""
+        v = self._t.vehicle
+        try:
+            return (float(v.getLength(vehicle_id)), float(v.getMinGap(vehicle_id)),
+                    float(v.getAccel(vehicle_id)), float(v.getDecel(vehicle_id)))
+        except self._errors as exc:
+            raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
+
+    def vehicle_parameter(self, vehicle_id: str, key: str) -> str:
+        return self._t.vehicle.getParameter(vehicle_id, key)
 
     def lane_position(self, vehicle_id: str) -> tuple[str, float]:
         """(lane id, position of the front bumper on it) of one vehicle."""

@@ -22,27 +22,27 @@ written, and the manifest says "failed" and why.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from sumo_platoon.core.loop import ControlLoop
-from sumo_platoon.core.profiles import profile_from_dict
-from sumo_platoon.core.topology import Topology, build_topology
+from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.scenario.model import Scenario
-from sumo_platoon.scenario.network_info import NetworkInfo, read_network
+from sumo_platoon.scenario.network_info import NetworkInfo
 from sumo_platoon.sumo import manifest as mf
 from sumo_platoon.sumo import outputs_setup as setup
 from sumo_platoon.sumo.adapter import (
+    LANE_CHANGE_MODE_NONE,
     Collision,
     SenseMethod,
     SumoAdapter,
     error_messages,
     sumo_version,
 )
+from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
 
 ProgressFn = Callable[[int, int], None]
 LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
@@ -74,22 +74,18 @@ class RunOptions:
 
 
 class EngineLog:
-    """engine_log.csv, written in chunks so memory does not grow with the run.
+    """engine_log.csv (time, vehicle, command, spacing error of every controlled vehicle),
+    written in chunks so memory does not grow with the run.
 
     pyarrow's CSV writer formats the floats in C++ (shortest round-trip repr); pandas'
     ``to_csv`` spent more time on it than SUMO on the run.
     """
 
-    def __init__(self, path: Path, vehicle_ids: list[str], enabled: bool):
+    def __init__(self, path: Path, enabled: bool):
         self.enabled = enabled
         self.path = path
-        self.ids = np.array(vehicle_ids, dtype=object)
-        m = len(vehicle_ids)
-        self._chunk = max(1, min(500, LOG_CHUNK_VALUES // max(m, 1)))
-        self._time = np.empty(self._chunk)
-        self._cmd = np.empty((self._chunk, m))
-        self._err = np.empty((self._chunk, m))
-        self._n = 0
+        self._parts: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
+        self._values = 0
         self._writer = None
         if enabled:
             import pyarrow as pa
@@ -103,31 +99,30 @@ class EngineLog:
             self._fh.write(b"time_s,vehicle,command_mps2,spacing_error_m\n")
             options = pacsv.WriteOptions(include_header=False, quoting_style="none")
             self._writer = pacsv.CSVWriter(self._fh, self._schema, write_options=options)
-            self._ids_arrow = pa.array(vehicle_ids, pa.string())
 
-    def add(self, time_s: float, command: np.ndarray, spacing_error: np.ndarray) -> None:
+    def add(self, time_s: float, vehicles: np.ndarray, command: np.ndarray,
+            spacing_error: np.ndarray) -> None:
         if not self.enabled:
             return
-        self._time[self._n] = time_s
-        self._cmd[self._n] = command
-        self._err[self._n] = spacing_error
-        self._n += 1
-        if self._n == self._chunk:
+        self._parts.append((time_s, vehicles, command.copy(), spacing_error.copy()))
+        self._values += command.size
+        if self._values >= LOG_CHUNK_VALUES:
             self.flush()
 
     def flush(self) -> None:
-        if self._writer is None or self._n == 0:
+        if self._writer is None or not self._parts:
             return
         pa = self._pa
-        n, m = self._n, len(self.ids)
-        vehicles = pa.concat_arrays([self._ids_arrow] * n) if m else pa.array([], pa.string())
+        times = np.concatenate([np.full(p[1].size, p[0]) for p in self._parts])
+        vehicles = np.concatenate([p[1] for p in self._parts])
         table = pa.Table.from_arrays(
-            [pa.array(np.repeat(self._time[:n], m)), vehicles,
-             pa.array(self._cmd[:n].ravel()), pa.array(self._err[:n].ravel())],
+            [pa.array(times), pa.array(vehicles.tolist(), pa.string()),
+             pa.array(np.concatenate([p[2] for p in self._parts])),
+             pa.array(np.concatenate([p[3] for p in self._parts]))],
             schema=self._schema,
         )
         self._writer.write_table(table)
-        self._n = 0
+        self._parts, self._values = [], 0
 
     def close(self) -> None:
         if self._writer is not None:
@@ -137,36 +132,99 @@ class EngineLog:
             self._fh.close()
 
 
+class PlatoonEventLog:
+    """platoons.csv: one row per formation event (docs/engine.md lists the events)."""
+
+    COLUMNS = ("time_s", "vehicle", "platoon", "role", "member", "event", "detail")
+
+    def __init__(self, path: Path):
+        import csv
+
+        self.path = path
+        self._fh = open(path, "w", newline="", encoding="utf-8")  # noqa: SIM115 - close()
+        self._csv = csv.writer(self._fh)
+        self._csv.writerow(self.COLUMNS)
+        self.counts: dict[str, int] = {}
+
+    def add(self, time_s: float, fleet: Fleet, events) -> None:
+        for e in events:
+            vid = fleet.ids[e.slot] if 0 <= e.slot < len(fleet.ids) else None
+            self._csv.writerow((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member,
+                                e.event, ""))
+            self.counts[e.event] = self.counts.get(e.event, 0) + 1
+
+    def add_check(self, time_s: float, vehicle: str, platoon: int, size: int, finding) -> None:
+        self._csv.writerow((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable",
+                            finding))
+        self.counts["unstable"] = self.counts.get("unstable", 0) + 1
+
+    def close(self) -> None:
+        if not self._fh.closed:
+            self._fh.close()
+
+
+class StepObserver:
+    """A hook into the step loop (timing, tracing, probes): override what you need."""
+
+    def started(self, engine: Engine, state: _State) -> None:  # after SUMO's first step
+        pass
+
+    def stepped(self, engine: Engine, state: _State, step: int) -> None:  # after each step
+        pass
+
+    def finished(self, engine: Engine, state: _State) -> None:  # SUMO closed
+        pass
+
+
+def _grown_ids(fleet: Fleet) -> np.ndarray:
+    ids = np.array(fleet.ids, dtype=object)
+    return ids
+
+
+def _first_places(fleet: Fleet, events):
+    for e in events:
+        if e.event in ("form", "join") and e.slot >= 0 and fleet.ids[e.slot] is not None:
+            yield e.slot, e.platoon, e.member
+
+
 @dataclass
 class _State:
-    """What the engine holds while a run is under way."""
+    """What the engine holds while a run is under way (the compiled plan and the fleet)."""
 
-    topology: Topology
-    net: NetworkInfo
-    sumo_ids: list[str]  # per topology index
-    driven: np.ndarray  # topology indices whose speed the engine sets each step
-    profile_driven: np.ndarray  # exogenous vehicles that follow the profile
-    leader_speeds_mps: np.ndarray | None  # profile at t_k, k = 0..n_steps
-    start_position_m: np.ndarray
-    start_speed_mps: np.ndarray
+    plan: Plan
+    net: NetworkInfo | None
+    fleet: Fleet
     n_steps: int
     detectors: list[setup.Detector]
     command: list[str] = field(default_factory=list)
-    start_time_s: float = 0.0  # SUMO time of loop step 0 (0, or when a sumocfg platoon is in)
+    start_time_s: float = 0.0  # SUMO time of loop step 0
     timing_s: dict[str, float] = field(default_factory=lambda: dict.fromkeys(
-        ("sense", "decide", "actuate", "sumo_step", "after_step"), 0.0))
+        ("sense", "form", "decide", "actuate", "sumo_step", "after_step"), 0.0))
     collisions: list[Collision] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     steps_done: int = 0
+    records: dict[str, dict] = field(default_factory=dict)  # every vehicle the engine drove
+    # cached views of the fleet, rebuilt when its membership changes
+    sense_ids: list[str] = field(default_factory=list)
+    sense_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
+    cav_ids: list[str] = field(default_factory=list)
+    cav_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
+    controlled_ids: list[str] = field(default_factory=list)
+    controlled_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
+    actor_ids: list[str] = field(default_factory=list)  # profile-driven vehicles present
+    membership_changed: bool = True
+    checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
 
 
 class Engine:
-    def __init__(self, scenario: Scenario, run_dir: Path, options: RunOptions | None = None):
+    def __init__(self, scenario: Scenario, run_dir: Path, options: RunOptions | None = None,
+                 observers: Sequence[StepObserver] = ()):
         self.scenario = scenario
         self.files = setup.RunFiles(Path(run_dir))
         self.options = options or RunOptions()
         self.adapter = SumoAdapter(gui=self.options.gui, sense_method=self.options.sense_method)
         self.profile_description: dict | None = None  # the leader's profile, every parameter
+        self.observers = list(observers)
 
     # -- the pipeline -----------------------------------------------------------------
     def run(self) -> RunResult:
@@ -183,16 +241,18 @@ class Engine:
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["leader_profile"] = self.profile_description
         manifest["detectors"] = [d.as_dict() for d in state.detectors]
+        manifest["formation"] = state.plan.describe()
         mf.write_manifest(self.files.run_dir, manifest)
-        log = EngineLog(self.files.staged("engine_log.csv"),
-                        [state.sumo_ids[k] for k in state.topology.controlled],
-                        sc.outputs.engine_log)
+        log = EngineLog(self.files.staged("engine_log.csv"), sc.outputs.engine_log)
+        events = PlatoonEventLog(self.files.staged("platoons.csv"))
         t0 = time.perf_counter()
         status, reason = "ok", None
         reraise: BaseException | None = None
         try:
             self._start(state)
-            self._loop(state, log)
+            for observer in self.observers:
+                observer.started(self, state)
+            self._loop(state, log, events)
         except KeyboardInterrupt as exc:
             status, reason, reraise = "failed", self._where(state, "interrupted (Ctrl-C)"), exc
         except SumoPlatoonError as exc:
@@ -201,13 +261,17 @@ class Engine:
             status, reason, reraise = "failed", self._where(state, f"internal error {exc!r}"), exc
         finally:
             log.close()
+            events.close()
             self.adapter.close()  # SUMO flushes its outputs here
         wall_s = time.perf_counter() - t0
+        for observer in self.observers:
+            observer.finished(self, state)
         sumo_errors = _sumo_errors(self.files.staged("sumo.log"))
         if status == "failed" and sumo_errors and "SUMO" in (reason or ""):
             reason = f"{reason} | sumo.log: {' / '.join(sumo_errors[-3:])}"
         manifest["files"] = self.files.publish()
         manifest["vehicles"] = self._vehicle_records(state)
+        manifest["platoon_events"] = events.counts
         manifest.update(self._summary(state, status, reason, wall_s))
         mf.write_manifest(self.files.run_dir, manifest)
         if status == "ok" and self.options.compute_moe:
@@ -220,201 +284,206 @@ class Engine:
     def _prepare(self) -> _State:
         sc = self.scenario
         if sc.sumocfg is not None:
-            return self._prepare_sumocfg()
-        if not sc.platoons:
-            raise ScenarioError("the scenario has no platoon", key="platoons")
-        net = read_network(sc.network, sc.route_edges)
-        if not net.lane_allows_cav(sc.cav_lane_index):
-            raise ScenarioError(
-                f"lane {sc.cav_lane_index} does not admit vClass custom1 on every corridor edge",
-                key="cav_lane_index")
-        topo = build_topology([p.params for p in sc.platoons], chained=sc.chained)
-        n_steps = int(round(sc.duration_s / sc.step_s))
-        exo = topo.exogenous
-        if sc.leader.kind == "profile":
-            base = sc.source.parent if sc.source else None
-            profile = profile_from_dict(dict(sc.leader.profile), base)
-            profile.check(sc.duration_s, sc.step_s)
-            leader_speeds = profile.speed_mps(np.arange(n_steps + 1) * sc.step_s)
-            v0 = float(leader_speeds[0])
-            profile_driven = exo
-            self.profile_description = profile.describe()
+            plan, net, detectors = compile_sumocfg(sc, self.files, gui=self.options.gui)
         else:
-            leader_speeds = None
-            v0 = sc.leader.initial_speed_mps
-            if v0 is None:
-                v0 = net.edges[0].lanes[sc.cav_lane_index].speed_mps
-            profile_driven = np.empty(0, dtype=int)
-        positions = topo.equilibrium_positions_m(sc.start_position_m, v0)
-        speeds = np.full(topo.n_vehicles, float(v0))
-        driven = np.union1d(topo.controlled, profile_driven).astype(int)
-        deps = []
-        exo_set = set(exo.tolist())
-        for k, vid in enumerate(topo.vehicle_ids):
-            sumo_kind = sc.leader.kind == "sumo" and k in exo_set
-            vtype = f"leader_p{topo.platoon[k]}" if sumo_kind else f"cav_p{topo.platoon[k]}"
-            deps.append(setup.Departure(vid, vtype, float(positions[k]), float(speeds[k])))
-        setup.check_finite_positions(deps)
-        factor = setup.speed_factor_for(deps, net, sc.cav_lane_index)
-        vtypes = []
-        ssm = sc.outputs.ssm
-        for p, spec in enumerate(sc.platoons):
-            length = spec.params.vehicle.length_m
-            vtypes.append(setup.cav_vtype(f"cav_p{p}", length, factor, ssm,
-                                          action_step_s=sc.step_s))
-            if sc.leader.kind == "sumo" and (p == 0 or not sc.chained):
-                vtypes.append(setup.leader_vtype(f"leader_p{p}", length, sc, float(v0), ssm))
-        routes = self.files.staged("routes.rou.xml")
-        setup.write_atomic(routes, setup.routes_xml(sc, net, deps, vtypes))
-        detectors = setup.plan_detectors(sc, net)
-        add = self.files.staged("detectors.add.xml")
-        setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
-        command = setup.sumo_command(sc, self.files, routes, add, gui=self.options.gui)
-        state = _State(
-            topology=topo, net=net, sumo_ids=list(topo.vehicle_ids), driven=driven,
-            profile_driven=profile_driven, leader_speeds_mps=leader_speeds,
-            start_position_m=positions, start_speed_mps=speeds, n_steps=n_steps,
-            detectors=detectors, command=command,
-        )
-        if factor != 1.0:
-            state.warnings.append(
-                f"the platoons depart at {v0:g} m/s, above the CAV lane's speed limit: the CAV "
-                f"vTypes get speedFactor {factor:g} so that SUMO inserts them")
+            plan, net, detectors = compile_corridor(sc, self.files, gui=self.options.gui)
+            self.profile_description = plan.profile_description
+        fleet = Fleet(sc.step_s, sc.lag_method, sc.interpolate_delays, plan.max_delay_s,
+                      plan.transition)
+        state = _State(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
+                       detectors=detectors, command=plan.command)
+        state.warnings.extend(plan.warnings)
         return state
 
-    def _prepare_sumocfg(self) -> _State:
-        """A user's sumocfg: SUMO inserts the vehicles; the vehicle map says who is who."""
-        sc = self.scenario
-        net = read_network(sc.network, sc.route_edges)
-        topo = build_topology([p.params for p in sc.platoons], chained=sc.chained)
-        by_place = {(b.platoon, b.member): b.sumo_id for b in sc.vehicle_map}
-        sumo_ids = []
-        for k, vid in enumerate(topo.vehicle_ids):
-            key = (int(topo.platoon[k]), int(topo.member[k]))
-            if key not in by_place:
-                raise ScenarioError(f"no SUMO vehicle is declared as {vid}", file=str(sc.source))
-            sumo_ids.append(by_place[key])
-        detectors = setup.plan_detectors(sc, net)
-        add = None
-        if detectors:
-            add = self.files.staged("detectors.add.xml")
-            setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
-        command = setup.sumo_command(sc, self.files, None, add, gui=self.options.gui)
-        n = topo.n_vehicles
-        return _State(
-            topology=topo, net=net, sumo_ids=sumo_ids, driven=topo.controlled.astype(int),
-            profile_driven=np.empty(0, dtype=int), leader_speeds_mps=None,
-            start_position_m=np.full(n, np.nan), start_speed_mps=np.full(n, np.nan),
-            n_steps=int(round(sc.duration_s / sc.step_s)), detectors=detectors, command=command,
-        )
-
     def _start(self, state: _State) -> None:
-        if self.scenario.sumocfg is not None:
-            return self._start_sumocfg(state)
-        self.adapter.start(state.command, self.scenario.step_s)
-        self.adapter.step()  # the step at t = 0 inserts every vehicle, nobody moves yet
-        present = set(self.adapter.vehicle_ids())
-        missing = [v for v in state.sumo_ids if v not in present]
-        if missing:
-            raise SimulationError(f"SUMO did not insert {', '.join(missing[:5])} at t = 0")
-        self.adapter.take_control([state.sumo_ids[k] for k in state.driven])
-        self.adapter.subscribe(state.sumo_ids)
-
-    def _start_sumocfg(self, state: _State) -> None:
-        """Step SUMO until every declared vehicle is in, then take the platoons over."""
-        sc, ad = self.scenario, self.adapter
-        ad.start(state.command, sc.step_s)
-        wanted = set(state.sumo_ids)
-        while True:
-            ad.step()
-            if wanted <= set(ad.vehicle_ids()):
-                break
-            if ad.time_s() >= sc.duration_s:
-                missing = sorted(wanted - set(ad.vehicle_ids()))
-                raise SimulationError(
-                    f"declared vehicles {', '.join(missing[:5])} never entered the simulation "
-                    f"before its end ({sc.duration_s:g} s)")
+        plan, ad = state.plan, self.adapter
+        ad.start(state.command, self.scenario.step_s)
+        ad.step()  # the first step inserts the vehicles departing at the start
+        if plan.expected_at_start:
+            present = set(ad.vehicle_ids())
+            missing = [v for v in plan.expected_at_start if v not in present]
+            if missing:
+                raise SimulationError(f"SUMO did not insert {', '.join(missing[:5])} at t = 0")
         state.start_time_s = ad.time_s()
-        state.n_steps = int(round((sc.duration_s - state.start_time_s) / sc.step_s))
-        topo = state.topology
-        edges = set(state.net.edge_ids)
-        odometer, speed = np.zeros(topo.n_vehicles), np.zeros(topo.n_vehicles)
-        ad.sense(state.sumo_ids, odometer, speed)
-        driven = set(state.driven.tolist())
-        for k, sid in enumerate(state.sumo_ids):
-            lane, lane_pos = ad.lane_position(sid)
-            edge = lane.rsplit("_", 1)[0]
-            if edge not in edges:
-                raise SimulationError(f"vehicle {sid} is on {lane}, off the platoon's route")
-            if k in driven and abs(ad.action_step_s(sid) - sc.step_s) > 1e-9:
-                raise ScenarioError(
-                    f"vehicle {sid} has an action step of {ad.action_step_s(sid):g} s; a "
-                    f"controlled vehicle must act every step ({sc.step_s:g} s): drop its "
-                    f"vType's actionStepLength", file=str(sc.source))
-            length = ad.vehicle_length_m(sid)
-            if abs(length - float(topo.length_m[k])) > 1e-9:
-                raise ScenarioError(
-                    f"vehicle {sid} is {length:g} m long in SUMO but its platoon's "
-                    f"vehicle.length_m is {float(topo.length_m[k]):g} m; make them agree",
-                    file=str(sc.source))
-            # position = corridor position now + distance driven from now on
-            state.start_position_m[k] = state.net.corridor_position_m(edge, lane_pos) - odometer[k]
-        state.start_speed_mps[:] = speed
-        ad.take_control([state.sumo_ids[k] for k in state.driven])
-        ad.subscribe(state.sumo_ids)
 
-    def _loop(self, state: _State, log: EngineLog) -> None:
-        sc, topo, ad = self.scenario, state.topology, self.adapter
-        n = topo.n_vehicles
-        loop = ControlLoop(topo, sc.step_s, sc.lag_method, getattr(sc, "interpolate_delays", False))
-        odometer, speed, pos = np.zeros(n), np.zeros(n), np.zeros(n)
-        ids = state.sumo_ids
-        driven = state.driven
-        driven_ids = [ids[k] for k in driven]
-        # where in `driven` the profile leaders sit, so one array carries every setSpeed
-        is_profile = np.isin(driven, state.profile_driven)
-        ctrl = topo.controlled
-        ours = set(ids)
+    def _loop(self, state: _State, log: EngineLog, events: PlatoonEventLog) -> None:
+        sc, ad, fleet = self.scenario, self.adapter, state.fleet
         progress = self.options.progress
         io_only = self.options.io_only
         t0 = state.start_time_s
         clock = time.perf_counter
         spent = state.timing_s
+        odometer, speed = np.zeros(0), np.zeros(0)
+        speeds_of_actors = state.plan.actor_speeds_mps
+        observers = self.observers
         for k in range(state.n_steps + 1):
+            t = t0 + k * sc.step_s
             a = clock()
-            ad.sense(ids, odometer, speed)
-            np.add(state.start_position_m, odometer, out=pos)
+            self._membership(state, events, t)
+            if odometer.size != len(state.sense_ids):
+                odometer, speed = np.zeros(len(state.sense_ids)), np.zeros(len(state.sense_ids))
+            ad.sense(state.sense_ids, odometer, speed)
+            fleet.odometer_m[state.sense_slots] = odometer
+            fleet.speed_mps[state.sense_slots] = speed
             b = clock()
-            if k == 0:
-                loop.start(pos, speed)
-            if io_only:  # benchmark of the coupling alone: hold every speed, no law
-                target = speed[driven]
-            else:
-                result = loop.step(pos, speed)
-                log.add(t0 + k * sc.step_s, result.command_mps2[ctrl], result.spacing_error_m[ctrl])
-                target = result.next_speed_mps[driven]
+            self._form(state, events, t)
             c = clock()
+            if io_only:  # benchmark of the coupling alone: hold every speed, no law
+                target = fleet.speed_mps[state.controlled_slots]
+            else:
+                result = fleet.step()
+                ctrl = state.controlled_slots
+                log.add(t, fleet.id_array[ctrl], result.command_mps2[ctrl],
+                        result.spacing_error_m[ctrl])
+                target = result.next_speed_mps[ctrl]
+            d = clock()
             state.steps_done = k
             if progress is not None and k % 50 == 0:
                 progress(k, state.n_steps)
-            if k == state.n_steps:
-                spent["sense"] += b - a
-                spent["decide"] += c - b
-                break
-            if state.leader_speeds_mps is not None:
-                target[is_profile] = state.leader_speeds_mps[k + 1]
-            ad.set_speeds(driven_ids, target)
-            d = clock()
-            ad.step()
-            e = clock()
-            self._after_step(state, ours)
             spent["sense"] += b - a
-            spent["decide"] += c - b
-            spent["actuate"] += d - c
-            spent["sumo_step"] += e - d
-            spent["after_step"] += clock() - e
+            spent["form"] += c - b
+            spent["decide"] += d - c
+            if k == state.n_steps:
+                break
+            ad.set_speeds(state.controlled_ids, target)
+            if state.actor_ids:
+                ad.set_speeds(state.actor_ids, np.array(
+                    [speeds_of_actors[v][k + 1] for v in state.actor_ids]))
+            e = clock()
+            ad.step()
+            f = clock()
+            self._after_step(state)
+            spent["actuate"] += e - d
+            spent["sumo_step"] += f - e
+            spent["after_step"] += clock() - f
+            for observer in observers:
+                observer.stepped(self, state, k)
 
-    def _after_step(self, state: _State, ours: set[str]) -> None:
+    # -- membership: who is in the fleet ------------------------------------------------
+    def _membership(self, state: _State, events: PlatoonEventLog, t: float) -> None:
+        ad, plan, fleet = self.adapter, state.plan, state.fleet
+        gone = ad.arrived_ids() + ad.starting_teleport_ids() + ad.parking_starting_ids()
+        for vid in gone:
+            if vid in fleet.slot_of:
+                self._release(state, vid, events, t)
+        came = ad.departed_ids() + ad.ending_teleport_ids() + ad.parking_ending_ids()
+        for vid in came:
+            if vid in fleet.slot_of:
+                continue
+            params = plan.cav_params(vid, ad.vehicle_type(vid))
+            if params is not None:
+                self._admit(state, vid, params)
+            elif vid in plan.actor_speeds_mps:
+                self._admit(state, vid, None, communicates=True)
+                state.actor_ids.append(vid)
+                ad.take_control([vid], LANE_CHANGE_MODE_NONE)
+        if state.membership_changed:
+            self._refresh_views(state)
+
+    def _admit(self, state: _State, vid: str, params, communicates: bool = False) -> int:
+        ad, fleet = self.adapter, state.fleet
+        length, min_gap, accel, decel = ad.vehicle_geometry(vid)
+        odo, spd = np.zeros(1), np.zeros(1)
+        ad.sense([vid], odo, spd)
+        if params is not None:
+            info = VehicleInfo(length, min_gap, state.plan.max_accel(accel),
+                               state.plan.max_decel(decel))
+            slot = fleet.admit_cav(vid, params, info, float(spd[0]), float(odo[0]))
+            if abs(ad.action_step_s(vid) - self.scenario.step_s) > 1e-9:
+                raise ScenarioError(
+                    f"vehicle {vid} has an action step of {ad.action_step_s(vid):g} s; a "
+                    f"controlled vehicle must act every step ({self.scenario.step_s:g} s): "
+                    f"drop its vType's actionStepLength", file=str(self.scenario.source))
+            state.records.setdefault(vid, {"id": vid, "kind": "cav", "system": params.system,
+                                           "length_m": length})
+        else:
+            info = VehicleInfo(length, min_gap, communicates=communicates)
+            slot = fleet.admit_other(vid, info, float(spd[0]), float(odo[0]))
+            state.records.setdefault(vid, {"id": vid, "kind": "profile" if communicates
+                                           else "other", "length_m": length})
+        fleet.id_array = _grown_ids(fleet)
+        state.membership_changed = True
+        return slot
+
+    def _release(self, state: _State, vid: str, events: PlatoonEventLog, t: float) -> None:
+        fleet = state.fleet
+        events.add(t, fleet, fleet.release(vid))
+        if vid in state.actor_ids:
+            state.actor_ids.remove(vid)
+        self.adapter.forget(vid)
+        state.membership_changed = True
+
+    def _refresh_views(self, state: _State) -> None:
+        fleet = state.fleet
+        state.sense_ids, state.sense_slots = fleet.tracked()
+        cav = np.array(sorted(s for s in fleet.params), dtype=np.intp)
+        state.cav_slots, state.cav_ids = cav, [fleet.ids[s] for s in cav]
+        state.membership_changed = False
+
+    # -- formation: who follows whom ----------------------------------------------------
+    def _form(self, state: _State, events: PlatoonEventLog, t: float) -> None:
+        ad, fleet, plan = self.adapter, state.fleet, state.plan
+        if not state.cav_ids:
+            return
+        found = ad.leaders(state.cav_ids, plan.range_m)
+        slot_of = fleet.slot_of
+        leader_ids = [f[0] for f in found]
+        gaps = np.fromiter((f[1] for f in found), float, len(found))
+        ahead = np.fromiter((slot_of.get(i, -2) if i else -1 for i in leader_ids), np.intp,
+                            len(found))
+        ahead[gaps > plan.range_m] = -1
+        unknown = np.flatnonzero(ahead == -2)
+        for j in unknown:
+            vid = leader_ids[j]
+            if vid not in slot_of:
+                communicates = ad.vehicle_type(vid) in plan.communicating_types
+                self._admit(state, vid, None, communicates=communicates)
+            ahead[j] = slot_of[vid]
+        if unknown.size:
+            self._refresh_views(state)
+        safe = np.where(ahead >= 0, ahead, 0)
+        ftf = gaps + fleet.min_gap_m[state.cav_slots] + fleet.length_m[safe]
+        new_events, orphans = fleet.observe(state.cav_slots, ahead, ftf)
+        for slot in orphans:
+            vid = fleet.ids[slot]
+            if vid is not None and vid not in state.actor_ids:
+                fleet.release(vid)
+                state.membership_changed = True
+        if state.membership_changed:
+            self._refresh_views(state)
+        if fleet.taken or fleet.freed:
+            ad.take_control([fleet.ids[s] for s in fleet.taken], plan.lane_change_mode)
+            ad.release_control([fleet.ids[s] for s in fleet.freed])
+            fleet.taken.clear()
+            fleet.freed.clear()
+        if new_events or fleet.controlled_changed:
+            state.controlled_slots = fleet.controlled_slots.copy()
+            state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
+            fleet.controlled_changed = False
+        if new_events:
+            events.add(t, fleet, new_events)
+            for slot, pid, member in _first_places(fleet, new_events):
+                state.records.get(fleet.ids[slot], {}).setdefault("platoon", pid)
+                state.records.get(fleet.ids[slot], {}).setdefault("member", member)
+            self._check_platoons(state, new_events, events, t)
+
+    def _check_platoons(self, state: _State, new_events, events: PlatoonEventLog,
+                        t: float) -> None:
+        """Props 1-5 of every platoon whose composition changed (cached by composition)."""
+        if not state.plan.check_stability:
+            return
+        fleet = state.fleet
+        for pid in {e.platoon for e in new_events if e.platoon >= 0}:
+            members = [s for s, p in fleet.formation.place.items() if p.platoon == pid]
+            size = len(members)
+            if size < 2 or (pid, size) in state.checked:
+                continue
+            state.checked.add((pid, size))
+            for finding in platoon_findings(tuple({fleet.params[s] for s in members}), size):
+                events.add_check(t, fleet.ids[min(members)], pid, size, finding)
+                state.warnings.append(f"t = {t:g} s, platoon {pid} (n = {size}): {finding}")
+
+    def _after_step(self, state: _State) -> None:
         new = self.adapter.new_collisions()
         if new:
             state.collisions.extend(new)
@@ -423,31 +492,14 @@ class Engine:
                 raise SimulationError(
                     f"collision at t = {c.time_s:g} s: {c.collider} ran into {c.victim} on "
                     f"{c.lane} at {c.position_m:.2f} m (--fail-on-collision)")
-        gone = [v for v in self.adapter.arrived_ids() if v in ours]
-        if gone:
-            raise SimulationError(
-                f"vehicle {gone[0]} left the simulation at t = {self.adapter.time_s():g} s "
-                f"(end of the corridor reached? the corridor is {state.net.length_m:g} m long)")
 
     # -- records ----------------------------------------------------------------------
     def _vehicle_records(self, state: _State) -> list[dict]:
-        topo = state.topology
-        exo = set(topo.exogenous.tolist())
-        recs = []
-        for k, vid in enumerate(topo.vehicle_ids):
-            if k in exo:
-                role = "leader-sumo" if self.scenario.leader.kind == "sumo" else "leader-profile"
-            else:
-                role = "member"
-            # "id" is the name in SUMO's outputs; "name" the p{platoon}.v{member} of the
-            # topology (the same on the TOML path, the user's ids on the sumocfg path)
-            recs.append({
-                "id": state.sumo_ids[k], "name": vid, "platoon": int(topo.platoon[k]),
-                "member": int(topo.member[k]), "role": role,
-                "start_position_m": float(state.start_position_m[k]),
-                "start_speed_mps": float(state.start_speed_mps[k]),
-            })
-        return recs
+        """The declared vehicles (p{platoon}.v{member}) of a corridor scenario, else every
+        vehicle the engine drove or looked at, with its first platoon and place."""
+        if state.plan.declared_records:
+            return [dict(r) for r in state.plan.declared_records]
+        return [{"platoon": -1, "member": 0, **r} for r in state.records.values()]
 
     def _where(self, state: _State, what: str) -> str:
         t = state.start_time_s + state.steps_done * self.scenario.step_s
@@ -455,7 +507,7 @@ class Engine:
 
     def _summary(self, state: _State, status: str, reason: str | None, wall_s: float) -> dict:
         steps = state.steps_done
-        n = state.topology.n_vehicles
+        n = max(len(state.controlled_ids), 1)
         return {
             "status": status,
             "reason": reason,
@@ -465,6 +517,7 @@ class Engine:
             "steps_planned": state.n_steps,
             "simulated_s": steps * self.scenario.step_s,
             "control_start_s": state.start_time_s,
+            "vehicles_driven": sum(1 for r in state.records.values() if r["kind"] == "cav"),
             "us_per_vehicle_step": 1e6 * wall_s / max(steps * n, 1),
             "sense_method": self.options.sense_method,
             "io_only": self.options.io_only,

@@ -1,0 +1,178 @@
+"""A platoon member's law as one column of the controller: its role, laid out once.
+
+A role (``RowSpec``) says which law a CAV runs and what it looks at: its targets (own
+vehicle, then its predecessors j = 1..r for the CTG law, or its predecessor and its leader
+for the CS law), the delay of each look-up, the desired spacing to each target (the sum of
+L + d over the gaps in between, with each vehicle's own length), the time gaps, and whether
+each target's acceleration is received. It is everything but *which* slots the targets are,
+so one layout serves every CAV of a vType in that place of a platoon.
+
+``row_layout`` reads a role's affine terms off the pure laws of ``core/laws.py`` (through
+``control.law_terms``, the same path as the static corridor) and caches them: a membership
+change re-plans a column with dictionary look-ups, not law evaluations.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_platoon.core.history import POSITION, SPEED, delay_in_steps
+from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
+from sumo_platoon.params import PlatoonParams
+
+OWN = 0  # target index of the vehicle itself; 1.. are the role's other targets, in order
+
+
+@dataclass(frozen=True)
+class RowSpec:
+    """What one controlled vehicle's law looks at, without saying who the targets are.
+
+    ``law`` "ctg": targets 1..R are predecessors 1..R; "cs": target 1 is the predecessor,
+    target 2 the leader. Tuples run over those targets.
+    """
+
+    law: str
+    params: PlatoonParams  # gains and delays of the vehicle's own vType
+    delay_s: tuple[float, ...]
+    spacing_m: tuple[float, ...]  # desired front-to-front distance to each target at v = 0
+    time_gap_s: tuple[float, ...]  # CTG: the time gaps summed over the gaps in between
+    accel_weight: tuple[float, ...]  # 1 when the target's acceleration is received, else 0
+
+    @property
+    def n_targets(self) -> int:
+        return 1 + len(self.delay_s)
+
+
+@dataclass(frozen=True)
+class RowLayout:
+    """The affine terms of one role: entries (k,) over its terms, and its constants."""
+
+    target: np.ndarray  # OWN or 1.. (index into the role's targets)
+    quantity: np.ndarray
+    delay_steps: np.ndarray  # whole steps (fractional delays already split in two terms)
+    command_weight: np.ndarray
+    error_weight: np.ndarray
+    constant: np.ndarray  # (2,): command and spacing error at zero states
+    gap_sensitivity: np.ndarray  # (2,): their change per metre added to every desired spacing
+
+    @property
+    def n_positions(self) -> int:
+        return int(np.count_nonzero(self.quantity == POSITION))
+
+
+def _law_of(spec: RowSpec, spacing_extra_m: float):
+    """(law, inputs, parameters) of ``spec`` for ``control.law_terms`` on one row."""
+    from sumo_platoon.core.control import _states_of
+
+    delays = np.array(spec.delay_s, dtype=float)
+    own = np.zeros(1, dtype=np.intp)
+    if spec.law == "ctg":
+        r = len(spec.delay_s)
+        pred = np.arange(1, r + 1, dtype=np.intp)[None, :]
+        gains = spec.params.ctg
+        return ctg_command_mps2, (pred, delays[None, :], own), dict(
+            spacing_m=np.array(spec.spacing_m)[None, :] + spacing_extra_m,
+            time_gap_s=np.array(spec.time_gap_s)[None, :],
+            accel_weight=np.array(spec.accel_weight)[None, :],
+            active=np.ones((1, r), dtype=bool),
+            k_s=np.array([gains.k_s]), k_v=np.array([gains.k_v]), k_a=np.array([gains.k_a]),
+        ), _states_of
+    cs = spec.params.cs
+    coefficients = cs_coefficients(np.array([cs.q1]), np.array([cs.q3]), np.array([cs.q4]),
+                                   np.array([cs.lam]), np.array([spec.accel_weight[0]]),
+                                   np.array([spec.accel_weight[1]]))
+    return cs_command_mps2, (np.array([1]), np.array([2]), delays, own), dict(
+        pred_spacing_m=np.array([spec.spacing_m[0] + spacing_extra_m]),
+        lead_spacing_m=np.array([spec.spacing_m[1] + spacing_extra_m]),
+        coefficients=coefficients,
+    ), _states_of
+
+
+@functools.lru_cache(maxsize=4096)
+def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
+    from sumo_platoon.core.control import AffineTerms, _interpolated, law_terms
+
+    def terms_and_constant(extra_m: float):
+        law, targets, parameters, states_of = _law_of(spec, extra_m)
+        rows = np.zeros(1, dtype=np.intp)
+        if spec.law == "ctg":
+            pred, delay_s, own = targets
+            delay = delay_in_steps(delay_s, step_s, interpolate)
+            inputs = [*states_of("pred", pred, delay),
+                      *states_of("own", own, np.zeros(own.shape))]
+        else:
+            pred, lead, delays, own = targets
+            pred_delay = delay_in_steps(delays[:1], step_s, interpolate)
+            lead_delay = delay_in_steps(delays[1:], step_s, interpolate)
+            inputs = [*states_of("pred", pred, pred_delay), *states_of("lead", lead, lead_delay),
+                      *states_of("own", own, np.zeros(own.shape), (POSITION, SPEED))]
+        return law_terms(law, rows, inputs, parameters)
+
+    terms, constant = terms_and_constant(0.0)
+    _, shifted = terms_and_constant(1.0)
+    terms = _interpolated(terms)
+    terms = terms.select((terms.command_weight != 0) | (terms.error_weight != 0))
+    # positions first, as the controller's slots expect; the order is otherwise the law's
+    order = np.argsort(terms.quantity != POSITION, kind="stable")
+    terms = AffineTerms(*(c[order] for c in terms._columns()))
+    return RowLayout(
+        target=terms.vehicle.astype(np.intp),
+        quantity=terms.quantity.astype(np.intp),
+        delay_steps=terms.delay_steps.astype(np.intp),
+        command_weight=terms.command_weight.copy(),
+        error_weight=terms.error_weight.copy(),
+        constant=constant[:, 0].copy(),
+        gap_sensitivity=(shifted - constant)[:, 0].copy(),
+    )
+
+
+def time_gap_of_member(params: PlatoonParams, member: int) -> float:
+    """The CTG time gap of platoon member ``member`` (h_leader for 1, h_follower after)."""
+    if params.system == "ctg" and member >= 2:
+        return params.follower_h_s
+    return params.ctg.time_gap_s
+
+
+def law_of_member(params: PlatoonParams, member: int) -> str:
+    if params.system == "cs":
+        return "cs"
+    if params.system == "hybrid":
+        return "ctg" if member == 1 else "cs"
+    return "ctg"
+
+
+def ctg_spec(params: PlatoonParams, member: int, pred_lengths_m: tuple[float, ...],
+             accel_weight: tuple[float, ...]) -> RowSpec:
+    """Member ``member`` under the (multiple-predecessor) CTG law, looking at the r
+    vehicles ahead whose lengths are ``pred_lengths_m`` (nearest first)."""
+    g, d = params.delays.g_s, params.vehicle.standstill_gap_m
+    r = len(pred_lengths_m)
+    js = range(1, r + 1)
+    return RowSpec(
+        law="ctg", params=params,
+        delay_s=tuple(j * g for j in js),
+        spacing_m=tuple(float(sum(pred_lengths_m[:j])) + j * d for j in js),
+        time_gap_s=tuple(sum(time_gap_of_member(params, member - m) for m in range(j))
+                         for j in js),
+        accel_weight=tuple(accel_weight),
+    )
+
+
+def cs_spec(params: PlatoonParams, pred_length_m: float, lengths_to_leader_m: tuple[float, ...],
+            pred_accel_weight: float, leader_accel_weight: float) -> RowSpec:
+    """The CS law of Eq. 10 behind a predecessor of ``pred_length_m``, with a leader
+    ``len(lengths_to_leader_m)`` gaps ahead (the lengths of the vehicles on the way, the
+    leader's included)."""
+    g, d = params.delays.g_s, params.vehicle.standstill_gap_m
+    hops = len(lengths_to_leader_m)
+    return RowSpec(
+        law="cs", params=params,
+        delay_s=(g, hops * g),
+        spacing_m=(pred_length_m + d, float(sum(lengths_to_leader_m)) + hops * d),
+        time_gap_s=(0.0, 0.0),
+        accel_weight=(float(pred_accel_weight), float(leader_accel_weight)),
+    )
+

@@ -1,0 +1,206 @@
+"""A scenario compiled once into what the engine runs: the plan.
+
+The plan says how SUMO is started (its command line and the files written for it), which
+vehicles are CAVs (by vType, or by a vehicle's own params), which vehicles follow a
+disturbance profile (the paper's exogenous leader), how far a CAV looks for the vehicle
+ahead, and the bounds of a change of role. Both kinds of scenario compile to it:
+
+- a corridor scenario (TOML): the engine writes the routes, one vType per platoon that
+  carries the platoon's parameters, and the profile leaders; every vehicle departs at t = 0
+  at its equilibrium place, and the formation from the road finds the declared platoons;
+- a user's .sumocfg: SUMO inserts whatever its demand says (vehicles, trips, flows,
+  calibrators), and every vehicle whose vType (or own params) declares ``platoon.*`` is a
+  CAV from the step it departs to the step it leaves.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sumo_platoon.core.profiles import profile_from_dict
+from sumo_platoon.core.topology import build_topology
+from sumo_platoon.core.transition import TransitionParams
+from sumo_platoon.errors import ScenarioError
+from sumo_platoon.params import PlatoonParams
+from sumo_platoon.scenario.model import Scenario
+from sumo_platoon.scenario.network_info import NetworkInfo, read_network
+from sumo_platoon.sumo import outputs_setup as setup
+
+DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and V2V range)
+USER_LANE_CHANGE_MODE = 0b10_0000_0001  # strategic changes only, respecting others' gaps
+
+
+@dataclass(frozen=True)
+class Plan:
+    command: list[str]
+    n_steps: int
+    cav_types: dict[str, PlatoonParams]  # vType id -> the CAV parameters it declares
+    cav_vehicles: dict[str, PlatoonParams] = field(default_factory=dict)  # by vehicle/flow id
+    actor_speeds_mps: dict[str, np.ndarray] = field(default_factory=dict)  # profile-driven
+    communicating_types: frozenset[str] = frozenset()  # non-CAV vTypes that broadcast
+    expected_at_start: tuple[str, ...] = ()
+    declared_records: tuple[dict, ...] = ()
+    range_m: float = DEFAULT_RANGE_M
+    lane_change_mode: int = 0
+    transition: TransitionParams = field(default_factory=TransitionParams)
+    saturate: bool = True  # commands within the vType's accel / decel
+    check_stability: bool = True  # Props 1-5 of every platoon formed on the road
+    warnings: tuple[str, ...] = ()
+    profile_description: dict | None = None
+
+    @property
+    def max_delay_s(self) -> float:
+        """The longest delayed look-up any CAV can make (a CS leader ``size`` gaps ahead)."""
+        classes = [*self.cav_types.values(), *self.cav_vehicles.values()]
+        return max((max(p.size, p.predecessors) * p.delays.g_s for p in classes), default=0.0)
+
+    def cav_params(self, vehicle_id: str, vtype_id: str) -> PlatoonParams | None:
+        if self.cav_vehicles:
+            own = self.cav_vehicles.get(vehicle_id) or self.cav_vehicles.get(
+                vehicle_id.rsplit(".", 1)[0])
+            if own is not None:
+                return own
+        return self.cav_types.get(vtype_id)
+
+    def max_accel(self, vtype_accel_mps2: float) -> float:
+        return vtype_accel_mps2 if self.saturate else np.inf
+
+    def max_decel(self, vtype_decel_mps2: float) -> float:
+        return vtype_decel_mps2 if self.saturate else np.inf
+
+    def describe(self) -> dict:
+        return {"range_m": self.range_m, "lane_change_mode": self.lane_change_mode,
+                "saturate": self.saturate, "check_stability": self.check_stability,
+                "transition": self.transition.__dict__,
+                "cav_types": sorted(self.cav_types), "cav_vehicles": sorted(self.cav_vehicles)}
+
+
+def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
+    """The paper's corridor: platoons inserted in formation behind their leaders at t = 0."""
+    if not sc.platoons:
+        raise ScenarioError("the scenario has no platoon", key="platoons")
+    net = read_network(sc.network, sc.route_edges)
+    if not net.lane_allows_cav(sc.cav_lane_index):
+        raise ScenarioError(
+            f"lane {sc.cav_lane_index} does not admit vClass custom1 on every corridor edge",
+            key="cav_lane_index")
+    topo = build_topology([p.params for p in sc.platoons], chained=sc.chained)
+    n_steps = int(round(sc.duration_s / sc.step_s))
+    exo = set(topo.exogenous.tolist())
+    description = None
+    actors: dict[str, np.ndarray] = {}
+    if sc.leader.kind == "profile":
+        base = sc.source.parent if sc.source else None
+        profile = profile_from_dict(dict(sc.leader.profile), base)
+        profile.check(sc.duration_s, sc.step_s)
+        speeds = profile.speed_mps(np.arange(n_steps + 1) * sc.step_s)
+        v0 = float(speeds[0])
+        actors = {topo.vehicle_ids[k]: speeds for k in sorted(exo)}
+        description = profile.describe()
+    else:
+        v0 = sc.leader.initial_speed_mps
+        if v0 is None:
+            v0 = net.edges[0].lanes[sc.cav_lane_index].speed_mps
+    positions = topo.equilibrium_positions_m(sc.start_position_m, v0)
+    deps = []
+    for k, vid in enumerate(topo.vehicle_ids):
+        p = int(topo.platoon[k])
+        if k in exo:
+            vtype = f"leader_p{p}" if sc.leader.kind == "sumo" else f"profile_p{p}"
+        else:
+            vtype = f"cav_p{p}"
+        deps.append(setup.Departure(vid, vtype, float(positions[k]), float(v0)))
+    setup.check_finite_positions(deps)
+    factor = setup.speed_factor_for(deps, net, sc.cav_lane_index)
+    vtypes = []
+    for p, spec in enumerate(sc.platoons):
+        length = spec.params.vehicle.length_m
+        vtypes.append(setup.cav_vtype(f"cav_p{p}", length, factor, sc.outputs.ssm,
+                                      action_step_s=sc.step_s))
+        if p == 0 or not sc.chained:
+            if sc.leader.kind == "sumo":
+                vtypes.append(setup.leader_vtype(f"leader_p{p}", length, sc, float(v0),
+                                                 sc.outputs.ssm))
+            else:
+                vtypes.append(setup.cav_vtype(f"profile_p{p}", length, factor, sc.outputs.ssm,
+                                              action_step_s=sc.step_s))
+    routes = files.staged("routes.rou.xml")
+    setup.write_atomic(routes, setup.routes_xml(sc, net, deps, vtypes))
+    detectors = setup.plan_detectors(sc, net)
+    add = files.staged("detectors.add.xml")
+    setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
+    warnings = []
+    if factor != 1.0:
+        warnings.append(
+            f"the platoons depart at {v0:g} m/s, above the CAV lane's speed limit: the CAV "
+            f"vTypes get speedFactor {factor:g} so that SUMO inserts them")
+    records = []
+    for k, vid in enumerate(topo.vehicle_ids):
+        if k in exo:
+            role = "leader-sumo" if sc.leader.kind == "sumo" else "leader-profile"
+        else:
+            role = "member"
+        records.append({"id": vid, "name": vid, "platoon": int(topo.platoon[k]),
+                        "member": int(topo.member[k]), "role": role,
+                        "start_position_m": float(positions[k]), "start_speed_mps": float(v0)})
+    widest = float(np.nanmax(topo.equilibrium_gaps_m(max(v0, 40.0)), initial=0.0))
+    plan = Plan(
+        command=setup.sumo_command(sc, files, routes, add, gui=gui),
+        n_steps=n_steps,
+        cav_types={f"cav_p{p}": spec.params for p, spec in enumerate(sc.platoons)},
+        actor_speeds_mps=actors,
+        communicating_types=frozenset(
+            f"leader_p{p}" for p in range(len(sc.platoons)) if sc.leader.kind == "sumo"),
+        expected_at_start=tuple(topo.vehicle_ids),
+        declared_records=tuple(records),
+        range_m=max(DEFAULT_RANGE_M, 2.0 * widest),
+        lane_change_mode=0,
+        saturate=False,  # the paper's model has no actuator saturation
+        check_stability=False,  # the pre-check judged the declared platoons before the run
+        warnings=tuple(warnings),
+        profile_description=description,
+    )
+    return plan, net, detectors
+
+
+def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
+    """A user's configuration: SUMO's demand, the CAVs recognised by their params."""
+    net: NetworkInfo | None = None
+    detectors: list[setup.Detector] = []
+    add = None
+    if sc.detectors.positions_m:
+        net = read_network(sc.network, sc.route_edges)
+        detectors = setup.plan_detectors(sc, net)
+        add = files.staged("detectors.add.xml")
+        setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
+    plan = Plan(
+        command=setup.sumo_command(sc, files, None, add, gui=gui),
+        n_steps=int(round(sc.duration_s / sc.step_s)),
+        cav_types=dict(sc.cav_types),
+        cav_vehicles=dict(sc.cav_vehicles),
+        range_m=sc.formation_range_m,
+        lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
+        else sc.lane_change_mode,
+    )
+    return plan, net, detectors
+
+
+@functools.lru_cache(maxsize=1024)
+def platoon_findings(classes: tuple[PlatoonParams, ...], size: int) -> tuple[str, ...]:
+    """The violated conditions (Props 1-5, as the pre-check chooses them per system) of a
+    platoon of ``size`` built from each member parameter set in ``classes``; cached by
+    composition. A heterogeneous platoon is judged once per parameter set it contains."""
+    from sumo_platoon.precheck import DEFAULT_GRID, _stability_findings
+
+    out = []
+    for params in classes:
+        n = max(size, params.predecessors if params.system == "ctg" else 1)
+        for finding in _stability_findings(0, params.with_(size=n), DEFAULT_GRID):
+            out.append(f"{finding.equation} ({finding.label}) violated, margin "
+                       f"{finding.margin:.3g}"
+                       + ("" if finding.worst_frequency_rad_s is None
+                          else f" at w = {finding.worst_frequency_rad_s:.3g} rad/s"))
+    return tuple(out)

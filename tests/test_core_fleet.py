@@ -1,0 +1,97 @@
+"""The fleet (slots, formation from the vehicles ahead, re-planned columns) without SUMO.
+
+A platoon that the fleet forms from "who is ahead of whom" must be driven exactly as the
+static corridor of ``core.topology`` drives the declared platoon: the reference integrator
+is the oracle. Positions are fed as odometers with arbitrary offsets per vehicle, as SUMO
+reports them, so the links (front-to-front distance minus odometer difference) are used.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sumo_platoon.core.fleet import Fleet, VehicleInfo
+from sumo_platoon.core.formation import NO_VEHICLE
+from sumo_platoon.core.integrator import integrate
+from sumo_platoon.core.profiles import LargeDecelAccel
+from sumo_platoon.core.topology import build_topology
+from sumo_platoon.core.vehicle import next_position_m
+from sumo_platoon.presets import preset
+
+
+def _drive(platoons, duration_s=40.0, step_s=0.1, odometer_offsets=None):
+    """The fleet behind the Scenario 2 profile, in a world moved by the ballistic rule."""
+    topo = build_topology(platoons, chained=True)
+    profile = LargeDecelAccel()
+    n_steps = int(round(duration_s / step_s))
+    v_lead = profile.speed_mps(np.arange(n_steps + 1) * step_s)
+    pos = topo.equilibrium_positions_m(1000.0, float(v_lead[0]))
+    speed = np.full(topo.n_vehicles, float(v_lead[0]))
+    offsets = np.zeros(topo.n_vehicles) if odometer_offsets is None else odometer_offsets
+    fleet = Fleet(step_s, max_delay_s=topo.max_delay_s)
+    max_size = {p: params.size for p, params in enumerate(platoons)}
+    slots = []
+    for k, vid in enumerate(topo.vehicle_ids):
+        info = VehicleInfo(length_m=float(topo.length_m[k]), communicates=True)
+        odo = pos[k] + offsets[k]
+        if topo.member[k] == 0:
+            slots.append(fleet.admit_other(vid, info, speed[k], odo))
+        else:
+            params = platoons[int(topo.platoon[k])].with_(size=max_size[int(topo.platoon[k])])
+            slots.append(fleet.admit_cav(vid, params, info, speed[k], odo))
+    slots = np.array(slots)
+    cav = np.flatnonzero(topo.member > 0)
+    positions = np.empty((n_steps + 1, topo.n_vehicles))
+    for k in range(n_steps + 1):
+        positions[k] = pos
+        fleet.odometer_m[slots] = pos + offsets
+        fleet.speed_mps[slots] = speed
+        ahead = slots[topo.predecessor[cav]]
+        ftf = pos[topo.predecessor[cav]] - pos[cav]
+        fleet.observe(slots[cav], ahead, ftf)
+        result = fleet.step()
+        if k == n_steps:
+            break
+        new_speed = speed.copy()
+        new_speed[cav] = result.next_speed_mps[slots[cav]]
+        new_speed[topo.exogenous] = v_lead[k + 1]
+        pos = next_position_m(pos, speed, new_speed, step_s, "ballistic")
+        speed = new_speed
+    return topo, positions, fleet
+
+
+@pytest.mark.parametrize("name", ["hybrid-5.2", "cs-5.2", "ctg-r2-5.2", "ctg-r3-5.2"])
+def test_a_platoon_formed_from_the_road_is_driven_as_the_declared_one(name):
+    platoons = [preset(name, size=5)]
+    rng = np.random.default_rng(3)
+    topo, positions, _ = _drive(platoons, odometer_offsets=rng.uniform(-500, 500, 6))
+    reference = integrate(topo, LargeDecelAccel(), 40.0, start_position_m=1000.0)
+    assert np.max(np.abs(positions - reference["position_m"])) < 1e-9
+
+
+def test_chained_platoons_split_at_the_head_s_maximum_size():
+    platoons = [preset("hybrid-5.2", size=3), preset("hybrid-5.2", size=4)]
+    topo, positions, fleet = _drive(platoons, duration_s=20.0)
+    reference = integrate(topo, LargeDecelAccel(), 20.0, start_position_m=1000.0)
+    assert np.max(np.abs(positions - reference["position_m"])) < 1e-9
+    places = [fleet.place_of(fleet.slot_of[v]) for v in topo.vehicle_ids[1:]]
+    assert [m for _, m, _ in places] == [1, 2, 3, 1, 2, 3, 4]
+    assert len({p for p, _, _ in places[:3]}) == 1 and places[3][0] != places[0][0]
+
+
+def test_free_road_hands_the_head_back_and_a_cut_in_splits():
+    p = preset("hybrid-5.2", size=5)
+    fleet = Fleet(0.1, max_delay_s=1.0)
+    info = VehicleInfo(length_m=5.0)
+    cav = np.array([fleet.admit_cav(f"c{i}", p, info, 20.0, 0.0) for i in range(3)])
+    events, _ = fleet.observe(cav, np.array([NO_VEHICLE, cav[0], cav[1]]), np.array([0, 20.0, 20.0]))
+    assert [fleet.place_of(s)[1:] for s in cav] == [(1, "free"), (2, "follower"), (3, "follower")]
+    assert not fleet.is_controlled[cav[0]] and fleet.is_controlled[cav[1:]].all()
+    assert sorted(e.event for e in events) == ["form", "join", "join"]
+    human = fleet.admit_other("h", VehicleInfo(length_m=4.0), 20.0, 0.0)
+    events, _ = fleet.observe(cav, np.array([NO_VEHICLE, human, cav[1]]), np.array([0, 8.0, 20.0]))
+    kinds = {(fleet.ids[e.slot], e.event) for e in events}
+    assert ("c1", "cut-in") in kinds and ("c1", "form") in kinds and ("c2", "split") not in kinds
+    assert [fleet.place_of(s)[1:] for s in cav[1:]] == [(1, "leader"), (2, "follower")]
+    assert fleet.place_of(cav[2])[0] == fleet.place_of(cav[1])[0] != fleet.place_of(cav[0])[0]
