@@ -41,22 +41,24 @@ def _assert_published(run_dir):
         assert (run_dir / name).is_file(), name
 
 
-def test_vehicle_leaving_the_network_fails_the_run(tmp_path):
-    """The short corridor ends after 1500 m: at 30 m/s vehicle 0 leaves at about 40 s."""
+def test_vehicles_leaving_the_network_are_logged_and_the_run_goes_on(tmp_path):
+    """The short corridor ends after 1500 m: at 30 m/s vehicle 0 leaves at about 40 s, the
+    members after it; each leave is an event in platoons.csv, never a failure."""
     path = write_scenario(tmp_path, "too_short", SHORT % {"duration": 120.0})
     run = run_engine(path, tmp_path / "run", check=False)
-    assert run.returncode == 1
+    assert run.returncode == 0, run.stderr
     m = run.manifest
-    assert m["status"] == "failed"
-    assert "p0.v0 left the simulation" in m["reason"]
-    assert 30 < m["simulated_s"] < 45 and m["steps"] < m["steps_planned"]
+    assert m["status"] == "ok"
+    assert m["steps"] == m["steps_planned"] == 1200
     _assert_published(run.run_dir)
-    fcd = pd.read_parquet(run.run_dir / "fcd.parquet")
-    assert fcd["timestep_time"].max() == pytest.approx(m["simulated_s"] + 0.1, abs=1e-6)
+    events = pd.read_csv(run.run_dir / "platoons.csv")
+    leaves = events[events["event"] == "leave"]
+    assert sorted(leaves["vehicle"]) == [f"p0.v{i}" for i in range(1, 6)]
+    # p0.v1 is 55 m behind p0.v0 at 30 m/s: it leaves about 1.8 s later, at 40-50 s
+    assert 35 < leaves["time_s"].min() < 50 and leaves["time_s"].max() < 60
+    assert (events["event"] == "dissolve").sum() == 1
     log = pd.read_csv(run.run_dir / "engine_log.csv")
-    assert log["time_s"].max() == pytest.approx(m["simulated_s"], abs=1e-6)
-    assert "left the simulation" in run.stderr
-
+    assert log["time_s"].max() < leaves["time_s"].max()
 
 def test_nan_in_the_loop_names_vehicle_step_and_quantity(tmp_path):
     path = write_scenario(tmp_path, "nan", SHORT % {"duration": 10.0})

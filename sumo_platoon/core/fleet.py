@@ -35,6 +35,8 @@ from sumo_platoon.errors import NumericsError
 from sumo_platoon.params import PlatoonParams
 
 LINK_DRIFT_TOLERANCE_M = 1e-6  # a link that moved more than this is measured again
+EMERGENCY_TTC_S = 3.0  # a transition never delays braking when a collision is this close
+EMERGENCY_GAP_M = 2.0
 
 
 @dataclass(frozen=True)
@@ -45,6 +47,7 @@ class VehicleInfo:
     min_gap_m: float = 0.0
     max_accel_mps2: float = np.inf
     max_decel_mps2: float = np.inf
+    max_speed_mps: float = np.inf  # the vehicle's own top speed (vType maxSpeed, road limit)
     communicates: bool = False  # non-members: broadcasts its acceleration (a profile leader)
 
 
@@ -78,7 +81,6 @@ class Fleet:
         self.slot_of: dict[str, int] = {}
         self.params: dict[int, PlatoonParams] = {}  # CAV slots only
         self._roles: dict[int, tuple] = {}  # slot -> (spec, targets, anchors) it runs
-        self._pending_events: list[Event] = []  # from releases, reported by the next observe
         self._unplaced: set[int] = set()  # CAVs admitted since the last observe
         self._new_roles = np.zeros(0, dtype=np.intp)
         self.taken: list[int] = []  # slots the engine must take from SUMO / give back
@@ -106,6 +108,7 @@ class Fleet:
         self.min_gap_m = grown(g(self, "min_gap_m", None), 0.0)
         self.max_accel = grown(g(self, "max_accel", None), np.inf)
         self.max_decel = grown(g(self, "max_decel", None), np.inf)
+        self.max_speed = grown(g(self, "max_speed", None), np.inf)
         self.communicates = grown(g(self, "communicates", None), False, bool)
         self.is_cav = grown(g(self, "is_cav", None), False, bool)
         self.is_controlled = grown(g(self, "is_controlled", None), False, bool)
@@ -135,6 +138,7 @@ class Fleet:
         self.min_gap_m[slot] = info.min_gap_m
         self.max_accel[slot] = info.max_accel_mps2
         self.max_decel[slot] = info.max_decel_mps2
+        self.max_speed[slot] = info.max_speed_mps
         self.communicates[slot] = info.communicates
         self.odometer_m[slot] = odometer_m
         self.speed_mps[slot] = speed_mps
@@ -166,7 +170,8 @@ class Fleet:
         return self._take_slot(vehicle_id, info, speed_mps, odometer_m)
 
     def release(self, vehicle_id: str) -> list[Event]:
-        """A vehicle out of the fleet (arrived, teleported, parked, out of control)."""
+        """A vehicle out of the fleet (arrived, teleported, parked, out of control); the
+        events of the vehicle and of the CAVs behind it that re-form."""
         slot = self.slot_of.pop(vehicle_id, None)
         if slot is None:
             return []
@@ -185,7 +190,6 @@ class Fleet:
         self.transitions.end(np.array([slot]))
         self.ids[slot] = None
         self._free.append(slot)
-        self._pending_events.extend(events)
         return events
 
     # -- formation callbacks ----------------------------------------------------------
@@ -196,6 +200,8 @@ class Fleet:
         a, b = self.params.get(slot), self.params.get(ahead)
         if a is None or b is None or a.system != b.system:
             return False
+        if self.max_decel[slot] < self.max_decel[ahead] - 1e-9:
+            return False  # a weaker braker does not close to a platoon gap behind a stronger one
         return a.system != "ctg" or a.predecessors == b.predecessors
 
     def _max_size(self, head: int) -> int:
@@ -212,7 +218,7 @@ class Fleet:
         """The vehicle ahead of each CAV (slot, ``NO_VEHICLE`` when none is in range) and
         the front-to-front distance to it; re-forms and re-plans what changed. Returns the
         events and the non-members no CAV has ahead any more (the engine may let them go)."""
-        events, self._pending_events = self._pending_events, []
+        events: list[Event] = []
         with np.errstate(invalid="ignore"):
             link = front_to_front_m - (self.odometer_m[ahead] - self.odometer_m[cav_slots])
             link[ahead == NO_VEHICLE] = np.nan
@@ -343,7 +349,9 @@ class Fleet:
         if new_roles.size:
             self.transitions.begin(new_roles, error[new_roles], self._accel[new_roles])
             self._new_roles = new_roles[:0]
-        self.transitions.apply(command, error, self.controller.gap_sensitivity)
+        if self.transitions.any_active:
+            self.transitions.apply(command, error, self.controller.gap_sensitivity,
+                                   self._closing_fast())
         np.clip(command, -self.max_decel, self.max_accel, out=command)
         nxt = self._next
         np.multiply(self._accel_to_speed, self._accel, out=nxt)
@@ -351,6 +359,7 @@ class Fleet:
         nxt += self._part
         nxt += speed
         np.maximum(nxt, 0.0, out=nxt)
+        np.minimum(nxt, self.max_speed, out=nxt)
         ctrl = self._controlled_slots
         if not np.all(np.isfinite(nxt[ctrl])):
             bad = int(ctrl[~np.isfinite(nxt[ctrl])][0])
@@ -360,6 +369,18 @@ class Fleet:
         self._prev_speed[:] = speed
         self.steps += 1
         return FleetStep(self._accel, command, error, nxt, ctrl)
+
+    def _closing_fast(self) -> np.ndarray:
+        """Slots whose bumper gap to the vehicle ahead would close within
+        ``EMERGENCY_TTC_S`` at the present speeds (the limiter then lets them brake)."""
+        ahead = self.ahead
+        has = ahead >= 0
+        safe = np.where(has, ahead, 0)
+        gap = self.odometer_m[safe] - self.odometer_m + self.link_m - self.length_m[safe]
+        closing = self.speed_mps - self.speed_mps[safe]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            urgent = has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))
+        return urgent
 
     @property
     def controlled_slots(self) -> np.ndarray:

@@ -132,7 +132,9 @@ class Formation:
                 events += evs
                 if changed:
                     queue.extend(f for f in self.followers.get(s, ()) if self._is_member(f))
-        return events
+        # a place settled twice in one pass says only where it ended
+        last = {(e.slot, e.event): k for k, e in enumerate(events)}
+        return [e for k, e in enumerate(events) if last[(e.slot, e.event)] == k]
 
     def _chain_to_settle(self, slot: int, seen: set[int]) -> list[int]:
         """``slot`` and the CAVs ahead of it whose place is not settled yet, front first."""

@@ -12,7 +12,8 @@ untouched, so a platoon that starts in formation (the paper's runs) never sees o
 
 Default bounds come from the paper's own comfort figures: |a| <= 2.5 m/s^2 (Scenario 2's
 largest acceleration), jerk <= 5.0 m/s^3 (Table 6's largest maximum jerk, the CS-based
-platoon under Scenario 2). The braking bound is a vehicle's own deceleration where the
+platoon under Scenario 2). Safety comes first: a vehicle whose bumper gap would close
+within 3 s (or is under 2 m) brakes as its law says, jerk and braking bound aside. The braking bound is a vehicle's own deceleration where the
 engine knows it (its vType's ``decel``), 4.5 m/s^2 (SUMO's default) otherwise.
 """
 
@@ -92,8 +93,11 @@ class Transitions:
         self.active[slots] = False
 
     def apply(self, command_mps2: np.ndarray, spacing_error_m: np.ndarray,
-              gap_sensitivity: np.ndarray) -> None:
-        """Shape this step's raw command and error in place, then advance the offsets."""
+              gap_sensitivity: np.ndarray, urgent: np.ndarray | None = None) -> None:
+        """Shape this step's raw command and error in place, then advance the offsets.
+
+        ``urgent`` slots (a collision close ahead) may brake at once: for them the
+        limiter keeps only the acceleration bound, never the jerk or the braking bound."""
         rows = np.flatnonzero(self.active)
         if rows.size == 0:
             return
@@ -105,6 +109,9 @@ class Transitions:
         step = p.max_jerk_mps3 * dt
         limited = np.clip(wanted, previous - step, previous + step)
         limited = np.clip(limited, -self.max_decel_mps2[rows], p.max_accel_mps2)
+        if urgent is not None:
+            hurry = urgent[rows] & (wanted < limited)
+            limited[hurry] = wanted[hurry]
         command_mps2[rows] = limited
         self.previous_command_mps2[rows] = limited
         # the hidden gap walks to zero: rate towards the braking curve sqrt(2 a |o|), capped

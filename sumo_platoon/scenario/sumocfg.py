@@ -34,25 +34,20 @@ from lxml import etree
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.loader import (
-    CAR_FOLLOWING_MODELS,
-    PLATOON_SCHEMA,
-    did_you_mean,
-    scenario_from_dict,
-)
-from sumo_platoon.scenario.model import Scenario, VehicleBinding
-from sumo_platoon.scenario.network_info import CAV_VCLASS, read_network
+from sumo_platoon.scenario.loader import PLATOON_SCHEMA, Checker, _platoon, did_you_mean
+from sumo_platoon.scenario.model import DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
 
 PREFIX = "platoon."
 ROLES = ("leader", "member")
 # every key a <param> may carry: platoon.id, platoon.role and the scenario's platoon keys
-PARAM_KEYS: tuple[str, ...] = ("platoon.id", "platoon.role") + tuple(
+PARAM_KEYS: tuple[str, ...] = ("platoon.id", "platoon.role", "platoon.n") + tuple(
     f"{PREFIX}{k}" if not isinstance(v, dict) else f"{PREFIX}{k}.{sub}"
     for k, v in PLATOON_SCHEMA.items() if k != "n"
     for sub in (v if isinstance(v, dict) else [None])
 )
-DEFAULT_SUMO_SPEED_MPS = 30.0
+DEFAULT_MAX_SIZE = 10  # largest platoon a CAV heads unless its vType says platoon.n
+DEFAULT_DURATION_S = 3600.0  # a configuration without <end>
 
 
 @dataclass
@@ -149,27 +144,16 @@ def _read_routes(files: list[Path], cfg: Path) -> tuple[dict[str, _VType], list[
             if r.get("id"):
                 routes[r.get("id")] = tuple(r.get("edges", "").split())
     for f, root in roots:
-        for tag in ("flow", "trip"):
+        for tag in ("vehicle", "flow", "trip"):
             for el in root.iter(tag):
                 src = _Source(f, tag, el.get("id", ""))
-                if _params_of(el, src) or _params_of_type(vtypes.get(el.get("type", ""))):
-                    raise ScenarioError(
-                        f"a {tag} cannot be a platoon member; declare each platoon vehicle "
-                        f"as a <vehicle> with a route and a numeric departPos",
-                        file=str(f), key=f"{tag} {el.get('id', '')!r}",
-                    )
-        for el in root.iter("vehicle"):
-            route = el.get("route")
-            nested = el.find("route")
-            edges = routes.get(route, ()) if route else (
-                tuple(nested.get("edges", "").split()) if nested is not None else ())
-            src = _Source(f, "vehicle", el.get("id", ""))
-            vehicles.append(_Vehicle(
-                id=el.get("id", ""), vtype=el.get("type", "DEFAULT_VEHTYPE"),
-                depart=el.get("depart", "0"), depart_lane=el.get("departLane", ""),
-                depart_pos=el.get("departPos", ""), depart_speed=el.get("departSpeed", ""),
-                edges=edges, source=src, params=_params_of(el, src),
-            ))
+                vehicles.append(_Vehicle(
+                    id=el.get("id", ""), vtype=el.get("type", "DEFAULT_VEHTYPE"),
+                    depart=el.get("depart", el.get("begin", "0")),
+                    depart_lane=el.get("departLane", ""), depart_pos=el.get("departPos", ""),
+                    depart_speed=el.get("departSpeed", ""), edges=(), source=src,
+                    params=_params_of(el, src),
+                ))
     return vtypes, vehicles
 
 
@@ -267,10 +251,12 @@ def _begin_of(cfg: Path) -> str:
 
 def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                  check_with_sumo: bool = True) -> Scenario:
-    """The Scenario that a user's .sumocfg declares through platoon.* params.
+    """The Scenario of a user's .sumocfg: its CAVs are the vehicles whose vType (or own
+    ``<param>``) declares ``platoon.*`` keys, whatever their demand (vehicle, trip, flow).
 
-    ``check_with_sumo`` finally lets SUMO load the configuration and passes its message on
-    as a ScenarioError, so a file SUMO refuses fails here rather than inside the engine.
+    Every declaring vType is validated here into the parameters of its CAVs, so a typo or a
+    bad value fails before SUMO starts, naming the file, the vType and the key.
+    ``check_with_sumo`` finally lets SUMO load the configuration and passes its message on.
     """
     cfg = Path(path)
     root = _parse_xml(cfg, cfg, "configuration")
@@ -281,159 +267,79 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
     net_path = (base / net_value).resolve()
     route_files = _files(root, "route-files", base) + _files(root, "additional-files", base)
     vtypes, vehicles = _read_routes(route_files, cfg)
-    for vt in vtypes.values():  # a bad declaration on an unused vType is still a typo
-        _check_names(vt.params)
-    declared = [v for v in vehicles if v.params or _params_of_type(vtypes.get(v.vtype))]
-    if not declared:
+    declaring = [vt for vt in vtypes.values() if vt.params]
+    own = [v for v in vehicles if v.params]
+    if not declaring and not own:
         raise ScenarioError(
-            "no vehicle declares a platoon: give a vType or vehicle <param key=\"platoon.system\" "
-            "value=\"hybrid\"/> (see docs/scenarios.md)", file=str(cfg))
-    for v in declared:
-        vt = vtypes.get(v.vtype)
-        if vt is None and v.vtype != "DEFAULT_VEHTYPE":
-            raise ScenarioError(f"vType {v.vtype!r} is not defined in the route or additional "
-                                "files", file=str(v.source.file), key=f"vehicle {v.id!r}")
-        if vt is None or vt.vclass != CAV_VCLASS:
-            raise ScenarioError(
-                f"vType {v.vtype!r} has vClass {vt.vclass if vt else 'passenger'!r}; platoon "
-                f"vehicles drive on the CAV lane, which only vClass {CAV_VCLASS!r} may use",
-                file=str(v.source.file), key=f"vehicle {v.id!r}")
-    info = _role_and_id(declared, vtypes)
-    edge0 = declared[0].edges[:1]
-    for v in declared:
-        if not v.edges:
-            raise ScenarioError("a platoon vehicle needs a route (route=\"...\" or a nested "
-                                "<route edges=\"...\"/>)", file=str(v.source.file),
-                                key=f"vehicle {v.id!r}")
-        if v.edges[:1] != edge0:
-            raise ScenarioError(f"departs on edge {v.edges[0]!r}, but {declared[0].id!r} on "
-                                f"{edge0[0]!r}; a platoon's vehicles start on one edge",
-                                file=str(v.source.file), key=f"vehicle {v.id!r}")
-    try:
-        net = read_network(net_path, declared[0].edges)
-    except ScenarioError as exc:
-        where = "net-file" if exc.key == "network" else f"vehicle {declared[0].id!r} route"
-        raise ScenarioError(str(exc), file=str(cfg), key=where) from exc
-    cav_lane = net.cav_lane_index
-    if cav_lane is None:
-        raise ScenarioError(f"network {net_path.name} has no CAV lane (a lane that only "
-                            f"vClass {CAV_VCLASS!r} may use) along the platoon's route "
-                            f"{' '.join(declared[0].edges)}", file=str(cfg), key="net-file")
-    pos = {v.id: _number(v.depart_pos, "its place in the platoon", v, "departPos")
-           for v in declared}
-    depart = {v.id: _number(v.depart, "the platoon departs together", v, "depart")
-              for v in declared}
-    for v in declared:
-        if v.depart_lane not in ("", "best", "first", "free", "allowed", "random", str(cav_lane)):
-            raise ScenarioError(f"got departLane={v.depart_lane!r}; platoon vehicles start on "
-                                f"the CAV lane {cav_lane}", file=str(v.source.file),
-                                key=f"vehicle {v.id!r}")
-        if depart[v.id] != depart[declared[0].id]:
-            raise ScenarioError(f"got depart={v.depart!r}, but {declared[0].id!r} departs at "
-                                f"{declared[0].depart!r}; a platoon starts together",
-                                file=str(v.source.file), key=f"vehicle {v.id!r}")
-    ordered = sorted(declared, key=lambda v: -pos[v.id])
-    groups: list[tuple[str, list[_Vehicle]]] = []
-    for v in ordered:
-        pid = info[v.id][0]
-        if groups and groups[-1][0] == pid:
-            groups[-1][1].append(v)
-        elif any(g[0] == pid for g in groups):
-            between = groups[-1][1][0]
-            raise ScenarioError(
-                f"is cut off from the rest of platoon {pid!r} by {between.id!r} of platoon "
-                f"{groups[-1][0]!r}; a platoon's vehicles must be consecutive on the lane "
-                f"(by departPos)", file=str(v.source.file), key=f"vehicle {v.id!r}")
-        else:
-            groups.append((pid, [v]))
-    has_leader = []
-    for pid, vs in groups:
-        leaders = [v for v in vs if info[v.id][1] == "leader"]
-        if len(leaders) > 1 or (leaders and leaders[0] is not vs[0]):
-            bad = leaders[1] if len(leaders) > 1 else leaders[0]
-            raise ScenarioError(
-                f"platoon {pid!r} needs exactly one leader, its front vehicle "
-                f"({vs[0].id!r} is in front)", file=str(bad.source.file),
-                key=bad.source.where("platoon.role"))
-        if len(vs) == len(leaders):
-            raise ScenarioError(f"platoon {pid!r} has a leader but no members",
-                                file=str(vs[0].source.file), key=f"vehicle {vs[0].id!r}")
-        has_leader.append(bool(leaders))
-    if not has_leader[0]:
-        raise ScenarioError(
-            f"the front platoon {groups[0][0]!r} has no leader: give its front vehicle "
-            f"<param key=\"platoon.role\" value=\"leader\"/>", file=str(cfg),
-            key=f"vehicle {groups[0][1][0].id!r}")
-    if not (all(has_leader) or not any(has_leader[1:])):
-        k = has_leader.index(False)
-        raise ScenarioError(
-            f"platoon {groups[k][0]!r} has no leader while others behind the front one do; "
-            f"give every platoon a leader, or only the front one (a chained corridor)",
-            file=str(cfg), key=f"vehicle {groups[k][1][0].id!r}")
-    chained = len(groups) > 1 and not any(has_leader[1:])
-    bindings: list[VehicleBinding] = []
+            "no vType or vehicle declares a CAV: give a vType <param key=\"platoon.system\" "
+            "value=\"hybrid\"/> (see docs/engine.md)", file=str(cfg))
+    sources = [(vt.id, vt.params) for vt in declaring]
+    for v in own:
+        sources.append((v.id, {**_params_of_type(vtypes.get(v.vtype)), **v.params}))
     tables = []
-    for k, (_pid, vs) in enumerate(groups):
-        members = [v for v in vs if info[v.id][1] == "member"]
-        tables.append(_platoon_table(_merge(vs, vtypes), len(members)))
-        if has_leader[k]:
-            bindings.append(VehicleBinding(vs[0].id, k, 0, "leader", vs[0].vtype))
-        bindings += [VehicleBinding(v.id, k, i, "member", v.vtype)
-                     for i, v in enumerate(members, start=1)]
-    lead = groups[0][1][0]
-    raw = _scenario_dict(root, cfg, net_path, lead, vtypes, tables, chained,
-                         pos[lead.id] + net.edge_offsets_m[0])
+    for _id, params in sources:
+        _check_names(params)
+        n = int(parse_value(params["platoon.n"][0])) if "platoon.n" in params else DEFAULT_MAX_SIZE
+        tables.append(_platoon_table({k: v for k, v in params.items()
+                                      if k not in ("platoon.id", "platoon.role", "platoon.n")}, n))
+    raw: dict[str, Any] = {"platoon": tables}
+    step = _option(root, "step-length")
+    raw["step_s"] = _cfg_number(step, cfg, "step-length") if step is not None else 1.0
+    begin, end = _option(root, "begin"), _option(root, "end")
+    begin_s = _cfg_number(begin, cfg, "begin") if begin is not None else 0.0
+    raw["duration_s"] = (_cfg_number(end, cfg, "end") - begin_s if end is not None
+                         else DEFAULT_DURATION_S)
+    ballistic = _option(root, "step-method.ballistic")
+    raw["step_method"] = ("ballistic" if ballistic is not None
+                          and ballistic.lower() in ("true", "1", "on") else "euler")
     raw = apply_overrides(raw, list(overrides), file=str(cfg))
-    try:
-        scenario = scenario_from_dict(raw, base_dir=base, file=str(cfg),
-                                      default_name=cfg.stem, check_start=False)
-    except ScenarioError as exc:
-        raise _blame(exc, groups, vtypes, info) from exc
+    ck = Checker(str(cfg))
+    step_s = ck.number("step_s", raw["step_s"], minimum=0, strict=True, maximum=10)
+    duration_s = ck.number("duration_s", raw["duration_s"], minimum=0, strict=True)
+    interpolate = ck.boolean("interpolate_delays", raw.get("interpolate_delays", False))
+    specs = []
+    for k, table in enumerate(raw["platoon"]):
+        try:
+            specs.append(_platoon(ck, f"platoon[{k}]", table, step_s, interpolate))
+        except ScenarioError as exc:
+            raise _blame_source(exc, k, sources, vtypes, vehicles) from exc
+    detectors = raw.get("detectors", {}).get("positions_m", [])
+    names = [name for name, _ in sources]
+    n_types = len(declaring)
+    scenario = Scenario(
+        name=ck.string("name", raw.get("name", cfg.stem)), source=cfg, network=net_path,
+        platoons=tuple(specs), step_s=step_s, duration_s=duration_s,
+        step_method=raw["step_method"], lag_method=raw.get("lag_method", "zoh"),
+        interpolate_delays=interpolate, sumocfg=cfg.resolve(),
+        detectors=DetectorSpec(positions_m=tuple(float(x) for x in detectors)),
+        sumo_args=tuple(raw.get("sumo_args", ())),
+        cav_types=tuple((names[k], specs[k].params) for k in range(n_types)),
+        cav_vehicles=tuple((names[k], specs[k].params) for k in range(n_types, len(names))),
+        leader=LeaderSpec(kind="sumo"),
+    )
+    if end is None:
+        scenario = replace(scenario, description=f"the configuration has no end: the run "
+                           f"stops after {duration_s:g} s or when SUMO has no vehicle left")
     if check_with_sumo:
         message = sumo_rejection(cfg)
         if message is not None:
             raise ScenarioError(f"SUMO rejects the configuration: {message}", file=str(cfg))
-    return replace(scenario, sumocfg=cfg.resolve(), source=cfg, vehicle_map=tuple(bindings))
+    return scenario
 
 
-def _role_and_id(declared: list[_Vehicle], vtypes: dict[str, _VType]) -> dict[str, tuple[str, str]]:
-    out = {}
-    for v in declared:
-        own = {**_params_of_type(vtypes.get(v.vtype)), **v.params}
-        pid, _ = own.get("platoon.id", ("0", None))
-        role, src = own.get("platoon.role", ("member", None))
-        if role not in ROLES:
-            raise ScenarioError(f"got {role!r}, expected leader or member"
-                                f"{did_you_mean(role, ROLES)}", file=str(src.file),
-                                key=src.where("platoon.role"))
-        out[v.id] = (str(pid), role)
-    return out
-
-
-def _scenario_dict(root, cfg: Path, net_path: Path, lead: _Vehicle, vtypes: dict[str, _VType],
-                   tables: list[dict], chained: bool, start_m: float) -> dict[str, Any]:
-    raw: dict[str, Any] = {"name": cfg.stem, "network": str(net_path), "platoon": tables,
-                           "chained": chained, "route_edges": list(lead.edges),
-                           "start_position_m": start_m, "detectors": {"positions_m": []}}
-    step = _option(root, "step-length")
-    if step is not None:
-        raw["step_s"] = _cfg_number(step, cfg, "step-length")
-    begin, end = _option(root, "begin"), _option(root, "end")
-    if end is not None:
-        raw["duration_s"] = _cfg_number(end, cfg, "end") - (
-            _cfg_number(begin, cfg, "begin") if begin is not None else 0.0)
-    ballistic = _option(root, "step-method.ballistic")
-    if ballistic is not None:
-        raw["step_method"] = "ballistic" if ballistic.lower() in ("true", "1", "on") else "euler"
-    vt = vtypes.get(lead.vtype)
-    model = vt.car_following_model if vt else "Krauss"
-    try:
-        speed = float(lead.depart_speed)
-    except ValueError:
-        speed = DEFAULT_SUMO_SPEED_MPS  # "max", "desired", ... : not known before SUMO runs
-    raw["leader"] = {"kind": "sumo", "initial_speed_mps": speed,
-                     "car_following_model": model if model in CAR_FOLLOWING_MODELS else "Krauss"}
-    return raw
+def _blame_source(exc: ScenarioError, k: int, sources, vtypes, vehicles) -> ScenarioError:
+    """Point an error about ``platoon[k].X`` at the vType or vehicle that declared X."""
+    key = exc.key or ""
+    prefix = f"platoon[{k}]"
+    if not key.startswith(prefix):
+        return exc
+    param = PREFIX + key[len(prefix) + 1:]
+    params = sources[k][1]
+    if param in params:
+        src = params[param][1]
+        message = str(exc).split(f"{key}: ", 1)[-1]
+        return ScenarioError(message, file=str(src.file), key=src.where(param))
+    return exc
 
 
 def _cfg_number(text: str, cfg: Path, option: str) -> float:
@@ -442,20 +348,3 @@ def _cfg_number(text: str, cfg: Path, option: str) -> float:
     except ValueError:
         raise ScenarioError(f"got {text!r}, expected a number of seconds", file=str(cfg),
                             key=option) from None
-
-
-def _blame(exc: ScenarioError, groups, vtypes, info) -> ScenarioError:
-    """Point an error about ``platoon[k].X`` at the vType or vehicle that declared X."""
-    key = exc.key or ""
-    if not key.startswith("platoon["):
-        return exc
-    k = int(key[len("platoon["):key.index("]")])
-    param = PREFIX + key[key.index("]") + 2:]
-    if k < len(groups):
-        for v in groups[k][1]:
-            own = {**_params_of_type(vtypes.get(v.vtype)), **v.params}
-            if param in own:
-                src = own[param][1]
-                message = str(exc).split(f"{key}: ", 1)[-1]
-                return ScenarioError(message, file=str(src.file), key=src.where(param))
-    return exc

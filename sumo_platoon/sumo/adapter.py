@@ -161,6 +161,10 @@ class SumoAdapter:
     def vehicle_ids(self) -> tuple[str, ...]:
         return tuple(self._t.vehicle.getIDList())
 
+    def vehicles_expected(self) -> int:
+        """Vehicles in the network or still to depart (0: SUMO's demand is exhausted)."""
+        return int(self._t.simulation.getMinExpectedNumber())
+
     def departed_ids(self) -> tuple[str, ...]:
         return tuple(self._t.simulation.getDepartedIDList())
 
@@ -219,6 +223,16 @@ class SumoAdapter:
         try:
             return (float(v.getLength(vehicle_id)), float(v.getMinGap(vehicle_id)),
                     float(v.getAccel(vehicle_id)), float(v.getDecel(vehicle_id)))
+        except self._errors as exc:
+            raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
+
+    def max_speed_mps(self, vehicle_id: str) -> float:
+        """The speed the vehicle would drive on a free road where it is now: the lane's
+        limit times its speed factor, capped by its vType's maxSpeed."""
+        v = self._t.vehicle
+        try:
+            return float(min(v.getAllowedSpeed(vehicle_id) * v.getSpeedFactor(vehicle_id),
+                             v.getMaxSpeed(vehicle_id)))
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
 

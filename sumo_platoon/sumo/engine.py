@@ -146,9 +146,11 @@ class PlatoonEventLog:
         self._csv.writerow(self.COLUMNS)
         self.counts: dict[str, int] = {}
 
-    def add(self, time_s: float, fleet: Fleet, events) -> None:
+    def add(self, time_s: float, fleet: Fleet, events, names: dict | None = None) -> None:
         for e in events:
             vid = fleet.ids[e.slot] if 0 <= e.slot < len(fleet.ids) else None
+            if names and e.slot in names:
+                vid = names[e.slot]
             self._csv.writerow((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member,
                                 e.event, ""))
             self.counts[e.event] = self.counts.get(e.event, 0) + 1
@@ -358,6 +360,11 @@ class Engine:
             spent["after_step"] += clock() - f
             for observer in observers:
                 observer.stepped(self, state, k)
+            if state.plan.stop_when_empty and ad.vehicles_expected() == 0:
+                state.steps_done = k + 1
+                state.warnings.append(f"SUMO's demand ended at t = {t + sc.step_s:g} s, "
+                                      f"before the planned {state.n_steps} steps")
+                break
 
     # -- membership: who is in the fleet ------------------------------------------------
     def _membership(self, state: _State, events: PlatoonEventLog, t: float) -> None:
@@ -387,7 +394,8 @@ class Engine:
         ad.sense([vid], odo, spd)
         if params is not None:
             info = VehicleInfo(length, min_gap, state.plan.max_accel(accel),
-                               state.plan.max_decel(decel))
+                               state.plan.max_decel(decel), state.plan.max_speed(
+                                   ad.max_speed_mps(vid)))
             slot = fleet.admit_cav(vid, params, info, float(spd[0]), float(odo[0]))
             if abs(ad.action_step_s(vid) - self.scenario.step_s) > 1e-9:
                 raise ScenarioError(
@@ -407,7 +415,8 @@ class Engine:
 
     def _release(self, state: _State, vid: str, events: PlatoonEventLog, t: float) -> None:
         fleet = state.fleet
-        events.add(t, fleet, fleet.release(vid))
+        slot = fleet.slot_of[vid]
+        events.add(t, fleet, fleet.release(vid), names={slot: vid})
         if vid in state.actor_ids:
             state.actor_ids.remove(vid)
         self.adapter.forget(vid)

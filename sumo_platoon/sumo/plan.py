@@ -49,6 +49,7 @@ class Plan:
     saturate: bool = True  # commands within the vType's accel / decel
     check_stability: bool = True  # Props 1-5 of every platoon formed on the road
     warnings: tuple[str, ...] = ()
+    stop_when_empty: bool = False  # a user's demand may end before the configuration's end
     profile_description: dict | None = None
 
     @property
@@ -70,6 +71,9 @@ class Plan:
 
     def max_decel(self, vtype_decel_mps2: float) -> float:
         return vtype_decel_mps2 if self.saturate else np.inf
+
+    def max_speed(self, free_road_speed_mps: float) -> float:
+        return free_road_speed_mps if self.saturate else np.inf
 
     def describe(self) -> dict:
         return {"range_m": self.range_m, "lane_change_mode": self.lane_change_mode,
@@ -184,6 +188,9 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         range_m=sc.formation_range_m,
         lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
         else sc.lane_change_mode,
+        stop_when_empty=True,
+        warnings=(sc.description,) if sc.description.startswith("the configuration has no end")
+        else (),
     )
     return plan, net, detectors
 

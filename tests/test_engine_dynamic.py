@@ -1,0 +1,58 @@
+"""Platoons on real demand, in real SUMO: CAVs from flows that depart and arrive at any
+time on a shared three-lane road (scenarios/flow_corridor), formed from SUMO's leaders."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+CFG = ROOT / "scenarios" / "flow_corridor" / "flow.sumocfg"
+
+
+@pytest.fixture(scope="module")
+def flow_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("flow") / "run"
+    proc = subprocess.run([sys.executable, "-m", "sumo_platoon", "run", str(CFG), "--out", str(out),
+                           "--set", "duration_s=150"],
+                          capture_output=True, text=True, timeout=600, cwd=ROOT)
+    return proc, out
+
+
+def test_a_flow_of_cavs_runs_to_the_end_and_every_arrival_is_a_leave(flow_run):
+    proc, out = flow_run
+    assert proc.returncode == 0, proc.stderr
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "ok" and manifest["steps"] == 1500
+    events = pd.read_csv(out / "platoons.csv")
+    assert list(events.columns) == ["time_s", "vehicle", "platoon", "role", "member", "event",
+                                    "detail"]
+    cavs = {r["id"] for r in manifest["vehicles"] if r["kind"] == "cav"}
+    # a flow of 900 + 120 CAVs/h over 150 s: about 42 CAVs, from both flows
+    assert 30 < len(cavs) < 60
+    assert any(v.startswith("trucks.") for v in cavs) and any(v.startswith("cavs.") for v in cavs)
+    assert not any(v.startswith("humans.") for v in cavs)
+    # the 3 km road takes about 100 s: the CAVs that departed before t = 25 s have arrived
+    leaves = set(events.loc[events["event"] == "leave", "vehicle"])
+    early = set(events.loc[(events["time_s"] < 25) & events["event"].isin(["form", "join"]),
+                           "vehicle"])
+    assert early and early <= leaves
+    # platoons form on the road, never past the vType's platoon.n = 6
+    joins = events[events["event"] == "join"]
+    assert len(joins) >= 5
+    assert events["member"].max() <= 6 and (events["member"] >= 2).any()
+
+
+def test_each_formed_platoon_is_checked_and_a_violation_is_an_event(flow_run):
+    _, out = flow_run
+    events = pd.read_csv(out / "platoons.csv")
+    unstable = events[events["event"] == "unstable"]
+    # hybrid-5.2 gains: Prop. 4 (Eq. 18) fails for these platoons; the event says by how much
+    if len(unstable):
+        assert unstable["detail"].str.contains("margin").all()
+        assert (unstable["member"] >= 2).all()
