@@ -42,10 +42,10 @@ def test_a_flow_of_cavs_runs_to_the_end_and_every_arrival_is_a_leave(flow_run):
     early = set(events.loc[(events["time_s"] < 25) & events["event"].isin(["form", "join"]),
                            "vehicle"])
     assert early and early <= leaves
-    # platoons form on the road, never past the vType's platoon.n = 6
+    # platoons form on the road, never past the head's size (cav: platoon.n = 6; trucks: the default 10)
     joins = events[events["event"] == "join"]
     assert len(joins) >= 5
-    assert events["member"].max() <= 6 and (events["member"] >= 2).any()
+    assert events["member"].max() <= 10 and (events["member"] >= 2).any()
 
 
 def test_each_formed_platoon_is_checked_and_a_violation_is_an_event(flow_run):
