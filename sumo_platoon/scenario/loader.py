@@ -1,14 +1,14 @@
 """Scenario files (TOML) validated into a ``Scenario``; the schema is in docs/scenarios.md.
 
 Every refusal is a ``ScenarioError`` naming the file, the key path (``platoon[1].cs.lam``,
-0-based platoon index), the value and what was expected. ``SCHEMA`` below is the single
-list of keys: the loader and ``--set`` overrides both check against it.
+0-based platoon index), the value and what was expected. The keys, types, defaults and
+limits are in ``scenario/schema.py``, which the ``--set`` overrides read too; every size is
+bounded by a constant of ``sumo_platoon.limits`` before anything of that size is built.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import math
 import re
 import tomllib
@@ -16,16 +16,10 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from sumo_platoon import limits
 from sumo_platoon.core.vehicle import lag_factor
 from sumo_platoon.errors import ParameterError, ScenarioError, SumoPlatoonError
-from sumo_platoon.params import (
-    SYSTEMS,
-    CSGains,
-    CTGGains,
-    DelayParams,
-    PlatoonParams,
-    VehicleParams,
-)
+from sumo_platoon.params import PlatoonParams
 from sumo_platoon.presets import PRESETS
 from sumo_platoon.scenario.model import (
     BackgroundTraffic,
@@ -36,15 +30,20 @@ from sumo_platoon.scenario.model import (
     Scenario,
 )
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
-
-FREE = "free table"  # a table whose keys the loader does not fix (profile, vType attributes)
-PROFILE_NAMES = ("constant", "sinusoid", "scenario1", "scenario2", "csv")
-# SUMO 1.28 car-following models (carFollowModel attribute of a vType)
-CAR_FOLLOWING_MODELS = (
-    "Krauss", "KraussOrig1", "KraussPS", "KraussX", "EIDM", "IDM", "IDMM", "Kerner", "BKerner",
-    "W99", "Wiedemann", "SmartSK", "Daniel1", "PWagner2009", "PWagner2010", "Rail", "ACC",
-    "CACC", "CC",
+from sumo_platoon.scenario.overrides import apply_overrides
+from sumo_platoon.scenario.schema import (  # noqa: F401 - FREE, PROFILE_NAMES re-exported
+    CAR_FOLLOWING_MODELS,
+    FREE,
+    KEY_OF_PLATOON_FIELD,
+    PLATOON_FIELD_OF_KEY,
+    PLATOON_SCHEMA,
+    PROFILE_NAMES,
+    SCHEMA,
+    SYSTEMS,
+    did_you_mean,
 )
+from sumo_platoon.scenario.vtype_attributes import check_car_following_params
+
 # SUMO options the scenario sets itself: passing them in sumo_args would contradict it
 OWNED_SUMO_OPTIONS = {
     "-n": "network", "--net-file": "network", "--step-length": "step_s",
@@ -53,45 +52,9 @@ OWNED_SUMO_OPTIONS = {
     "--time-to-teleport": "nothing (the engine disables teleports)",
 }
 DEFAULT_SUMO_LEADER_SPEED_MPS = 30.0
-MAX_STEPS = 10_000_000  # far beyond any study; guards the profile check's arrays
-
-
-def _fields_schema(cls: type) -> dict[str, str]:
-    return {f.name: "float" for f in dataclasses.fields(cls)}
-
-
-PLATOON_SCHEMA: dict[str, Any] = {
-    "system": "str", "n": "int", "r": "int", "preset": "str",
-    "follower_time_gap_s": "float", "cs_leader": "str", "exogenous_acceleration_known": "bool",
-    "vehicle": _fields_schema(VehicleParams), "delays": _fields_schema(DelayParams),
-    "ctg": _fields_schema(CTGGains), "cs": _fields_schema(CSGains),
-}
-SCHEMA: dict[str, Any] = {
-    "name": "str", "description": "str", "network": "str", "route_edges": "list[str]",
-    "cav_lane_index": "int", "platoon": [PLATOON_SCHEMA], "chained": "bool",
-    "leader": {
-        "kind": "str", "profile": FREE, "car_following_model": "str",
-        "car_following_params": FREE, "initial_speed_mps": "float",
-    },
-    "background": {
-        "vehicles_per_hour_per_lane": "float", "speed_mps": "float", "car_following_model": "str",
-    },
-    "step_s": "float", "duration_s": "float", "start_position_m": "float",
-    "lag_method": "str", "step_method": "str", "interpolate_delays": "bool",
-    "detectors": {"positions_m": "list[float]", "interval_s": "float"},
-    "outputs": {
-        "fcd": "bool", "fcd_format": "str", "ssm": "bool", "precision": "int", "engine_log": "bool",
-    },
-    "sumo_args": "list[str]",
-}
-# TOML key -> PlatoonParams field, where they differ
-_PLATOON_FIELD_OF_KEY = {"n": "size", "r": "predecessors"}
-_KEY_OF_PLATOON_FIELD = {v: k for k, v in _PLATOON_FIELD_OF_KEY.items()}
-
-
-def did_you_mean(word: str, candidates: Iterable[str]) -> str:
-    close = difflib.get_close_matches(str(word), list(candidates), n=1, cutoff=0.6)
-    return f"; did you mean {close[0]!r}?" if close else ""
+MAX_STEPS = limits.MAX_STEPS  # kept here for callers that read it from the loader
+_PLATOON_FIELD_OF_KEY = PLATOON_FIELD_OF_KEY
+_KEY_OF_PLATOON_FIELD = KEY_OF_PLATOON_FIELD
 
 
 def _unquote_hint(value: Any) -> str:
@@ -121,7 +84,7 @@ class Checker:
     def keys(self, key: str, table: Any, schema: Mapping[str, Any]) -> dict:
         where = f"in [{key}]" if key else "at the top level"
         if not isinstance(table, dict):
-            raise self.fail(key, f"got {table!r} ({_type_name(table)}), expected a table")
+            raise self.fail(key, f"got {limits.show(table)} ({_type_name(table)}), expected a table")
         for k in table:
             if k not in schema:
                 raise self.fail(
@@ -134,8 +97,10 @@ class Checker:
     def number(self, key: str, value: Any, *, minimum: float | None = None,
                strict: bool = False, maximum: float | None = None) -> float:
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.fail(key, f"got {value!r} ({_type_name(value)}), expected a number"
-                            f"{_unquote_hint(value)}")
+            raise self.fail(key, f"got {limits.show(value)} ({_type_name(value)}), expected a "
+                            f"number{_unquote_hint(value)}")
+        if isinstance(value, int):  # before float(), which overflows past 308 digits
+            limits.check_integer(key, value, self.fail)
         if not math.isfinite(value):
             raise self.fail(key, f"got {value!r}, expected a finite number")
         if minimum is not None and (value <= minimum if strict else value < minimum):
@@ -147,12 +112,19 @@ class Checker:
     def integer(self, key: str, value: Any, *, minimum: int | None = None,
                 maximum: int | None = None) -> int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise self.fail(key, f"got {value!r} ({_type_name(value)}), expected a whole number"
-                            f"{_unquote_hint(value)}")
+            raise self.fail(key, f"got {limits.show(value)} ({_type_name(value)}), expected a "
+                            f"whole number{_unquote_hint(value)}")
+        limits.check_integer(key, value, self.fail)
         if minimum is not None and value < minimum:
             raise self.fail(key, f"got {value!r}, expected a whole number >= {minimum}")
         if maximum is not None and value > maximum:
             raise self.fail(key, f"got {value!r}, expected a whole number <= {maximum}")
+        return value
+
+    def size(self, key: str, value: Any, limit_name: str, *, minimum: int = 1) -> int:
+        """A whole number that sizes something, at most ``limits.<limit_name>``."""
+        value = self.integer(key, value, minimum=minimum)
+        limits.check_at_most(key, value, limits.LIMITS[limit_name], limit_name, self.fail)
         return value
 
     def boolean(self, key: str, value: Any) -> bool:
@@ -183,7 +155,7 @@ class Checker:
 def _params(ck: Checker, key: str, table: Any, base: Any) -> Any:
     """A params dataclass: ``base`` with the table's numbers replaced, ParameterError rewrapped."""
     cls = type(base)
-    ck.keys(key, table, _fields_schema(cls))
+    ck.keys(key, table, {f.name: f for f in dataclasses.fields(cls)})
     values = {k: ck.number(f"{key}.{k}", v) for k, v in table.items()}
     try:
         return dataclasses.replace(base, **values)
@@ -231,9 +203,9 @@ def _platoon(ck: Checker, key: str, table: Any, step_s: float, interpolate: bool
         for sub in ("vehicle", "delays", "ctg", "cs") if sub in table
     }
     if "n" in table:
-        changes["size"] = ck.integer(f"{key}.n", table["n"], minimum=1)
+        changes["size"] = ck.size(f"{key}.n", table["n"], "MAX_PLATOON_SIZE")
     if "r" in table:
-        changes["predecessors"] = ck.integer(f"{key}.r", table["r"], minimum=1)
+        changes["predecessors"] = ck.size(f"{key}.r", table["r"], "MAX_PREDECESSORS")
     if "follower_time_gap_s" in table:
         changes["follower_time_gap_s"] = ck.number(
             f"{key}.follower_time_gap_s", table["follower_time_gap_s"], minimum=0)
@@ -330,9 +302,16 @@ def _leader(ck: Checker, table: Any, base_dir: Path | None, duration_s: float,
     if not isinstance(raw_params, dict):
         raise ck.fail("leader.car_following_params",
                       f"got {raw_params!r}, expected a table of vType attributes")
+    try:
+        check_car_following_params(model, raw_params)
+    except ScenarioError as exc:
+        raise ck.fail(f"leader.car_following_params.{exc.key}", str(exc)) from exc
     params = {k: ck.number(f"leader.car_following_params.{k}", v) for k, v in raw_params.items()}
     speed = ck.number("leader.initial_speed_mps",
                       table.get("initial_speed_mps", DEFAULT_SUMO_LEADER_SPEED_MPS), minimum=0)
+    limits.check_at_most("leader.initial_speed_mps", speed, limits.MAX_LEADER_SPEED_MPS,
+                         "MAX_LEADER_SPEED_MPS", ck.fail,
+                         why="the CAV vTypes' maxSpeed: SUMO would cap the followers there")
     return LeaderSpec(kind="sumo", profile={}, car_following_model=model,
                       car_following_params=params, initial_speed_mps=speed), speed
 
@@ -433,6 +412,7 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
     platoons at equilibrium (off on the user-sumocfg path, where SUMO inserts the vehicles
     where the user put them)."""
     ck = Checker(file)
+    limits.check_tree(raw, None, ck.fail)  # depth and digits, before anything recurses
     ck.keys("", raw, SCHEMA)
     base_dir = base_dir or Path.cwd()
     d = Scenario(name="", source=None, network=Path())
@@ -457,13 +437,10 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
     elif cav_lane is None:
         raise ck.fail("network", f"{net.path.name} has no lane reserved for CAVs (a lane whose "
                       "allow is exactly custom1 on every corridor edge); set cav_lane_index")
-    step_s = ck.number("step_s", raw.get("step_s", d.step_s), minimum=0, strict=True, maximum=10)
+    step_s = ck.number("step_s", raw.get("step_s", d.step_s), minimum=0, strict=True,
+                       maximum=limits.MAX_STEP_S)
     duration_s = ck.number("duration_s", raw.get("duration_s", d.duration_s), minimum=0, strict=True)
-    if duration_s < step_s:
-        raise ck.fail("duration_s", f"got {duration_s:g} s, shorter than one step ({step_s:g} s)")
-    if duration_s / step_s > MAX_STEPS:
-        raise ck.fail("duration_s", f"got {duration_s:g} s, {duration_s / step_s:.3g} steps of "
-                      f"{step_s:g} s; expected at most {MAX_STEPS:,} steps")
+    limits.check_steps(duration_s, step_s, fail=ck.fail)
     interpolate = ck.boolean("interpolate_delays", raw.get("interpolate_delays", False))
     chained = ck.boolean("chained", raw.get("chained", d.chained))
     if isinstance(raw.get("platoon"), dict):
@@ -472,7 +449,10 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
     tables = ck.array("platoon", raw.get("platoon", []))
     if not tables:
         raise ck.fail("platoon", "no [[platoon]] table; expected at least one platoon")
+    limits.check_at_most("platoon", len(tables), limits.MAX_PLATOONS, "MAX_PLATOONS", ck.fail,
+                         what="[[platoon]] tables")
     platoons = [_platoon(ck, f"platoon[{k}]", t, step_s, interpolate) for k, t in enumerate(tables)]
+    _check_vehicles(ck, platoons, chained)
     lag_method = ck.string("lag_method", raw.get("lag_method", d.lag_method), choices=("zoh", "euler"))
     _check_lag(ck, platoons, step_s, lag_method)
     leader, speed = _leader(ck, raw.get("leader", {}), base_dir, duration_s, step_s)
@@ -504,6 +484,15 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
     )
 
 
+def _check_vehicles(ck: Checker, platoons: list[PlatoonSpec], chained: bool) -> None:
+    """Every vehicle the scenario makes, before the topology allocates for them."""
+    leaders = 1 if chained else len(platoons)
+    total = sum(p.params.size for p in platoons) + leaders
+    key = "platoon" if len(platoons) > 1 else "platoon[0].n"
+    limits.check_at_most(key, total, limits.MAX_VEHICLES, "MAX_VEHICLES", ck.fail,
+                         what=f"vehicles in {len(platoons)} platoon(s), vehicle 0 included")
+
+
 def _check_lag(ck: Checker, platoons: list[PlatoonSpec], step_s: float, lag_method: str) -> None:
     """The discrete lag must be stable on this step (forward Euler needs step <= phi): found
     here rather than once SUMO has started and a run folder was made."""
@@ -519,29 +508,44 @@ def _check_lag(ck: Checker, platoons: list[PlatoonSpec], step_s: float, lag_meth
 
 def read_toml(path: Path, kind: str = "scenario file") -> dict:
     """The TOML table of ``path``; ``kind`` says in the messages what the file is for."""
+    def fail(key: str | None, message: str) -> ScenarioError:
+        return ScenarioError(message, file=str(path), key=key)
+
     try:
-        text = path.read_bytes().decode("utf-8")
+        data = limits.read_bounded(path, limits.MAX_TEXT_FILE_BYTES, "MAX_TEXT_FILE_BYTES")
+        text = data.decode("utf-8")
     except OSError as exc:
         raise ScenarioError(f"cannot read the {kind} ({exc.strerror})", file=str(path)) from exc
     except UnicodeDecodeError as exc:
         raise ScenarioError(f"not UTF-8 text ({exc.reason})", file=str(path)) from exc
+    except limits.LimitError as exc:
+        raise ScenarioError(f"the {kind} is {str(exc).removeprefix(f'{path}: ')}",
+                            file=str(path)) from exc
     try:
-        return tomllib.loads(text)
+        return limits.parse_toml_text(text, None, fail)
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"not valid TOML: {exc}", file=str(path)) from exc
 
 
-def load_scenario(path: str | Path, overrides: Iterable[str] = ()) -> Scenario:
-    """Load a scenario file (``.toml``, or a user's ``.sumocfg``), ``--set`` overrides applied."""
-    from sumo_platoon.scenario.overrides import apply_overrides
+def load_scenario(path: str | Path,
+                  overrides: Iterable[str] | Mapping[str, Any] = ()) -> Scenario:
+    """Load a scenario file (``.toml``, or a user's ``.sumocfg``), ``--set`` overrides applied.
 
+    ``overrides``: ``key=value`` texts (the command line's ``--set``) or a mapping of dotted
+    keys to values (``{"platoon.n": 7}``), applied by ``scenario.overrides.apply_overrides``."""
     path = Path(path)
     if path.suffix == ".sumocfg":
         from sumo_platoon.scenario.sumocfg import load_sumocfg
 
-        return load_sumocfg(path, overrides)
+        # (key, value) pairs: the sumocfg reader takes a list, and a pair is not re-parsed
+        items = list(overrides.items()) if isinstance(overrides, Mapping) else list(overrides)
+        return load_sumocfg(path, items)
     if path.suffix != ".toml":
         raise ScenarioError(f"expected a .toml scenario or a .sumocfg, got a {path.suffix or 'file without suffix'!r}",
                             file=str(path))
-    raw = apply_overrides(read_toml(path), list(overrides), file=str(path))
+    raw = apply_overrides(read_toml(path), _as_overrides(overrides), file=str(path))
     return scenario_from_dict(raw, base_dir=path.parent, file=str(path), default_name=path.stem)
+
+
+def _as_overrides(overrides: Iterable[str] | Mapping[str, Any]) -> Any:
+    return overrides if isinstance(overrides, Mapping) else list(overrides)

@@ -34,15 +34,11 @@ from lxml import etree
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.loader import (
-    CAR_FOLLOWING_MODELS,
-    PLATOON_SCHEMA,
-    did_you_mean,
-    scenario_from_dict,
-)
+from sumo_platoon.scenario.loader import scenario_from_dict
 from sumo_platoon.scenario.model import Scenario, VehicleBinding
 from sumo_platoon.scenario.network_info import CAV_VCLASS, read_network
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
+from sumo_platoon.scenario.schema import CAR_FOLLOWING_MODELS, PLATOON_SCHEMA, did_you_mean
 
 PREFIX = "platoon."
 ROLES = ("leader", "member")

@@ -1,0 +1,248 @@
+"""The scenario schema: every key, its type, default, unit, allowed values and limit.
+
+One module that the loader (validation), the overrides (``--set``, sweeps, stability), the
+sumocfg reader (``<param key="platoon.*">``) and docs/scenarios.md (the generated key table)
+read, and that imports none of them: it used to live in the loader, which made loader,
+overrides and sumocfg import one another.
+
+A table is a dict of ``name -> Key | table | [table] | FREE``: ``[table]`` is an array of
+tables (``[[platoon]]``), ``FREE`` a table whose keys the schema does not fix (a profile's
+parameters, a SUMO vType's attributes). Defaults are read from the dataclasses that hold
+them (``scenario.model``, ``params``), so they are written once.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from sumo_platoon import limits
+from sumo_platoon.params import (
+    SYSTEMS,
+    CSGains,
+    CTGGains,
+    DelayParams,
+    PlatoonParams,
+    VehicleParams,
+)
+from sumo_platoon.presets import PRESETS
+from sumo_platoon.scenario.model import BackgroundTraffic, DetectorSpec, OutputSpec, Scenario
+
+FREE = "free table"  # a table whose keys the schema does not fix (profile, vType attributes)
+PROFILE_NAMES = ("constant", "sinusoid", "scenario1", "scenario2", "csv")
+# SUMO 1.28 car-following models (carFollowModel attribute of a vType)
+CAR_FOLLOWING_MODELS = (
+    "Krauss", "KraussOrig1", "KraussPS", "KraussX", "EIDM", "IDM", "IDMM", "Kerner", "BKerner",
+    "W99", "Wiedemann", "SmartSK", "Daniel1", "PWagner2009", "PWagner2010", "Rail", "ACC",
+    "CACC", "CC",
+)
+TYPES = ("str", "int", "float", "bool", "list[str]", "list[float]")
+_UNITS = (("_mps2", "m/s^2"), ("_mps", "m/s"), ("_per_hour_per_lane", "veh/h/lane"),
+          ("_s", "s"), ("_m", "m"))
+
+
+@dataclass(frozen=True)
+class Key:
+    """One leaf of the schema. ``default`` None: no fixed default (required, or derived
+    from other keys: ``doc`` says how); ``maximum`` names a constant of sumo_platoon.limits."""
+
+    type: str
+    default: Any = None
+    unit: str = ""
+    choices: tuple[str, ...] = ()
+    minimum: float | None = None
+    maximum: str | None = None  # the name of a limits.MAX_* constant
+    doc: str = ""
+
+    def __post_init__(self) -> None:
+        if self.type not in TYPES:
+            raise ValueError(f"Key.type = {self.type!r}: expected one of {', '.join(TYPES)}")
+        if self.maximum is not None and self.maximum not in limits.LIMITS:
+            raise ValueError(f"Key.maximum = {self.maximum!r}: not a constant of limits")
+
+    @property
+    def limit(self) -> float | None:
+        return None if self.maximum is None else limits.LIMITS[self.maximum]
+
+
+def unit_of(name: str) -> str:
+    return next((unit for suffix, unit in _UNITS if name.endswith(suffix)), "")
+
+
+def _default(cls: type, name: str) -> Any:
+    f = {f.name: f for f in dataclasses.fields(cls)}[name]
+    if f.default is not dataclasses.MISSING:
+        return f.default
+    if f.default_factory is not dataclasses.MISSING:
+        return f.default_factory()
+    return None
+
+
+def _fields(cls: type) -> dict[str, Key]:
+    """The float fields of a params dataclass, each with its default and unit."""
+    return {f.name: Key("float", _default(cls, f.name), unit_of(f.name)) for f in dataclasses.fields(cls)}
+
+
+def _scenario(name: str, type_: str, **kw: Any) -> Key:
+    default = _default(Scenario, name)
+    if isinstance(default, tuple):
+        default = list(default)
+    return Key(type_, kw.pop("default", default), unit_of(name), **kw)
+
+
+def _of(cls: type, name: str, type_: str, **kw: Any) -> Key:
+    default = _default(cls, name)
+    if isinstance(default, tuple):
+        default = list(default)
+    return Key(type_, default, unit_of(name), **kw)
+
+
+PLATOON_SCHEMA: dict[str, Any] = {
+    "system": Key("str", None, choices=SYSTEMS, doc="the preset's; required without a preset"),
+    "n": Key("int", _default(PlatoonParams, "size"), minimum=1, maximum="MAX_PLATOON_SIZE",
+             doc="members 1..n; the preset's if it has one"),
+    "r": Key("int", _default(PlatoonParams, "predecessors"), minimum=1,
+             maximum="MAX_PREDECESSORS", doc="2 for hybrid and CS; at most n for CTG"),
+    "preset": Key("str", None, choices=tuple(sorted(PRESETS))),
+    "follower_time_gap_s": Key("float", None, "s", minimum=0,
+                               doc="h_follower; the CTG time gap h if not set"),
+    "cs_leader": Key("str", _default(PlatoonParams, "cs_leader"), choices=("exogenous", "first")),
+    "exogenous_acceleration_known": Key("bool", True),
+    "vehicle": _fields(VehicleParams), "delays": _fields(DelayParams),
+    "ctg": _fields(CTGGains), "cs": _fields(CSGains),
+}
+SCHEMA: dict[str, Any] = {
+    "name": Key("str", None, doc="the file's stem"),
+    "description": Key("str", ""),
+    "network": Key("str", None, doc="required: the .net.xml, relative to the scenario file"),
+    "route_edges": _scenario("route_edges", "list[str]", doc="empty: the traced corridor"),
+    "cav_lane_index": Key("int", None, minimum=0, doc="the network's custom1-only lane"),
+    "platoon": [PLATOON_SCHEMA],
+    "chained": _scenario("chained", "bool"),
+    "leader": {
+        "kind": Key("str", "profile", choices=("profile", "sumo")),
+        "profile": FREE, "car_following_model": Key("str", "IDM", choices=CAR_FOLLOWING_MODELS),
+        "car_following_params": FREE,
+        "initial_speed_mps": Key("float", 30.0, "m/s", minimum=0, doc="kind sumo"),
+    },
+    "background": {
+        "vehicles_per_hour_per_lane": _of(BackgroundTraffic, "vehicles_per_hour_per_lane",
+                                          "float", minimum=0),
+        "speed_mps": _of(BackgroundTraffic, "speed_mps", "float", minimum=0),
+        "car_following_model": _of(BackgroundTraffic, "car_following_model", "str",
+                                   choices=CAR_FOLLOWING_MODELS),
+    },
+    "step_s": _scenario("step_s", "float", minimum=0, maximum="MAX_STEP_S"),
+    "duration_s": _scenario("duration_s", "float", minimum=0,
+                            doc="at most MAX_STEPS steps of step_s"),
+    "start_position_m": _scenario("start_position_m", "float", minimum=0),
+    "lag_method": _scenario("lag_method", "str", choices=("zoh", "euler")),
+    "step_method": _scenario("step_method", "str", choices=("ballistic", "euler")),
+    "interpolate_delays": _scenario("interpolate_delays", "bool"),
+    "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]"),
+                  "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0)},
+    "outputs": {
+        "fcd": _of(OutputSpec, "fcd", "bool"),
+        "fcd_format": _of(OutputSpec, "fcd_format", "str", choices=("parquet", "xml")),
+        "ssm": _of(OutputSpec, "ssm", "bool"),
+        "precision": _of(OutputSpec, "precision", "int", minimum=1),
+        "engine_log": _of(OutputSpec, "engine_log", "bool"),
+    },
+    "sumo_args": _scenario("sumo_args", "list[str]"),
+}
+# TOML key -> PlatoonParams field, where they differ
+PLATOON_FIELD_OF_KEY = {"n": "size", "r": "predecessors"}
+KEY_OF_PLATOON_FIELD = {v: k for k, v in PLATOON_FIELD_OF_KEY.items()}
+# the params dataclass behind each sub-table of a platoon
+PLATOON_TABLES = {"vehicle": VehicleParams, "delays": DelayParams, "ctg": CTGGains, "cs": CSGains}
+
+
+def did_you_mean(word: str, candidates: Iterable[str]) -> str:
+    close = difflib.get_close_matches(str(word), list(candidates), n=1, cutoff=0.6)
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
+def is_table(node: Any) -> bool:
+    return isinstance(node, dict)
+
+
+def is_array_of_tables(node: Any) -> bool:
+    return isinstance(node, list)
+
+
+def leaves(table: Mapping[str, Any] = SCHEMA, prefix: str = "") -> Iterator[tuple[str, Any]]:
+    """``(dotted key, Key or FREE)`` of every leaf, in schema order (``platoon.cs.lam``)."""
+    for name, node in table.items():
+        dotted = f"{prefix}.{name}" if prefix else name
+        if is_array_of_tables(node):
+            yield from leaves(node[0], dotted)
+        elif is_table(node):
+            yield from leaves(node, dotted)
+        else:
+            yield dotted, node
+
+
+def platoon_table(params: PlatoonParams) -> dict[str, Any]:
+    """A PlatoonParams as the ``[[platoon]]`` table that would build it (TOML keys; None
+    values, which TOML cannot write, left out)."""
+    out: dict[str, Any] = {}
+    for f in dataclasses.fields(PlatoonParams):
+        value = getattr(params, f.name)
+        key = KEY_OF_PLATOON_FIELD.get(f.name, f.name)
+        if f.name in PLATOON_TABLES:
+            out[key] = {g.name: getattr(value, g.name) for g in dataclasses.fields(value)
+                        if getattr(value, g.name) is not None}
+        elif value is not None:
+            out[key] = value
+    return out
+
+
+def params_from_table(table: Mapping[str, Any], base: PlatoonParams) -> PlatoonParams:
+    """``base`` with the values of a platoon table (as ``platoon_table`` writes it); the
+    dataclasses validate (ParameterError)."""
+    changes: dict[str, Any] = {}
+    for key, value in table.items():
+        name = PLATOON_FIELD_OF_KEY.get(key, key)
+        if name in PLATOON_TABLES:
+            changes[name] = dataclasses.replace(getattr(base, name), **dict(value))
+        elif name != "preset":
+            changes[name] = value
+    return dataclasses.replace(base, **changes)
+
+
+def _type_text(key: Key) -> str:
+    words = {"str": "string", "int": "integer", "float": "number", "bool": "boolean",
+             "list[str]": "array of strings", "list[float]": "array of numbers"}
+    return words[key.type]
+
+
+def _value_text(value: Any) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return f'"{value}"'
+    return f"{value!r}" if not isinstance(value, float) else f"{value:g}"
+
+
+def markdown_table() -> str:
+    """The key reference of docs/scenarios.md (its test regenerates and compares it)."""
+    rows = ["| key | type | default | unit | allowed | limit |", "|---|---|---|---|---|---|"]
+    for dotted, key in leaves():
+        if key == FREE:
+            rows.append(f"| `{dotted}` | table | | | any keys (see below) | |")
+            continue
+        allowed = ", ".join(f"`{c}`" for c in key.choices)
+        if key.minimum is not None:
+            allowed = allowed or f">= {key.minimum:g}"
+        default = _value_text(key.default) or key.doc
+        if key.doc and _value_text(key.default):
+            default += f" ({key.doc})"
+        limit = f"{key.maximum} = {key.limit:,g}" if key.maximum else ""
+        cells = [f"`{dotted}`", _type_text(key), default, key.unit, allowed, limit]
+        rows.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
+    return "\n".join(rows)
