@@ -140,12 +140,16 @@ def check_steps(duration_s: float, step_s: float, *, duration_key: str = "durati
     return int(round(steps))
 
 
-def check_tree(tree: Any, where: str | None, fail: Fail = _default_fail) -> None:
+def check_tree(tree: Any, where: str | None, fail: Fail = _default_fail, *,
+               digits: bool = True) -> None:
     """A parsed TOML or JSON document: nesting depth, integer digits and text lengths,
-    walked without recursion (the document may be deeper than Python's stack)."""
+    walked without recursion (the document may be deeper than Python's stack).
+    ``digits=False`` leaves integers to the key that reads them: a sweep file's huge value
+    fails its own point, not the whole sweep."""
     stack: list[tuple[Any, str, int]] = [(tree, "", 0)]
     while stack:
         node, path, depth = stack.pop()
+        said = f"{path}: " if path else ""
         if depth > MAX_NESTING_DEPTH:
             raise fail(where, f"{path or 'the document'}: arrays or tables nested more than "
                        f"MAX_NESTING_DEPTH = {MAX_NESTING_DEPTH} deep")
@@ -153,12 +157,12 @@ def check_tree(tree: Any, where: str | None, fail: Fail = _default_fail) -> None
             stack.extend((v, f"{path}.{k}" if path else str(k), depth + 1) for k, v in node.items())
         elif isinstance(node, list):
             stack.extend((v, f"{path}[{i}]", depth + 1) for i, v in enumerate(node))
-        elif isinstance(node, int) and not isinstance(node, bool):
+        elif digits and isinstance(node, int) and not isinstance(node, bool):
             if integer_digits(node) > MAX_INTEGER_DIGITS:
-                raise fail(where, f"{path or 'value'}: got {show(node)}, more than "
+                raise fail(where, f"{said}got {show(node)}, more than "
                            f"MAX_INTEGER_DIGITS = {MAX_INTEGER_DIGITS} digits")
         elif isinstance(node, str) and len(node) > MAX_TEXT_CHARS:
-            raise fail(where, f"{path or 'value'}: a text of {len(node):,} characters, above "
+            raise fail(where, f"{said}a text of {len(node):,} characters, above "
                        f"MAX_TEXT_CHARS = {MAX_TEXT_CHARS:,}")
 
 
@@ -173,7 +177,8 @@ def read_bounded(path: Path, limit: int, name: str) -> bytes:
     return data
 
 
-def parse_toml_text(text: str, where: str | None, fail: Fail = _default_fail) -> dict:
+def parse_toml_text(text: str, where: str | None, fail: Fail = _default_fail, *,
+                    digits: bool = True) -> dict:
     """``tomllib.loads`` with its RecursionError and ValueError (an integer beyond
     Python's 4,300-digit limit) turned into ``fail``, then ``check_tree``."""
     try:
@@ -185,7 +190,7 @@ def parse_toml_text(text: str, where: str | None, fail: Fail = _default_fail) ->
         raise
     except ValueError as exc:  # int("9" * 5000)
         raise fail(where, f"not a usable TOML value ({exc})") from None
-    check_tree(tree, where, fail)
+    check_tree(tree, where, fail, digits=digits)
     return tree
 
 

@@ -522,7 +522,8 @@ def read_toml(path: Path, kind: str = "scenario file") -> dict:
         raise ScenarioError(f"the {kind} is {str(exc).removeprefix(f'{path}: ')}",
                             file=str(path)) from exc
     try:
-        return limits.parse_toml_text(text, None, fail)
+        # integers are checked by the key that reads them (a sweep point fails alone)
+        return limits.parse_toml_text(text, None, fail, digits=False)
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"not valid TOML: {exc}", file=str(path)) from exc
 

@@ -119,7 +119,7 @@ def _segments(key: str, said: str, file: str | None) -> list[tuple[str, int | No
 
 
 def _apply_one(raw: dict, key: str, value: Any, said: str, file: str | None,
-               schema_root: Mapping[str, Any]) -> None:
+               schema_root: Mapping[str, Any], noun: str) -> None:
     segments = _segments(key, said, file)
     dotted = ".".join(name if index is None else f"{name}[{index}]" for name, index in segments)
 
@@ -136,8 +136,8 @@ def _apply_one(raw: dict, key: str, value: Any, said: str, file: str | None,
         if not isinstance(schema, dict) or name not in schema:
             where = "in " + ".".join(n for n, _ in segments[:depth]) if depth else "at the top level"
             known = list(schema) if isinstance(schema, dict) else []
-            raise fail(f"unknown key {name!r} {where}{did_you_mean(name, known)}"
-                       + (f" (known keys: {', '.join(known)})" if known else ""))
+            raise fail(f"unknown {noun} {name!r} {where}{did_you_mean(name, known)}"
+                       + (f" (known {noun}s: {', '.join(known)})" if known else ""))
         schema = schema[name]
         if is_array_of_tables(schema):
             schema = schema[0]
@@ -187,13 +187,14 @@ def _apply_one(raw: dict, key: str, value: Any, said: str, file: str | None,
 
 def apply_overrides(tree: dict, overrides: Overrides, file: str | None = None, *,
                     written: Mapping[str, str] | None = None,
-                    schema: Mapping[str, Any] = SCHEMA) -> dict:
+                    schema: Mapping[str, Any] = SCHEMA, noun: str = "key") -> dict:
     """A copy of ``tree`` with every override applied (profile names first).
 
     ``overrides``: a mapping of dotted keys to values, or (for the command line and the
     sumocfg reader) an iterable of ``key=value`` texts and ``(key, value)`` pairs.
     ``written``: how each key was written, for messages (default ``key = value``);
-    ``schema``: the table the keys are checked against (a platoon's for stability)."""
+    ``schema``: the table the keys are checked against (a platoon's for stability), and
+    ``noun`` what its keys are called in messages."""
     values, texts = _structured(overrides, file)
     said = {k: f"{k} = {limits.show(v)}" for k, v in values.items()}
     said.update(texts)
@@ -203,5 +204,5 @@ def apply_overrides(tree: dict, overrides: Overrides, file: str | None = None, *
     first = [k for k in values if str(k).strip() in _PROFILE_KEYS]
     rest = [k for k in values if k not in first]
     for key in first + rest:
-        _apply_one(out, key, values[key], said[key], file, schema)
+        _apply_one(out, key, values[key], said[key], file, schema, noun)
     return out

@@ -185,34 +185,6 @@ def leaves(table: Mapping[str, Any] = SCHEMA, prefix: str = "") -> Iterator[tupl
             yield dotted, node
 
 
-def platoon_table(params: PlatoonParams) -> dict[str, Any]:
-    """A PlatoonParams as the ``[[platoon]]`` table that would build it (TOML keys; None
-    values, which TOML cannot write, left out)."""
-    out: dict[str, Any] = {}
-    for f in dataclasses.fields(PlatoonParams):
-        value = getattr(params, f.name)
-        key = KEY_OF_PLATOON_FIELD.get(f.name, f.name)
-        if f.name in PLATOON_TABLES:
-            out[key] = {g.name: getattr(value, g.name) for g in dataclasses.fields(value)
-                        if getattr(value, g.name) is not None}
-        elif value is not None:
-            out[key] = value
-    return out
-
-
-def params_from_table(table: Mapping[str, Any], base: PlatoonParams) -> PlatoonParams:
-    """``base`` with the values of a platoon table (as ``platoon_table`` writes it); the
-    dataclasses validate (ParameterError)."""
-    changes: dict[str, Any] = {}
-    for key, value in table.items():
-        name = PLATOON_FIELD_OF_KEY.get(key, key)
-        if name in PLATOON_TABLES:
-            changes[name] = dataclasses.replace(getattr(base, name), **dict(value))
-        elif name != "preset":
-            changes[name] = value
-    return dataclasses.replace(base, **changes)
-
-
 def _type_text(key: Key) -> str:
     words = {"str": "string", "int": "integer", "float": "number", "bool": "boolean",
              "list[str]": "array of strings", "list[float]": "array of numbers"}

@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from sumo_platoon import limits
 from sumo_platoon.errors import ScenarioError, SumoPlatoonError
 
 BACKENDS = ("sumo", "reference")
@@ -60,7 +61,8 @@ def _flatten(table: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
 
 
 def toml_literal(value: Any) -> str:
-    """``value`` written as a TOML literal, the form ``--set key=value`` parses."""
+    """``value`` as it reads in a TOML file, for messages only: the values themselves go to
+    ``apply_overrides`` as they are (no round trip through text)."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
@@ -75,7 +77,7 @@ def toml_literal(value: Any) -> str:
         return json.dumps(value)
     if isinstance(value, list | tuple):
         return "[" + ", ".join(toml_literal(v) for v in value) + "]"
-    raise ScenarioError(f"cannot use {value!r} ({type(value).__name__}) as a scenario value")
+    return limits.show(value)
 
 
 @dataclass(frozen=True)
@@ -127,6 +129,13 @@ class SweepSpec:
 
     def points(self) -> list[SweepPoint]:
         keys = list(self.grid)
+        count = math.prod(len(v) for v in self.grid.values()) * max(1, len(self.cases))
+        if count > limits.MAX_SWEEP_POINTS:
+            raise ScenarioError(
+                f"{count:,} points ({' x '.join(str(len(v)) for v in self.grid.values())}"
+                f"{f' x {len(self.cases)} cases' if self.cases else ''}); expected at most "
+                f"{limits.MAX_SWEEP_POINTS:,} (limits.MAX_SWEEP_POINTS)",
+                file=str(self.source) if self.source else None, key="grid")
         combos = list(itertools.product(*(self.grid[k] for k in keys))) if keys else [()]
         cases = self.cases or ({},)
         points = []
@@ -231,9 +240,7 @@ def _where_written(exc: ScenarioError, overrides: Mapping[str, Any], sweep_file:
     reason = str(exc)
     prefix = ": ".join(p for p in (exc.file, exc.key) if p) + ": "
     reason = reason[len(prefix):] if reason.startswith(prefix) else reason
-    item = f"{key}={toml_literal(overrides[key])}"
-    for lead in (f"--set {item!r}: ", f"--set {item}: "):
-        reason = reason.removeprefix(lead)
+    reason = reason.removeprefix(f"{_written(key, overrides[key])}: ")
     base = f" (applied to the base scenario {exc.file})" if exc.file else ""
     return ScenarioError(f"{key} = {toml_literal(overrides[key])}: {reason}{base}",
                          file=str(sweep_file), key=f"{origins[key]}.{key}")
@@ -256,16 +263,22 @@ def apply_point(raw: dict, overrides: Mapping[str, Any], file: str | None = None
         if not tables:
             raise ScenarioError("platoons: the base scenario has no [[platoon]] to repeat",
                                 file=file, key="platoons")
+        limits.check_at_most("platoons", count, limits.MAX_PLATOONS, "MAX_PLATOONS",
+                             lambda key, message: ScenarioError(message, file=file, key=key))
         out["platoon"] = [copy.deepcopy(tables[0]) for _ in range(int(count))]
     _drop_system_where_preset_set(out, rest)
-    items = [f"{k}={toml_literal(v)}" for k, v in rest.items()]
     try:
-        return apply_overrides(out, items, file=file)
+        return apply_overrides(out, rest, file=file,
+                               written={k: _written(k, v) for k, v in rest.items()})
     except ScenarioError as exc:
         restated = _where_written(exc, rest, sweep_file, origins or {})
         if restated is None:
             raise
         raise restated from exc
+
+
+def _written(key: str, value: Any) -> str:
+    return f"{key} = {toml_literal(value)}"
 
 
 def _drop_system_where_preset_set(raw: dict, overrides: Mapping[str, Any]) -> None:
