@@ -34,9 +34,10 @@ from lxml import etree
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.loader import PLATOON_SCHEMA, Checker, _platoon, did_you_mean
+from sumo_platoon.scenario.loader import Checker, _platoon
 from sumo_platoon.scenario.model import DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
+from sumo_platoon.scenario.schema import PLATOON_SCHEMA, did_you_mean
 
 PREFIX = "platoon."
 ROLES = ("leader", "member")
