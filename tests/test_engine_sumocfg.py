@@ -23,8 +23,9 @@ def test_user_sumocfg_run(tmp_path):
     run = run_engine(EXAMPLE, tmp_path / "run", overrides=["detectors.positions_m=[900.0]"])
     m = run.manifest
     assert m["status"] == "ok", m["reason"]
-    roles = {v["id"]: (v["name"], v["role"]) for v in m["vehicles"]}
-    assert roles["lead_a"] == ("p0.v0", "leader-sumo") and roles["b3"] == ("p1.v3", "member")
+    kinds = {v["id"]: v["kind"] for v in m["vehicles"]}
+    assert {v for v, k in kinds.items() if k == "cav"} == set(MEMBERS)
+    assert kinds["lead_a"] == "other"  # the SUMO-driven leader is sensed, never driven
     assert "-c" in m["sumo_command"]
     t0 = m["control_start_s"]
     assert 0 <= t0 < 10

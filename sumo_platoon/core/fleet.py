@@ -86,6 +86,7 @@ class Fleet:
         self.taken: list[int] = []  # slots the engine must take from SUMO / give back
         self.freed: list[int] = []
         self.controlled_changed = False
+        self._capped = np.zeros(0, dtype=np.intp)
         self.id_array = np.array([], dtype=object)  # ids by slot, for logs (the engine's)
         self._resize(capacity)
         self.steps = 0
@@ -183,6 +184,7 @@ class Fleet:
         self.is_cav[slot] = False
         self.is_controlled[slot] = False
         self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
         self.controlled_changed = True
         self.params.pop(slot, None)
         self._roles.pop(slot, None)
@@ -333,6 +335,7 @@ class Fleet:
                 self.taken.append(slot)
             started.append(slot)  # the transition decides by the new error whether it acts
         self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
         self.controlled_changed = True
         self._new_roles = np.array(started, dtype=np.intp)
 
@@ -353,13 +356,17 @@ class Fleet:
             self.transitions.apply(command, error, self.controller.gap_sensitivity,
                                    self._closing_fast())
         np.clip(command, -self.max_decel, self.max_accel, out=command)
+        if self._capped.size:
+            # the top speed as a bound on the command, so the lag relation still holds
+            c = self._capped
+            room = (self.max_speed[c] - speed[c] - self._accel_to_speed[c] * self._accel[c])
+            command[c] = np.minimum(command[c], room / self._command_to_speed[c])
         nxt = self._next
         np.multiply(self._accel_to_speed, self._accel, out=nxt)
         np.multiply(self._command_to_speed, command, out=self._part)
         nxt += self._part
         nxt += speed
         np.maximum(nxt, 0.0, out=nxt)
-        np.minimum(nxt, self.max_speed, out=nxt)
         ctrl = self._controlled_slots
         if not np.all(np.isfinite(nxt[ctrl])):
             bad = int(ctrl[~np.isfinite(nxt[ctrl])][0])

@@ -274,9 +274,18 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         raise ScenarioError(
             "no vType or vehicle declares a CAV: give a vType <param key=\"platoon.system\" "
             "value=\"hybrid\"/> (see docs/engine.md)", file=str(cfg))
-    sources = [(vt.id, vt.params) for vt in declaring]
+    sources = [(vt.id, vt.params) for vt in declaring
+               if vt.params.get("platoon.role", ("member",))[0] != "leader"]
     for v in own:
-        sources.append((v.id, {**_params_of_type(vtypes.get(v.vtype)), **v.params}))
+        merged = {**_params_of_type(vtypes.get(v.vtype)), **v.params}
+        role = merged.get("platoon.role", ("member", None))[0]
+        if role not in ROLES:
+            src = merged["platoon.role"][1]
+            raise ScenarioError(f"got {role!r}, expected leader or member"
+                                f"{did_you_mean(role, ROLES)}", file=str(src.file),
+                                key=src.where("platoon.role"))
+        if role == "member" and merged != _params_of_type(vtypes.get(v.vtype)):
+            sources.append((v.id, merged))  # a leader is SUMO's: only sensed, never driven
     tables = []
     for _id, params in sources:
         _check_names(params)
