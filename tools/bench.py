@@ -238,10 +238,10 @@ class _TimedEngine(Engine):
     loop_s = math.nan
     loop_cpu_s = math.nan
 
-    def _loop(self, state, log_):
+    def _loop(self, state, log_, events=None):
         t0, c0 = time.perf_counter(), time.process_time()
         try:
-            super()._loop(state, log_)
+            super()._loop(state, log_, events)
         finally:
             self.loop_s = time.perf_counter() - t0
             self.loop_cpu_s = time.process_time() - c0
@@ -250,7 +250,7 @@ class _TimedEngine(Engine):
 class _IoOnlyEngine(_TimedEngine):
     """Engine._loop with the control law taken out: sense, setSpeed, step, check."""
 
-    def _loop(self, state, log_):
+    def _loop(self, state, log_, events=None):
         ad, n = self.adapter, state.topology.n_vehicles
         ids = state.sumo_ids
         driven_ids = [ids[k] for k in state.driven]
@@ -594,11 +594,11 @@ class _TracedEngine(_TimedEngine):
 
     counter: _LineCounter | None = None
 
-    def _loop(self, state, log_):
+    def _loop(self, state, log_, events=None):
         self.counter = _LineCounter()
         sys.settrace(self.counter)
         try:
-            super()._loop(state, log_)
+            super()._loop(state, log_, events)
         finally:
             sys.settrace(None)
 

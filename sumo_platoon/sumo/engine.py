@@ -24,6 +24,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from itertools import repeat
 from pathlib import Path
 
 import numpy as np
@@ -436,11 +437,11 @@ class Engine:
             return
         found = ad.leaders(state.cav_ids, plan.range_m)
         slot_of = fleet.slot_of
-        leader_ids = [f[0] for f in found]
-        gaps = np.fromiter((f[1] for f in found), float, len(found))
-        ahead = np.fromiter((slot_of.get(i, -2) if i else -1 for i in leader_ids), np.intp,
-                            len(found))
-        ahead[gaps > plan.range_m] = -1
+        # C-level passes only (map, zip): no Python line runs per CAV here
+        leader_ids, gap_list = zip(*found, strict=True)
+        gaps = np.array(gap_list, dtype=float)
+        ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
+        ahead[(np.array(leader_ids, dtype=object) == "") | (gaps > plan.range_m)] = -1
         unknown = np.flatnonzero(ahead == -2)
         for j in unknown:
             vid = leader_ids[j]
