@@ -303,7 +303,6 @@ class SlotController:
         delay = np.zeros(shape, dtype=np.intp)
         weights = np.zeros((2, *shape))
         constant = np.full((2, capacity), np.nan)
-        sensitivity = np.zeros((2, capacity))
         if old[0]:
             c, p, o = old
             for new_rows, old_rows in ((slice(0, p), slice(0, p)),
@@ -313,9 +312,8 @@ class SlotController:
                 delay[new_rows, :c] = self._delay[old_rows]
                 weights[:, new_rows, :c] = self._weights[:, old_rows]
             constant[:, :c] = self._constant
-            sensitivity[:, :c] = self.gap_sensitivity
         self._target, self._quantity, self._delay = target, quantity, delay
-        self._weights, self._constant, self.gap_sensitivity = weights, constant, sensitivity
+        self._weights, self._constant = weights, constant
         self._capacity, self._n_positions, self._n_others = capacity, n_positions, n_others
         self._offsets = self._history.plan(target, quantity, delay)
         self._samples = np.empty(shape)
@@ -346,7 +344,6 @@ class SlotController:
         anchor = np.asarray(anchors_m, dtype=float)[layout.target[is_position]]
         self._constant[0, slot] = layout.constant[0] + layout.command_weight[is_position] @ anchor
         self._constant[1, slot] = layout.constant[1] + layout.error_weight[is_position] @ anchor
-        self.gap_sensitivity[:, slot] = layout.gap_sensitivity
         self._offsets[:, slot] = self._history.plan(
             self._target[:, slot], self._quantity[:, slot], self._delay[:, slot])
 
@@ -356,7 +353,6 @@ class SlotController:
         self._delay[:, slot] = 0
         self._weights[:, :, slot] = 0.0
         self._constant[:, slot] = np.nan
-        self.gap_sensitivity[:, slot] = 0.0
         self._offsets[:, slot] = self._history.plan(slot, POSITION, 0)
 
     def __call__(self) -> tuple[np.ndarray, np.ndarray]:

@@ -28,7 +28,14 @@ import numpy as np
 from sumo_platoon.core.control import SlotController
 from sumo_platoon.core.formation import NO_VEHICLE, Event, Formation, Place, role_of
 from sumo_platoon.core.history import StateHistory
-from sumo_platoon.core.roles import RowSpec, cs_spec, ctg_spec, law_of_member, row_layout
+from sumo_platoon.core.roles import (
+    RowSpec,
+    cruise_spec,
+    cs_spec,
+    ctg_spec,
+    law_of_member,
+    row_layout,
+)
 from sumo_platoon.core.transition import TransitionParams, Transitions
 from sumo_platoon.core.vehicle import LagMethod, lag_factor
 from sumo_platoon.errors import NumericsError
@@ -37,6 +44,9 @@ from sumo_platoon.params import PlatoonParams
 LINK_DRIFT_TOLERANCE_M = 1e-6  # a link that moved more than this is measured again
 EMERGENCY_TTC_S = 3.0  # a transition never delays braking when a collision is this close
 EMERGENCY_GAP_M = 2.0
+# a head with nothing ahead within range: SUMO's own model drives it, or it holds its
+# free-road speed under the cruise law
+FREE_ROAD = ("sumo", "cruise")
 
 
 @dataclass(frozen=True)
@@ -66,7 +76,10 @@ class FleetStep:
 class Fleet:
     def __init__(self, step_s: float, lag_method: LagMethod = "zoh", interpolate: bool = False,
                  max_delay_s: float = 1.0, transition: TransitionParams | None = None,
-                 capacity: int = 64):
+                 capacity: int = 64, free_road: str = "sumo"):
+        if free_road not in FREE_ROAD:
+            raise ValueError(f"free_road {free_road!r}: must be one of {', '.join(FREE_ROAD)}")
+        self.free_road = free_road
         self.step_s = float(step_s)
         self.lag_method = lag_method
         self.interpolate = bool(interpolate)
@@ -271,9 +284,13 @@ class Fleet:
     def role(self, slot: int) -> tuple[RowSpec, tuple[int, ...], tuple[float, ...]] | None:
         """(spec, target slots, anchors in m) of a CAV's law now, or None (SUMO drives it)."""
         place = self.formation.place.get(slot)
-        if place is None or (place.member == 1 and place.exogenous == NO_VEHICLE):
+        if place is None:
             return None
         params = self.params[slot]
+        if place.member == 1 and place.exogenous == NO_VEHICLE:
+            if self.free_road == "sumo" or not np.isfinite(self.max_speed[slot]):
+                return None
+            return cruise_spec(params, float(self.max_speed[slot])), (slot,), (0.0,)
         law = law_of_member(params, place.member)
         if law == "ctg":
             r = params.predecessors if params.system == "ctg" else 1
@@ -348,13 +365,11 @@ class Fleet:
         self._accel /= self.step_s
         self.history.push(self.odometer_m, speed, self._accel)
         command, error = self.controller()
-        new_roles = self._new_roles
-        if new_roles.size:
-            self.transitions.begin(new_roles, error[new_roles], self._accel[new_roles])
-            self._new_roles = new_roles[:0]
+        if self._new_roles.size:
+            self._begin_transitions(self._new_roles)
+            self._new_roles = self._new_roles[:0]
         if self.transitions.any_active:
-            self.transitions.apply(command, error, self.controller.gap_sensitivity,
-                                   self._closing_fast())
+            self.transitions.apply(command, error, self._closing_fast())
         np.clip(command, -self.max_decel, self.max_accel, out=command)
         if self._capped.size:
             # the top speed as a bound on the command, so the lag relation still holds
@@ -376,6 +391,23 @@ class Fleet:
         self._prev_speed[:] = speed
         self.steps += 1
         return FleetStep(self._accel, command, error, nxt, ctrl)
+
+    def _begin_transitions(self, slots: np.ndarray) -> None:
+        """Each new role's spacing errors to its targets, now (the history holds this step)."""
+        for slot in slots.tolist():
+            spec, targets, anchors = self._roles[slot]
+            if spec.law == "cruise":
+                self.transitions.end(np.array([slot]))
+                continue
+            delays = np.round(np.array(spec.delay_s) / self.step_s)
+            if self.interpolate:
+                delays = np.array(spec.delay_s) / self.step_s
+            pos, _, _ = self.history.lookup(np.array(targets[1:]), delays)
+            # CTG: the same own-speed time gap the law uses; CS: none
+            errors = (pos + np.array(anchors[1:]) - self.odometer_m[slot]
+                      - np.array(spec.spacing_m) - np.array(spec.time_gap_s) * self.speed_mps[slot])
+            layout = row_layout(spec, self.step_s, self.interpolate)
+            self.transitions.begin(slot, errors, layout.gap_sensitivity, float(self._accel[slot]))
 
     def _closing_fast(self) -> np.ndarray:
         """Slots whose bumper gap to the vehicle ahead would close within

@@ -112,3 +112,17 @@ def cs_command_mps2(
     command += c.lead_rate * (lead_speed_mps - own_speed_mps)
     command += c.lead_error * (lead_pos_m - own_pos_m - lead_spacing_m)
     return command, spacing_error
+
+
+def cruise_command_mps2(
+    own_speed_mps: np.ndarray,
+    desired_speed_mps: np.ndarray,
+    k_v: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """A platoon head with nothing ahead within range: u = k_v (v_desired - v).
+
+    The speed-difference term of Eq. 6 with the road's desired speed in place of the
+    predecessor's; there is no spacing, so the spacing error is 0.
+    """
+    command = k_v * (desired_speed_mps - own_speed_mps)
+    return command, np.zeros_like(command)

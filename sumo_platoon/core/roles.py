@@ -20,7 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_platoon.core.history import POSITION, SPEED, delay_in_steps
-from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
+from sumo_platoon.core.laws import (
+    cruise_command_mps2,
+    cs_coefficients,
+    cs_command_mps2,
+    ctg_command_mps2,
+)
 from sumo_platoon.params import PlatoonParams
 
 OWN = 0  # target index of the vehicle itself; 1.. are the role's other targets, in order
@@ -40,6 +45,7 @@ class RowSpec:
     spacing_m: tuple[float, ...]  # desired front-to-front distance to each target at v = 0
     time_gap_s: tuple[float, ...]  # CTG: the time gaps summed over the gaps in between
     accel_weight: tuple[float, ...]  # 1 when the target's acceleration is received, else 0
+    desired_speed_mps: float = 0.0  # "cruise": the free-road speed the head holds
 
     @property
     def n_targets(self) -> int:
@@ -56,25 +62,30 @@ class RowLayout:
     command_weight: np.ndarray
     error_weight: np.ndarray
     constant: np.ndarray  # (2,): command and spacing error at zero states
-    gap_sensitivity: np.ndarray  # (2,): their change per metre added to every desired spacing
+    gap_sensitivity: np.ndarray  # (T,): the command's change per metre added to the desired
+    # spacing to each target 1..T (what a transition's hidden gap does to the law)
 
     @property
     def n_positions(self) -> int:
         return int(np.count_nonzero(self.quantity == POSITION))
 
 
-def _law_of(spec: RowSpec, spacing_extra_m: float):
+def _law_of(spec: RowSpec, spacing_extra_m: np.ndarray):
     """(law, inputs, parameters) of ``spec`` for ``control.law_terms`` on one row."""
     from sumo_platoon.core.control import _states_of
 
     delays = np.array(spec.delay_s, dtype=float)
     own = np.zeros(1, dtype=np.intp)
+    if spec.law == "cruise":
+        return cruise_command_mps2, (own,), dict(
+            desired_speed_mps=np.array([spec.desired_speed_mps]),
+            k_v=np.array([spec.params.ctg.k_v])), _states_of
     if spec.law == "ctg":
         r = len(spec.delay_s)
         pred = np.arange(1, r + 1, dtype=np.intp)[None, :]
         gains = spec.params.ctg
         return ctg_command_mps2, (pred, delays[None, :], own), dict(
-            spacing_m=np.array(spec.spacing_m)[None, :] + spacing_extra_m,
+            spacing_m=(np.array(spec.spacing_m) + spacing_extra_m)[None, :],
             time_gap_s=np.array(spec.time_gap_s)[None, :],
             accel_weight=np.array(spec.accel_weight)[None, :],
             active=np.ones((1, r), dtype=bool),
@@ -85,8 +96,8 @@ def _law_of(spec: RowSpec, spacing_extra_m: float):
                                    np.array([cs.lam]), np.array([spec.accel_weight[0]]),
                                    np.array([spec.accel_weight[1]]))
     return cs_command_mps2, (np.array([1]), np.array([2]), delays, own), dict(
-        pred_spacing_m=np.array([spec.spacing_m[0] + spacing_extra_m]),
-        lead_spacing_m=np.array([spec.spacing_m[1] + spacing_extra_m]),
+        pred_spacing_m=np.array([spec.spacing_m[0] + spacing_extra_m[0]]),
+        lead_spacing_m=np.array([spec.spacing_m[1] + spacing_extra_m[1]]),
         coefficients=coefficients,
     ), _states_of
 
@@ -95,10 +106,13 @@ def _law_of(spec: RowSpec, spacing_extra_m: float):
 def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
     from sumo_platoon.core.control import AffineTerms, _interpolated, law_terms
 
-    def terms_and_constant(extra_m: float):
+    def terms_and_constant(extra_m: np.ndarray):
         law, targets, parameters, states_of = _law_of(spec, extra_m)
         rows = np.zeros(1, dtype=np.intp)
-        if spec.law == "ctg":
+        if spec.law == "cruise":
+            (own,) = targets
+            inputs = states_of("own", own, np.zeros(own.shape), (SPEED,))
+        elif spec.law == "ctg":
             pred, delay_s, own = targets
             delay = delay_in_steps(delay_s, step_s, interpolate)
             inputs = [*states_of("pred", pred, delay),
@@ -111,8 +125,10 @@ def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
                       *states_of("own", own, np.zeros(own.shape), (POSITION, SPEED))]
         return law_terms(law, rows, inputs, parameters)
 
-    terms, constant = terms_and_constant(0.0)
-    _, shifted = terms_and_constant(1.0)
+    n = len(spec.spacing_m)
+    terms, constant = terms_and_constant(np.zeros(n))
+    sensitivity = np.array([terms_and_constant(np.eye(n)[j])[1][0, 0] - constant[0, 0]
+                            for j in range(n)])
     terms = _interpolated(terms)
     terms = terms.select((terms.command_weight != 0) | (terms.error_weight != 0))
     # positions first, as the controller's slots expect; the order is otherwise the law's
@@ -125,7 +141,7 @@ def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
         command_weight=terms.command_weight.copy(),
         error_weight=terms.error_weight.copy(),
         constant=constant[:, 0].copy(),
-        gap_sensitivity=(shifted - constant)[:, 0].copy(),
+        gap_sensitivity=sensitivity,
     )
 
 
@@ -159,6 +175,12 @@ def ctg_spec(params: PlatoonParams, member: int, pred_lengths_m: tuple[float, ..
                          for j in js),
         accel_weight=tuple(accel_weight),
     )
+
+
+def cruise_spec(params: PlatoonParams, desired_speed_mps: float) -> RowSpec:
+    """A head with nothing ahead within range, holding ``desired_speed_mps``."""
+    return RowSpec(law="cruise", params=params, delay_s=(), spacing_m=(), time_gap_s=(),
+                   accel_weight=(), desired_speed_mps=float(desired_speed_mps))
 
 
 def cs_spec(params: PlatoonParams, pred_length_m: float, lengths_to_leader_m: tuple[float, ...],

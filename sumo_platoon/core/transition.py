@@ -1,9 +1,9 @@
 """Safe changes of role: a join, a split, a cut-in or a hand-over never makes a command jump.
 
 When a vehicle's law changes (it joins a platoon from a CTG gap and must close to a CS gap,
-a human cuts in and it must open a CTG gap, it takes over from SUMO), its new spacing error
-can be tens of metres. The transition hides that error behind an extra desired gap
-``offset_m`` equal to it at the switch (so the law first sees zero error), then walks the
+a human cuts in and it must open a CTG gap, it takes over from SUMO), its new spacing errors
+can be tens of metres. The transition hides each error behind an extra desired gap
+``offset_m`` equal to it at the switch (so the law first sees zero errors), then walks each
 offset to zero along a trapezoid of bounded rate and acceleration (``gap_rate_mps``,
 ``gap_accel_mps2``). While a transition lasts, the command is also rate-limited to
 ``max_jerk_mps3`` and held within [-``max_decel_mps2``, ``max_accel_mps2``]. The transition
@@ -44,26 +44,39 @@ class TransitionParams:
 
 
 class Transitions:
-    """Offsets and limiter of every slot of a fleet; arrays of the fleet's capacity."""
+    """Hidden gaps and limiter of every slot of a fleet: arrays (targets, capacity).
 
-    def __init__(self, capacity: int, step_s: float, params: TransitionParams | None = None):
+    A law may look at several vehicles (a CS follower at its predecessor and its leader, a
+    CTG-based follower at r predecessors); each of those spacing errors gets its own hidden
+    gap, so a follower that joins in formation behind its predecessor but far from its new
+    leader closes on neither.
+    """
+
+    def __init__(self, capacity: int, step_s: float, params: TransitionParams | None = None,
+                 n_targets: int = 3):
         self.params = params or TransitionParams()
         self.step_s = float(step_s)
-        self.offset_m = np.zeros(0)
-        self.offset_rate_mps = np.zeros(0)
+        self.offset_m = np.zeros((n_targets, 0))
+        self.offset_rate_mps = np.zeros((n_targets, 0))
+        self.sensitivity = np.zeros((n_targets, 0))  # du / d(spacing of target j), 1/s^2
         self.active = np.zeros(0, dtype=bool)
         self.previous_command_mps2 = np.zeros(0)
         self.max_decel_mps2 = np.zeros(0)
         self.resize(capacity)
 
-    def resize(self, capacity: int) -> None:
+    def resize(self, capacity: int, n_targets: int | None = None) -> None:
+        n_targets = self.offset_m.shape[0] if n_targets is None else n_targets
+
         def grown(a: np.ndarray, fill) -> np.ndarray:
-            out = np.full(capacity, fill, dtype=a.dtype)
-            out[: a.size] = a
+            out = np.full((*a.shape[:-1], capacity), fill, dtype=a.dtype)
+            out[..., : a.shape[-1]] = a
+            if out.ndim == 2 and out.shape[0] < n_targets:
+                out = np.concatenate([out, np.full((n_targets - out.shape[0], capacity), fill)])
             return out
 
         self.offset_m = grown(self.offset_m, 0.0)
         self.offset_rate_mps = grown(self.offset_rate_mps, 0.0)
+        self.sensitivity = grown(self.sensitivity, 0.0)
         self.active = grown(self.active, False)
         self.previous_command_mps2 = grown(self.previous_command_mps2, 0.0)
         self.max_decel_mps2 = grown(self.max_decel_mps2, self.params.max_decel_mps2)
@@ -72,28 +85,32 @@ class Transitions:
     def any_active(self) -> bool:
         return bool(self.active.any())
 
-    def begin(self, slots: np.ndarray, spacing_error_m: np.ndarray,
-              accel_mps2: np.ndarray) -> np.ndarray:
-        """Start a transition on ``slots`` whose new law has ``spacing_error_m`` (raw, this
-        step) and whose vehicles accelerate at ``accel_mps2``; returns the slots that did
-        (a switch within ``start_tolerance_m`` of its new gap needs none)."""
-        slots = np.asarray(slots, dtype=np.intp)
-        error = np.asarray(spacing_error_m, dtype=float)
-        needed = np.isfinite(error) & (np.abs(error) > self.params.start_tolerance_m)
-        chosen = slots[needed]
-        self.offset_m[chosen] = error[needed]
-        self.offset_rate_mps[chosen] = 0.0
-        self.active[chosen] = True
-        self.previous_command_mps2[chosen] = np.asarray(accel_mps2, dtype=float)[needed]
-        return chosen
+    def begin(self, slot: int, spacing_errors_m: np.ndarray, sensitivity: np.ndarray,
+              accel_mps2: float) -> bool:
+        """Start a transition on ``slot`` whose new law sees ``spacing_errors_m`` (one per
+        target, this step) with command ``sensitivity`` to each desired spacing; returns
+        whether it did (errors all within ``start_tolerance_m`` need none)."""
+        errors = np.asarray(spacing_errors_m, dtype=float)
+        if errors.size > self.offset_m.shape[0]:
+            self.resize(self.active.size, errors.size)
+        self.end(np.array([slot]))
+        if not np.any(np.isfinite(errors) & (np.abs(errors) > self.params.start_tolerance_m)):
+            return False
+        j = np.arange(errors.size)
+        self.offset_m[j, slot] = np.where(np.isfinite(errors), errors, 0.0)
+        self.sensitivity[j, slot] = sensitivity
+        self.active[slot] = True
+        self.previous_command_mps2[slot] = accel_mps2
+        return True
 
     def end(self, slots: np.ndarray) -> None:
-        self.offset_m[slots] = 0.0
-        self.offset_rate_mps[slots] = 0.0
+        self.offset_m[:, slots] = 0.0
+        self.offset_rate_mps[:, slots] = 0.0
+        self.sensitivity[:, slots] = 0.0
         self.active[slots] = False
 
     def apply(self, command_mps2: np.ndarray, spacing_error_m: np.ndarray,
-              gap_sensitivity: np.ndarray, urgent: np.ndarray | None = None) -> None:
+              urgent: np.ndarray | None = None) -> None:
         """Shape this step's raw command and error in place, then advance the offsets.
 
         ``urgent`` slots (a collision close ahead) may brake at once: for them the
@@ -102,9 +119,10 @@ class Transitions:
         if rows.size == 0:
             return
         p, dt = self.params, self.step_s
-        offset = self.offset_m[rows]
-        wanted = command_mps2[rows] + gap_sensitivity[0, rows] * offset
-        spacing_error_m[rows] -= offset
+        offset = self.offset_m[:, rows]
+        # a hidden gap o_j is o_j metres more desired spacing to target j
+        wanted = command_mps2[rows] + np.einsum("jm,jm->m", self.sensitivity[:, rows], offset)
+        spacing_error_m[rows] -= offset[0]
         previous = self.previous_command_mps2[rows]
         step = p.max_jerk_mps3 * dt
         limited = np.clip(wanted, previous - step, previous + step)
@@ -114,8 +132,8 @@ class Transitions:
             limited[hurry] = wanted[hurry]
         command_mps2[rows] = limited
         self.previous_command_mps2[rows] = limited
-        # the hidden gap walks to zero: rate towards the braking curve sqrt(2 a |o|), capped
-        rate = self.offset_rate_mps[rows]
+        # each hidden gap walks to zero: its rate towards the braking curve sqrt(2 a |o|)
+        rate = self.offset_rate_mps[:, rows]
         target = -np.sign(offset) * np.minimum(p.gap_rate_mps,
                                                np.sqrt(2.0 * p.gap_accel_mps2 * np.abs(offset)))
         rate = rate + np.clip(target - rate, -p.gap_accel_mps2 * dt, p.gap_accel_mps2 * dt)
@@ -123,7 +141,7 @@ class Transitions:
         crossed = np.sign(moved) != np.sign(offset)
         moved[crossed] = 0.0
         rate[crossed] = 0.0
-        self.offset_m[rows] = moved
-        self.offset_rate_mps[rows] = rate
-        done = (moved == 0.0) & (np.abs(limited - wanted) < 1e-9)
+        self.offset_m[:, rows] = moved
+        self.offset_rate_mps[:, rows] = rate
+        done = np.all(moved == 0.0, axis=0) & (np.abs(limited - wanted) < 1e-9)
         self.active[rows[done]] = False

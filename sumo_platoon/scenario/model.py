@@ -108,3 +108,4 @@ class Scenario:
     cav_vehicles: tuple[tuple[str, PlatoonParams], ...] = ()
     formation_range_m: float = 150.0  # how far a CAV looks for the vehicle ahead
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
+    free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range

@@ -292,7 +292,7 @@ class Engine:
             plan, net, detectors = compile_corridor(sc, self.files, gui=self.options.gui)
             self.profile_description = plan.profile_description
         fleet = Fleet(sc.step_s, sc.lag_method, sc.interpolate_delays, plan.max_delay_s,
-                      plan.transition)
+                      plan.transition, free_road=plan.free_road)
         state = _State(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
                        detectors=detectors, command=plan.command)
         state.warnings.extend(plan.warnings)

@@ -49,6 +49,7 @@ class Plan:
     saturate: bool = True  # commands within the vType's accel / decel
     check_stability: bool = True  # Props 1-5 of every platoon formed on the road
     warnings: tuple[str, ...] = ()
+    free_road: str = "sumo"  # "cruise": the head holds its free-road speed under our law
     stop_when_empty: bool = False  # a user's demand may end before the configuration's end
     profile_description: dict | None = None
 
@@ -76,7 +77,7 @@ class Plan:
         return free_road_speed_mps if self.saturate else np.inf
 
     def describe(self) -> dict:
-        return {"range_m": self.range_m, "lane_change_mode": self.lane_change_mode,
+        return {"range_m": self.range_m, "free_road": self.free_road, "lane_change_mode": self.lane_change_mode,
                 "saturate": self.saturate, "check_stability": self.check_stability,
                 "transition": self.transition.__dict__,
                 "cav_types": sorted(self.cav_types), "cav_vehicles": sorted(self.cav_vehicles)}
@@ -189,6 +190,7 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
         else sc.lane_change_mode,
         stop_when_empty=True,
+        free_road=sc.free_road,
         warnings=(sc.description,) if sc.description.startswith("the configuration has no end")
         else (),
     )
