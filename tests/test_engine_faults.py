@@ -53,7 +53,7 @@ def test_vehicles_leaving_the_network_are_logged_and_the_run_goes_on(tmp_path):
     _assert_published(run.run_dir)
     events = pd.read_csv(run.run_dir / "platoons.csv")
     leaves = events[events["event"] == "leave"]
-    assert sorted(leaves["vehicle"]) == [f"p0.v{i}" for i in range(1, 6)]
+    assert sorted(leaves["vehicle"]) == [f"p0.v{i}" for i in range(1, 5)]
     # p0.v1 is 55 m behind p0.v0 at 30 m/s: it leaves about 1.8 s later, at 40-50 s
     assert 35 < leaves["time_s"].min() < 50 and leaves["time_s"].max() < 60
     assert (events["event"] == "dissolve").sum() == 1
@@ -66,16 +66,16 @@ def test_nan_in_the_loop_names_vehicle_step_and_quantity(tmp_path):
     code = f"""
 import numpy as np
 import sumo_platoon.core.control as control
-original = control.Controller.__call__
+original = control.SlotController.__call__
 calls = [0]
 def poisoned(self, *args, **kwargs):
     command, error = original(self, *args, **kwargs)
     calls[0] += 1
     if calls[0] > 20:  # from step 20 on, vehicle index 2's law returns NaN
         command = command.copy()
-        command[2] = np.nan
+        command[2] = np.nan  # slot 2: p0.v2, the third vehicle to depart
     return command, error
-control.Controller.__call__ = poisoned
+control.SlotController.__call__ = poisoned
 from sumo_platoon.cli.main import main
 raise SystemExit(main(["run", {str(path)!r}, "--out", {str(out)!r}, "--quiet", "--no-moe"]))
 """

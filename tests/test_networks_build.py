@@ -49,7 +49,11 @@ def _lanes(net_path: Path) -> dict[str, list[dict]]:
     }
 
 
-@pytest.mark.parametrize(("src_dir", "name"), NETWORKS, ids=[n for _, n in NETWORKS])
+SHARED = {"highway"}  # every lane open to every class: CAVs among human drivers
+DEDICATED = [(d, n) for d, n in NETWORKS if n not in SHARED]
+
+
+@pytest.mark.parametrize(("src_dir", "name"), DEDICATED, ids=[n for _, n in DEDICATED])
 def test_lane_zero_is_for_custom1_only_and_the_others_refuse_it(src_dir, name):
     lanes = _lanes(src_dir / f"{name}.net.xml")
     assert lanes
@@ -99,3 +103,13 @@ def test_sumo_itself_enforces_the_lane_permissions(tmp_path, vclass, lane, accep
     assert (proc.returncode == 0) == accepted, proc.stdout + proc.stderr
     if not accepted:
         assert "Invalid departLane" in proc.stderr
+
+
+def test_the_shared_highway_restricts_no_lane():
+    net = sumolib.net.readNet(str(ROOT / "networks" / "highway.net.xml"))
+    edges = net.getEdges()
+    assert [e.getID() for e in edges] == ["hw_a", "hw_b"]
+    for e in edges:
+        assert len(e.getLanes()) == 3 and e.getLength() == pytest.approx(1500.0)
+        for lane in e.getLanes():
+            assert {"passenger", "truck", "custom1"} <= lane.getPermissions()

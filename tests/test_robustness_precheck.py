@@ -220,6 +220,9 @@ def test_a0_unknown_is_said_in_the_message():
 def test_sumocfg_path_checks_gaps_at_the_declared_leader_speed():
     cfg = ROOT / "scenarios" / "user_sumocfg_example" / "example.sumocfg"
     sc = load_scenario(cfg, ["platoon[1].vehicle.standstill_gap_m=0"])
-    assert precheck(sc) == []  # CS members keep d + v g = 0 + 25 * 0.1 = 2.5 m at 25 m/s
-    (f,) = precheck_platoons([s.params for s in sc.platoons], None, sc.chained)
+    # SUMO decides the speeds on a user's configuration: the gaps are judged at standstill,
+    # where CS members keep d = 0 m, the vehicles' bumpers touching
+    (f,) = precheck(sc)
     assert f.platoon == 1 and f.margin == 0.0 and "at standstill" in f.message
+    (g,) = precheck_platoons([s.params for s in sc.platoons], None, sc.chained)
+    assert g.margin == f.margin

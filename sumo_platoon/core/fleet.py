@@ -384,13 +384,21 @@ class Fleet:
         np.maximum(nxt, 0.0, out=nxt)
         ctrl = self._controlled_slots
         if not np.all(np.isfinite(nxt[ctrl])):
-            bad = int(ctrl[~np.isfinite(nxt[ctrl])][0])
-            raise NumericsError(
-                f"non-finite next speed for vehicle {self.ids[bad]} at fleet step {self.steps}; "
-                f"nothing was sent to SUMO")
+            self._raise_non_finite(ctrl, command)
         self._prev_speed[:] = speed
         self.steps += 1
         return FleetStep(self._accel, command, error, nxt, ctrl)
+
+    def _raise_non_finite(self, ctrl: np.ndarray, command: np.ndarray) -> None:
+        for name, values in (("position_m", self.odometer_m), ("speed_mps", self.speed_mps),
+                             ("accel_mps2", self._accel), ("command_mps2", command),
+                             ("next_speed_mps", self._next)):
+            bad = ctrl[~np.isfinite(values[ctrl])]
+            if bad.size:
+                raise NumericsError(
+                    f"non-finite {name} = {values[bad[0]]!r} for vehicle {self.ids[bad[0]]} at "
+                    f"step {self.steps} (t = {self.steps * self.step_s:g} s after control "
+                    f"began); nothing was sent to SUMO")
 
     def _begin_transitions(self, slots: np.ndarray) -> None:
         """Each new role's spacing errors to its targets, now (the history holds this step)."""
