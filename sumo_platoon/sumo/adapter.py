@@ -236,6 +236,15 @@ class SumoAdapter:
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
 
+    def force_lane_change(self, vehicle_id: str, lane_index: int, duration_s: float = 1.0) -> None:
+        """Move a vehicle to another lane now, whatever the gaps (a probe's cut-in)."""
+        v = self._t.vehicle
+        try:
+            v.setLaneChangeMode(vehicle_id, 0)
+            v.changeLane(vehicle_id, lane_index, duration_s)
+        except self._errors as exc:
+            raise SimulationError(f"vehicle {vehicle_id!r} cannot change lane: {exc}") from exc
+
     def vehicle_parameter(self, vehicle_id: str, key: str) -> str:
         return self._t.vehicle.getParameter(vehicle_id, key)
 

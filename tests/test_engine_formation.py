@@ -1,0 +1,109 @@
+"""Join, split by size, cut-in and re-forming in real SUMO, against the equilibrium gaps.
+
+tests/data/formation (written by hand, on the shared highway net): a human driver at a
+steady 20 m/s on lane 0; three CAVs (hybrid-5.2, d = 15 m, platoon.n = 4) behind it; c4
+departs 8 s later 190 m behind and catches up; c5 after it finds the platoon full; at
+t = 30 s a probe forces the human on lane 1 into the gap between c1 and c2.
+
+Independent answers: the CTG equilibrium front-to-front distance L_ahead + d + v (h + g)
+= 4.5 + 15 + 20 (1.4 + 0.1) = 49.5 m, the CS one L + d + v g = 5 + 15 + 20 (0.1) = 22 m,
+SUMO's own collision detection, and the bounds of core/transition.py (|jerk| <= 5 m/s^3)
+and of the vTypes (accel 2.6, decel 4.5 m/s^2).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import run_python
+
+CFG = Path(__file__).resolve().parent / "data" / "formation" / "formation.sumocfg"
+CTG_GAP_M = 4.5 + 15 + 20 * (1.4 + 0.1)
+CS_GAP_M = 5 + 15 + 20 * 0.1
+PROBE = """
+from pathlib import Path
+from sumo_platoon.scenario import load_scenario
+from sumo_platoon.sumo.engine import Engine, RunOptions, StepObserver
+
+class CutIn(StepObserver):
+    def stepped(self, engine, state, step):
+        if abs(state.start_time_s + step * 0.1 - 30.0) < 1e-6:
+            engine.adapter.force_lane_change("cutter", 0, 1.0)
+
+sc = load_scenario({cfg!r})
+result = Engine(sc, Path({out!r}), RunOptions(compute_moe=False), observers=[CutIn()]).run()
+print(result.manifest["status"])
+"""
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("formation") / "run"
+    proc = run_python(PROBE.format(cfg=str(CFG), out=str(out)), timeout_s=300)
+    assert proc.returncode == 0 and proc.stdout.strip().endswith("ok"), proc.stderr
+    fcd = pd.read_parquet(out / "fcd.parquet")
+    fcd["road_m"] = fcd["vehicle_pos"] + np.where(fcd["vehicle_lane"].str.startswith("hw_b"),
+                                                  1500.0, 0.0)
+    return out, fcd, pd.read_csv(out / "platoons.csv")
+
+
+def _events(events, vehicle):
+    rows = events[(events["vehicle"] == vehicle) & (events["event"] != "reindex")]
+    return [(r.event, r.member) for r in rows.itertuples()]
+
+
+def test_join_split_by_size_and_cut_in_are_logged_as_they_happen(run):
+    _, _, events = run
+    assert _events(events, "c1") == [("form", 1)]
+    assert ("join", 4) in _events(events, "c4")
+    join_t = events[(events["vehicle"] == "c4") & (events["event"] == "join")]["time_s"].iloc[0]
+    assert 9 < join_t < 16  # 190 m behind at 20 m/s, cruising at 30 m/s into the 150 m range
+    cut = events[events["event"] == "cut-in"]
+    assert list(cut["vehicle"]) == ["c2"] and 30.0 <= cut["time_s"].iloc[0] <= 31.0
+    new = cut["platoon"].iloc[0]
+    after = events[(events["time_s"] == cut["time_s"].iloc[0]) & (events["platoon"] == new)]
+    assert sorted(zip(after["vehicle"], after["member"], strict=True)) == [
+        ("c2", 1), ("c2", 1), ("c3", 2), ("c4", 3), ("c5", 4)]
+    # c5 met a full platoon (4 = platoon.n) and headed its own until the cut-in made room
+    assert ("join", 4) in _events(events, "c5")
+    assert events[(events["vehicle"] == "c5") & (events["time_s"] < 30)]["member"].min() == 1
+
+
+def test_every_platoon_settles_at_its_equilibrium_gap(run):
+    _, fcd, _ = run
+    last = fcd[fcd["timestep_time"] == fcd["timestep_time"].max()].set_index("vehicle_id")
+    pos = last["road_m"]
+    assert pos["slow"] - pos["c1"] == pytest.approx(CTG_GAP_M, abs=0.05)
+    assert pos["cutter"] - pos["c2"] == pytest.approx(CTG_GAP_M, abs=0.05)
+    assert pos["c2"] - pos["c3"] == pytest.approx(CS_GAP_M, abs=0.05)
+    # c4 and c5 joined from far behind: their hidden gaps are spent and the CS law's own
+    # slow mode (lambda = 0.1 1/s) finishes the approach, from above, never below 22 m
+    by_time = fcd.pivot(index="timestep_time", columns="vehicle_id", values="road_m")
+    for ahead, behind in (("c3", "c4"), ("c4", "c5")):
+        gap = (by_time[ahead] - by_time[behind]).dropna()
+        assert 0 < gap.iloc[-1] - CS_GAP_M < 5.0
+        assert gap.iloc[-1] - CS_GAP_M < 0.6 * (gap.loc[110.0] - CS_GAP_M)
+        assert gap.loc[35.0:].min() > CS_GAP_M - 0.1
+    # the cut-in left c1 with the human in a 27.5 m gap: not a platoon gap, c1 holds 49.5 m
+    assert pos["c1"] - pos["cutter"] > 20.0
+
+
+def test_transitions_stay_within_their_bounds_and_nobody_collides(run):
+    out, fcd, _ = run
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["n_collisions"] == 0
+    for vid in ("c1", "c2", "c3", "c4", "c5"):
+        a = fcd[fcd["vehicle_id"] == vid].sort_values("timestep_time")["vehicle_acceleration"]
+        assert a.max() <= 2.6 + 1e-9 and a.min() >= -4.5 - 1e-9, vid
+        assert np.abs(np.diff(a.to_numpy()) / 0.1).max() <= 5.0 + 1e-6, vid
+    # the human forced into the platoon 13.7 m ahead of c2 then brakes at 5.3 m/s^2 (SUMO's
+    # own reaction to its 13 m gap to c1): c2 brakes as hard as needed, the gap stays > 2 m
+    after = fcd[fcd["timestep_time"] >= 30.5].pivot(index="timestep_time", columns="vehicle_id",
+                                                    values="road_m")
+    bumper = after["cutter"] - 4.5 - after["c2"]
+    assert 2.0 < bumper.min() < 13.0 and bumper.iloc[-1] == pytest.approx(CTG_GAP_M - 4.5,
+                                                                          abs=0.05)
