@@ -88,6 +88,10 @@ def test_every_platoon_settles_at_its_equilibrium_gap(run):
         assert 0 < gap.iloc[-1] - CS_GAP_M < 5.0
         assert gap.iloc[-1] - CS_GAP_M < 0.6 * (gap.loc[110.0] - CS_GAP_M)
         assert gap.loc[35.0:].min() > CS_GAP_M - 0.1
+    # c4 closes its 130 m catch-up at the hidden gap's rate (gap_rate_mps = 2 m/s), not faster
+    catch_up = by_time["c3"] - by_time["c4"]
+    closing_mps = (catch_up.loc[50.0] - catch_up.loc[90.0]) / 40.0
+    assert 1.5 < closing_mps <= 2.0 + 0.05
     # the cut-in left c1 with the human in a 27.5 m gap: not a platoon gap, c1 holds 49.5 m
     assert pos["c1"] - pos["cutter"] > 20.0
 
