@@ -208,7 +208,8 @@ def platoon_findings(classes: tuple[PlatoonParams, ...], size: int) -> tuple[str
     for params in classes:
         n = max(size, params.predecessors if params.system == "ctg" else 1)
         for finding in _stability_findings(0, params.with_(size=n), DEFAULT_GRID):
-            out.append(f"{finding.equation} ({finding.label}) violated, margin "
+            out.append(f"members with phi = {params.vehicle.actuation_lag_s:g} s: "
+                       f"{finding.equation} ({finding.label}) violated, margin "
                        f"{finding.margin:.3g}"
                        + ("" if finding.worst_frequency_rad_s is None
                           else f" at w = {finding.worst_frequency_rad_s:.3g} rad/s"))
