@@ -56,3 +56,17 @@ def test_each_formed_platoon_is_checked_and_a_violation_is_an_event(flow_run):
     if len(unstable):
         assert unstable["detail"].str.contains("margin").all()
         assert (unstable["member"] >= 2).all()
+
+
+def test_the_run_reports_its_platoon_episodes_and_corridor_measures(flow_run):
+    _, out = flow_run
+    manifest = json.loads((out / "manifest.json").read_text())
+    corridor = manifest["platoon_measures"]
+    episodes = pd.read_csv(out / "platoon_episodes.csv")
+    assert corridor["episodes"] == len(episodes) >= 3
+    assert 0.5 < corridor["platooned_share"] <= 1.0  # one lane of CAVs at 1,020 per hour
+    assert 1.0 < corridor["mean_platoon_size"] <= 10.0
+    assert sum(corridor["size_distribution"].values()) == pytest.approx(1.0)
+    assert (episodes["max_size"] <= 10).all() and (episodes["mean_size"] <= episodes["max_size"]).all()
+    assert corridor["events"]["join"] == int((pd.read_csv(out / "platoons.csv")["event"]
+                                              == "join").sum())

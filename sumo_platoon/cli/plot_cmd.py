@@ -20,8 +20,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
+    from sumo_platoon.plotting.platoon_plots import plot_platoons
     from sumo_platoon.plotting.run_plots import plot_run
 
     for path in plot_run(args.run_dir, args.out):
         print(f"wrote {path}")
+    platoons = plot_platoons(args.run_dir, args.out)
+    if platoons is not None:
+        print(f"wrote {platoons}")
     return 0

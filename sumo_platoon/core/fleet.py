@@ -44,6 +44,7 @@ from sumo_platoon.params import PlatoonParams
 LINK_DRIFT_TOLERANCE_M = 1e-6  # a link that moved more than this is measured again
 EMERGENCY_TTC_S = 3.0  # a transition never delays braking when a collision is this close
 EMERGENCY_GAP_M = 2.0
+OVERSPEED_DECEL_MPS2 = 1.0
 # a head with nothing ahead within range: SUMO's own model drives it, or it holds its
 # free-road speed under the cruise law
 FREE_ROAD = ("sumo", "cruise")
@@ -375,7 +376,10 @@ class Fleet:
             # the top speed as a bound on the command, so the lag relation still holds
             c = self._capped
             room = (self.max_speed[c] - speed[c] - self._accel_to_speed[c] * self._accel[c])
-            command[c] = np.minimum(command[c], room / self._command_to_speed[c])
+            # above the top speed (a vehicle inserted at the lane's limit) it eases down at
+            # OVERSPEED_DECEL_MPS2 rather than in one step
+            bound = np.maximum(room / self._command_to_speed[c], -OVERSPEED_DECEL_MPS2)
+            command[c] = np.minimum(command[c], bound)
         nxt = self._next
         np.multiply(self._accel_to_speed, self._accel, out=nxt)
         np.multiply(self._command_to_speed, command, out=self._part)

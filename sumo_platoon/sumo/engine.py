@@ -553,11 +553,20 @@ def _compute_moe(run_dir: Path) -> dict:
         from sumo_platoon.measures.run import moe_for_run
     except ImportError:
         return {}
+    from sumo_platoon.measures.platoons import platoon_measures_for_run
+
+    out: dict = {}
+    try:
+        corridor = platoon_measures_for_run(run_dir)
+        if corridor is not None:
+            out["platoon_measures"] = corridor
+    except Exception as exc:  # noqa: BLE001 - a failing measure must not fail the run
+        out["platoon_measures_error"] = f"{type(exc).__name__}: {exc}"
     try:
         moe_for_run(run_dir)
     except Exception as exc:  # noqa: BLE001 - a failing measure must not fail the run
-        return {"moe_error": f"{type(exc).__name__}: {exc}"}
-    return {"moe": "moe.json"}
+        return {**out, "moe_error": f"{type(exc).__name__}: {exc}"}
+    return {**out, "moe": "moe.json"}
 
 
 def run_scenario(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:

@@ -1,0 +1,160 @@
+"""What the platoons formed on the road did: episodes, sizes, and the CAV distance in them.
+
+Inputs are the run's ``platoons.csv`` (the engine's formation events) and SUMO's FCD. Each
+event gives a vehicle its place (platoon id, member, role) from that time on; ``leave``
+ends it. Every FCD sample of a CAV then knows its platoon, and the size of a platoon at a
+time is the number of its members present then.
+
+- ``membership``: one row per CAV sample: time, vehicle, platoon, member, role, size,
+  speed, acceleration, the distance driven over the step (speed x step);
+- ``episode_table``: one row per platoon episode (an id from its form to its dissolve):
+  start, end, duration, largest and time-mean size, vehicles, member-km, mean speed,
+  largest jerk of a member, VT-Micro fuel of its members while they were in it, joins and
+  splits;
+- ``corridor_measures``: CAV-km, the share of CAV-km driven in a platoon of two or more,
+  the CAV-weighted mean platoon size and its distribution, platoon episodes per hour.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from sumo_platoon.errors import OutputReadError
+from sumo_platoon.measures import vtmicro
+from sumo_platoon.measures.jerk import jerk_mps3
+
+EVENTS_CSV = "platoons.csv"
+EPISODES_CSV = "platoon_episodes.csv"
+PLACE_EVENTS = ("form", "join", "split", "cut-in", "reindex", "exogenous", "leave")
+EPISODE_COLUMNS = ("platoon", "start_s", "end_s", "duration_s", "max_size", "mean_size",
+                   "vehicles", "member_km", "mean_speed_mps", "max_jerk_mps3", "fuel_L",
+                   "joins", "splits")
+
+
+def read_events(path: str | Path) -> pd.DataFrame:
+    p = Path(path)
+    try:
+        events = pd.read_csv(p, dtype={"vehicle": str, "event": str, "role": str})
+    except (OSError, ValueError) as exc:
+        raise OutputReadError(f"{p}: unreadable platoon events: {exc}") from exc
+    missing = {"time_s", "vehicle", "platoon", "member", "role", "event"} - set(events.columns)
+    if missing:
+        raise OutputReadError(f"{p}: no column(s) {', '.join(sorted(missing))}")
+    return events
+
+
+def membership(events: pd.DataFrame, fcd: pd.DataFrame) -> pd.DataFrame:
+    """Every FCD sample of a vehicle that had a place in a platoon, with that place."""
+    places = events[events["event"].isin(PLACE_EVENTS)].copy()
+    places.loc[places["event"] == "leave", ["platoon", "member"]] = (-1, 0)
+    places.loc[places["event"] == "leave", "role"] = "none"
+    places = places.sort_values("time_s", kind="stable")
+    # the last word on a vehicle at one time is its place from then on
+    places = places.drop_duplicates(["vehicle", "time_s"], keep="last")
+    cav = fcd[fcd["vehicle"].isin(set(places["vehicle"]))]
+    if cav.empty:
+        return pd.DataFrame(columns=["time_s", "vehicle", "platoon", "member", "role", "size",
+                                     "speed_mps", "accel_mps2", "step_km"])
+    step_s = float(np.median(np.diff(np.unique(fcd["time_s"].to_numpy())))) if \
+        fcd["time_s"].nunique() > 1 else 1.0
+    samples = cav[["time_s", "vehicle", "speed_mps", "accel_mps2"]].copy()
+    samples["vehicle"] = samples["vehicle"].astype(str)
+    samples = samples.sort_values("time_s", kind="stable")
+    # FCD labels the state after SUMO's step t; an event at t says the place from t on
+    joined = pd.merge_asof(samples, places[["time_s", "vehicle", "platoon", "member", "role"]],
+                           on="time_s", by="vehicle", direction="backward",
+                           tolerance=None, allow_exact_matches=True)
+    joined = joined[joined["platoon"].notna() & (joined["platoon"] >= 0)].copy()
+    joined["platoon"] = joined["platoon"].astype(int)
+    joined["member"] = joined["member"].astype(int)
+    joined["size"] = joined.groupby(["time_s", "platoon"])["vehicle"].transform("size")
+    joined["step_km"] = joined["speed_mps"] * step_s / 1000.0
+    joined.attrs["step_s"] = step_s
+    return joined.reset_index(drop=True)
+
+
+def episode_table(events: pd.DataFrame, samples: pd.DataFrame) -> pd.DataFrame:
+    """One row per platoon episode (columns ``EPISODE_COLUMNS``)."""
+    step_s = samples.attrs.get("step_s", 1.0)
+    rows = []
+    counts = events.groupby(["platoon", "event"]).size().unstack(fill_value=0)
+    for pid, group in samples.groupby("platoon"):
+        times = group["time_s"].to_numpy()
+        per_time = group.groupby("time_s")["vehicle"].size()
+        jerks = []
+        fuel = 0.0
+        for _, member in group.groupby("vehicle"):
+            member = member.sort_values("time_s")
+            if len(member) > 1:
+                jerks.append(np.nanmax(np.abs(jerk_mps3(member["accel_mps2"].to_numpy(), step_s))))
+            fuel += float(vtmicro.totals(member["speed_mps"].to_numpy(),
+                                         member["accel_mps2"].to_numpy(), step_s)["fuel"])
+        c = counts.loc[pid] if pid in counts.index else pd.Series(dtype=int)
+        rows.append({
+            "platoon": int(pid),
+            "start_s": float(times.min()),
+            "end_s": float(times.max()),
+            "duration_s": float(times.max() - times.min() + step_s),
+            "max_size": int(per_time.max()),
+            "mean_size": float(per_time.mean()),
+            "vehicles": int(group["vehicle"].nunique()),
+            "member_km": float(group["step_km"].sum()),
+            "mean_speed_mps": float(group["speed_mps"].mean()),
+            "max_jerk_mps3": float(max(jerks)) if jerks else float("nan"),
+            "fuel_L": fuel,
+            "joins": int(c.get("join", 0)),
+            "splits": int(c.get("split", 0) + c.get("cut-in", 0)),
+        })
+    return pd.DataFrame(rows, columns=list(EPISODE_COLUMNS))
+
+
+def corridor_measures(samples: pd.DataFrame, duration_s: float) -> dict:
+    """CAV-km, the share driven in a platoon of >= 2, CAV-weighted platoon size."""
+    if samples.empty:
+        return {"cav_km": 0.0, "platooned_km": 0.0, "platooned_share": float("nan"),
+                "mean_platoon_size": float("nan"), "size_distribution": {},
+                "episodes_per_hour": 0.0}
+    km = float(samples["step_km"].sum())
+    platooned = float(samples.loc[samples["size"] >= 2, "step_km"].sum())
+    sizes = samples["size"].value_counts(normalize=True).sort_index()
+    return {
+        "cav_km": km,
+        "platooned_km": platooned,
+        "platooned_share": platooned / km if km > 0 else float("nan"),
+        "mean_platoon_size": float(samples["size"].mean()),
+        "size_distribution": {int(k): float(v) for k, v in sizes.items()},
+        "episodes_per_hour": 3600.0 * samples["platoon"].nunique() / max(duration_s, 1e-9),
+    }
+
+
+PLATOON_MEASURES_JSON = "platoon_measures.json"
+
+
+def platoon_measures_for_run(run_dir: str | Path) -> dict | None:
+    """platoon_episodes.csv and platoon_measures.json of a run with formation events
+    (None when the run has no platoons.csv or no event in it)."""
+    import json
+
+    from sumo_platoon.atomic import write_text_atomic
+    from sumo_platoon.outputs.fcd import find_fcd, read_fcd
+
+    d = Path(run_dir)
+    if not (d / EVENTS_CSV).is_file():
+        return None
+    events = read_events(d / EVENTS_CSV)
+    if events.empty:
+        return None
+    fcd = read_fcd(find_fcd(d))
+    samples = membership(events, fcd)
+    episodes = episode_table(events, samples)
+    times = fcd["time_s"].to_numpy()
+    duration = float(times.max() - times.min()) if times.size else 0.0
+    corridor = corridor_measures(samples, duration)
+    corridor["episodes"] = int(len(episodes))
+    corridor["events"] = {k: int(v) for k, v in events["event"].value_counts().items()}
+    write_text_atomic(d / EPISODES_CSV, episodes.to_csv(index=False))
+    write_text_atomic(d / PLATOON_MEASURES_JSON, json.dumps(corridor, indent=2) + "\n")
+    return corridor
