@@ -35,10 +35,12 @@ MAX_PLATOONS = 5_000
 # r of a CTG platoon: the topology holds a (vehicles x r) table of predecessors.
 MAX_PREDECESSORS = 100
 # The reference integrator (simulate, backend "reference") keeps every vehicle at every step
-# in memory: 10 float columns = 80 B per vehicle-step, so 2*10^7 vehicle-steps is ~1.6 GB.
-MAX_REFERENCE_VEHICLE_STEPS = 20_000_000
-# The stability report holds a complex ratio per vehicle and frequency (16 B each).
-MAX_STABILITY_CELLS = 20_000_000
+# in memory: measured 167 B per vehicle-step at its peak (100 vehicles x 12,001 steps: 200 MB,
+# 3.0 s), so 10^7 vehicle-steps is ~1.7 GB and ~25 s.
+MAX_REFERENCE_VEHICLE_STEPS = 10_000_000
+# The stability report: vehicles x frequency points. Measured at 2,001 points: n = 1,000 in
+# 17 s and 150 MB, n = 3,000 in 49 s and 400 MB; 4*10^6 cells is n ~ 2,000 (~35 s).
+MAX_STABILITY_CELLS = 4_000_000
 MAX_FREQUENCY_POINTS = 1_000_000
 # Points of one sweep (the Cartesian product is counted before it is built).
 MAX_SWEEP_POINTS = 100_000
@@ -117,9 +119,14 @@ def check_at_most(key: str | None, value: float, limit: float, name: str,
     if value > limit:
         said = f" {what}" if what else ""
         reason = f": {why}" if why else ""
-        shown = show(value) if isinstance(value, int) else f"{value:g}"
-        raise fail(key, f"got {shown}{said}; expected at most {limit:,g} "
+        raise fail(key, f"got {_number(value)}{said}; expected at most {_number(limit)} "
                    f"(limits.{name}){reason}")
+
+
+def _number(value: float) -> str:
+    if isinstance(value, int) and not isinstance(value, bool):
+        return show(value) if integer_digits(value) > 30 else f"{value:,}"
+    return f"{value:,.0f}" if float(value).is_integer() and abs(value) < 1e15 else f"{value:g}"
 
 
 def check_steps(duration_s: float, step_s: float, *, duration_key: str = "duration_s",
@@ -138,6 +145,17 @@ def check_steps(duration_s: float, step_s: float, *, duration_key: str = "durati
         raise fail(duration_key, f"got {duration_s:g} s, {steps:.4g} steps of {step_s:g} s; "
                    f"expected at most {MAX_STEPS:,} steps (limits.MAX_STEPS)")
     return int(round(steps))
+
+
+def check_reference_size(vehicles: int, steps: int, fail: Fail = _default_fail,
+                         key: str | None = "duration_s") -> None:
+    """The reference integrator's frame, vehicles x (steps + 1) rows, before it is made."""
+    cells = vehicles * (steps + 1)
+    if cells > MAX_REFERENCE_VEHICLE_STEPS:
+        raise fail(key, f"{vehicles:,} vehicles x {steps + 1:,} steps = {cells:,} vehicle-steps "
+                   f"for the reference integrator, which holds them all in memory (~167 B "
+                   f"each); expected at most {MAX_REFERENCE_VEHICLE_STEPS:,} "
+                   f"(limits.MAX_REFERENCE_VEHICLE_STEPS): shorten the run or the platoons")
 
 
 def check_tree(tree: Any, where: str | None, fail: Fail = _default_fail, *,
@@ -235,7 +253,7 @@ def csv_rows(data: bytes, path: Path, fail: Fail = _default_fail) -> tuple[list[
         columns = list(reader.fieldnames or [])
         rows = list(reader)
     except csv.Error as exc:
-        line = reader.line_num
+        line = reader.line_num + 1  # the line being read when it failed
         if "field larger than field limit" in str(exc):
             raise fail(None, f"{path}, line {line}: a field longer than MAX_CSV_FIELD_CHARS = "
                        f"{MAX_CSV_FIELD_CHARS:,} characters") from None

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 
@@ -35,6 +36,12 @@ def main(args: argparse.Namespace) -> int:
     from sumo_platoon.measures.moe import moe_column
     from sumo_platoon.measures.run import MOE_CSV, MOE_JSON, MoeConventions, moe_for_run
 
+    from sumo_platoon.errors import ParameterError
+
+    for flag, value in (("--at", args.position_m), ("--ttc-star", args.ttc_star)):
+        # argparse's float() takes "nan" and "inf"; a measure at such a place is no number
+        if value is not None and not (math.isfinite(value) and value >= 0):
+            raise ParameterError(f"{flag} {value!r}: expected a finite number >= 0")
     conv = MoeConventions(outflow_reading=args.outflow_reading,
                           vtmicro_convention=args.vtmicro_convention,
                           tit_form=args.tit, ttc_star_s=args.ttc_star)

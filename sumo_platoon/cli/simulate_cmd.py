@@ -7,6 +7,7 @@ import json
 import sys
 from pathlib import Path
 
+from sumo_platoon import limits
 from sumo_platoon.atomic import atomic_path
 from sumo_platoon.core.integrator import simulate
 from sumo_platoon.core.profiles import profile_from_dict
@@ -21,10 +22,26 @@ def _profile_spec(items: list[str], name: str) -> dict:
         if not sep:
             raise ParameterError(f"--profile-param {item!r}: expected NAME=VALUE")
         try:
-            spec[key] = json.loads(raw)
+            spec[key] = limits.parse_json_text(raw, f"--profile-param {key}", _fail)
         except json.JSONDecodeError:
             spec[key] = raw
     return spec
+
+
+def _fail(key: str | None, message: str) -> ParameterError:
+    return ParameterError(f"{key}: {message}" if key else message)
+
+
+def check_sizes(n: int, platoons: int, duration_s: float, step_s: float) -> None:
+    """Every size of the command line, before a topology or an array is made."""
+    steps = limits.check_steps(duration_s, step_s, duration_key="--duration", step_key="--step",
+                               fail=_fail)
+    limits.check_at_most("--n", n, limits.MAX_PLATOON_SIZE, "MAX_PLATOON_SIZE", _fail)
+    limits.check_at_most("--platoons", platoons, limits.MAX_PLATOONS, "MAX_PLATOONS", _fail)
+    vehicles = n * platoons + 1
+    limits.check_at_most("--n", vehicles, limits.MAX_VEHICLES, "MAX_VEHICLES", _fail,
+                         what=f"vehicles ({platoons} platoon(s) of {n}, and vehicle 0)")
+    limits.check_reference_size(vehicles, steps, _fail, key="--duration")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -50,9 +67,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    params = preset(args.preset, size=args.n)
     if args.platoons < 1:
         raise ParameterError(f"--platoons {args.platoons}: must be >= 1")
+    check_sizes(args.n if args.n is not None else PRESETS[args.preset].size, args.platoons,
+                args.duration, args.step)
+    params = preset(args.preset, size=args.n)
     profile = profile_from_dict(_profile_spec(args.profile_param, args.profile), Path.cwd())
     frame = simulate(
         [params] * args.platoons, profile, args.duration, step_s=args.step,

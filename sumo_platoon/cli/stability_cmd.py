@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from sumo_platoon import limits
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.presets import PRESETS, preset
 from sumo_platoon.stability.checks import ALL_CHECKS
@@ -46,6 +47,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
+def _fail(key: str | None, message: str) -> ParameterError:
+    return ParameterError(f"{key}: {message}" if key else message)
+
+
 def _select(report: StabilityReport, spec: str | None) -> StabilityReport:
     if spec is None:
         return report
@@ -59,8 +64,18 @@ def _select(report: StabilityReport, spec: str | None) -> StabilityReport:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.n is not None:  # before preset() builds anything of that size
+        limits.check_at_most("--n", args.n, limits.MAX_PLATOON_SIZE, "MAX_PLATOON_SIZE", _fail)
+    limits.check_at_most("--points", args.points, limits.MAX_FREQUENCY_POINTS,
+                         "MAX_FREQUENCY_POINTS", _fail)
     params = preset(args.preset, size=args.n)
     params = apply_overrides(params, args.overrides)
+    for p in [params, *(preset(name, size=args.n) for name in args.compare)]:
+        limits.check_at_most("--n", p.size, limits.MAX_PLATOON_SIZE, "MAX_PLATOON_SIZE", _fail)
+        limits.check_at_most(
+            "--n", p.size * args.points, limits.MAX_STABILITY_CELLS, "MAX_STABILITY_CELLS",
+            _fail, what=f"vehicle-frequencies ({p.size} vehicles x {args.points} points)",
+            why="the report holds a transfer ratio per vehicle and frequency; fewer --points")
     grid = FrequencyGrid(w_min_rad_s=args.w_min, w_max_rad_s=args.w_max, points=args.points)
     label = args.preset + (" (modified)" if args.overrides else "")
     report = _select(stability_report(params, grid, label=label), args.checks)

@@ -13,12 +13,17 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
+from sumo_platoon import limits
 from sumo_platoon.core.loop import ControlLoop
 from sumo_platoon.core.profiles import Profile
 from sumo_platoon.core.topology import Topology, build_topology
 from sumo_platoon.core.vehicle import LagMethod, StepMethod, next_position_m
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import PlatoonParams
+
+def _parameter_error(key: str | None, message: str) -> ParameterError:
+    return ParameterError(f"{key}: {message}" if key else message)
+
 
 COLUMNS = (
     "time_s", "vehicle", "platoon", "member", "position_m", "speed_mps", "accel_mps2",
@@ -59,9 +64,8 @@ def integrate(
     interpolate_delays: bool = False,
 ) -> dict[str, np.ndarray]:
     """The integration itself: arrays of shape (steps + 1, vehicles), plus ``time_s``."""
-    if not (np.isfinite(duration_s) and duration_s > 0):
-        raise ParameterError(f"duration_s = {duration_s!r}: must be finite and > 0")
-    n_steps = int(round(duration_s / step_s))
+    n_steps = limits.check_steps(duration_s, step_s, fail=_parameter_error)
+    limits.check_reference_size(topology.n_vehicles, n_steps, _parameter_error)
     profile.check(duration_s, step_s)
     times = np.arange(n_steps + 1) * step_s
     leader_speeds = profile.speed_mps(times)

@@ -7,7 +7,6 @@ refused with ``ProfileError`` (``check``), since SUMO cannot drive backwards on 
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, fields
@@ -17,6 +16,7 @@ from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 
 import numpy as np
 
+from sumo_platoon import limits
 from sumo_platoon.errors import ProfileError
 
 
@@ -45,6 +45,14 @@ class _Profile:
             k = int(np.argmax(v < 0))
             raise ProfileError(
                 f"profile {self.name!r} drives the speed negative: {v[k]:.3f} m/s at t = {t[k]:g} s"
+            )
+        if np.any(v > limits.MAX_LEADER_SPEED_MPS):
+            k = int(np.argmax(v > limits.MAX_LEADER_SPEED_MPS))
+            raise ProfileError(
+                f"profile {self.name!r} drives the leader to {v[k]:.3f} m/s at t = {t[k]:g} s "
+                f"(peak {float(v.max()):.1f} m/s), above limits.MAX_LEADER_SPEED_MPS = "
+                f"{limits.MAX_LEADER_SPEED_MPS:g} m/s: the CAVs' vType maxSpeed, where SUMO "
+                f"caps every follower, so the platoon could not follow"
             )
 
     def describe(self) -> dict[str, Any]:
@@ -199,13 +207,15 @@ class CsvProfile(_Profile):
 
 
 def _read_profile_csv(path: Path, initial_speed: float | None) -> tuple[np.ndarray, np.ndarray]:
+    # bounded before anything is parsed: /dev/zero or a file of a gigabyte is refused after
+    # MAX_PROFILE_CSV_BYTES + 1 bytes, a 200 kB field by the csv module's field limit
     try:
-        with open(path, newline="") as handle:
-            reader = csv.DictReader(handle)
-            columns = reader.fieldnames or []
-            rows = list(reader)
+        data = limits.read_bounded(path, limits.MAX_PROFILE_CSV_BYTES, "MAX_PROFILE_CSV_BYTES")
     except OSError as exc:
         raise ProfileError(f"{path}: cannot read the profile CSV ({exc.strerror})") from exc
+    except limits.LimitError as exc:
+        raise ProfileError(f"{exc}: not read as a leader profile") from None
+    columns, rows = limits.csv_rows(data, path, lambda _key, message: ProfileError(message))
     if "time_s" not in columns or not ({"speed_mps", "accel_mps2"} & set(columns)):
         raise ProfileError(
             f"{path}: a profile CSV needs a 'time_s' column and a 'speed_mps' or 'accel_mps2' "

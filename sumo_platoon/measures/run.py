@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from sumo_platoon import limits
 from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.measures.moe import MoeConventions, compute_moe, moe_column
@@ -37,7 +38,8 @@ def read_manifest(run_dir: str | Path) -> dict[str, Any]:
     if not path.exists():
         raise OutputReadError(f"{path}: file does not exist (not a run folder?)")
     try:
-        manifest = json.loads(path.read_text())
+        manifest = limits.read_json_file(
+            path, lambda key, message: OutputReadError(f"{key}: {message}" if key else message))
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise OutputReadError(f"{path}: not valid JSON ({exc})") from exc
     if not isinstance(manifest, dict) or not manifest.get("vehicles"):

@@ -29,6 +29,7 @@ from typing import Any
 
 import pandas as pd
 
+from sumo_platoon import limits
 from sumo_platoon.errors import SimulationError
 from sumo_platoon.studies.backends import (
     MOE_CSV,
@@ -79,10 +80,13 @@ def _log_tail(path: Path, lines: int = 3) -> str:
 
 
 def _read_json(path: Path) -> dict[str, Any] | None:
+    """A marker file's object; None when it is missing, unreadable, too large or deep, or
+    not an object (a done.json holding ``1`` is no record of a finished point)."""
     try:
-        return json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError):
+        doc = limits.read_json_file(path)
+    except (OSError, ValueError):  # JSONDecodeError, UnicodeDecodeError, LimitError
         return None
+    return doc if isinstance(doc, dict) else None
 
 
 def settle(pdir: Path, returncode: int | None) -> dict[str, Any]:
