@@ -88,7 +88,10 @@ def integer_digits(value: int) -> int:
     bits = abs(value).bit_length()
     if bits <= 64:
         return len(str(abs(value)))
-    return int(bits * math.log10(2)) + 1
+    digits = int(bits * math.log10(2)) + 1  # exact or one too many
+    if bits < 100_000 and abs(value) < 10 ** (digits - 1):
+        digits -= 1
+    return digits
 
 
 def show(value: Any) -> str:
@@ -106,9 +109,14 @@ def show(value: Any) -> str:
     return text if len(text) <= 200 else text[:200] + "..."
 
 
+def _digits_text(value: int) -> str:
+    text = show(value)
+    return text if "digits" in text else f"{text} ({integer_digits(value)} digits)"
+
+
 def check_integer(key: str | None, value: int, fail: Fail = _default_fail) -> int:
     if integer_digits(value) > MAX_INTEGER_DIGITS:
-        raise fail(key, f"got {show(value)}, more than MAX_INTEGER_DIGITS = "
+        raise fail(key, f"got {_digits_text(value)}, more than MAX_INTEGER_DIGITS = "
                    f"{MAX_INTEGER_DIGITS} digits (a size that large is a typo)")
     return value
 
@@ -160,28 +168,36 @@ def check_reference_size(vehicles: int, steps: int, fail: Fail = _default_fail,
 
 def check_tree(tree: Any, where: str | None, fail: Fail = _default_fail, *,
                digits: bool = True) -> None:
-    """A parsed TOML or JSON document: nesting depth, integer digits and text lengths,
-    walked without recursion (the document may be deeper than Python's stack).
+    """A parsed TOML or JSON document: nesting depth (containers inside one another, the
+    document itself counted), integer digits and text lengths, walked without recursion
+    (the document may be deeper than Python's stack). ``where`` None: ``fail`` gets the
+    dotted path as its key; else ``where`` (a file) and the path in the message.
     ``digits=False`` leaves integers to the key that reads them: a sweep file's huge value
     fails its own point, not the whole sweep."""
-    stack: list[tuple[Any, str, int]] = [(tree, "", 0)]
+    def refuse(path: str, message: str) -> Exception:
+        if where is None:
+            return fail(path or None, message)
+        return fail(where, f"{path}: {message}" if path else message)
+
+    stack: list[tuple[Any, str, int]] = [(tree, "", 1)]
     while stack:
         node, path, depth = stack.pop()
-        said = f"{path}: " if path else ""
-        if depth > MAX_NESTING_DEPTH:
-            raise fail(where, f"{path or 'the document'}: arrays or tables nested more than "
-                       f"MAX_NESTING_DEPTH = {MAX_NESTING_DEPTH} deep")
-        if isinstance(node, dict):
-            stack.extend((v, f"{path}.{k}" if path else str(k), depth + 1) for k, v in node.items())
-        elif isinstance(node, list):
-            stack.extend((v, f"{path}[{i}]", depth + 1) for i, v in enumerate(node))
+        if isinstance(node, dict | list):
+            if depth > MAX_NESTING_DEPTH:
+                raise refuse("", f"{path or 'the document'}: arrays or tables nested more "
+                             f"than MAX_NESTING_DEPTH = {MAX_NESTING_DEPTH} deep")
+            if isinstance(node, dict):
+                stack.extend((v, f"{path}.{k}" if path else str(k), depth + 1)
+                             for k, v in node.items())
+            else:
+                stack.extend((v, f"{path}[{i}]", depth + 1) for i, v in enumerate(node))
         elif digits and isinstance(node, int) and not isinstance(node, bool):
             if integer_digits(node) > MAX_INTEGER_DIGITS:
-                raise fail(where, f"{said}got {show(node)}, more than "
-                           f"MAX_INTEGER_DIGITS = {MAX_INTEGER_DIGITS} digits")
+                raise refuse(path, f"got {_digits_text(node)}, more than MAX_INTEGER_DIGITS = "
+                             f"{MAX_INTEGER_DIGITS} digits")
         elif isinstance(node, str) and len(node) > MAX_TEXT_CHARS:
-            raise fail(where, f"{said}a text of {len(node):,} characters, above "
-                       f"MAX_TEXT_CHARS = {MAX_TEXT_CHARS:,}")
+            raise refuse(path, f"a text of {len(node):,} characters, above MAX_TEXT_CHARS = "
+                         f"{MAX_TEXT_CHARS:,}")
 
 
 def read_bounded(path: Path, limit: int, name: str) -> bytes:

@@ -21,6 +21,7 @@ from sumo_platoon.core.vehicle import LagMethod, StepMethod, next_position_m
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import PlatoonParams
 
+
 def _parameter_error(key: str | None, message: str) -> ParameterError:
     return ParameterError(f"{key}: {message}" if key else message)
 

@@ -17,7 +17,6 @@ the same folder: points with ``done.json`` are read, not run.
 
 from __future__ import annotations
 
-import json
 import signal
 import subprocess
 import sys

@@ -322,7 +322,13 @@ def check_points(points: Iterable[SweepPoint]) -> dict[str, str]:
     first: SumoPlatoonError | None = None
     for p in points:
         try:
-            point_scenario(p)
+            scenario = point_scenario(p)
+            if p.backend == "reference":  # it holds every vehicle-step in memory
+                leaders = 1 if scenario.chained else len(scenario.platoons)
+                vehicles = sum(s.params.size for s in scenario.platoons) + leaders
+                limits.check_reference_size(
+                    vehicles, int(round(scenario.duration_s / scenario.step_s)),
+                    lambda key, message, base=str(p.base): ScenarioError(message, file=base, key=key))
         except SumoPlatoonError as exc:
             errors[p.point_id] = str(exc)
             first = first or exc
