@@ -211,6 +211,13 @@ def read_bounded(path: Path, limit: int, name: str) -> bytes:
     return data
 
 
+def unreadable(exc: ValueError) -> str:
+    """What a parser's ValueError means to the user (not Python's own advice)."""
+    if "integer string conversion" in str(exc):
+        return "an integer of more than 4,300 digits, which Python cannot read"
+    return f"not a usable value ({exc})"
+
+
 def parse_toml_text(text: str, where: str | None, fail: Fail = _default_fail, *,
                     digits: bool = True) -> dict:
     """``tomllib.loads`` with its RecursionError and ValueError (an integer beyond
@@ -223,7 +230,8 @@ def parse_toml_text(text: str, where: str | None, fail: Fail = _default_fail, *,
     except tomllib.TOMLDecodeError:
         raise
     except ValueError as exc:  # int("9" * 5000)
-        raise fail(where, f"not a usable TOML value ({exc})") from None
+        raise fail(where, f"{unreadable(exc)} (the limit is MAX_INTEGER_DIGITS = "
+                   f"{MAX_INTEGER_DIGITS})") from None
     check_tree(tree, where, fail, digits=digits)
     return tree
 
@@ -238,7 +246,8 @@ def parse_json_text(text: str, where: str | None, fail: Fail = _default_fail) ->
     except json.JSONDecodeError:
         raise
     except ValueError as exc:
-        raise fail(where, f"not a usable JSON value ({exc})") from None
+        raise fail(where, f"{unreadable(exc)} (the limit is MAX_INTEGER_DIGITS = "
+                   f"{MAX_INTEGER_DIGITS})") from None
     check_tree(tree, where, fail)
     return tree
 

@@ -71,9 +71,10 @@ def run(args: argparse.Namespace) -> int:
     params = preset(args.preset, size=args.n)
     params = apply_overrides(params, args.overrides)
     for p in [params, *(preset(name, size=args.n) for name in args.compare)]:
-        limits.check_at_most("--n", p.size, limits.MAX_PLATOON_SIZE, "MAX_PLATOON_SIZE", _fail)
+        limits.check_at_most("--n/size", p.size, limits.MAX_PLATOON_SIZE, "MAX_PLATOON_SIZE",
+                             _fail)
         limits.check_at_most(
-            "--n", p.size * args.points, limits.MAX_STABILITY_CELLS, "MAX_STABILITY_CELLS",
+            "--n/size", p.size * args.points, limits.MAX_STABILITY_CELLS, "MAX_STABILITY_CELLS",
             _fail, what=f"vehicle-frequencies ({p.size} vehicles x {args.points} points)",
             why="the report holds a transfer ratio per vehicle and frequency; fewer --points")
     grid = FrequencyGrid(w_min_rad_s=args.w_min, w_max_rad_s=args.w_max, points=args.points)

@@ -305,7 +305,8 @@ def _leader(ck: Checker, table: Any, base_dir: Path | None, duration_s: float,
     try:
         check_car_following_params(model, raw_params)
     except ScenarioError as exc:
-        raise ck.fail(f"leader.car_following_params.{exc.key}", str(exc)) from exc
+        raise ck.fail(f"leader.car_following_params.{exc.key}",
+                      str(exc).removeprefix(f"{exc.key}: ")) from exc
     params = {k: ck.number(f"leader.car_following_params.{k}", v) for k, v in raw_params.items()}
     speed = ck.number("leader.initial_speed_mps",
                       table.get("initial_speed_mps", DEFAULT_SUMO_LEADER_SPEED_MPS), minimum=0)

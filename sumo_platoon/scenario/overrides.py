@@ -54,7 +54,8 @@ def parse_value(text: str) -> Any:
         raise limits.LimitError(f"arrays or tables nested too deep to parse (the limit is "
                                 f"MAX_NESTING_DEPTH = {limits.MAX_NESTING_DEPTH})") from None
     except ValueError as exc:  # an integer beyond Python's 4,300-digit limit
-        raise limits.LimitError(f"not a usable value ({exc})") from None
+        raise limits.LimitError(f"{limits.unreadable(exc)}; the limit here is "
+                                f"MAX_INTEGER_DIGITS = {limits.MAX_INTEGER_DIGITS}") from None
     limits.check_tree(value, None)
     return value
 
@@ -199,7 +200,7 @@ def apply_overrides(tree: dict, overrides: Overrides, file: str | None = None, *
     said = {k: f"{k} = {limits.show(v)}" for k, v in values.items()}
     said.update(texts)
     said.update(written or {})
-    limits.check_tree(tree, file, lambda key, message: ScenarioError(message, file=file, key=key))
+    limits.check_tree(tree, None, lambda key, message: ScenarioError(message, file=file, key=key))
     out = copy.deepcopy(tree)
     first = [k for k in values if str(k).strip() in _PROFILE_KEYS]
     rest = [k for k in values if k not in first]
