@@ -1,0 +1,147 @@
+"""Safe changes of role: a join, a split, a cut-in or a hand-over never makes a command jump.
+
+When a vehicle's law changes (it joins a platoon from a CTG gap and must close to a CS gap,
+a human cuts in and it must open a CTG gap, it takes over from SUMO), its new spacing errors
+can be tens of metres. The transition hides each error behind an extra desired gap
+``offset_m`` equal to it at the switch (so the law first sees zero errors), then walks each
+offset to zero along a trapezoid of bounded rate and acceleration (``gap_rate_mps``,
+``gap_accel_mps2``). While a transition lasts, the command is also rate-limited to
+``max_jerk_mps3`` and held within [-``max_decel_mps2``, ``max_accel_mps2``]. The transition
+ends when the offset is zero and the limiter no longer acts; from then on the law runs
+untouched, so a platoon that starts in formation (the paper's runs) never sees one.
+
+Default bounds come from the paper's own comfort figures: |a| <= 2.5 m/s^2 (Scenario 2's
+largest acceleration), jerk <= 5.0 m/s^3 (Table 6's largest maximum jerk, the CS-based
+platoon under Scenario 2). Safety comes first: a vehicle whose bumper gap would close
+within 3 s (or is under 2 m) brakes as its law says, jerk and braking bound aside. The braking bound is a vehicle's own deceleration where the
+engine knows it (its vType's ``decel``), 4.5 m/s^2 (SUMO's default) otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from sumo_platoon.errors import ParameterError
+
+
+@dataclass(frozen=True)
+class TransitionParams:
+    max_accel_mps2: float = 2.5
+    max_decel_mps2: float = 4.5
+    max_jerk_mps3: float = 5.0
+    gap_rate_mps: float = 2.0  # how fast the hidden gap error is handed to the law
+    gap_accel_mps2: float = 0.5
+    start_tolerance_m: float = 0.05  # smaller spacing errors at a switch need no transition
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+                raise ParameterError(f"TransitionParams.{f.name} = {value!r}: must be finite and > 0")
+
+
+class Transitions:
+    """Hidden gaps and limiter of every slot of a fleet: arrays (targets, capacity).
+
+    A law may look at several vehicles (a CS follower at its predecessor and its leader, a
+    CTG-based follower at r predecessors); each of those spacing errors gets its own hidden
+    gap, so a follower that joins in formation behind its predecessor but far from its new
+    leader closes on neither.
+    """
+
+    def __init__(self, capacity: int, step_s: float, params: TransitionParams | None = None,
+                 n_targets: int = 3):
+        self.params = params or TransitionParams()
+        self.step_s = float(step_s)
+        self.offset_m = np.zeros((n_targets, 0))
+        self.offset_rate_mps = np.zeros((n_targets, 0))
+        self.sensitivity = np.zeros((n_targets, 0))  # du / d(spacing of target j), 1/s^2
+        self.active = np.zeros(0, dtype=bool)
+        self.previous_command_mps2 = np.zeros(0)
+        self.max_decel_mps2 = np.zeros(0)
+        self.resize(capacity)
+
+    def resize(self, capacity: int, n_targets: int | None = None) -> None:
+        n_targets = self.offset_m.shape[0] if n_targets is None else n_targets
+
+        def grown(a: np.ndarray, fill) -> np.ndarray:
+            out = np.full((*a.shape[:-1], capacity), fill, dtype=a.dtype)
+            out[..., : a.shape[-1]] = a
+            if out.ndim == 2 and out.shape[0] < n_targets:
+                out = np.concatenate([out, np.full((n_targets - out.shape[0], capacity), fill)])
+            return out
+
+        self.offset_m = grown(self.offset_m, 0.0)
+        self.offset_rate_mps = grown(self.offset_rate_mps, 0.0)
+        self.sensitivity = grown(self.sensitivity, 0.0)
+        self.active = grown(self.active, False)
+        self.previous_command_mps2 = grown(self.previous_command_mps2, 0.0)
+        self.max_decel_mps2 = grown(self.max_decel_mps2, self.params.max_decel_mps2)
+
+    @property
+    def any_active(self) -> bool:
+        return bool(self.active.any())
+
+    def begin(self, slot: int, spacing_errors_m: np.ndarray, sensitivity: np.ndarray,
+              accel_mps2: float) -> bool:
+        """Start a transition on ``slot`` whose new law sees ``spacing_errors_m`` (one per
+        target, this step) with command ``sensitivity`` to each desired spacing; returns
+        whether it did (errors all within ``start_tolerance_m`` need none)."""
+        errors = np.asarray(spacing_errors_m, dtype=float)
+        if errors.size > self.offset_m.shape[0]:
+            self.resize(self.active.size, errors.size)
+        self.end(np.array([slot]))
+        if not np.any(np.isfinite(errors) & (np.abs(errors) > self.params.start_tolerance_m)):
+            return False
+        j = np.arange(errors.size)
+        self.offset_m[j, slot] = np.where(np.isfinite(errors), errors, 0.0)
+        self.sensitivity[j, slot] = sensitivity
+        self.active[slot] = True
+        self.previous_command_mps2[slot] = accel_mps2
+        return True
+
+    def end(self, slots: np.ndarray) -> None:
+        self.offset_m[:, slots] = 0.0
+        self.offset_rate_mps[:, slots] = 0.0
+        self.sensitivity[:, slots] = 0.0
+        self.active[slots] = False
+
+    def apply(self, command_mps2: np.ndarray, spacing_error_m: np.ndarray,
+              urgent: np.ndarray | None = None) -> None:
+        """Shape this step's raw command and error in place, then advance the offsets.
+
+        ``urgent`` slots (a collision close ahead) may brake at once: for them the
+        limiter keeps only the acceleration bound, never the jerk or the braking bound."""
+        rows = np.flatnonzero(self.active)
+        if rows.size == 0:
+            return
+        p, dt = self.params, self.step_s
+        offset = self.offset_m[:, rows]
+        # a hidden gap o_j is o_j metres more desired spacing to target j
+        wanted = command_mps2[rows] + np.einsum("jm,jm->m", self.sensitivity[:, rows], offset)
+        spacing_error_m[rows] -= offset[0]
+        previous = self.previous_command_mps2[rows]
+        step = p.max_jerk_mps3 * dt
+        limited = np.clip(wanted, previous - step, previous + step)
+        limited = np.clip(limited, -self.max_decel_mps2[rows], p.max_accel_mps2)
+        if urgent is not None:
+            hurry = urgent[rows] & (wanted < limited)
+            limited[hurry] = wanted[hurry]
+        command_mps2[rows] = limited
+        self.previous_command_mps2[rows] = limited
+        # each hidden gap walks to zero: its rate towards the braking curve sqrt(2 a |o|)
+        rate = self.offset_rate_mps[:, rows]
+        target = -np.sign(offset) * np.minimum(p.gap_rate_mps,
+                                               np.sqrt(2.0 * p.gap_accel_mps2 * np.abs(offset)))
+        rate = rate + np.clip(target - rate, -p.gap_accel_mps2 * dt, p.gap_accel_mps2 * dt)
+        moved = offset + rate * dt
+        crossed = np.sign(moved) != np.sign(offset)
+        moved[crossed] = 0.0
+        rate[crossed] = 0.0
+        self.offset_m[:, rows] = moved
+        self.offset_rate_mps[:, rows] = rate
+        done = np.all(moved == 0.0, axis=0) & (np.abs(limited - wanted) < 1e-9)
+        self.active[rows[done]] = False
