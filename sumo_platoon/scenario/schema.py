@@ -54,6 +54,7 @@ class Key:
     unit: str = ""
     choices: tuple[str, ...] = ()
     minimum: float | None = None
+    strict: bool = False  # minimum excluded (> rather than >=)
     maximum: str | None = None  # the name of a limits.MAX_* constant
     doc: str = ""
 
@@ -69,6 +70,10 @@ class Key:
 
 
 def unit_of(name: str) -> str:
+    """The unit a name's suffix says (``_mps2``, ``_s``...); none for a gain ``k_s``, whose
+    suffix names the state it weighs, not a unit."""
+    if name.startswith("k_"):
+        return ""
     return next((unit for suffix, unit in _UNITS if name.endswith(suffix)), "")
 
 
@@ -131,19 +136,20 @@ SCHEMA: dict[str, Any] = {
     "background": {
         "vehicles_per_hour_per_lane": _of(BackgroundTraffic, "vehicles_per_hour_per_lane",
                                           "float", minimum=0),
-        "speed_mps": _of(BackgroundTraffic, "speed_mps", "float", minimum=0),
+        "speed_mps": _of(BackgroundTraffic, "speed_mps", "float", minimum=0, strict=True),
         "car_following_model": _of(BackgroundTraffic, "car_following_model", "str",
                                    choices=CAR_FOLLOWING_MODELS),
     },
-    "step_s": _scenario("step_s", "float", minimum=0, maximum="MAX_STEP_S"),
-    "duration_s": _scenario("duration_s", "float", minimum=0,
+    "step_s": _scenario("step_s", "float", minimum=0, strict=True, maximum="MAX_STEP_S"),
+    "duration_s": _scenario("duration_s", "float", minimum=0, strict=True,
                             doc="at most MAX_STEPS steps of step_s"),
     "start_position_m": _scenario("start_position_m", "float", minimum=0),
     "lag_method": _scenario("lag_method", "str", choices=("zoh", "euler")),
     "step_method": _scenario("step_method", "str", choices=("ballistic", "euler")),
     "interpolate_delays": _scenario("interpolate_delays", "bool"),
     "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]"),
-                  "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0)},
+                  "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,
+                                    strict=True)},
     "outputs": {
         "fcd": _of(OutputSpec, "fcd", "bool"),
         "fcd_format": _of(OutputSpec, "fcd_format", "str", choices=("parquet", "xml")),
@@ -210,7 +216,7 @@ def markdown_table() -> str:
             continue
         allowed = ", ".join(f"`{c}`" for c in key.choices)
         if key.minimum is not None:
-            allowed = allowed or f">= {key.minimum:g}"
+            allowed = allowed or f"{'>' if key.strict else '>='} {key.minimum:g}"
         default = _value_text(key.default) or key.doc
         if key.doc and _value_text(key.default):
             default += f" ({key.doc})"
