@@ -66,6 +66,10 @@ MAX_NESTING_DEPTH = 32
 MAX_INTEGER_DIGITS = 15
 # A --set value or one string of a scenario.
 MAX_TEXT_CHARS = 100_000
+# Items of one array or table of a TOML or JSON document (a grid's values, sumo_args...).
+MAX_ARRAY_ITEMS = 100_000
+# Detector positions of one scenario: each is an E1 and an instantInductionLoop in SUMO.
+MAX_DETECTORS = 1_000
 
 LIMITS = {name: value for name, value in dict(globals()).items()
           if name.startswith("MAX_") and isinstance(value, int | float)}
@@ -186,6 +190,9 @@ def check_tree(tree: Any, where: str | None, fail: Fail = _default_fail, *,
             if depth > MAX_NESTING_DEPTH:
                 raise refuse("", f"{path or 'the document'}: arrays or tables nested more "
                              f"than MAX_NESTING_DEPTH = {MAX_NESTING_DEPTH} deep")
+            if len(node) > MAX_ARRAY_ITEMS:
+                raise refuse(path, f"{len(node):,} items in one array or table; expected at "
+                             f"most {MAX_ARRAY_ITEMS:,} (limits.MAX_ARRAY_ITEMS)")
             if isinstance(node, dict):
                 stack.extend((v, f"{path}.{k}" if path else str(k), depth + 1)
                              for k, v in node.items())

@@ -92,6 +92,19 @@ def test_a_step_that_is_not_a_positive_finite_number(step):
         limits.check_steps(10.0, step)
 
 
+def test_detector_count_and_array_length_both_sides():
+    at = [float(k) for k in range(limits.MAX_DETECTORS)]
+    err = _refused({**RAW, "detectors": {"positions_m": [*at, 7999.5]}})
+    assert err.key == "detectors.positions_m" and "1,001 positions" in str(err)
+    assert "MAX_DETECTORS" in str(err)
+    accepted = scenario_from_dict({**RAW, "detectors": {"positions_m": at}}, base_dir=ROOT,
+                                  file="x.toml")
+    assert len(accepted.detectors.positions_m) == limits.MAX_DETECTORS
+    limits.check_tree(list(range(limits.MAX_ARRAY_ITEMS)), None)
+    with pytest.raises(limits.LimitError, match="MAX_ARRAY_ITEMS"):
+        limits.check_tree({"grid": list(range(limits.MAX_ARRAY_ITEMS + 1))}, None)
+
+
 def test_reference_integrator_size_both_sides():
     limits.check_reference_size(1000, limits.MAX_REFERENCE_VEHICLE_STEPS // 1000 - 1)
     with pytest.raises(limits.LimitError, match="MAX_REFERENCE_VEHICLE_STEPS"):

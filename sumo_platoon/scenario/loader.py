@@ -339,6 +339,8 @@ def _detectors(ck: Checker, table: Any, net: NetworkInfo) -> DetectorSpec:
     ck.keys("detectors", table, SCHEMA["detectors"])
     d = DetectorSpec()
     raw = ck.array("detectors.positions_m", table.get("positions_m", list(d.positions_m)))
+    limits.check_at_most("detectors.positions_m", len(raw), limits.MAX_DETECTORS,
+                         "MAX_DETECTORS", ck.fail, what="positions")
     positions = []
     for k, v in enumerate(raw):
         key = f"detectors.positions_m[{k}]"

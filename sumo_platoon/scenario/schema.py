@@ -147,7 +147,8 @@ SCHEMA: dict[str, Any] = {
     "lag_method": _scenario("lag_method", "str", choices=("zoh", "euler")),
     "step_method": _scenario("step_method", "str", choices=("ballistic", "euler")),
     "interpolate_delays": _scenario("interpolate_delays", "bool"),
-    "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]"),
+    "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]",
+                                     maximum="MAX_DETECTORS"),
                   "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,
                                     strict=True)},
     "outputs": {
