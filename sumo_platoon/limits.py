@@ -35,10 +35,12 @@ MAX_PLATOONS = 5_000
 # r of a CTG platoon: the topology holds a (vehicles x r) table of predecessors.
 MAX_PREDECESSORS = 100
 # The reference integrator (simulate, backend "reference") keeps every vehicle at every step
-# in memory: 10 float columns = 80 B per vehicle-step, so 2*10^7 vehicle-steps is ~1.6 GB.
-MAX_REFERENCE_VEHICLE_STEPS = 20_000_000
-# The stability report holds a complex ratio per vehicle and frequency (16 B each).
-MAX_STABILITY_CELLS = 20_000_000
+# in memory: measured 167 B per vehicle-step at its peak (100 vehicles x 12,001 steps: 200 MB,
+# 3.0 s), so 10^7 vehicle-steps is ~1.7 GB and ~25 s.
+MAX_REFERENCE_VEHICLE_STEPS = 10_000_000
+# The stability report: vehicles x frequency points. Measured at 2,001 points: n = 1,000 in
+# 17 s and 150 MB, n = 3,000 in 49 s and 400 MB; 4*10^6 cells is n ~ 2,000 (~35 s).
+MAX_STABILITY_CELLS = 4_000_000
 MAX_FREQUENCY_POINTS = 1_000_000
 # Points of one sweep (the Cartesian product is counted before it is built).
 MAX_SWEEP_POINTS = 100_000
@@ -64,6 +66,10 @@ MAX_NESTING_DEPTH = 32
 MAX_INTEGER_DIGITS = 15
 # A --set value or one string of a scenario.
 MAX_TEXT_CHARS = 100_000
+# Items of one array or table of a TOML or JSON document (a grid's values, sumo_args...).
+MAX_ARRAY_ITEMS = 100_000
+# Detector positions of one scenario: each is an E1 and an instantInductionLoop in SUMO.
+MAX_DETECTORS = 1_000
 
 LIMITS = {name: value for name, value in dict(globals()).items()
           if name.startswith("MAX_") and isinstance(value, int | float)}
@@ -86,7 +92,10 @@ def integer_digits(value: int) -> int:
     bits = abs(value).bit_length()
     if bits <= 64:
         return len(str(abs(value)))
-    return int(bits * math.log10(2)) + 1
+    digits = int(bits * math.log10(2)) + 1  # exact or one too many
+    if bits < 100_000 and abs(value) < 10 ** (digits - 1):
+        digits -= 1
+    return digits
 
 
 def show(value: Any) -> str:
@@ -104,9 +113,14 @@ def show(value: Any) -> str:
     return text if len(text) <= 200 else text[:200] + "..."
 
 
+def _digits_text(value: int) -> str:
+    text = show(value)
+    return text if "digits" in text else f"{text} ({integer_digits(value)} digits)"
+
+
 def check_integer(key: str | None, value: int, fail: Fail = _default_fail) -> int:
     if integer_digits(value) > MAX_INTEGER_DIGITS:
-        raise fail(key, f"got {show(value)}, more than MAX_INTEGER_DIGITS = "
+        raise fail(key, f"got {_digits_text(value)}, more than MAX_INTEGER_DIGITS = "
                    f"{MAX_INTEGER_DIGITS} digits (a size that large is a typo)")
     return value
 
@@ -117,9 +131,14 @@ def check_at_most(key: str | None, value: float, limit: float, name: str,
     if value > limit:
         said = f" {what}" if what else ""
         reason = f": {why}" if why else ""
-        shown = show(value) if isinstance(value, int) else f"{value:g}"
-        raise fail(key, f"got {shown}{said}; expected at most {limit:,g} "
+        raise fail(key, f"got {_number(value)}{said}; expected at most {_number(limit)} "
                    f"(limits.{name}){reason}")
+
+
+def _number(value: float) -> str:
+    if isinstance(value, int) and not isinstance(value, bool):
+        return show(value) if integer_digits(value) > 30 else f"{value:,}"
+    return f"{value:,.0f}" if float(value).is_integer() and abs(value) < 1e15 else f"{value:g}"
 
 
 def check_steps(duration_s: float, step_s: float, *, duration_key: str = "duration_s",
@@ -140,30 +159,52 @@ def check_steps(duration_s: float, step_s: float, *, duration_key: str = "durati
     return int(round(steps))
 
 
+def check_reference_size(vehicles: int, steps: int, fail: Fail = _default_fail,
+                         key: str | None = "duration_s") -> None:
+    """The reference integrator's frame, vehicles x (steps + 1) rows, before it is made."""
+    cells = vehicles * (steps + 1)
+    if cells > MAX_REFERENCE_VEHICLE_STEPS:
+        raise fail(key, f"{vehicles:,} vehicles x {steps + 1:,} steps = {cells:,} vehicle-steps "
+                   f"for the reference integrator, which holds them all in memory (~167 B "
+                   f"each); expected at most {MAX_REFERENCE_VEHICLE_STEPS:,} "
+                   f"(limits.MAX_REFERENCE_VEHICLE_STEPS): shorten the run or the platoons")
+
+
 def check_tree(tree: Any, where: str | None, fail: Fail = _default_fail, *,
                digits: bool = True) -> None:
-    """A parsed TOML or JSON document: nesting depth, integer digits and text lengths,
-    walked without recursion (the document may be deeper than Python's stack).
+    """A parsed TOML or JSON document: nesting depth (containers inside one another, the
+    document itself counted), integer digits and text lengths, walked without recursion
+    (the document may be deeper than Python's stack). ``where`` None: ``fail`` gets the
+    dotted path as its key; else ``where`` (a file) and the path in the message.
     ``digits=False`` leaves integers to the key that reads them: a sweep file's huge value
     fails its own point, not the whole sweep."""
-    stack: list[tuple[Any, str, int]] = [(tree, "", 0)]
+    def refuse(path: str, message: str) -> Exception:
+        if where is None:
+            return fail(path or None, message)
+        return fail(where, f"{path}: {message}" if path else message)
+
+    stack: list[tuple[Any, str, int]] = [(tree, "", 1)]
     while stack:
         node, path, depth = stack.pop()
-        said = f"{path}: " if path else ""
-        if depth > MAX_NESTING_DEPTH:
-            raise fail(where, f"{path or 'the document'}: arrays or tables nested more than "
-                       f"MAX_NESTING_DEPTH = {MAX_NESTING_DEPTH} deep")
-        if isinstance(node, dict):
-            stack.extend((v, f"{path}.{k}" if path else str(k), depth + 1) for k, v in node.items())
-        elif isinstance(node, list):
-            stack.extend((v, f"{path}[{i}]", depth + 1) for i, v in enumerate(node))
+        if isinstance(node, dict | list):
+            if depth > MAX_NESTING_DEPTH:
+                raise refuse("", f"{path or 'the document'}: arrays or tables nested more "
+                             f"than MAX_NESTING_DEPTH = {MAX_NESTING_DEPTH} deep")
+            if len(node) > MAX_ARRAY_ITEMS:
+                raise refuse(path, f"{len(node):,} items in one array or table; expected at "
+                             f"most {MAX_ARRAY_ITEMS:,} (limits.MAX_ARRAY_ITEMS)")
+            if isinstance(node, dict):
+                stack.extend((v, f"{path}.{k}" if path else str(k), depth + 1)
+                             for k, v in node.items())
+            else:
+                stack.extend((v, f"{path}[{i}]", depth + 1) for i, v in enumerate(node))
         elif digits and isinstance(node, int) and not isinstance(node, bool):
             if integer_digits(node) > MAX_INTEGER_DIGITS:
-                raise fail(where, f"{said}got {show(node)}, more than "
-                           f"MAX_INTEGER_DIGITS = {MAX_INTEGER_DIGITS} digits")
+                raise refuse(path, f"got {_digits_text(node)}, more than MAX_INTEGER_DIGITS = "
+                             f"{MAX_INTEGER_DIGITS} digits")
         elif isinstance(node, str) and len(node) > MAX_TEXT_CHARS:
-            raise fail(where, f"{said}a text of {len(node):,} characters, above "
-                       f"MAX_TEXT_CHARS = {MAX_TEXT_CHARS:,}")
+            raise refuse(path, f"a text of {len(node):,} characters, above MAX_TEXT_CHARS = "
+                         f"{MAX_TEXT_CHARS:,}")
 
 
 def read_bounded(path: Path, limit: int, name: str) -> bytes:
@@ -175,6 +216,13 @@ def read_bounded(path: Path, limit: int, name: str) -> bytes:
     if len(data) > limit:
         raise LimitError(f"{path}: larger than {name} = {limit:,} bytes ({limit / 2**20:g} MiB)")
     return data
+
+
+def unreadable(exc: ValueError) -> str:
+    """What a parser's ValueError means to the user (not Python's own advice)."""
+    if "integer string conversion" in str(exc):
+        return "an integer of more than 4,300 digits, which Python cannot read"
+    return f"not a usable value ({exc})"
 
 
 def parse_toml_text(text: str, where: str | None, fail: Fail = _default_fail, *,
@@ -189,7 +237,8 @@ def parse_toml_text(text: str, where: str | None, fail: Fail = _default_fail, *,
     except tomllib.TOMLDecodeError:
         raise
     except ValueError as exc:  # int("9" * 5000)
-        raise fail(where, f"not a usable TOML value ({exc})") from None
+        raise fail(where, f"{unreadable(exc)} (the limit is MAX_INTEGER_DIGITS = "
+                   f"{MAX_INTEGER_DIGITS})") from None
     check_tree(tree, where, fail, digits=digits)
     return tree
 
@@ -204,7 +253,8 @@ def parse_json_text(text: str, where: str | None, fail: Fail = _default_fail) ->
     except json.JSONDecodeError:
         raise
     except ValueError as exc:
-        raise fail(where, f"not a usable JSON value ({exc})") from None
+        raise fail(where, f"{unreadable(exc)} (the limit is MAX_INTEGER_DIGITS = "
+                   f"{MAX_INTEGER_DIGITS})") from None
     check_tree(tree, where, fail)
     return tree
 
@@ -235,7 +285,7 @@ def csv_rows(data: bytes, path: Path, fail: Fail = _default_fail) -> tuple[list[
         columns = list(reader.fieldnames or [])
         rows = list(reader)
     except csv.Error as exc:
-        line = reader.line_num
+        line = reader.line_num + 1  # the line being read when it failed
         if "field larger than field limit" in str(exc):
             raise fail(None, f"{path}, line {line}: a field longer than MAX_CSV_FIELD_CHARS = "
                        f"{MAX_CSV_FIELD_CHARS:,} characters") from None
