@@ -32,6 +32,7 @@ from typing import Any
 from lxml import etree
 
 from sumo_platoon.errors import ScenarioError
+from sumo_platoon.limits import MAX_PLATOON_SIZE
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
 from sumo_platoon.scenario.loader import Checker, _platoon
@@ -289,7 +290,14 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
     tables = []
     for _id, params in sources:
         _check_names(params)
-        n = int(parse_value(params["platoon.n"][0])) if "platoon.n" in params else DEFAULT_MAX_SIZE
+        n = DEFAULT_MAX_SIZE
+        if "platoon.n" in params:
+            text, src = params["platoon.n"]
+            n = parse_value(text)
+            if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_PLATOON_SIZE:
+                raise ScenarioError(f"got {text!r}, expected a whole number of vehicles from 1 "
+                                    f"to {MAX_PLATOON_SIZE} (the largest platoon a CAV heads)",
+                                    file=str(src.file), key=src.where("platoon.n"))
         tables.append(_platoon_table({k: v for k, v in params.items()
                                       if k not in ("platoon.id", "platoon.role", "platoon.n")}, n))
     raw: dict[str, Any] = {"platoon": tables}
