@@ -2,8 +2,9 @@
 
 tests/data/formation (written by hand, on the shared highway net): a human driver at a
 steady 20 m/s on lane 0; three CAVs (hybrid-5.2, d = 15 m, platoon.n = 4) behind it; c4
-departs 8 s later 190 m behind and catches up; c5 after it finds the platoon full; at
-t = 30 s a probe forces the human on lane 1 into the gap between c1 and c2.
+departs 8 s later 190 m behind and catches up, c5 after it; the two cannot merge into the
+platoon ahead (3 + 2 > 4); at t = 30 s a probe forces the human on lane 1 into the gap
+between c1 and c2, and the platoons behind the cut-in re-form.
 
 Independent answers: the CTG equilibrium front-to-front distance L_ahead + d + v (h + g)
 = 4.5 + 15 + 20 (1.4 + 0.1) = 49.5 m, the CS one L + d + v g = 5 + 15 + 20 (0.1) = 22 m,
@@ -59,18 +60,22 @@ def _events(events, vehicle):
 def test_join_split_by_size_and_cut_in_are_logged_as_they_happen(run):
     _, _, events = run
     assert _events(events, "c1") == [("form", 1)]
-    assert ("join", 4) in _events(events, "c4")
-    join_t = events[(events["vehicle"] == "c4") & (events["event"] == "join")]["time_s"].iloc[0]
-    assert 9 < join_t < 16  # 190 m behind at 20 m/s, cruising at 30 m/s into the 150 m range
+    # c4 catches up alone and heads; c5 joins it; the two cannot merge into the platoon
+    # ahead (3 + 2 > platoon.n = 4), so c4 stays a head, behind c3 at a CTG gap
+    assert _events(events, "c4")[0] == ("form", 1)
+    assert ("join", 2) in _events(events, "c5")
+    before = events[events["time_s"] < 30]
+    assert before.loc[before["vehicle"] == "c4", "member"].max() == 1
+    exo = events[(events["vehicle"] == "c4") & (events["event"] == "exogenous")]["time_s"]
+    assert 9 < exo.iloc[0] < 16  # 190 m behind at 20 m/s, cruising at 30 m/s into range
     cut = events[events["event"] == "cut-in"]
     assert list(cut["vehicle"]) == ["c2"] and 30.0 <= cut["time_s"].iloc[0] <= 31.0
     new = cut["platoon"].iloc[0]
     after = events[(events["time_s"] == cut["time_s"].iloc[0]) & (events["platoon"] == new)]
+    # the cut-in splits c1 off; c2 heads, and c4's platoon now fits behind it: 2 + 2 = 4
     assert sorted(zip(after["vehicle"], after["member"], strict=True)) == [
         ("c2", 1), ("c2", 1), ("c3", 2), ("c4", 3), ("c5", 4)]
-    # c5 met a full platoon (4 = platoon.n) and headed its own until the cut-in made room
-    assert ("join", 4) in _events(events, "c5")
-    assert events[(events["vehicle"] == "c5") & (events["time_s"] < 30)]["member"].min() == 1
+    assert (events["event"] == "dissolve").sum() == 1
 
 
 def test_every_platoon_settles_at_its_equilibrium_gap(run):
@@ -88,7 +93,7 @@ def test_every_platoon_settles_at_its_equilibrium_gap(run):
         assert 0 < gap.iloc[-1] - CS_GAP_M < 5.0
         assert gap.iloc[-1] - CS_GAP_M < 0.6 * (gap.loc[110.0] - CS_GAP_M)
         assert gap.loc[35.0:].min() > CS_GAP_M - 0.1
-    # c4 closes its 130 m catch-up at the hidden gap's rate (gap_rate_mps = 2 m/s), not faster
+    # c4 closes its catch-up at the hidden gap's rate (gap_rate_mps = 2 m/s), not faster
     catch_up = by_time["c3"] - by_time["c4"]
     closing_mps = (catch_up.loc[50.0] - catch_up.loc[90.0]) / 40.0
     assert 1.5 < closing_mps <= 2.0 + 0.05

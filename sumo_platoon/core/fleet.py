@@ -41,7 +41,9 @@ from sumo_platoon.core.vehicle import LagMethod, lag_factor
 from sumo_platoon.errors import NumericsError
 from sumo_platoon.params import PlatoonParams
 
-LINK_DRIFT_TOLERANCE_M = 1e-6  # a link that moved more than this is measured again
+# a link that moved more than this is measured again (two routes meeting at a merge, a
+# junction's internal lanes): 1 cm of spacing error is nothing a law notices
+LINK_DRIFT_TOLERANCE_M = 0.01
 EMERGENCY_TTC_S = 3.0  # a transition never delays braking when a collision is this close
 EMERGENCY_GAP_M = 2.0
 OVERSPEED_DECEL_MPS2 = 1.0
@@ -370,7 +372,7 @@ class Fleet:
             self._begin_transitions(self._new_roles)
             self._new_roles = self._new_roles[:0]
         if self.transitions.any_active:
-            self.transitions.apply(command, error, self._closing_fast())
+            self.transitions.apply(command, error, self._closing_fast)
         np.clip(command, -self.max_decel, self.max_accel, out=command)
         if self._capped.size:
             # the top speed as a bound on the command, so the lag relation still holds
@@ -414,24 +416,24 @@ class Fleet:
             delays = np.round(np.array(spec.delay_s) / self.step_s)
             if self.interpolate:
                 delays = np.array(spec.delay_s) / self.step_s
-            pos, _, _ = self.history.lookup(np.array(targets[1:]), delays)
+            pos = self.history.positions_at(np.array(targets[1:]), delays)
             # CTG: the same own-speed time gap the law uses; CS: none
             errors = (pos + np.array(anchors[1:]) - self.odometer_m[slot]
                       - np.array(spec.spacing_m) - np.array(spec.time_gap_s) * self.speed_mps[slot])
             layout = row_layout(spec, self.step_s, self.interpolate)
             self.transitions.begin(slot, errors, layout.gap_sensitivity, float(self._accel[slot]))
 
-    def _closing_fast(self) -> np.ndarray:
-        """Slots whose bumper gap to the vehicle ahead would close within
-        ``EMERGENCY_TTC_S`` at the present speeds (the limiter then lets them brake)."""
-        ahead = self.ahead
+    def _closing_fast(self, slots: np.ndarray) -> np.ndarray:
+        """Which of ``slots`` would close their bumper gap to the vehicle ahead within
+        ``EMERGENCY_TTC_S`` at the present speeds, or are within ``EMERGENCY_GAP_M``."""
+        ahead = self.ahead[slots]
         has = ahead >= 0
         safe = np.where(has, ahead, 0)
-        gap = self.odometer_m[safe] - self.odometer_m + self.link_m - self.length_m[safe]
-        closing = self.speed_mps - self.speed_mps[safe]
-        with np.errstate(invalid="ignore", divide="ignore"):
-            urgent = has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))
-        return urgent
+        gap = (self.odometer_m[safe] - self.odometer_m[slots] + self.link_m[slots]
+               - self.length_m[safe])
+        closing = self.speed_mps[slots] - self.speed_mps[safe]
+        with np.errstate(invalid="ignore"):
+            return has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))
 
     @property
     def controlled_slots(self) -> np.ndarray:

@@ -6,7 +6,9 @@ alone:
 
 - a CAV behind a communicating, compatible CAV (same system and, for CTG-based platoons,
   the same r) joins that CAV's platoon as the next member, up to the platoon head's maximum
-  size (``PlatoonParams.size``); past it a new platoon starts;
+  size (``PlatoonParams.size``); past it a new platoon starts. A head with followers joins
+  the platoon ahead only if both platoons fit in one (a merge), so platoons keep their
+  identity when the one ahead shrinks;
 - any other CAV heads a platoon (member 1): behind whatever is ahead (a human driver, a
   profile leader, an incompatible or full platoon's tail: the exogenous vehicle 0), or
   behind nothing within range (free road: SUMO's own model drives it).
@@ -151,9 +153,12 @@ class Formation:
         old = self.place.get(slot)
         ahead = self.ahead.get(slot, NO_VEHICLE)
         front = self.place.get(ahead) if ahead != NO_VEHICLE else None
+        # a head with followers brings its whole platoon along, or stays a head: platoons
+        # merge only when both fit, so a leave at the front never re-chunks the corridor
+        bringing = self.size_of(old.platoon) if old is not None and old.member == 1 else 1
         joins = (
             front is not None and self._compatible(slot, ahead)
-            and front.member < self._max_size(front.head)
+            and front.member + bringing <= self._max_size(front.head)
             and not self._ahead_of_in_platoon(slot, front)
         )
         if joins:

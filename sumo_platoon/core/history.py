@@ -102,9 +102,11 @@ class StateHistory:
              whole_steps: np.ndarray | int) -> np.ndarray:
         """Offsets of the samples of ``quantity`` of vehicles ``indices`` ``whole_steps``
         steps old (the newest sample is 0 steps old), for ``take``; arrays broadcast."""
-        indices, quantity, whole_steps = np.broadcast_arrays(
-            np.asarray(indices, dtype=np.intp), np.asarray(quantity, dtype=np.intp),
-            np.asarray(whole_steps, dtype=np.intp))
+        indices = np.asarray(indices, dtype=np.intp)
+        quantity = np.asarray(quantity, dtype=np.intp)
+        whole_steps = np.asarray(whole_steps, dtype=np.intp)
+        if not (indices.shape == quantity.shape == whole_steps.shape):
+            indices, quantity, whole_steps = np.broadcast_arrays(indices, quantity, whole_steps)
         if whole_steps.size and (whole_steps.min() < 0 or whole_steps.max() > self.capacity - 1):
             raise ParameterError(
                 f"a delayed look-up of {int(whole_steps.max())} steps exceeds the history "
@@ -138,6 +140,19 @@ class StateHistory:
                 newer = (1.0 - fraction) * newer + fraction * older
             values.append(newer)
         return tuple(values)
+
+    def positions_at(self, indices: np.ndarray, delay_steps: np.ndarray) -> np.ndarray:
+        """Positions of vehicles ``indices`` ``delay_steps`` steps ago (whole or, with
+        interpolation on, fractional): the one-off look-up of a transition's start."""
+        whole, fraction = split_delay(np.asarray(delay_steps, dtype=float))
+        if whole.size and whole.max() + (fraction > 0).any() > self.capacity - 1:
+            raise ParameterError("a delayed look-up reaches past the start of the history")
+        rows = self._rows
+        newer = rows[self._newest - whole + self.capacity, POSITION, indices]
+        if not np.any(fraction > 0):
+            return newer
+        older = rows[self._newest - whole - 1 + self.capacity, POSITION, indices]
+        return (1.0 - fraction) * newer + fraction * older
 
     def _sample(self, offsets: np.ndarray) -> np.ndarray:
         return self._flat[offsets + self._newest * self._row_size]

@@ -20,6 +20,7 @@ engine knows it (its vType's ``decel``), 4.5 m/s^2 (SUMO's default) otherwise.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -110,11 +111,11 @@ class Transitions:
         self.active[slots] = False
 
     def apply(self, command_mps2: np.ndarray, spacing_error_m: np.ndarray,
-              urgent: np.ndarray | None = None) -> None:
+              urgent: Callable[[np.ndarray], np.ndarray] | None = None) -> None:
         """Shape this step's raw command and error in place, then advance the offsets.
 
-        ``urgent`` slots (a collision close ahead) may brake at once: for them the
-        limiter keeps only the acceleration bound, never the jerk or the braking bound."""
+        ``urgent(rows)`` says which of the transitioning slots have a collision close ahead:
+        those may brake at once (the limiter keeps only the acceleration bound for them)."""
         rows = np.flatnonzero(self.active)
         if rows.size == 0:
             return
@@ -125,10 +126,10 @@ class Transitions:
         spacing_error_m[rows] -= offset[0]
         previous = self.previous_command_mps2[rows]
         step = p.max_jerk_mps3 * dt
-        limited = np.clip(wanted, previous - step, previous + step)
-        limited = np.clip(limited, -self.max_decel_mps2[rows], p.max_accel_mps2)
+        limited = np.minimum(np.maximum(wanted, previous - step), previous + step)
+        limited = np.minimum(np.maximum(limited, -self.max_decel_mps2[rows]), p.max_accel_mps2)
         if urgent is not None:
-            hurry = urgent[rows] & (wanted < limited)
+            hurry = urgent(rows) & (wanted < limited)
             limited[hurry] = wanted[hurry]
         command_mps2[rows] = limited
         self.previous_command_mps2[rows] = limited
@@ -136,12 +137,13 @@ class Transitions:
         rate = self.offset_rate_mps[:, rows]
         target = -np.sign(offset) * np.minimum(p.gap_rate_mps,
                                                np.sqrt(2.0 * p.gap_accel_mps2 * np.abs(offset)))
-        rate = rate + np.clip(target - rate, -p.gap_accel_mps2 * dt, p.gap_accel_mps2 * dt)
+        dv = p.gap_accel_mps2 * dt
+        rate += np.minimum(np.maximum(target - rate, -dv), dv)
         moved = offset + rate * dt
         crossed = np.sign(moved) != np.sign(offset)
         moved[crossed] = 0.0
         rate[crossed] = 0.0
         self.offset_m[:, rows] = moved
         self.offset_rate_mps[:, rows] = rate
-        done = np.all(moved == 0.0, axis=0) & (np.abs(limited - wanted) < 1e-9)
+        done = ~moved.any(axis=0) & (np.abs(limited - wanted) < 1e-9)
         self.active[rows[done]] = False
