@@ -147,6 +147,13 @@ SCHEMA: dict[str, Any] = {
     "lag_method": _scenario("lag_method", "str", choices=("zoh", "euler")),
     "step_method": _scenario("step_method", "str", choices=("ballistic", "euler")),
     "interpolate_delays": _scenario("interpolate_delays", "bool"),
+    # platoons formed on the road (a user's .sumocfg; the corridor inserts them in formation)
+    "formation_range_m": _scenario("formation_range_m", "float", minimum=0, strict=True,
+                                   doc="how far a CAV looks for the vehicle ahead"),
+    "free_road": _scenario("free_road", "str", choices=("cruise", "sumo"),
+                           doc="a head with nothing ahead in range: cruise, or SUMO's model"),
+    "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0,
+                                  doc="of controlled CAVs; unset: 513 (strategic only)"),
     "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]",
                                      maximum="MAX_DETECTORS"),
                   "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,

@@ -334,6 +334,12 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         cav_types=tuple((names[k], specs[k].params) for k in range(n_types)),
         cav_vehicles=tuple((names[k], specs[k].params) for k in range(n_types, len(names))),
         leader=LeaderSpec(kind="sumo"),
+        formation_range_m=ck.number("formation_range_m", raw.get("formation_range_m", 150.0),
+                                    minimum=0, strict=True),
+        free_road=ck.string("free_road", raw.get("free_road", "cruise"),
+                            choices=("cruise", "sumo")),
+        lane_change_mode=(None if raw.get("lane_change_mode") is None else
+                          ck.integer("lane_change_mode", raw["lane_change_mode"], minimum=0)),
     )
     if end is None:
         scenario = replace(scenario, description=f"the configuration has no end: the run "
