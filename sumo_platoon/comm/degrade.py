@@ -1,0 +1,128 @@
+"""The fall-back as pure array functions: who is degraded, which law, and how to get there.
+
+A receiver is *stale* when a message it needs is older than planned by more than the
+timeout, and *fresh* when every needed message is no older than a perfect link allows
+(one beacon period minus one step plus the largest latency). The mode has hysteresis:
+
+    degraded <- stale, or (degraded and not fresh for ``recovery`` consecutive steps)
+
+A degraded row runs the sensor-only CTG law (Eq. 6 on the predecessor's sensed position
+and speed; k_a acts on its own acceleration only) with a time gap that starts at the gap
+the vehicle has when it degrades and opens at ``gap_opening_rate`` to the degraded gap.
+The switch in either direction blends the two commands with a weight that moves by
+dt / blend_s per step, and while it blends (and until it has caught up) the command moves
+by at most ``transition_jerk_mps3 * dt`` per step: the commanded jerk is bounded by
+``transition_jerk_mps3`` throughout every transition (the realised jerk of the lagged
+vehicle, (1 - alpha)/dt |u - a|, is not bounded by this alone; docs/communication.md).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sumo_platoon.core.laws import ctg_command_mps2
+
+
+def receivers_where(link_mask: np.ndarray, receiver: np.ndarray, n_receivers: int) -> np.ndarray:
+    """True for every receiver that has at least one link in ``link_mask``."""
+    return np.bincount(receiver[link_mask], minlength=n_receivers)[:n_receivers] > 0
+
+
+def stale_and_fresh(extra_age: np.ndarray, active: np.ndarray, receiver: np.ndarray, n_receivers: int,
+                    timeout_steps: int, fresh_steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """(stale, fresh) per receiver from the links' extra ages (a receiver without links is fresh)."""
+    stale = receivers_where(active & (extra_age > timeout_steps), receiver, n_receivers)
+    not_fresh = receivers_where(active & (extra_age > fresh_steps), receiver, n_receivers)
+    return stale, ~not_fresh
+
+
+def update_mode(degraded: np.ndarray, fresh_run: np.ndarray, stale: np.ndarray, fresh: np.ndarray,
+                recovery_steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Next (degraded, fresh_run, entered, recovered); ``fresh_run`` counts fresh steps in a row."""
+    fresh_run = np.where(fresh, fresh_run + 1, 0)
+    recovered = degraded & ~stale & (fresh_run >= recovery_steps)
+    entered = stale & ~degraded
+    return (degraded | stale) & ~recovered, fresh_run, entered, recovered
+
+
+def opening_gap_s(gap_s: np.ndarray, entered: np.ndarray, start_gap_s: np.ndarray, degraded_gap_s,
+                  rate: float, step_s: float) -> np.ndarray:
+    """The degraded law's time gap: the present gap at entry, then opening to ``degraded_gap_s``."""
+    opened = np.minimum(gap_s + rate * step_s, degraded_gap_s)
+    return np.where(entered, np.clip(start_gap_s, 0.0, degraded_gap_s), opened)
+
+
+def present_gap_s(pred_pos_m, own_pos_m, own_speed_mps, spacing_m, fallback_s) -> np.ndarray:
+    """Time gap h with zero spacing error of the degraded law now; ``fallback_s`` below 1 m/s."""
+    slow = own_speed_mps < 1.0
+    h = (pred_pos_m - own_pos_m - spacing_m) / np.where(slow, 1.0, own_speed_mps)
+    return np.where(slow, fallback_s, h)
+
+
+def sensor_only_command_mps2(pred_pos_m, pred_speed_mps, own_pos_m, own_speed_mps, own_accel_mps2,
+                             spacing_m, time_gap_s, k_s, k_v, k_a) -> np.ndarray:
+    """Eq. 6 on the predecessor with no communicated acceleration (accel weight 0), shapes (m,)."""
+    m = np.shape(own_pos_m)[0]
+    col = np.reshape
+    cmd, _ = ctg_command_mps2(
+        col(pred_pos_m, (m, 1)), col(pred_speed_mps, (m, 1)), np.zeros((m, 1)),
+        own_pos_m, own_speed_mps, own_accel_mps2, col(spacing_m, (m, 1)), col(time_gap_s, (m, 1)),
+        np.zeros((m, 1)), np.ones((m, 1), dtype=bool), k_s, k_v, k_a)
+    return cmd
+
+
+def blend_weight(weight: np.ndarray, degraded: np.ndarray, step_s: float, blend_s: float) -> np.ndarray:
+    """Weight of the degraded law, moved towards 1 (degraded) or 0 by dt / blend_s."""
+    rate = step_s / blend_s
+    return np.where(degraded, np.minimum(weight + rate, 1.0), np.maximum(weight - rate, 0.0))
+
+
+def transition_command_mps2(prev_command: np.ndarray, nominal: np.ndarray, degraded_cmd: np.ndarray,
+                            weight: np.ndarray, weight_prev: np.ndarray, limiting: np.ndarray,
+                            max_step_mps2: float) -> tuple[np.ndarray, np.ndarray]:
+    """The command sent, and which rows are rate limited from now on.
+
+    Rows not in a transition get the nominal (weight 0) or degraded (weight 1) command
+    exactly; rows whose weight moved, or that have not yet caught up with their target
+    after a transition, move by at most ``max_step_mps2``.
+    """
+    target = np.where(weight == 0.0, nominal, np.where(weight == 1.0, degraded_cmd,
+                                                       (1.0 - weight) * nominal + weight * degraded_cmd))
+    change = target - prev_command
+    limiting = (weight != weight_prev) | (limiting & (np.abs(change) > max_step_mps2))
+    limited = prev_command + np.clip(change, -max_step_mps2, max_step_mps2)
+    return np.where(limiting, limited, target), limiting
+
+
+def braking_bound_mps2(gap_m, own_speed_mps, pred_speed_mps, pred_accel_mps2, min_gap_m: float,
+                       max_decel_mps2: float) -> np.ndarray:
+    """Largest command that still stops the closing before the gap falls to ``min_gap_m``.
+
+    Constant-deceleration kinematics on sensed quantities only (radar gap, speeds and the
+    predecessor's acceleration differentiated from its sensed speed): to shed the closing
+    speed dv = v - v_pred over the room gap - min_gap the follower needs
+    a_pred - dv^2 / (2 room). Not a law, a floor under the degraded law's command: the
+    sensor-only law reacts to a braking predecessor only through speed and spacing, so at a
+    CACC gap it brakes too late (docs/communication.md shows the collision it prevents).
+    Rows not closing in get +inf (no bound); the bound never asks more than
+    ``max_decel_mps2``.
+    """
+    closing = own_speed_mps - pred_speed_mps
+    room = np.maximum(gap_m - min_gap_m, 0.1)
+    need = pred_accel_mps2 - np.maximum(closing, 0.0) ** 2 / (2.0 * room)
+    return np.where(closing > 0, np.maximum(need, -max_decel_mps2), np.inf)
+
+
+def propagate_down(own_degraded: np.ndarray, platoon: np.ndarray) -> np.ndarray:
+    """Degraded if the row itself or any row ahead of it in its platoon is degraded.
+
+    Rows are in road order (front first) and each platoon's rows are contiguous. Why: a CS
+    follower (and a multi-predecessor CTG follower) places itself by the platoon's nominal
+    geometry, which a degraded vehicle ahead has left by opening its gap; followed
+    nominally, the leader's spacing term drives it into that vehicle (a collision in
+    Scenario 2 with 10 % burst loss before this rule).
+    """
+    count = np.cumsum(own_degraded)
+    starts = np.flatnonzero(np.r_[True, platoon[1:] != platoon[:-1]])
+    before = np.repeat(count[starts] - own_degraded[starts], np.diff(np.r_[starts, platoon.size]))
+    return count - before > 0
