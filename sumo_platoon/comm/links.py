@@ -108,14 +108,17 @@ class LinkTable:
         self.sender[slots] = -1
         self.receiver[slots] = -1
 
-    def advance(self, distance_m: np.ndarray | None = None) -> np.ndarray:
+    def advance(self, distance_m: np.ndarray | None = None, muted: np.ndarray | None = None) -> np.ndarray:
         """One step for every link; returns the extra age in steps per slot (valid where active).
 
-        ``distance_m`` (per slot) is needed when the range loss is on.
+        ``distance_m`` (per slot) is needed when the range loss is on; ``muted`` (bool per
+        slot) silences those senders this step (a scripted outage).
         """
         t = self.t
         u = self._rng.random((4, self.capacity))
         sends = self.active & ((t + self.phase) % self.steps.beacon_period == 0)
+        if muted is not None:
+            sends &= ~np.asarray(muted, dtype=bool)
         # the chain moves once per message: Bad stays Bad unless u < p_bg, Good turns Bad if u < p_gb
         moved = np.where(self.bad, u[0] >= self._p_bg, u[0] < self._p_gb)
         np.copyto(self.bad, moved, where=sends)

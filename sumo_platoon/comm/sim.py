@@ -103,11 +103,13 @@ def simulate_comm(
     step_method: StepMethod = "ballistic",
     chained: bool = True,
     extra_age_s: float = 0.0,
+    outages: Sequence[tuple[str, float, float]] = (),
 ) -> CommRun:
     """Run the platoons; ``comm`` None: perfect links and no fall-back.
 
     ``extra_age_s`` adds a constant age to every communicated look-up (the delay margin's
-    experiment; a whole number of steps, without ``comm``).
+    experiment; a whole number of steps, without ``comm``). ``outages``: (vehicle id,
+    start_s, end_s) during which that vehicle sends nothing (needs ``comm``).
     """
     if isinstance(platoons, PlatoonParams):
         platoons = [platoons]
@@ -133,6 +135,13 @@ def simulate_comm(
         links.add(look.senders, look.receivers)
         # beyond this the nominal law's weight is 0 wherever it is read (see the docs)
         clamp = steps.timeout + int(np.ceil(comm.blend_s / step_s)) + 1
+    elif outages:
+        raise ParameterError("outages need a link model (comm)")
+    ids = {vid: k for k, vid in enumerate(topo.vehicle_ids)}
+    for vid, _, _ in outages:
+        if vid not in ids:
+            raise ParameterError(f"outage of {vid!r}: no such vehicle; vehicles: {', '.join(topo.vehicle_ids)}")
+    outage_rows = [(ids[vid], float(t0), float(t1)) for vid, t0, t1 in outages]
     pad = look.max_planned + clamp + 2
     hp = np.empty((pad + n_steps + 1, n))
     hv, ha = np.empty_like(hp), np.zeros_like(hp)
@@ -187,7 +196,13 @@ def simulate_comm(
             return hist[row - delay, idx]
 
         if links is not None:
-            extra_links = np.minimum(links.advance(), clamp)
+            muted = None
+            if outages:
+                muted = np.zeros(links.capacity, dtype=bool)
+                for sender, t0, t1 in outage_rows:
+                    if t0 <= times[k] < t1:
+                        muted |= links.active & (links.sender == sender)
+            extra_links = np.minimum(links.advance(muted=muted), clamp)
             x_ctg = _extra(extra_links, look.ctg_link)
             x_pred = _extra(extra_links, look.cs_pred_link)
             x_lead = _extra(extra_links, look.cs_lead_link)
