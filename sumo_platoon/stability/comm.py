@@ -50,12 +50,27 @@ def sensor_only_ratio(w_rad_s, gains: CTGGains, actuation_lag_s: float, time_gap
 def sensor_only_margin(gains: CTGGains, actuation_lag_s: float, time_gap_s: float,
                        grid: FrequencyGrid = DEFAULT_GRID) -> float:
     """min over w of 1 - |a_i/a_{i-1}| (>= -TOLERANCE: string stable)."""
-    return worst_point(lambda w: 1.0 - sensor_only_ratio(w, gains, actuation_lag_s, time_gap_s),
-                       grid, TOLERANCE).margin
+    return _smallest(lambda w: 1.0 - sensor_only_ratio(w, gains, actuation_lag_s, time_gap_s), grid)
+
+
+def _smallest(margin_fn, grid: FrequencyGrid) -> float:
+    """The global minimum, or the refined interior one if lower: the global worst grid
+    point of a condition that nearly holds is often the DC end, and a narrow interior band
+    between grid points is only found by refining around the interior minimum."""
+    wp = worst_point(margin_fn, grid, TOLERANCE)
+    return min(wp.margin, wp.interior_margin if wp.interior_margin is not None else np.inf)
+
+
+# Just below h_min the failing band is w^2 < -A/B with A ~ 2 c k_s (h_min - h) and there
+# 1 - |G| ~ w^2 A / (2 k_s^2): 1e-5 s below h_min the band ends near 1e-3 rad/s, so the
+# search uses a grid that starts lower than the report's. What is left is the tolerance
+# (1e-12 on 1 - |G|): the bisection lands 1e-6..1e-5 s below the closed form (tested),
+# far inside the margin added to the gap that is used
+GAP_GRID = FrequencyGrid(w_min_rad_s=1e-6, w_max_rad_s=1e2, points=3201)
 
 
 def smallest_string_stable_gap_s(gains: CTGGains, actuation_lag_s: float,
-                                 grid: FrequencyGrid = DEFAULT_GRID, resolution_s: float = 1e-6) -> float:
+                                 grid: FrequencyGrid = GAP_GRID, resolution_s: float = 1e-7) -> float:
     """Smallest time gap h at which the sensor-only CTG law is string stable, by bisection.
 
     Raises ``ParameterError`` if no h up to 100 s makes it string stable, or if the law is
@@ -238,7 +253,7 @@ def conditions(p: PlatoonParams) -> dict[str, Callable[[float], Callable]]:
 
 
 def _holds(margin_fn, grid: FrequencyGrid) -> bool:
-    return worst_point(margin_fn, grid, TOLERANCE).margin >= -TOLERANCE
+    return _smallest(margin_fn, grid) >= -TOLERANCE
 
 
 @dataclass(frozen=True)
@@ -335,7 +350,7 @@ def comm_stability_report(p: PlatoonParams, degraded_gap_s: float | None = None,
                           max_age_s: float = 2.0) -> CommStabilityReport:
     """Degraded gap (smallest string-stable + ``gap_margin_s`` unless given) and delay margins."""
     phi = p.vehicle.actuation_lag_s
-    h_min = smallest_string_stable_gap_s(p.ctg, phi, grid)
+    h_min = smallest_string_stable_gap_s(p.ctg, phi)
     h = h_min + gap_margin_s if degraded_gap_s is None else float(degraded_gap_s)
     w = grid.frequencies_rad_s()
     all_degraded = frozenset(range(1, p.size + 1))
