@@ -79,15 +79,20 @@ def blend_weight(weight: np.ndarray, degraded: np.ndarray, step_s: float, blend_
 
 def transition_command_mps2(prev_command: np.ndarray, nominal: np.ndarray, degraded_cmd: np.ndarray,
                             weight: np.ndarray, weight_prev: np.ndarray, limiting: np.ndarray,
-                            max_step_mps2: float) -> tuple[np.ndarray, np.ndarray]:
+                            max_step_mps2: float, floor_mps2: np.ndarray | None = None
+                            ) -> tuple[np.ndarray, np.ndarray]:
     """The command sent, and which rows are rate limited from now on.
 
     Rows not in a transition get the nominal (weight 0) or degraded (weight 1) command
     exactly; rows whose weight moved, or that have not yet caught up with their target
-    after a transition, move by at most ``max_step_mps2``.
+    after a transition, move by at most ``max_step_mps2``. ``floor_mps2`` (the braking
+    bound) caps the target wherever the degraded law has weight, before the rate limit, so
+    the jerk bound holds through the whole transition.
     """
     target = np.where(weight == 0.0, nominal, np.where(weight == 1.0, degraded_cmd,
                                                        (1.0 - weight) * nominal + weight * degraded_cmd))
+    if floor_mps2 is not None:
+        target = np.where(weight > 0.0, np.minimum(target, floor_mps2), target)
     change = target - prev_command
     limiting = (weight != weight_prev) | (limiting & (np.abs(change) > max_step_mps2))
     limited = prev_command + np.clip(change, -max_step_mps2, max_step_mps2)

@@ -42,6 +42,9 @@ class CommRun:
     degraded: np.ndarray  # bool
     time_gap_s: np.ndarray  # the degraded law's time gap (NaN where nominal)
     extra_age_steps: np.ndarray  # largest extra age over the vehicle's links (0 without links)
+    weight: np.ndarray  # of the degraded law in the command (0 nominal, 1 degraded)
+    limited: np.ndarray  # bool: the command was rate limited (a transition)
+    floored: np.ndarray  # bool: the braking floor set the command
     events: tuple[dict, ...]  # {"time_s", "vehicle", "event": "degraded"|"recovered", ...}
 
     def gap_m(self) -> np.ndarray:
@@ -177,6 +180,9 @@ def simulate_comm(
     out = {k: np.full((n_steps + 1, n), np.nan) for k in ("command", "time_gap")}
     degraded_log = np.zeros((n_steps + 1, n), dtype=bool)
     age_log = np.zeros((n_steps + 1, n), dtype=np.int64)
+    weight_log = np.zeros((n_steps + 1, n))
+    limited_log = np.zeros((n_steps + 1, n), dtype=bool)
+    floored_log = np.zeros((n_steps + 1, n), dtype=bool)
     degraded = np.zeros(ctrl.size, dtype=bool)  # in effect (own or a vehicle ahead)
     own_deg = np.zeros(ctrl.size, dtype=bool)  # from this vehicle's own links
     fresh_run = np.zeros(ctrl.size, dtype=np.int64)
@@ -251,20 +257,23 @@ def simulate_comm(
                                                    np.nan_to_num(gap_now, nan=0.0), gains[:, 0], gains[:, 1],
                                                    gains[:, 2])
             new_weight = degrade.blend_weight(weight, degraded, step_s, comm.blend_s)
-            command, limiting = degrade.transition_command_mps2(
-                prev_cmd, command, acc, new_weight, weight, limiting, comm.transition_jerk_mps3 * step_s)
             # the safety floor of the degraded law, on sensed quantities only (now, no delay)
-            pred_now = hp[row, pred_of]
-            gap_m = pred_now - own_p - topo.length_m[pred_of]
+            gap_m = hp[row, pred_of] - own_p - topo.length_m[pred_of]
             pred_a_est = (hv[row, pred_of] - hv[row - 1, pred_of]) / step_s
             bound = degrade.braking_bound_mps2(gap_m, own_v, hv[row, pred_of], pred_a_est,
                                                comm.safety_gap_m, comm.max_decel_mps2)
-            command = np.where(new_weight > 0, np.minimum(command, bound), command)
+            nominal = command
+            command, limiting = degrade.transition_command_mps2(
+                prev_cmd, nominal, acc, new_weight, weight, limiting, comm.transition_jerk_mps3 * step_s,
+                bound)
+            floored = (new_weight > 0) & (bound < (1.0 - new_weight) * nominal + new_weight * acc)
+            weight_log[k, ctrl], limited_log[k, ctrl], floored_log[k, ctrl] = new_weight, limiting, floored
             weight = new_weight
             for kind, mask in (("degraded", entered), ("recovered", recovered)):
                 for r in np.flatnonzero(mask):  # rare events, logged one by one
                     events.append({"time_s": float(times[k]), "vehicle": topo.vehicle_ids[ctrl[r]],
-                                   "event": kind, "own": bool(own_deg[r]), "time_gap_s": float(gap_now[r]) if kind == "degraded" else None,
+                                   "event": kind, "own_links": bool(own_deg[r]),
+                                   "time_gap_s": float(gap_now[r]) if kind == "degraded" else None,
                                    "target_time_gap_s": float(h_deg[r])})
             degraded_log[k, ctrl] = degraded
             out["time_gap"][k, ctrl] = gap_now
@@ -283,4 +292,5 @@ def simulate_comm(
 
     sl = slice(pad, pad + n_steps + 1)
     return CommRun(topo, times, hp[sl].copy(), hv[sl].copy(), ha[sl].copy(), out["command"],
-                   degraded_log, out["time_gap"], age_log, tuple(events))
+                   degraded_log, out["time_gap"], age_log, weight_log, limited_log, floored_log,
+                   tuple(events))
