@@ -75,7 +75,8 @@ def test_without_the_fallback_the_silent_leader_is_followed_blind():
 def test_propagate_down_by_hand():
     own = np.array([False, True, False, False, False, False, False, True])
     platoon = np.array([0, 0, 0, 0, 1, 1, 1, 1])
-    assert degrade.propagate_down(own, platoon).tolist() == [False, True, True, True, False, False, False, True]
+    assert degrade.first_rows(platoon).tolist() == [0, 0, 0, 0, 4, 4, 4, 4]
+    assert degrade.propagate_down(own, degrade.first_rows(platoon)).tolist() == [False, True, True, True, False, False, False, True]
 
 
 def test_mode_hysteresis_by_hand():

@@ -44,6 +44,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="with --plot: add a panel for this preset (same --n and --set), e.g. "
                         "--preset stable-5.1 --compare unstable-5.1 draws both panels of Figure 2")
     p.add_argument("--strict", action="store_true", help="exit 1 if any applicable check fails")
+    p.add_argument("--comm", action="store_true",
+                   help="also the degraded (sensor-only CTG) mode and the delay margins of the "
+                        "communicated look-ups (docs/communication.md); with --json both reports "
+                        "under 'stability' and 'communication'")
     p.set_defaults(func=run)
 
 
@@ -89,6 +93,17 @@ def run(args: argparse.Namespace) -> int:
             panels.append((name + (" (modified)" if args.overrides else ""), other))
         plot_figure2(panels, args.plot, grid)
     out = report.to_json() if args.json else report.to_table()
+    if args.comm:
+        import json
+
+        from sumo_platoon.stability.comm import comm_stability_report
+
+        extra = comm_stability_report(params, grid=grid)
+        if args.json:
+            out = json.dumps({"stability": report.to_dict(), "communication": extra.to_dict()},
+                             indent=2, allow_nan=False)
+        else:
+            out = out + "\n\n" + extra.to_table()
     sys.stdout.write(out + "\n")
     if args.plot and not args.json:
         sys.stdout.write(f"Figure 2 written to {args.plot}\n")

@@ -118,16 +118,19 @@ def braking_bound_mps2(gap_m, own_speed_mps, pred_speed_mps, pred_accel_mps2, mi
     return np.where(closing > 0, np.maximum(need, -max_decel_mps2), np.inf)
 
 
-def propagate_down(own_degraded: np.ndarray, platoon: np.ndarray) -> np.ndarray:
+def first_rows(platoon: np.ndarray) -> np.ndarray:
+    """Per row, the index of the first row of its platoon (rows in road order, platoons contiguous)."""
+    starts = np.flatnonzero(np.r_[True, platoon[1:] != platoon[:-1]])
+    return np.repeat(starts, np.diff(np.r_[starts, platoon.size]))
+
+
+def propagate_down(own_degraded: np.ndarray, first_row: np.ndarray) -> np.ndarray:
     """Degraded if the row itself or any row ahead of it in its platoon is degraded.
 
-    Rows are in road order (front first) and each platoon's rows are contiguous. Why: a CS
-    follower (and a multi-predecessor CTG follower) places itself by the platoon's nominal
-    geometry, which a degraded vehicle ahead has left by opening its gap; followed
-    nominally, the leader's spacing term drives it into that vehicle (a collision in
-    Scenario 2 with 10 % burst loss before this rule).
+    ``first_row`` from ``first_rows``. Why: a CS follower (and a multi-predecessor CTG
+    follower) places itself by the platoon's nominal geometry, which a degraded vehicle
+    ahead has left by opening its gap; followed nominally, the leader's spacing term drives
+    it into that vehicle (a collision in Scenario 2 with 10 % burst loss before this rule).
     """
     count = np.cumsum(own_degraded)
-    starts = np.flatnonzero(np.r_[True, platoon[1:] != platoon[:-1]])
-    before = np.repeat(count[starts] - own_degraded[starts], np.diff(np.r_[starts, platoon.size]))
-    return count - before > 0
+    return count - (count[first_row] - own_degraded[first_row]) > 0

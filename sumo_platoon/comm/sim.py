@@ -192,6 +192,7 @@ def simulate_comm(
     prev_cmd = np.zeros(ctrl.size)
     events: list[dict] = []
     exo = topo.exogenous
+    first_row = degrade.first_rows(topo.platoon[ctrl])
 
     for k in range(n_steps + 1):
         row = pad + k
@@ -244,7 +245,7 @@ def simulate_comm(
                 extra_links, links.active, row_of[links.receiver.clip(0)], ctrl.size, steps.timeout,
                 steps.beacon_period - 1 + steps.latency_max)
             own_deg, fresh_run, _, _ = degrade.update_mode(own_deg, fresh_run, stale, fresh, steps.recovery)
-            now_deg = degrade.propagate_down(own_deg, topo.platoon[ctrl])
+            now_deg = degrade.propagate_down(own_deg, first_row)
             entered, recovered = now_deg & ~degraded, degraded & ~now_deg
             degraded = now_deg
             pred_pos, pred_speed = at(g_steps, pred_of, hp), at(g_steps, pred_of, hv)

@@ -246,6 +246,7 @@ def conditions(p: PlatoonParams) -> dict[str, Callable[[float], Callable]]:
     if p.system == "hybrid" and p.size >= 2:
         out["prop3_spacing_error"] = lambda x: eq14_margin(p, x)
         out["prop4_ex_head_to_tail"] = lambda x: eq18_margin(p, x)
+        out["prop5_hybrid"] = lambda x: (lambda w: np.minimum(eq14_margin(p, x)(w), eq18_margin(p, x)(w)))
     if p.system == "cs" and p.size >= 2:
         out["prop3_spacing_error"] = lambda x: eq14_margin(p, x)
     out["definition5_exact"] = lambda x: definition5_margin(p, x)
@@ -330,7 +331,8 @@ class CommStabilityReport:
             f"degraded mode (sensor-only CTG, k_s {self.params.ctg.k_s}, k_v {self.params.ctg.k_v}, "
             f"k_a {self.params.ctg.k_a} on own a, phi {self.params.vehicle.actuation_lag_s} s):",
             f"  smallest string-stable time gap {self.smallest_degraded_gap_s:.4f} s; "
-            f"used {self.degraded_gap_s:.4f} s (margin {self.degraded_margin:.3g}); "
+            f"used {self.degraded_gap_s:.4f} s (min 1 - |a_i/a_(i-1)| = {self.degraded_margin:.3g}, "
+            f"its DC limit being 0); "
             f"all degraded: max |a_n/a_0| = {self.degraded_tail_ratio:.4f}",
             "delay margin (constant extra age of every communicated look-up):",
         ]
