@@ -36,23 +36,32 @@ def test_silent_leader_degrades_opens_the_gap_and_recovers():
     h_deg = scomm.smallest_string_stable_gap_s(p.ctg, 0.5) + c.degraded_gap_margin_s
     followers = [f"p0.v{i}" for i in range(2, 6)]
     degraded = [e for e in run.events if e["event"] == "degraded"]
+    closing = [e for e in run.events if e["event"] == "closing"]
     recovered = [e for e in run.events if e["event"] == "recovered"]
     # every follower of vehicle 1 degrades once the timeout (0.5 s) has passed, and only they
     assert sorted(e["vehicle"] for e in degraded) == followers
     assert all(e["time_s"] == pytest.approx(20.5) for e in degraded)
-    # and recovers after recovery_s (3 s) of fresh messages, once the outage ends
-    assert sorted(e["vehicle"] for e in recovered) == followers
-    assert all(e["time_s"] == pytest.approx(60.0 + 3.0 - 0.1) for e in recovered)
+    # starts closing after recovery_s (3 s) of fresh messages once the outage ends, and is
+    # back on the nominal law when the time gap has closed from h_deg to 0 at 0.1 s/s
+    assert sorted(e["vehicle"] for e in closing) == followers == sorted(e["vehicle"] for e in recovered)
+    assert all(e["time_s"] == pytest.approx(60.0 + 3.0 - 0.1) for e in closing)
+    t_back = 62.9 + np.ceil(h_deg / (c.gap_closing_rate * 0.1)) * 0.1
+    assert all(e["time_s"] == pytest.approx(t_back, abs=0.11) for e in recovered)
     k = int(round(59.0 / 0.1))
     assert np.allclose(run.time_gap_s[k, 2:], h_deg)
     gap = run.gap_m()
     # the gap opened during the braking of Scenario 2 (30-38 s) without collision
     assert np.nanmin(gap[:, 1:]) > 7.9
     # at 10 m/s the degraded law's equilibrium bumper gap is d + v (h + g) = 29.6 m; k_s = 0.1
-    # makes it slow, so 21 s after the braking it is on its way from above
-    assert np.all((gap[k, 2:] > 28.0) & (gap[k, 2:] < 34.0))
-    # back to the CS gap d + v g = 8 m at 30 m/s by the end
-    assert np.allclose(gap[-1, 2:], 8.0, atol=0.2)
+    # makes it slow (time constant (k_v + h k_s)/k_s = 9.4 s), so 21 s after the braking every
+    # follower is within 4 m of it
+    eq = 5.0 + 10.0 * (h_deg + 0.1)
+    assert np.all(np.abs(gap[k, 2:] - eq) < 4.0)
+    # on the way back to the CS gap d + v g = 8 m at 30 m/s by the end (within 2.5 m, closing)
+    k100 = int(round(100.0 / 0.1))
+    assert np.all((gap[-1, 2:] > 8.0) & (gap[-1, 2:] < 10.5) & (gap[-1, 2:] < gap[k100, 2:]))
+    # and smoothly: no follower accelerates harder than 3.5 m/s^2 (vehicle 0 brakes at 2.5)
+    assert np.max(np.abs(run.accel_mps2[:, 2:])) < 3.5
     # the commanded jerk of every rate-limited step is within the bound
     du = np.abs(np.diff(run.command_mps2, axis=0)) / 0.1
     limited = run.limited[1:]

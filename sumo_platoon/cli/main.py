@@ -25,6 +25,7 @@ SUBCOMMAND_MODULES = (
     "sumo_platoon.cli.plot_cmd",
     "sumo_platoon.cli.sweep_cmd",
     "sumo_platoon.cli.reproduce_cmd",
+    "sumo_platoon.cli.comm_sweep_cmd",
 )
 
 EXIT_USAGE = 2

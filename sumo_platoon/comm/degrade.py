@@ -45,13 +45,6 @@ def update_mode(degraded: np.ndarray, fresh_run: np.ndarray, stale: np.ndarray, 
     return (degraded | stale) & ~recovered, fresh_run, entered, recovered
 
 
-def opening_gap_s(gap_s: np.ndarray, entered: np.ndarray, start_gap_s: np.ndarray, degraded_gap_s,
-                  rate: float, step_s: float) -> np.ndarray:
-    """The degraded law's time gap: the present gap at entry, then opening to ``degraded_gap_s``."""
-    opened = np.minimum(gap_s + rate * step_s, degraded_gap_s)
-    return np.where(entered, np.clip(start_gap_s, 0.0, degraded_gap_s), opened)
-
-
 def present_gap_s(pred_pos_m, own_pos_m, own_speed_mps, spacing_m, fallback_s) -> np.ndarray:
     """Time gap h with zero spacing error of the degraded law now; ``fallback_s`` below 1 m/s."""
     slow = own_speed_mps < 1.0
@@ -99,23 +92,49 @@ def transition_command_mps2(prev_command: np.ndarray, nominal: np.ndarray, degra
     return np.where(limiting, limited, target), limiting
 
 
-def braking_bound_mps2(gap_m, own_speed_mps, pred_speed_mps, pred_accel_mps2, min_gap_m: float,
-                       max_decel_mps2: float) -> np.ndarray:
-    """Largest command that still stops the closing before the gap falls to ``min_gap_m``.
+def braking_bound_mps2(gap_m, own_speed_mps, pred_speed_mps, min_gap_m: float, decel_mps2: float,
+                       response_s, max_decel_mps2: float) -> np.ndarray:
+    """Largest command that keeps the follower at or below Krauss's safe speed.
 
-    Constant-deceleration kinematics on sensed quantities only (radar gap, speeds and the
-    predecessor's acceleration differentiated from its sensed speed): to shed the closing
-    speed dv = v - v_pred over the room gap - min_gap the follower needs
-    a_pred - dv^2 / (2 room). Not a law, a floor under the degraded law's command: the
-    sensor-only law reacts to a braking predecessor only through speed and spacing, so at a
-    CACC gap it brakes too late (docs/communication.md shows the collision it prevents).
-    Rows not closing in get +inf (no bound); the bound never asks more than
-    ``max_decel_mps2``.
+    The safe speed of SUMO's default car-following model, on sensed quantities only (radar
+    gap and speeds): with both vehicles able to brake at b and the follower responding
+    after tau, v_safe = -b tau + sqrt((b tau)^2 + v_p^2 + 2 b (gap - min_gap)); the bound
+    (v_safe - v) / tau asks the lagged vehicle (tau = its actuation lag) to reach v_safe
+    within about one time constant, never more than ``max_decel_mps2``. It is +large when the
+    gap is ample, so it only acts near danger. Not a law, a floor under the degraded
+    law's command: the sensor-only law reacts to a braking predecessor only through speed
+    and spacing, so at a CACC gap it brakes too late (docs/communication.md).
     """
-    closing = own_speed_mps - pred_speed_mps
-    room = np.maximum(gap_m - min_gap_m, 0.1)
-    need = pred_accel_mps2 - np.maximum(closing, 0.0) ** 2 / (2.0 * room)
-    return np.where(closing > 0, np.maximum(need, -max_decel_mps2), np.inf)
+    bt = decel_mps2 * np.asarray(response_s)
+    room = np.asarray(gap_m) - min_gap_m
+    v_safe = -bt + np.sqrt(np.maximum(bt**2 + np.asarray(pred_speed_mps) ** 2 + 2.0 * decel_mps2 * room, 0.0))
+    return np.maximum((v_safe - own_speed_mps) / response_s, -max_decel_mps2)
+
+
+def step_fallback(acc_mode: np.ndarray, gap_s: np.ndarray, own_degraded: np.ndarray, first_row: np.ndarray,
+                  present_gap: np.ndarray, degraded_gap_s: np.ndarray, nominal_gap_s: np.ndarray,
+                  open_step_s: float, close_step_s: float):
+    """One step of the fall-back's mode and time gap; returns (acc_mode, gap_s, entered, left, closing).
+
+    Rows at or behind a row whose own links are stale *open*: they enter the sensor-only
+    law at the gap they have (``present_gap``, clipped to [nominal, degraded]) and widen it
+    by ``open_step_s`` per step up to ``degraded_gap_s``. Rows in the sensor-only law with
+    nothing stale at or ahead of them *close*: the gap narrows by ``close_step_s`` per
+    step to ``nominal_gap_s`` (the sensor-only law's time gap with the nominal law's
+    equilibrium: 0 for a CS vehicle, h for a CTG vehicle). A row leaves the sensor-only law
+    when it and every row ahead of it in its platoon have closed; only then does the
+    nominal law, whose spacing is the nominal one, take over (no jump of the spacing policy).
+    """
+    opening = propagate_down(own_degraded, first_row)
+    entered = opening & ~acc_mode
+    start = np.clip(present_gap, nominal_gap_s, degraded_gap_s)
+    gap = np.where(entered, start, np.minimum(gap_s + open_step_s, degraded_gap_s))
+    closing = acc_mode & ~opening
+    gap = np.where(closing, np.maximum(gap_s - close_step_s, nominal_gap_s), gap)
+    reason = opening | (closing & (gap > nominal_gap_s))
+    new_mode = propagate_down(reason, first_row)
+    gap = np.where(new_mode, np.where(opening | closing, gap, gap_s), np.nan)
+    return new_mode, gap, entered, acc_mode & ~new_mode, closing
 
 
 def first_rows(platoon: np.ndarray) -> np.ndarray:

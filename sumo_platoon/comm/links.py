@@ -19,7 +19,8 @@ Per step, for every link at once (no Python loop over links):
 4. the arrivals due at t update the newest send step.
 
 Random numbers come from one ``numpy.random.Generator`` (PCG64) seeded by
-``CommParams.seed``, drawn as one (4, capacity) block per step, so a run is reproducible
+``CommParams.seed``, drawn as one (k, capacity) float32 block per step (k <= 4: only the rows the model
+uses; none for a perfect link), so a run is reproducible
 from the seed and the sequence of adds and removes. Slots are reused: adding links fills
 free slots first and doubles the arrays when none is left.
 """
@@ -49,6 +50,13 @@ class LinkTable:
             self._range = (params.range_loss_start_m, params.range_loss_end_m - params.range_loss_start_m)
         self._rng = np.random.Generator(np.random.PCG64(params.seed))
         self._window = self.steps.latency_max + 1
+        # which uniform rows a step draws: chain and loss (2, or 1 for Bernoulli), range, latency
+        draws = 2 if self._p_gb > 0.0 else (1 if self._loss_good > 0.0 else 0)
+        self._range_row = draws
+        draws += self._range is not None
+        self._latency_row = draws
+        draws += self.steps.latency_max > self.steps.latency_min
+        self._draws = draws
         self.t = 0
         self._allocate(capacity)
 
@@ -64,11 +72,13 @@ class LinkTable:
             if n_old:
                 arr[:n_old] = getattr(self, name)
             setattr(self, name, arr)
-        pending = np.full((capacity, self._window), NEVER, dtype=np.int64)
+        pending = np.full((self._window, capacity), NEVER, dtype=np.int64)
         if n_old:
-            pending[:n_old] = self.pending
+            pending[:, :n_old] = self.pending
         self.pending = pending
         self.extra_age = np.zeros(capacity, dtype=np.int64)
+        self._cols = np.zeros(capacity, dtype=np.int64)
+        self._u = np.zeros((max(self._draws, 1), capacity), dtype=np.float32)
         self._rows = np.arange(capacity)
 
     @property
@@ -96,7 +106,7 @@ class LinkTable:
         self.receiver[slots] = receivers
         self.bad[slots] = False
         self.newest_sent[slots] = self.t if fresh else NEVER
-        self.pending[slots] = NEVER
+        self.pending[:, slots] = NEVER
         self.phase[slots] = 0 if phase is None else np.asarray(phase, dtype=np.int64) % self.steps.beacon_period
         return slots
 
@@ -112,32 +122,51 @@ class LinkTable:
         """One step for every link; returns the extra age in steps per slot (valid where active).
 
         ``distance_m`` (per slot) is needed when the range loss is on; ``muted`` (bool per
-        slot) silences those senders this step (a scripted outage).
+        slot) silences those senders this step (a scripted outage). The returned array is
+        reused by the next call.
         """
         t = self.t
-        u = self._rng.random((4, self.capacity))
-        sends = self.active & ((t + self.phase) % self.steps.beacon_period == 0)
+        u = self._u
+        if self._draws:  # only the rows this model uses, in float32 (2^-24 resolution is plenty)
+            self._rng.random(out=u[: self._draws], dtype=np.float32)
+        if self.steps.beacon_period == 1:
+            sends = self.active.copy()
+        else:
+            sends = self.active & ((t + self.phase) % self.steps.beacon_period == 0)
         if muted is not None:
             sends &= ~np.asarray(muted, dtype=bool)
         # the chain moves once per message: Bad stays Bad unless u < p_bg, Good turns Bad if u < p_gb
-        moved = np.where(self.bad, u[0] >= self._p_bg, u[0] < self._p_gb)
-        np.copyto(self.bad, moved, where=sends)
-        loss = np.where(self.bad, self._loss_bad, self._loss_good)
-        delivered = sends & (u[1] >= loss)
+        if self._p_gb > 0.0:
+            moved = np.where(self.bad, u[0] >= self._p_bg, u[0] < self._p_gb)
+            np.copyto(self.bad, moved, where=sends)
+            sends &= u[1] >= np.where(self.bad, self._loss_bad, self._loss_good)
+        elif self._loss_good > 0.0:  # Bernoulli: the chain never leaves Good
+            sends &= u[0] >= self._loss_good
         if self._range is not None:
             if distance_m is None:
                 raise ParameterError("LinkTable.advance: range loss is on, distances are needed")
             start, width = self._range
-            delivered &= u[2] >= np.clip((np.asarray(distance_m) - start) / width, 0.0, 1.0)
-        lat = self.steps.latency_min + np.floor(
-            u[3] * (self.steps.latency_max - self.steps.latency_min + 1)).astype(np.int64)
-        rows = self._rows[delivered]
-        cols = (t + lat[delivered]) % self._window
-        # one message per link and step, so no slot is written twice here
-        self.pending[rows, cols] = np.maximum(self.pending[rows, cols], t)
-        due = self.pending[:, t % self._window]
-        np.maximum(self.newest_sent, due, out=self.newest_sent)
-        due[:] = NEVER
+            sends &= u[self._range_row] >= np.clip((np.asarray(distance_m) - start) / width, 0.0, 1.0)
+        if self._window == 1:  # no latency: what is delivered now is the newest
+            np.copyto(self.newest_sent, t, where=sends)
+        else:
+            lo, hi = self.steps.latency_min, self.steps.latency_max
+            cols = self._cols
+            if hi == lo:
+                cols.fill((t + lo) % self._window)
+            else:
+                lat = u[self._latency_row].astype(np.float64)
+                lat *= hi - lo + 1
+                lat += t + lo
+                np.remainder(lat.astype(np.int64), self._window, out=cols)
+            rows = np.flatnonzero(sends)
+            # one message per link and step, so no slot is written twice here; the ring is
+            # (window, capacity) so that the arrivals due now are one contiguous row
+            c = cols[rows]
+            self.pending[c, rows] = np.maximum(self.pending[c, rows], t)
+            due = self.pending[t % self._window]
+            np.maximum(self.newest_sent, due, out=self.newest_sent)
+            due.fill(NEVER)
         np.subtract(t, self.newest_sent, out=self.extra_age)
         self.t = t + 1
         return self.extra_age

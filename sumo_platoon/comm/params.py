@@ -102,11 +102,13 @@ class CommParams:
     by more than ``timeout_s`` degrades to the sensor-only CTG law with
     ``degraded_time_gap_s`` (None: the smallest string-stable gap plus
     ``degraded_gap_margin_s``, from ``stability.comm``); the gap opens from the present one
-    at ``gap_opening_rate`` s of time gap per s; the command moves at most
-    ``transition_jerk_mps3`` per s while it blends over ``blend_s``; it recovers after
-    ``recovery_s`` of fresh messages (every needed message no older than its planned delay
-    plus one beacon period). While the degraded law has weight, its command is floored by a
-    kinematic braking bound keeping ``safety_gap_m`` (deceleration at most ``max_decel_mps2``).
+    at ``gap_opening_rate`` s of time gap per s. After ``recovery_s`` of fresh messages
+    (every needed message no older than its planned delay plus one beacon period minus one
+    step plus the largest latency) the gap closes at ``gap_closing_rate`` to the nominal
+    one, and the nominal law takes over. Each switch of law blends the commands over
+    ``blend_s`` and moves the command by at most ``transition_jerk_mps3`` per s. While the degraded law has weight, its command is floored by a
+    braking floor: Krauss's safe speed with ``safety_gap_m`` and ``safety_decel_mps2``
+    (deceleration at most ``max_decel_mps2``).
     """
 
     loss_model: str = "none"
@@ -126,9 +128,11 @@ class CommParams:
     degraded_time_gap_s: float | None = None
     degraded_gap_margin_s: float = 0.1
     gap_opening_rate: float = 0.2
+    gap_closing_rate: float = 0.1
     transition_jerk_mps3: float = 2.5
     blend_s: float = 1.0
     safety_gap_m: float = 2.0
+    safety_decel_mps2: float = 4.0
     max_decel_mps2: float = 8.0
     seed: int = 0
 
@@ -163,7 +167,8 @@ class CommParams:
             self._fail("latency_max_s", f"need 0 <= latency_min_s ({self.latency_min_s}) <= latency_max_s")
         if self.beacon_period_s is not None and self.beacon_period_s <= 0:
             self._fail("beacon_period_s", "must be > 0 (or none: every step)")
-        for name in ("timeout_s", "blend_s", "gap_opening_rate", "transition_jerk_mps3", "max_decel_mps2"):
+        for name in ("timeout_s", "blend_s", "gap_opening_rate", "gap_closing_rate", "transition_jerk_mps3",
+                     "safety_decel_mps2", "max_decel_mps2"):
             if getattr(self, name) <= 0:
                 self._fail(name, "must be > 0")
         if self.safety_gap_m < 0:

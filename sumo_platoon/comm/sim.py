@@ -188,11 +188,15 @@ def simulate_comm(
     fresh_run = np.zeros(ctrl.size, dtype=np.int64)
     weight = np.zeros(ctrl.size)
     limiting = np.zeros(ctrl.size, dtype=bool)
-    gap_now = np.zeros(ctrl.size)
+    gap_now = np.full(ctrl.size, np.nan)
+    closing = np.zeros(ctrl.size, dtype=bool)
+    # the sensor-only law's time gap at the nominal equilibrium: front-to-front L + d + v (h + g)
+    h_nom = topo.eq_gap_per_speed_s[ctrl] - g_steps * step_s
     prev_cmd = np.zeros(ctrl.size)
     events: list[dict] = []
     exo = topo.exogenous
     first_row = degrade.first_rows(topo.platoon[ctrl])
+    response_s = np.maximum(topo.lag_s[ctrl], step_s)
 
     for k in range(n_steps + 1):
         row = pad + k
@@ -245,24 +249,21 @@ def simulate_comm(
                 extra_links, links.active, row_of[links.receiver.clip(0)], ctrl.size, steps.timeout,
                 steps.beacon_period - 1 + steps.latency_max)
             own_deg, fresh_run, _, _ = degrade.update_mode(own_deg, fresh_run, stale, fresh, steps.recovery)
-            now_deg = degrade.propagate_down(own_deg, first_row)
-            entered, recovered = now_deg & ~degraded, degraded & ~now_deg
-            degraded = now_deg
             pred_pos, pred_speed = at(g_steps, pred_of, hp), at(g_steps, pred_of, hv)
             own_p, own_v, own_a = hp[row, ctrl], hv[row, ctrl], ha[row, ctrl]
             start = degrade.present_gap_s(pred_pos, own_p, own_v, hop, h_deg)
-            gap_now = np.where(degraded | entered,
-                               degrade.opening_gap_s(gap_now, entered, start, h_deg, comm.gap_opening_rate, step_s),
-                               np.nan)
+            was_closing = closing
+            degraded, gap_now, entered, recovered, closing = degrade.step_fallback(
+                degraded, gap_now, own_deg, first_row, start, h_deg, h_nom,
+                comm.gap_opening_rate * step_s, comm.gap_closing_rate * step_s)
             acc = degrade.sensor_only_command_mps2(pred_pos, pred_speed, own_p, own_v, own_a, hop,
                                                    np.nan_to_num(gap_now, nan=0.0), gains[:, 0], gains[:, 1],
                                                    gains[:, 2])
             new_weight = degrade.blend_weight(weight, degraded, step_s, comm.blend_s)
             # the safety floor of the degraded law, on sensed quantities only (now, no delay)
             gap_m = hp[row, pred_of] - own_p - topo.length_m[pred_of]
-            pred_a_est = (hv[row, pred_of] - hv[row - 1, pred_of]) / step_s
-            bound = degrade.braking_bound_mps2(gap_m, own_v, hv[row, pred_of], pred_a_est,
-                                               comm.safety_gap_m, comm.max_decel_mps2)
+            bound = degrade.braking_bound_mps2(gap_m, own_v, hv[row, pred_of], comm.safety_gap_m,
+                                               comm.safety_decel_mps2, response_s, comm.max_decel_mps2)
             nominal = command
             command, limiting = degrade.transition_command_mps2(
                 prev_cmd, nominal, acc, new_weight, weight, limiting, comm.transition_jerk_mps3 * step_s,
@@ -270,7 +271,8 @@ def simulate_comm(
             floored = (new_weight > 0) & (bound < (1.0 - new_weight) * nominal + new_weight * acc)
             weight_log[k, ctrl], limited_log[k, ctrl], floored_log[k, ctrl] = new_weight, limiting, floored
             weight = new_weight
-            for kind, mask in (("degraded", entered), ("recovered", recovered)):
+            for kind, mask in (("degraded", entered), ("closing", closing & ~was_closing),
+                               ("recovered", recovered)):
                 for r in np.flatnonzero(mask):  # rare events, logged one by one
                     events.append({"time_s": float(times[k]), "vehicle": topo.vehicle_ids[ctrl[r]],
                                    "event": kind, "own_links": bool(own_deg[r]),
