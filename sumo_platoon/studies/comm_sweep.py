@@ -66,7 +66,7 @@ def run_moe(run: CommRun, step_s: float, q_at_m: float) -> dict[str, float]:
         "DR": dampening_ratio(run.accel_mps2[:, members[-1]], run.accel_mps2[:, run.topology.exogenous[0]]),
         "fuel": totals["fuel"], "CO2": totals["CO2"], "NOx": totals["NOx"],
         "TET_s": ttc.tet_s(t, step_s), "TIT": ttc.tit(t, step_s),
-        "Jmax_mps3": jerk.max_jerk_mps3(accel, step_s),
+        "Jmax_mps3": float(np.nanmax(jerk.max_jerk_by_column_mps3(accel, step_s))),
         "Q_vehps": outflow.outflow_vehps(np.array(passing)),
         "collisions": int(np.count_nonzero(np.nanmin(gap, axis=0) < 0.0)),
         "min_gap_m": float(np.nanmin(gap)),
