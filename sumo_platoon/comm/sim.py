@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_platoon.comm import degrade
+from sumo_platoon.comm.fallback import Fallback
 from sumo_platoon.comm.links import LinkTable
 from sumo_platoon.comm.params import CommParams
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
@@ -26,7 +26,6 @@ from sumo_platoon.core.topology import Topology, build_topology
 from sumo_platoon.core.vehicle import LagMethod, StepMethod, lag_factor, next_position_m
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import PlatoonParams
-from sumo_platoon.stability.comm import smallest_string_stable_gap_s
 
 
 @dataclass(frozen=True)
@@ -155,19 +154,6 @@ def simulate_comm(
     hv[: pad + 1] = v0
 
     ctrl = topo.controlled
-    pred_of = topo.predecessor[ctrl]
-    g_steps = np.array([int(round(topo.platoons[p].delays.g_s / step_s)) for p in topo.platoon[ctrl]])
-    gains = np.array([[topo.platoons[p].ctg.k_s, topo.platoons[p].ctg.k_v, topo.platoons[p].ctg.k_a]
-                      for p in topo.platoon[ctrl]])
-    hop = topo.eq_gap_const_m[ctrl]
-    h_deg = np.zeros(ctrl.size)
-    if comm is not None:
-        if comm.degraded_time_gap_s is not None:
-            h_deg[:] = comm.degraded_time_gap_s
-        else:
-            for p_index, pp in enumerate(topo.platoons):
-                h_min = smallest_string_stable_gap_s(pp.ctg, pp.vehicle.actuation_lag_s)
-                h_deg[topo.platoon[ctrl] == p_index] = h_min + comm.degraded_gap_margin_s
     cs_c = topo.cs
     cs_coef = cs_coefficients(cs_c.q1, cs_c.q3, cs_c.q4, cs_c.lam, cs_c.pred_accel_weight,
                               cs_c.leader_accel_weight)
@@ -183,20 +169,8 @@ def simulate_comm(
     weight_log = np.zeros((n_steps + 1, n))
     limited_log = np.zeros((n_steps + 1, n), dtype=bool)
     floored_log = np.zeros((n_steps + 1, n), dtype=bool)
-    degraded = np.zeros(ctrl.size, dtype=bool)  # in effect (own or a vehicle ahead)
-    own_deg = np.zeros(ctrl.size, dtype=bool)  # from this vehicle's own links
-    fresh_run = np.zeros(ctrl.size, dtype=np.int64)
-    weight = np.zeros(ctrl.size)
-    limiting = np.zeros(ctrl.size, dtype=bool)
-    gap_now = np.full(ctrl.size, np.nan)
-    closing = np.zeros(ctrl.size, dtype=bool)
-    # the sensor-only law's time gap at the nominal equilibrium: front-to-front L + d + v (h + g)
-    h_nom = topo.eq_gap_per_speed_s[ctrl] - g_steps * step_s
-    prev_cmd = np.zeros(ctrl.size)
-    events: list[dict] = []
+    fallback = Fallback(topo, comm, steps, step_s) if comm is not None else None
     exo = topo.exogenous
-    first_row = degrade.first_rows(topo.platoon[ctrl])
-    response_s = np.maximum(topo.lag_s[ctrl], step_s)
 
     for k in range(n_steps + 1):
         row = pad + k
@@ -244,45 +218,17 @@ def simulate_comm(
                                    cs_c.pred_spacing_m, cs_c.leader_spacing_m, cs_coef)
             command[cs_rows] = u
 
-        if links is not None:
-            stale, fresh = degrade.stale_and_fresh(
-                extra_links, links.active, row_of[links.receiver.clip(0)], ctrl.size, steps.timeout,
-                steps.beacon_period - 1 + steps.latency_max)
-            own_deg, fresh_run, _, _ = degrade.update_mode(own_deg, fresh_run, stale, fresh, steps.recovery)
-            pred_pos, pred_speed = at(g_steps, pred_of, hp), at(g_steps, pred_of, hv)
-            own_p, own_v, own_a = hp[row, ctrl], hv[row, ctrl], ha[row, ctrl]
-            start = degrade.present_gap_s(pred_pos, own_p, own_v, hop, h_deg)
-            was_closing = closing
-            degraded, gap_now, entered, recovered, closing = degrade.step_fallback(
-                degraded, gap_now, own_deg, first_row, start, h_deg, h_nom,
-                comm.gap_opening_rate * step_s, comm.gap_closing_rate * step_s)
-            acc = degrade.sensor_only_command_mps2(pred_pos, pred_speed, own_p, own_v, own_a, hop,
-                                                   np.nan_to_num(gap_now, nan=0.0), gains[:, 0], gains[:, 1],
-                                                   gains[:, 2])
-            new_weight = degrade.blend_weight(weight, degraded, step_s, comm.blend_s)
-            # the safety floor of the degraded law, on sensed quantities only (now, no delay)
-            gap_m = hp[row, pred_of] - own_p - topo.length_m[pred_of]
-            bound = degrade.braking_bound_mps2(gap_m, own_v, hv[row, pred_of], comm.safety_gap_m,
-                                               comm.safety_decel_mps2, response_s, comm.max_decel_mps2)
-            nominal = command
-            command, limiting = degrade.transition_command_mps2(
-                prev_cmd, nominal, acc, new_weight, weight, limiting, comm.transition_jerk_mps3 * step_s,
-                bound)
-            floored = (new_weight > 0) & (bound < (1.0 - new_weight) * nominal + new_weight * acc)
-            weight_log[k, ctrl], limited_log[k, ctrl], floored_log[k, ctrl] = new_weight, limiting, floored
-            weight = new_weight
-            for kind, mask in (("degraded", entered), ("closing", closing & ~was_closing),
-                               ("recovered", recovered)):
-                for r in np.flatnonzero(mask):  # rare events, logged one by one
-                    events.append({"time_s": float(times[k]), "vehicle": topo.vehicle_ids[ctrl[r]],
-                                   "event": kind, "own_links": bool(own_deg[r]),
-                                   "time_gap_s": float(gap_now[r]) if kind == "degraded" else None,
-                                   "target_time_gap_s": float(h_deg[r])})
-            degraded_log[k, ctrl] = degraded
-            out["time_gap"][k, ctrl] = gap_now
-            age_log[k] = 0
+        if fallback is not None:
+            pred, g = fallback.pred, fallback.g_steps
+            sensed = {"pred_pos_m": at(g, pred, hp), "pred_speed_mps": at(g, pred, hv),
+                      "own_pos_m": hp[row, ctrl], "own_speed_mps": hv[row, ctrl], "own_accel_mps2": ha[row, ctrl],
+                      "pred_now_pos_m": hp[row, pred], "pred_now_speed_mps": hv[row, pred]}
+            command = fallback.step(float(times[k]), extra_links, links.active,
+                                    row_of[links.receiver.clip(0)], command, sensed)
+            degraded_log[k, ctrl], out["time_gap"][k, ctrl] = fallback.degraded, fallback.gap_s
+            weight_log[k, ctrl], limited_log[k, ctrl] = fallback.weight, fallback.limiting
+            floored_log[k, ctrl] = fallback.floored
             np.maximum.at(age_log[k], links.receiver[links.active], extra_links[links.active])
-        prev_cmd = command
         out["command"][k, ctrl] = command
         if k == n_steps:
             break
@@ -296,4 +242,4 @@ def simulate_comm(
     sl = slice(pad, pad + n_steps + 1)
     return CommRun(topo, times, hp[sl].copy(), hv[sl].copy(), ha[sl].copy(), out["command"],
                    degraded_log, out["time_gap"], age_log, weight_log, limited_log, floored_log,
-                   tuple(events))
+                   tuple(fallback.events) if fallback is not None else ())
