@@ -44,17 +44,41 @@ def communicated_terms(target: np.ndarray, quantity: np.ndarray, law: str,
 
 def aged_offsets(planned: np.ndarray, planned_steps: np.ndarray, link: np.ndarray,
                  extra_age_steps: np.ndarray, row_size: int, capacity: int) -> np.ndarray:
-    """Offsets of the samples each term reads with its link's extra age.
+    """Offsets of the samples each term reads with its link's extra age (a new array).
 
     ``planned``/``planned_steps``: the controller's offsets and delays in steps (any shape);
     ``link``: the link slot of each term (-1: sensed, never aged); ``extra_age_steps``: the
     ``LinkTable.advance`` result. A look-up that would reach past the history is held at its
     oldest sample (``capacity - 1`` steps): the history must be sized for the largest
     planned delay plus the clamp of docs/communication.md, so that this never binds where
-    the nominal law still has weight.
+    the nominal law still has weight. ``AgedLookups`` does the same per step with work in
+    proportion to the communicated terms only.
     """
-    x = np.where(link >= 0, extra_age_steps[np.maximum(link, 0)], 0)
-    x = np.minimum(x, capacity - 1 - np.asarray(planned_steps))
-    if np.any(x < 0):
-        raise ParameterError("a planned delay already exceeds the history")
-    return planned - x * row_size
+    ages = AgedLookups(planned, planned_steps, link, row_size, capacity)
+    return ages(extra_age_steps).copy()
+
+
+class AgedLookups:
+    """``aged_offsets`` planned once per layout: per step one gather of the links' ages at
+    the communicated terms, one clip, one scatter into a reused array."""
+
+    def __init__(self, planned: np.ndarray, planned_steps: np.ndarray, link: np.ndarray,
+                 row_size: int, capacity: int):
+        planned = np.asarray(planned)
+        steps = np.broadcast_to(np.asarray(planned_steps), planned.shape)
+        link = np.broadcast_to(np.asarray(link), planned.shape)
+        self._planned = planned.ravel().copy()
+        self._at = np.flatnonzero(link.ravel() >= 0)
+        self._link = link.ravel()[self._at].astype(np.intp)
+        self._room = (capacity - 1 - steps.ravel()[self._at]).astype(np.int64)
+        if np.any(self._room < 0) or np.any(steps > capacity - 1):
+            raise ParameterError("a planned delay already exceeds the history")
+        self._row_size = int(row_size)
+        self._out = self._planned.copy()
+        self._shape = planned.shape
+
+    def __call__(self, extra_age_steps: np.ndarray) -> np.ndarray:
+        """The aged offsets (the returned array is reused by the next call)."""
+        x = np.minimum(extra_age_steps[self._link], self._room)
+        self._out[self._at] = self._planned[self._at] - x * self._row_size
+        return self._out.reshape(self._shape)
