@@ -137,3 +137,23 @@ def test_delay_margin_against_the_integration():
                     / _amplitude(run.accel_mps2[late, 0], run.time_s[late], w_star))
         assert measured == pytest.approx(ratio.max(), rel=3e-3)
         assert (measured > 1.0) == amplifies
+
+
+@pytest.mark.parametrize("below_the_gap", [False, True])
+def test_all_degraded_platoon_against_the_sensor_only_transfer_function(below_the_gap):
+    # every vehicle silent from the start: all five run the sensor-only law; at the chosen
+    # gap |a_5/a_0| = |K0/D|^5 < 1, at h = 1 s (below the smallest string-stable 2.26 s) > 1
+    p = preset("hybrid-5.2")
+    h_min = scomm.smallest_string_stable_gap_s(p.ctg, 0.5)
+    h, w = (1.0, 0.16) if below_the_gap else (h_min + 0.1, 0.3)
+    predicted = float(scomm.sensor_only_ratio(np.array([w]), p.ctg, 0.5, h)[0] ** 5)
+    profile = profile_from_dict({"name": "sinusoid", "amplitude_mps2": 0.2, "angular_frequency_rad_s": w,
+                                 "initial_speed": 25.0, "start_s": 40.0})
+    run = simulate_comm(p, profile, 180.0, comm=CommParams(degraded_time_gap_s=h, gap_opening_rate=1.0),
+                        step_s=0.05, outages=[(f"p0.v{i}", 0.0, 1e9) for i in range(6)])
+    late = run.time_s > 110.0
+    assert run.degraded[late][:, 1:].all() and not run.floored[late].any()
+    measured = (_amplitude(run.accel_mps2[late, -1], run.time_s[late], w)
+                / _amplitude(run.accel_mps2[late, 0], run.time_s[late], w))
+    assert measured == pytest.approx(predicted, rel=0.015)
+    assert (measured > 1.0) == below_the_gap
