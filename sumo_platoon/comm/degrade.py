@@ -6,10 +6,13 @@ timeout, and *fresh* when every needed message is no older than a perfect link a
 
     degraded <- stale, or (degraded and not fresh for ``recovery`` consecutive steps)
 
-A degraded row runs the sensor-only CTG law (Eq. 6 on the predecessor's sensed position
-and speed; k_a acts on its own acceleration only) with a time gap that starts at the gap
-the vehicle has when it degrades and opens at ``gap_opening_rate`` to the degraded gap.
-The switch in either direction blends the two commands with a weight that moves by
+A vehicle is in the sensor-only law when it or a vehicle ahead of it in its platoon is
+degraded (``propagate_down``), and stays in it until it and everyone ahead have closed
+their gaps again (``step_fallback``). The law is Eq. 6 on the predecessor's sensed position
+and speed, k_a acting on its own acceleration only, with a time gap that starts at the
+gap the vehicle has, opens at ``gap_opening_rate`` to the degraded gap and, once messages
+are fresh again, closes at ``gap_closing_rate`` to the nominal one. Its command is floored
+by Krauss's safe speed (``braking_bound_mps2``). The switch of law in either direction blends the two commands with a weight that moves by
 dt / blend_s per step, and while it blends (and until it has caught up) the command moves
 by at most ``transition_jerk_mps3 * dt`` per step: the commanded jerk is bounded by
 ``transition_jerk_mps3`` throughout every transition (the realised jerk of the lagged
