@@ -168,7 +168,7 @@ class Fleet:
         self.transitions.end(s)
         decel = info.max_decel_mps2 if np.isfinite(info.max_decel_mps2) else None
         if decel is not None:
-            self.transitions.max_decel_mps2[slot] = min(decel, 1e9)
+            self.transitions.max_decel_mps2[slot] = decel
         return slot
 
     def admit_cav(self, vehicle_id: str, params: PlatoonParams, info: VehicleInfo,

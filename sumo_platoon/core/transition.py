@@ -45,70 +45,83 @@ class TransitionParams:
 
 
 class Transitions:
-    """Hidden gaps and limiter of every slot of a fleet: arrays (targets, capacity).
+    """Hidden gaps and limiter of the slots of a fleet that are changing role.
 
     A law may look at several vehicles (a CS follower at its predecessor and its leader, a
     CTG-based follower at r predecessors); each of those spacing errors gets its own hidden
     gap, so a follower that joins in formation behind its predecessor but far from its new
-    leader closes on neither.
+    leader closes on neither. Only the slots in a transition are held, compactly: columns
+    of (targets, m) arrays, m the number of slots in transition, so a step costs the same
+    few numpy calls whether the fleet holds ten vehicles or two thousand.
     """
 
-    def __init__(self, capacity: int, step_s: float, params: TransitionParams | None = None,
-                 n_targets: int = 3):
+    def __init__(self, capacity: int, step_s: float, params: TransitionParams | None = None):
         self.params = params or TransitionParams()
         self.step_s = float(step_s)
-        self.offset_m = np.zeros((n_targets, 0))
-        self.offset_rate_mps = np.zeros((n_targets, 0))
-        self.sensitivity = np.zeros((n_targets, 0))  # du / d(spacing of target j), 1/s^2
-        self.active = np.zeros(0, dtype=bool)
-        self.previous_command_mps2 = np.zeros(0)
-        self.max_decel_mps2 = np.zeros(0)
+        self.max_decel_mps2 = np.zeros(0)  # per slot of the fleet
+        self._rows = np.zeros(0, dtype=np.intp)
+        self._offset = np.zeros((0, 0))  # (targets, m): the hidden gap to each target
+        self._rate = np.zeros((0, 0))
+        self._sensitivity = np.zeros((0, 0))  # du / d(spacing of target j), 1/s^2
+        self._previous = np.zeros(0)  # the last command of each slot in transition
         self.resize(capacity)
 
-    def resize(self, capacity: int, n_targets: int | None = None) -> None:
-        n_targets = self.offset_m.shape[0] if n_targets is None else n_targets
-
-        def grown(a: np.ndarray, fill) -> np.ndarray:
-            out = np.full((*a.shape[:-1], capacity), fill, dtype=a.dtype)
-            out[..., : a.shape[-1]] = a
-            if out.ndim == 2 and out.shape[0] < n_targets:
-                out = np.concatenate([out, np.full((n_targets - out.shape[0], capacity), fill)])
-            return out
-
-        self.offset_m = grown(self.offset_m, 0.0)
-        self.offset_rate_mps = grown(self.offset_rate_mps, 0.0)
-        self.sensitivity = grown(self.sensitivity, 0.0)
-        self.active = grown(self.active, False)
-        self.previous_command_mps2 = grown(self.previous_command_mps2, 0.0)
-        self.max_decel_mps2 = grown(self.max_decel_mps2, self.params.max_decel_mps2)
+    def resize(self, capacity: int) -> None:
+        grown = np.full(capacity, self.params.max_decel_mps2)
+        grown[: self.max_decel_mps2.size] = self.max_decel_mps2
+        self.max_decel_mps2 = grown
 
     @property
     def any_active(self) -> bool:
-        return bool(self.active.any())
+        return self._rows.size > 0
+
+    @property
+    def active_slots(self) -> np.ndarray:
+        return self._rows.copy()
+
+    def offset_of(self, slot: int) -> np.ndarray:
+        """The hidden gaps (m) of one slot, one per target; zeros when not in transition."""
+        at = np.flatnonzero(self._rows == slot)
+        return self._offset[:, at[0]].copy() if at.size else np.zeros(self._offset.shape[0])
 
     def begin(self, slot: int, spacing_errors_m: np.ndarray, sensitivity: np.ndarray,
               accel_mps2: float) -> bool:
         """Start a transition on ``slot`` whose new law sees ``spacing_errors_m`` (one per
         target, this step) with command ``sensitivity`` to each desired spacing; returns
         whether it did (errors all within ``start_tolerance_m`` need none)."""
-        errors = np.asarray(spacing_errors_m, dtype=float)
-        if errors.size > self.offset_m.shape[0]:
-            self.resize(self.active.size, errors.size)
         self.end(np.array([slot]))
-        if not np.any(np.isfinite(errors) & (np.abs(errors) > self.params.start_tolerance_m)):
+        errors = np.asarray(spacing_errors_m, dtype=float)
+        errors = np.where(np.isfinite(errors), errors, 0.0)
+        if not np.any(np.abs(errors) > self.params.start_tolerance_m):
             return False
-        j = np.arange(errors.size)
-        self.offset_m[j, slot] = np.where(np.isfinite(errors), errors, 0.0)
-        self.sensitivity[j, slot] = sensitivity
-        self.active[slot] = True
-        self.previous_command_mps2[slot] = accel_mps2
+        n = max(errors.size, self._offset.shape[0])
+
+        def column(values) -> np.ndarray:
+            out = np.zeros((n, 1))
+            out[: len(values), 0] = values
+            return out
+
+        def widened(a: np.ndarray) -> np.ndarray:
+            return np.vstack([a, np.zeros((n - a.shape[0], a.shape[1]))]) if a.shape[0] < n else a
+
+        self._rows = np.append(self._rows, slot)
+        self._offset = np.hstack([widened(self._offset), column(errors)])
+        self._rate = np.hstack([widened(self._rate), np.zeros((n, 1))])
+        self._sensitivity = np.hstack([widened(self._sensitivity), column(sensitivity)])
+        self._previous = np.append(self._previous, float(accel_mps2))
         return True
 
     def end(self, slots: np.ndarray) -> None:
-        self.offset_m[:, slots] = 0.0
-        self.offset_rate_mps[:, slots] = 0.0
-        self.sensitivity[:, slots] = 0.0
-        self.active[slots] = False
+        keep = ~np.isin(self._rows, slots)
+        if not keep.all():
+            self._keep(keep)
+
+    def _keep(self, keep: np.ndarray) -> None:
+        self._rows = self._rows[keep]
+        self._offset = self._offset[:, keep]
+        self._rate = self._rate[:, keep]
+        self._sensitivity = self._sensitivity[:, keep]
+        self._previous = self._previous[keep]
 
     def apply(self, command_mps2: np.ndarray, spacing_error_m: np.ndarray,
               urgent: Callable[[np.ndarray], np.ndarray] | None = None) -> None:
@@ -116,25 +129,23 @@ class Transitions:
 
         ``urgent(rows)`` says which of the transitioning slots have a collision close ahead:
         those may brake at once (the limiter keeps only the acceleration bound for them)."""
-        rows = np.flatnonzero(self.active)
+        rows = self._rows
         if rows.size == 0:
             return
         p, dt = self.params, self.step_s
-        offset = self.offset_m[:, rows]
+        offset, rate = self._offset, self._rate
         # a hidden gap o_j is o_j metres more desired spacing to target j
-        wanted = command_mps2[rows] + np.einsum("jm,jm->m", self.sensitivity[:, rows], offset)
+        wanted = command_mps2[rows] + np.einsum("jm,jm->m", self._sensitivity, offset)
         spacing_error_m[rows] -= offset[0]
-        previous = self.previous_command_mps2[rows]
         step = p.max_jerk_mps3 * dt
-        limited = np.minimum(np.maximum(wanted, previous - step), previous + step)
+        limited = np.minimum(np.maximum(wanted, self._previous - step), self._previous + step)
         limited = np.minimum(np.maximum(limited, -self.max_decel_mps2[rows]), p.max_accel_mps2)
         if urgent is not None:
             hurry = urgent(rows) & (wanted < limited)
             limited[hurry] = wanted[hurry]
         command_mps2[rows] = limited
-        self.previous_command_mps2[rows] = limited
+        self._previous = limited
         # each hidden gap walks to zero: its rate towards the braking curve sqrt(2 a |o|)
-        rate = self.offset_rate_mps[:, rows]
         target = -np.sign(offset) * np.minimum(p.gap_rate_mps,
                                                np.sqrt(2.0 * p.gap_accel_mps2 * np.abs(offset)))
         dv = p.gap_accel_mps2 * dt
@@ -143,7 +154,7 @@ class Transitions:
         crossed = np.sign(moved) != np.sign(offset)
         moved[crossed] = 0.0
         rate[crossed] = 0.0
-        self.offset_m[:, rows] = moved
-        self.offset_rate_mps[:, rows] = rate
+        self._offset = moved
         done = ~moved.any(axis=0) & (np.abs(limited - wanted) < 1e-9)
-        self.active[rows[done]] = False
+        if done.any():
+            self._keep(~done)
