@@ -39,8 +39,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Run the paper's numerical study (Scenarios 1 and 2; CS, CTG r=2 and 3, "
                     "hybrid; n = 4..10; one and two platoons) and compare with the paper.",
     )
-    p.add_argument("--out", default="reproduction", metavar="DIR",
-                   help="output folder (default: reproduction)")
+    p.add_argument("--out", default=None, metavar="DIR",
+                   help="output folder (default: reproduction, or reproduction/paper with "
+                        "--conventions paper)")
     p.add_argument("--jobs", "-j", type=int, default=2, help="runs at once (default 2)")
     p.add_argument("--backend", choices=("sumo", "reference"), default="sumo",
                    help="sumo (default): every run in SUMO; reference: the core integrator")
@@ -59,9 +60,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--doc", default="REPRODUCTION.md", metavar="FILE",
                    help="splice the generated report into this file (default REPRODUCTION.md)")
     p.add_argument("--no-doc", action="store_true", help="do not touch the report file")
-    p.add_argument("--conventions", action="store_true",
-                   help="also test the open conventions against the paper's tables (reference "
-                        "backend, about a minute; docs/studies.md)")
+    p.add_argument("--conventions", default="default", choices=("default", "paper"),
+                   help="the convention set of every run (default: the physical reading; "
+                        "paper: the reading that reproduces Tables 2, 3 and 6, "
+                        "sumo_platoon/conventions.py); it has its own block in the report")
+    p.add_argument("--convention-study", action="store_true",
+                   help="also test the open conventions one by one against the paper's tables "
+                        "(reference backend, about a minute; docs/studies.md)")
     p.set_defaults(func=run)
 
 
@@ -87,13 +92,15 @@ def run(args: argparse.Namespace) -> int:
         raise KeyboardInterrupt
 
     signal.signal(signal.SIGTERM, on_sigterm)
+    if args.out is None:
+        args.out = "reproduction" if args.conventions == "default" else f"reproduction/{args.conventions}"
     n_values, platoons = _ints(args.n), _ints(args.platoons)
     total = len(n_values) * len(platoons) * len(scenarios) * 4 + 2
     bar = ProgressBar(total, label="reproduce", delay_s=0.5)
     rep = run_reproduction(args.out, jobs=args.jobs, backend=args.backend,
                            scheduler=args.scheduler, n_values=n_values, scenarios=scenarios,
                            platoons=platoons, fixed=fixed, vtmicro=args.vtmicro,
-                           progress=lambda done, todo: bar.update(done + total - todo))
+                           conventions=args.conventions, progress=lambda done, todo: bar.update(done + total - todo))
     bar.close()
     out = Path(args.out)
     if not args.no_doc:
@@ -103,8 +110,12 @@ def run(args: argparse.Namespace) -> int:
 
         phys = comparison(rep.outcome.results[rep.outcome.results.get("study") == "tables"],
                           vtmicro="physical")
-        splice(doc, generated_markdown(rep, info, phys, doc_dir=doc.resolve().parent))
-    if args.conventions:
+        from sumo_platoon.studies.reproduce import paper_markers
+
+        begin, end = paper_markers(args.conventions)
+        splice(doc, generated_markdown(rep, info, phys, doc_dir=doc.resolve().parent),
+               begin=begin, end=end)
+    if args.convention_study:
         from sumo_platoon.studies.conventions import write_convention_study
         from sumo_platoon.studies.reproduce import CONVENTIONS_BEGIN, CONVENTIONS_END
 

@@ -20,6 +20,7 @@ from sumo_platoon.core.vehicle import LagMethod, StepMethod, next_position_m
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import PlatoonParams
 
+LEADER_ACCELERATIONS = ("sensed", "profile")
 COLUMNS = (
     "time_s", "vehicle", "platoon", "member", "position_m", "speed_mps", "accel_mps2",
     "command_mps2", "gap_m", "spacing_error_m",
@@ -36,14 +37,18 @@ def simulate(
     chained: bool = True,
     start_position_m: float = 0.0,
     interpolate_delays: bool = False,
+    leader_acceleration: str = "sensed",
 ) -> pd.DataFrame:
-    """Simulate and return one row per vehicle and step (columns ``COLUMNS``)."""
+    """Simulate and return one row per vehicle and step (columns ``COLUMNS``).
+
+    ``leader_acceleration``: "sensed" (the backward difference of vehicle 0's speeds, what
+    SUMO reports) or "profile" (the profile's own right-continuous acceleration, broadcast)."""
     if isinstance(platoons, PlatoonParams):
         platoons = [platoons]
     topology = build_topology(platoons, chained=chained)
     arrays = integrate(
         topology, profile, duration_s, step_s, lag_method, step_method,
-        start_position_m, interpolate_delays,
+        start_position_m, interpolate_delays, leader_acceleration,
     )
     return to_frame(topology, arrays)
 
@@ -57,15 +62,20 @@ def integrate(
     step_method: StepMethod = "ballistic",
     start_position_m: float = 0.0,
     interpolate_delays: bool = False,
+    leader_acceleration: str = "sensed",
 ) -> dict[str, np.ndarray]:
     """The integration itself: arrays of shape (steps + 1, vehicles), plus ``time_s``."""
     if not (np.isfinite(duration_s) and duration_s > 0):
         raise ParameterError(f"duration_s = {duration_s!r}: must be finite and > 0")
+    if leader_acceleration not in LEADER_ACCELERATIONS:
+        raise ParameterError(f"leader_acceleration {leader_acceleration!r}: must be one of "
+                             f"{', '.join(LEADER_ACCELERATIONS)}")
     n_steps = int(round(duration_s / step_s))
     profile.check(duration_s, step_s)
     times = np.arange(n_steps + 1) * step_s
     leader_speeds = profile.speed_mps(times)
     exo = topology.exogenous
+    leader_accels = profile.accel_mps2(times) if leader_acceleration == "profile" else None
 
     loop = ControlLoop(topology, step_s, lag_method, interpolate_delays)
     v0 = float(leader_speeds[0])
@@ -80,7 +90,10 @@ def integrate(
     positions[0], speeds[0] = pos, speed
     for k in range(n_steps + 1):
         # the state of step k is already in its row; the loop reads it there
-        result = loop.step(positions[k], speeds[k])
+        if leader_accels is None:
+            result = loop.step(positions[k], speeds[k])
+        else:
+            result = loop.step(positions[k], speeds[k], leader_accels[k], exo)
         out["accel_mps2"][k] = result.accel_mps2
         out["command_mps2"][k] = result.command_mps2
         out["spacing_error_m"][k] = result.spacing_error_m

@@ -54,6 +54,7 @@ class ControlLoop:
         n = topology.n_vehicles
         self._prev_speed = np.zeros(n)
         self._accel = np.zeros(n)
+        self._told = np.zeros(n)  # what the laws receive when some accelerations are known
         self._next_speed = np.full(n, np.nan)
         self._command_part = np.zeros(n)
         self.steps = 0
@@ -64,10 +65,20 @@ class ControlLoop:
         self._prev_speed[:] = speeds_mps
         self.steps = 0
 
-    def step(self, positions_m: np.ndarray, speeds_mps: np.ndarray) -> StepResult:
+    def step(self, positions_m: np.ndarray, speeds_mps: np.ndarray,
+             known_accel_mps2: np.ndarray | None = None,
+             known: np.ndarray | None = None) -> StepResult:
+        """``known`` (indices) with ``known_accel_mps2``: vehicles whose acceleration the laws
+        receive as communicated state (a profile leader's own) instead of the sensed one;
+        the result keeps the sensed value, which is what SUMO reports."""
         np.subtract(speeds_mps, self._prev_speed, out=self._accel)
         self._accel /= self.step_s
-        self.history.push(positions_m, speeds_mps, self._accel)
+        told = self._accel
+        if known is not None:
+            told = self._told
+            told[:] = self._accel
+            told[known] = known_accel_mps2
+        self.history.push(positions_m, speeds_mps, told)
         command, spacing_error = self.controller()
         # actuate: the lag of Eq. 3 over one step, then the speed it leads to; the command
         # is NaN for exogenous vehicles, so is their next speed

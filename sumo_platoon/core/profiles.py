@@ -1,7 +1,9 @@
 """Speed profiles of the exogenous leader (vehicle 0), as functions of time.
 
-Each profile gives the speed at any time (vectorised); the leader's acceleration is what
-its speed implies. A profile that would drive the speed negative within the run is
+Each profile gives the speed at any time (vectorised) and the acceleration it implies,
+right-continuous: at a corner of the speed, ``accel_mps2(t)`` is the slope the leader is
+about to drive (what it knows of itself at t and can broadcast, the "communicated
+acceleration" of the ``paper`` conventions, docs/measures.md). A profile that would drive the speed negative within the run is
 refused with ``ProfileError`` (``check``), since SUMO cannot drive backwards on a lane.
 """
 
@@ -30,11 +32,12 @@ class _Profile:
     def initial_speed_mps(self) -> float:
         return float(self.speed_mps(np.array([0.0]))[0])
 
-    def accel_mps2(self, t_s: np.ndarray, step_s: float = 1e-3) -> np.ndarray:
-        """Acceleration by a central difference of the speed (exact for piecewise-linear speed
-        away from its corners)."""
+    def accel_mps2(self, t_s: np.ndarray, step_s: float = 1e-6) -> np.ndarray:
+        """Right-continuous acceleration: by default a forward difference over ``step_s``
+        (exact for piecewise-linear speed, corners included); profiles with a closed form
+        override it."""
         t = np.asarray(t_s, dtype=float)
-        return (self.speed_mps(t + step_s / 2) - self.speed_mps(t - step_s / 2)) / step_s
+        return (self.speed_mps(t + step_s) - self.speed_mps(t)) / step_s
 
     def check(self, duration_s: float, step_s: float) -> None:
         t = np.arange(0.0, duration_s + step_s / 2, step_s)
@@ -73,6 +76,9 @@ class ConstantSpeed(_Profile):
     def speed_mps(self, t_s):
         return np.full(np.shape(t_s), float(self.speed))
 
+    def accel_mps2(self, t_s, step_s: float = 1e-6):  # noqa: ARG002 - closed form
+        return np.zeros(np.shape(t_s))
+
 
 @dataclass(frozen=True)
 class Sinusoid(_Profile):
@@ -94,6 +100,12 @@ class Sinusoid(_Profile):
         tau = np.maximum(np.asarray(t_s, dtype=float) - self.start_s, 0.0)
         w = self.angular_frequency_rad_s
         return self.initial_speed + self.amplitude_mps2 / w * (1.0 - np.cos(w * tau))
+
+    def accel_mps2(self, t_s, step_s: float = 1e-6):  # noqa: ARG002 - closed form
+        t = np.asarray(t_s, dtype=float)
+        tau = t - self.start_s
+        a = self.amplitude_mps2 * np.sin(self.angular_frequency_rad_s * tau)
+        return np.where(tau >= 0, a, 0.0)
 
 
 @dataclass(frozen=True)
@@ -142,6 +154,18 @@ class PeriodicFluctuation(_Profile):
             dv = np.where(phase < half, amp * phase, amp * (period - phase))
         return self.initial_speed + sign * dv
 
+    def accel_mps2(self, t_s, step_s: float = 1e-6):  # noqa: ARG002 - closed form
+        t = np.asarray(t_s, dtype=float)
+        tau = t - self.start_s
+        inside = (tau >= 0) & (tau < self.duration_s)
+        sign = -1.0 if self.first == "decelerate" else 1.0
+        if self.waveform == "sine":
+            a = self.amplitude_mps2 * np.sin(2 * math.pi / self.period_s * tau)
+        else:
+            a = np.where(np.mod(tau, self.period_s) < self.period_s / 2,
+                         self.amplitude_mps2, -self.amplitude_mps2)
+        return np.where(inside, sign * a, 0.0)
+
 
 @dataclass(frozen=True)
 class LargeDecelAccel(_Profile):
@@ -175,6 +199,18 @@ class LargeDecelAccel(_Profile):
         return np.interp(
             t, [t1, t2, t3, t4], [self.cruise_speed, self.low_speed, self.low_speed, self.cruise_speed]
         )
+
+    def accel_mps2(self, t_s, step_s: float = 1e-6):  # noqa: ARG002 - closed form
+        t = np.asarray(t_s, dtype=float)
+        drop = self.cruise_speed - self.low_speed
+        t1 = self.cruise_s
+        t2 = t1 + drop / self.braking_mps2
+        t3 = t2 + self.hold_s
+        t4 = t3 + drop / self.recovery_mps2
+        if drop == 0:
+            return np.zeros(t.shape)
+        return np.select([(t >= t1) & (t < t2), (t >= t3) & (t < t4)],
+                         [-self.braking_mps2, self.recovery_mps2], 0.0)
 
 
 @dataclass(frozen=True)

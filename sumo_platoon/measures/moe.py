@@ -30,6 +30,7 @@ from sumo_platoon.measures import jerk, outflow, ttc, vtmicro
 from sumo_platoon.measures.dampening import dampening_ratio
 
 SPECIES_COLUMNS = vtmicro.SPECIES
+JMAX_SCOPES = ("members", "leader")
 
 
 @dataclass(frozen=True)
@@ -40,9 +41,19 @@ class MoeConventions:
     vtmicro_convention: str = "physical"
     tit_form: str = "paper"
     ttc_star_s: float = ttc.DEFAULT_TTC_STAR_S
+    # J_max (Eq. 37) over every member ("members") or over member 1 alone ("leader", the
+    # reading under which Table 6's Scenario 1 order is the paper's; docs/measures.md)
+    jmax_scope: str = "members"
+    # passing times of Q: SUMO's interpolated detector events, or on the step grid ("step",
+    # from the FCD; the reading of Table 2's Scenario 2 column, docs/measures.md)
+    passing_times: str = "interpolated"
 
     def __post_init__(self) -> None:
+        if self.jmax_scope not in JMAX_SCOPES:
+            raise ParameterError(f"jmax_scope {self.jmax_scope!r}: must be one of "
+                                 f"{', '.join(JMAX_SCOPES)}")
         outflow.check_reading(self.outflow_reading)
+        outflow.check_passing(self.passing_times)
         vtmicro.check_convention(self.vtmicro_convention)
         if self.tit_form not in ttc.TIT_FORMS:
             raise ParameterError(f"TIT form {self.tit_form!r}: must be one of {', '.join(ttc.TIT_FORMS)}")
@@ -244,8 +255,10 @@ def compute_moe(
     length = np.array([float(vehicle_length_m[vid]) if isinstance(vehicle_length_m, Mapping)
                        else float(vehicle_length_m) for vid in ids])
 
-    if passing_times_s is None and detector_position_m is not None:
-        passing_times_s = {vid: outflow.crossing_times_s(times, pos[:, k], detector_position_m)
+    stepped = conventions.passing_times == "step"
+    if (passing_times_s is None or stepped) and detector_position_m is not None:
+        passing_times_s = {vid: outflow.crossing_times_s(times, pos[:, k], detector_position_m,
+                                                         conventions.passing_times)
                            for k, vid in enumerate(ids)}
 
     # TTC of every vehicle to the one ahead (column k: vehicle k behind vehicle k-1)
@@ -262,6 +275,7 @@ def compute_moe(
     c = conventions
     per_vehicle = _per_vehicle(speed, accel, closing_ttc, step_s, c)
     column_of = {vid: k for k, vid in enumerate(ids)}
+    first_members = {str(v["id"]) for v in vehicles if int(v.get("member", 0)) == 1}
     rows_out = []
     for g in groups:
         m = np.array([column_of[vid] for vid in g.members], dtype=np.intp)
@@ -293,6 +307,9 @@ def compute_moe(
         row["TET_s"] = float(np.sum(per_vehicle["exposed"][m]) * step_s)
         row[moe_column("TIT", c)] = float(np.sum(per_vehicle["tit"][m]) * step_s)
         jerks = per_vehicle["jmax"][m]
+        if c.jmax_scope == "leader":  # member 1 of each platoon in the group
+            jerks = per_vehicle["jmax"][[column_of[vid] for vid in g.members
+                                         if vid in first_members]]
         known = jerks[~np.isnan(jerks)]
         row["Jmax_mps3"] = float(known.max()) if known.size else np.nan
         row["min_ttc_s"] = (float(per_vehicle["min_ttc"][m].min())

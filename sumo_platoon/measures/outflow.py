@@ -19,6 +19,7 @@ which the platoon did not reach the detector has no outflow.
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 import numpy as np
@@ -73,12 +74,35 @@ def equilibrium_outflow_vehps(
     return outflow_vehps(np.concatenate([[0.0], np.cumsum(h)]), reading)
 
 
-def crossing_times_s(time_s: np.ndarray, position_m: np.ndarray, at_m: float) -> float:
+PASSING_READINGS = ("interpolated", "step")
+
+
+def check_passing(reading: str) -> None:
+    if reading not in PASSING_READINGS:
+        raise ParameterError(
+            f"passing-time reading {reading!r}: must be one of {', '.join(PASSING_READINGS)}")
+
+
+def quantised_rigid_outflow_vehps(n: int, spacing_m: float, speed_mps: float,
+                                  step_s: float) -> float:
+    """Q of a rigid platoon (front-to-front ``spacing_m``) passing at ``speed_mps`` when each
+    passing is read on the step grid and vehicle 0 passes just after a step:
+    n / (floor(n s / (v dt)) dt). The closed form behind Table 2's Scenario 2 CS column
+    (s = L + d = 10 m, v = 30 m/s, dt = 0.1 s: 3.08, 3.12, 3.00, 3.04, 3.08, 3.00, 3.03)."""
+    steps = math.floor(n * spacing_m / (speed_mps * step_s) + 1e-9)
+    return n / (steps * step_s)
+
+
+def crossing_times_s(time_s: np.ndarray, position_m: np.ndarray, at_m: float,
+                     reading: str = "interpolated") -> float:
     """First time the (front-bumper) position of one vehicle reaches ``at_m``.
 
-    Linear interpolation between the two samples around the crossing; NaN if the vehicle
-    never reaches it or is already beyond it at its first sample.
+    ``interpolated``: linear interpolation between the two samples around the crossing;
+    ``step``: the first sample at or beyond ``at_m`` (the passing on the step grid, what a
+    simulator logging once per step sees). NaN if the vehicle never reaches it or is already
+    beyond it at its first sample.
     """
+    check_passing(reading)
     t = np.asarray(time_s, dtype=float)
     x = np.asarray(position_m, dtype=float)
     ok = np.isfinite(t) & np.isfinite(x)
@@ -94,6 +118,6 @@ def crossing_times_s(time_s: np.ndarray, position_m: np.ndarray, at_m: float) ->
     if k == 0:  # already beyond at its first sample: it did not pass during the run
         return float(t[0]) if x[0] == at_m else float("nan")
     dx = x[k] - x[k - 1]
-    if dx <= 0:
+    if dx <= 0 or reading == "step":
         return float(t[k])
     return float(t[k - 1] + (at_m - x[k - 1]) / dx * (t[k] - t[k - 1]))

@@ -136,10 +136,23 @@ def run_inputs(run_dir: str | Path, measurement_position_m: float | None = None)
     }
 
 
+def _with_run_set(run_dir: str | Path, conventions: dict[str, Any]) -> dict[str, Any]:
+    from sumo_platoon.conventions import CONVENTION_SETS, measure_conventions
+
+    try:
+        scenario = read_manifest(run_dir).get("scenario")
+    except OutputReadError:
+        return dict(conventions)
+    name = scenario.get("conventions") if isinstance(scenario, dict) else None
+    chosen = measure_conventions(name) if name in CONVENTION_SETS else {}
+    return {**chosen, **conventions}
+
+
 def moe_table_for_run(run_dir: str | Path, measurement_position_m: float | None = None,
                       **conventions: Any) -> pd.DataFrame:
-    """The MOE table of a run folder (see ``run_inputs``), without writing it."""
-    conv = MoeConventions(**conventions)
+    """The MOE table of a run folder (see ``run_inputs``), without writing it; conventions
+    not given come from the run's convention set (``sumo_platoon.conventions``)."""
+    conv = MoeConventions(**_with_run_set(run_dir, conventions))
     return compute_moe(**run_inputs(run_dir, measurement_position_m), conventions=conv)
 
 
@@ -162,6 +175,7 @@ def moe_for_run(run_dir: str | Path, measurement_position_m: float | None = None
                 **conventions: Any) -> pd.DataFrame:
     """Compute the run's MOE table and write moe.csv and moe.json (atomically)."""
     d = Path(run_dir)
+    conventions = _with_run_set(d, conventions)
     table = moe_table_for_run(d, measurement_position_m, **conventions)
     conv = MoeConventions(**conventions)
     write_text_atomic(d / MOE_CSV, table.to_csv(index=False))

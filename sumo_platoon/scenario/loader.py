@@ -16,6 +16,8 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from sumo_platoon.conventions import CONVENTION_SETS
+from sumo_platoon.conventions import expand as expand_conventions
 from sumo_platoon.core.vehicle import lag_factor
 from sumo_platoon.errors import ParameterError, ScenarioError, SumoPlatoonError
 from sumo_platoon.params import (
@@ -71,7 +73,7 @@ SCHEMA: dict[str, Any] = {
     "cav_lane_index": "int", "platoon": [PLATOON_SCHEMA], "chained": "bool",
     "leader": {
         "kind": "str", "profile": FREE, "car_following_model": "str",
-        "car_following_params": FREE, "initial_speed_mps": "float",
+        "car_following_params": FREE, "initial_speed_mps": "float", "acceleration": "str",
     },
     "background": {
         "vehicles_per_hour_per_lane": "float", "speed_mps": "float", "car_following_model": "str",
@@ -82,7 +84,7 @@ SCHEMA: dict[str, Any] = {
     "outputs": {
         "fcd": "bool", "fcd_format": "str", "ssm": "bool", "precision": "int", "engine_log": "bool",
     },
-    "sumo_args": "list[str]",
+    "sumo_args": "list[str]", "conventions": "str",
 }
 # TOML key -> PlatoonParams field, where they differ
 _PLATOON_FIELD_OF_KEY = {"n": "size", "r": "predecessors"}
@@ -320,10 +322,15 @@ def _leader(ck: Checker, table: Any, base_dir: Path | None, duration_s: float,
                               "leader's speed comes from its profile)")
         profile, speed = _profile(ck, table.get("profile", {"name": "scenario2"}), base_dir,
                                   duration_s, step_s)
-        return LeaderSpec(kind="profile", profile=profile), speed
+        accel = ck.string("leader.acceleration", table.get("acceleration", "sensed"),
+                          choices=("sensed", "profile"))
+        return LeaderSpec(kind="profile", profile=profile, acceleration=accel), speed  # type: ignore[arg-type]
     if "profile" in table:
         raise ck.fail("leader.profile", "only with leader.kind = 'profile' (a SUMO-driven "
                       "leader follows its car-following model)")
+    if table.get("acceleration", "sensed") != "sensed":
+        raise ck.fail("leader.acceleration", f"got {table['acceleration']!r}: a SUMO-driven "
+                      "leader's acceleration can only be sensed (use leader.kind = 'profile')")
     model = ck.string("leader.car_following_model", table.get("car_following_model", "IDM"),
                       choices=CAR_FOLLOWING_MODELS)
     raw_params = table.get("car_following_params", {})
@@ -434,6 +441,9 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
     where the user put them)."""
     ck = Checker(file)
     ck.keys("", raw, SCHEMA)
+    conventions = ck.string("conventions", raw.get("conventions", "default"),
+                            choices=CONVENTION_SETS)
+    raw = expand_conventions(raw)
     base_dir = base_dir or Path.cwd()
     d = Scenario(name="", source=None, network=Path())
     name = ck.string("name", raw.get("name", default_name))
@@ -501,6 +511,7 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
         sumo_args=_sumo_args(ck, raw.get("sumo_args", [])),
         interpolate_delays=interpolate,
         description=description,
+        conventions=conventions,
     )
 
 

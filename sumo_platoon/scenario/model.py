@@ -28,6 +28,9 @@ class LeaderSpec:
     car_following_model: str = "IDM"
     car_following_params: dict[str, float] = field(default_factory=dict)
     initial_speed_mps: float | None = None  # kind "sumo"; for "profile" the profile decides
+    # what the laws receive as vehicle 0's acceleration: "sensed" (backward difference of its
+    # speed, as SUMO reports it) or "profile" (the profile's own, broadcast; kind "profile")
+    acceleration: Literal["sensed", "profile"] = "sensed"
 
 
 @dataclass(frozen=True)
@@ -103,3 +106,4 @@ class Scenario:
     # TOML path, where the engine creates the vehicles and names them p{platoon}.v{member}.
     vehicle_map: tuple[VehicleBinding, ...] = ()
     description: str = ""  # free text from the scenario file, for the manifest
+    conventions: str = "default"  # the convention set it was built with (sumo_platoon.conventions)

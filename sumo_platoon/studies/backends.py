@@ -49,7 +49,9 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
     from sumo_platoon.core.topology import build_topology
     from sumo_platoon.measures.moe import compute_moe
 
-    measures = measures or {}
+    from sumo_platoon.conventions import measure_conventions
+
+    measures = {**measure_conventions(getattr(scenario, "conventions", "default")), **(measures or {})}
     if scenario.leader.kind != "profile":
         raise ScenarioError("the reference backend needs a profile leader (leader.kind = "
                             "\"profile\"); use backend = \"sumo\" for a SUMO-driven leader",
@@ -61,7 +63,8 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
     frame = simulate(params, profile, scenario.duration_s, step_s=scenario.step_s,
                      lag_method=scenario.lag_method, step_method=scenario.step_method,
                      chained=scenario.chained, start_position_m=scenario.start_position_m,
-                     interpolate_delays=scenario.interpolate_delays)
+                     interpolate_delays=scenario.interpolate_delays,
+                     leader_acceleration=scenario.leader.acceleration)
     sim_s = time.perf_counter() - t0
     topology = build_topology(params, chained=scenario.chained)
     vehicles = topology.roles()
@@ -105,7 +108,10 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
     from sumo_platoon.outputs.detectors import passing_times_s, read_instant
     from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 
+    from sumo_platoon.conventions import measure_conventions
+
     manifest = read_manifest(run_dir)
+    measures = {**measure_conventions(_manifest_conventions(manifest)), **measures}
     vehicles = manifest["vehicles"]
     fcd = read_fcd(find_fcd(run_dir))
     positions = detector_positions_m(manifest)
@@ -125,6 +131,13 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
               vehicle_length_m=lengths)
     return (compute_moe(fcd, vehicles, **kw, **measures),
             compute_moe(fcd, vehicles, **kw, **_paper_conventions(measures)))
+
+
+def _manifest_conventions(manifest: dict[str, Any]) -> str:
+    """The convention set a run folder's scenario was built with (``default`` if unsaid)."""
+    scenario = manifest.get("scenario")
+    name = scenario.get("conventions") if isinstance(scenario, dict) else None
+    return name if isinstance(name, str) else "default"
 
 
 def run_sumo(point: SweepPoint, run_dir: Path) -> dict[str, Any]:

@@ -77,7 +77,8 @@ def _simulate(job: tuple[str, str, int, tuple]) -> tuple[tuple, dict]:
     frame = simulate([p.params for p in sc.platoons], profile_from_dict(dict(sc.leader.profile)),
                      sc.duration_s, step_s=sc.step_s, lag_method=sc.lag_method,
                      step_method=sc.step_method, chained=sc.chained,
-                     start_position_m=sc.start_position_m)
+                     start_position_m=sc.start_position_m,
+                     leader_acceleration=sc.leader.acceleration)
     return job, {"frame": frame, "platoons": [p.params for p in sc.platoons], "step_s": sc.step_s}
 
 

@@ -158,6 +158,7 @@ class _State:
     collisions: list[Collision] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     steps_done: int = 0
+    leader_accels_mps2: np.ndarray | None = None  # the profile's own, when broadcast (conventions)
 
 
 class Engine:
@@ -236,11 +237,13 @@ class Engine:
             profile = profile_from_dict(dict(sc.leader.profile), base)
             profile.check(sc.duration_s, sc.step_s)
             leader_speeds = profile.speed_mps(np.arange(n_steps + 1) * sc.step_s)
+            leader_accels = (profile.accel_mps2(np.arange(n_steps + 1) * sc.step_s)
+                             if getattr(sc.leader, "acceleration", "sensed") == "profile" else None)
             v0 = float(leader_speeds[0])
             profile_driven = exo
             self.profile_description = profile.describe()
         else:
-            leader_speeds = None
+            leader_speeds = leader_accels = None
             v0 = sc.leader.initial_speed_mps
             if v0 is None:
                 v0 = net.edges[0].lanes[sc.cav_lane_index].speed_mps
@@ -273,6 +276,7 @@ class Engine:
         state = _State(
             topology=topo, net=net, sumo_ids=list(topo.vehicle_ids), driven=driven,
             profile_driven=profile_driven, leader_speeds_mps=leader_speeds,
+            leader_accels_mps2=leader_accels,
             start_position_m=positions, start_speed_mps=speeds, n_steps=n_steps,
             detectors=detectors, command=command,
         )
@@ -390,7 +394,9 @@ class Engine:
             if io_only:  # benchmark of the coupling alone: hold every speed, no law
                 target = speed[driven]
             else:
-                result = loop.step(pos, speed)
+                known = state.leader_accels_mps2
+                result = (loop.step(pos, speed) if known is None else
+                          loop.step(pos, speed, known[k], state.profile_driven))
                 log.add(t0 + k * sc.step_s, result.command_mps2[ctrl], result.spacing_error_m[ctrl])
                 target = result.next_speed_mps[driven]
             c = clock()
