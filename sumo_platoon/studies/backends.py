@@ -44,12 +44,11 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
                   base_dir: Path | None = None) -> dict[str, Any]:
     """The core integrator on ``scenario``, measured like a SUMO run folder (in memory):
     {"moe", "moe_paper", "trace", "vehicles", "profile", "simulate_wall_s"}."""
+    from sumo_platoon.conventions import measure_conventions
     from sumo_platoon.core.integrator import simulate
     from sumo_platoon.core.profiles import profile_from_dict
     from sumo_platoon.core.topology import build_topology
     from sumo_platoon.measures.moe import compute_moe
-
-    from sumo_platoon.conventions import measure_conventions
 
     measures = {**measure_conventions(getattr(scenario, "conventions", "default")), **(measures or {})}
     if scenario.leader.kind != "profile":
@@ -103,12 +102,11 @@ def run_reference(point: SweepPoint, run_dir: Path) -> dict[str, Any]:
 def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Both MOE tables of a SUMO run folder from one read of its outputs (what
     ``measures.run.moe_table_for_run`` does, once for two conventions)."""
+    from sumo_platoon.conventions import measure_conventions
     from sumo_platoon.measures.moe import compute_moe
     from sumo_platoon.measures.run import detector_positions_m, read_manifest
     from sumo_platoon.outputs.detectors import passing_times_s, read_instant
     from sumo_platoon.outputs.fcd import find_fcd, read_fcd
-
-    from sumo_platoon.conventions import measure_conventions
 
     manifest = read_manifest(run_dir)
     measures = {**measure_conventions(_manifest_conventions(manifest)), **measures}
