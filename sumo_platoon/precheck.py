@@ -62,6 +62,10 @@ LABELS: dict[str, str] = {
     "prop5_hybrid": "Prop. 5, hybrid string stability",
     "definition5_exact": "Definition 5, ex-head-to-tail",
 }
+# the loop as it runs (stability/discrete.py): the sampled loop's own poles, and for the
+# systems whose guarantee is the tail's attenuation (hybrid, ctg) its |a_n / a_0|
+DISCRETE_LOCAL = "discrete_local"
+DISCRETE_TAIL = "discrete_ex_head_to_tail"
 GAP_CONDITION = "equilibrium_gap"
 LAG_CONDITION = "euler_lag_step"
 _CHECK_FUNCTIONS = {fn.__name__: fn for fn in checks.ALL_CHECKS}
@@ -208,12 +212,53 @@ def initial_speed_mps(scenario: Scenario) -> float | None:
     return net.edges[0].lanes[scenario.cav_lane_index].speed_mps
 
 
+@functools.lru_cache(maxsize=256)
+def _discrete_findings(index: int, params: PlatoonParams, step_s: float, lag_method: str,
+                       step_method: str, interpolate: bool,
+                       leader_acceleration: str) -> tuple[PrecheckFinding, ...]:
+    from sumo_platoon.stability.discrete import LoopSetting, discrete_verdict
+
+    if lag_method == "euler" and step_s > params.vehicle.actuation_lag_s:
+        return ()  # the lag finding says it already
+    setting = LoopSetting(step_s, lag_method, step_method, interpolate, leader_acceleration)
+    try:
+        v = discrete_verdict(params, setting)
+    except SumoPlatoonError:
+        return ()
+    where = _where(index, params)
+    out = []
+    if not v.locally_stable:
+        out.append(PrecheckFinding(
+            index, params.system, params.size, DISCRETE_LOCAL, "sampled loop, z-domain",
+            "local stability of the loop as run", None, 1.0 - v.local_radius, "warning",
+            f"{where}: the loop as run (step {step_s:g} s, lag {lag_method}) has a pole of "
+            f"modulus {v.local_radius:.4g} >= 1: it diverges"))
+    if params.system in ("hybrid", "ctg") and not v.tail_attenuates:
+        out.append(PrecheckFinding(
+            index, params.system, params.size, DISCRETE_TAIL, "|a_n/a_0| <= 1, sampled loop",
+            "ex-head-to-tail of the loop as run", v.tail_ratio_w_rad_s,
+            1.0 - v.tail_ratio_max, "warning",
+            f"{where}: the loop as run (step {step_s:g} s, lag {lag_method}) amplifies the "
+            f"tail: |a_n/a_0| = {v.tail_ratio_max:.4f} at w = {v.tail_ratio_w_rad_s:.3g} rad/s "
+            f"(continuous model: {v.continuous_tail_ratio_max:.4f} at "
+            f"{v.continuous_tail_ratio_w_rad_s:.3g} rad/s)"))
+    return tuple(out)
+
+
 def precheck(scenario: Scenario, grid: FrequencyGrid = DEFAULT_GRID) -> list[PrecheckFinding]:
-    """Every finding for the platoons of ``scenario``, stability first, in platoon order."""
+    """Every finding for the platoons of ``scenario``, stability first, in platoon order,
+    then those of the discretised loop that will run (step, lag and step method, delays,
+    the leader's acceleration: ``stability/discrete.py``)."""
     if not scenario.platoons:
         return []
-    return precheck_platoons([s.params for s in scenario.platoons], initial_speed_mps(scenario),
-                             scenario.chained, grid, scenario.step_s, scenario.lag_method)
+    found = precheck_platoons([s.params for s in scenario.platoons], initial_speed_mps(scenario),
+                              scenario.chained, grid, scenario.step_s, scenario.lag_method)
+    accel = getattr(scenario.leader, "acceleration", "sensed")
+    for p, spec in enumerate(scenario.platoons):
+        found.extend(_discrete_findings(p, spec.params, scenario.step_s, scenario.lag_method,
+                                        scenario.step_method, scenario.interpolate_delays,
+                                        accel if p == 0 else "sensed"))
+    return found
 
 
 def precheck_messages(findings: Sequence[PrecheckFinding]) -> list[str]:

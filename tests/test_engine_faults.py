@@ -187,6 +187,11 @@ def test_stability_precheck_warns_and_strict_refuses(tmp_path):
                         args=("--no-moe", "--strict"), check=False)
     assert strict.returncode == 2 and "pre-check refused the run" in strict.stderr
     assert not (tmp_path / "strict").exists()
+    # the stable instance as run with the ZOH lag at 0.1 s amplifies by 0.19 % (the pre-check
+    # judges the sampled loop, stability/discrete.py); with the Euler lag it attenuates
     stable = run_engine(SCENARIOS / "stable-5.1.toml", tmp_path / "stable",
-                        overrides=["duration_s=5"], args=("--no-moe", "--strict"))
+                        overrides=["duration_s=5", "lag_method=euler"], args=("--no-moe", "--strict"))
     assert "warning" not in stable.stderr and stable.manifest["warnings"] == []
+    zoh = run_engine(SCENARIOS / "stable-5.1.toml", tmp_path / "zoh",
+                     overrides=["duration_s=5"], args=("--no-moe",))
+    assert "the loop as run (step 0.1 s, lag zoh) amplifies the tail: |a_n/a_0| = 1.0019" in zoh.stderr

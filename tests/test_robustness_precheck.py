@@ -154,14 +154,15 @@ def test_scenario_precheck_uses_the_profile_initial_speed(tmp_path):
     """)
     findings = precheck(sc)
     assert [(f.platoon, f.condition) for f in findings] == [
-        (0, "prop4_ex_head_to_tail"), (0, "prop5_hybrid"), (1, "equilibrium_gap")]
+        (0, "prop4_ex_head_to_tail"), (0, "prop5_hybrid"), (1, "equilibrium_gap"),
+        (0, "discrete_ex_head_to_tail")]  # the loop as run, after the continuous checks
     # p1.v1 behind the 5 m tail of platoon 0: 4 + 0 + 10 * 0.1 - 5 = 0 m
     assert findings[2].margin == pytest.approx(0.0, abs=1e-12)
     assert "at the initial speed 10 m/s" in findings[2].message
     lines: list[str] = []
     with pytest.raises(StabilityPrecheckError):
         check_before_run(sc, strict=False, warn=lines.append)
-    assert len(lines) == 3 and lines[0].startswith("warning: platoon 0 (hybrid, n=5): Eq. 18")
+    assert len(lines) == 4 and lines[0].startswith("warning: platoon 0 (hybrid, n=5): Eq. 18")
     assert lines[2].startswith("error: platoon 1 (cs, n=3): equilibrium bumper gap")
 
 
@@ -169,9 +170,15 @@ def test_shipped_scenarios_pass_except_two():
     # unstable-5.1 by design; sumo-leader drops a_0 from the laws (exogenous_acceleration_known
     # = false), and then Eq. 18 fails for the hybrid-5.2 gains (|a_5/a_0| = 1.09, exact)
     warned = {"unstable-5.1", "sumo-leader"}
+    # the hybrid-5.2 / stable-5.1 gains as run (0.1 s, ZOH lag) amplify the tail by 0.19 %
+    # at 0.57 rad/s (stability/discrete.py; the continuous model peaks at 1.0000)
+    sampled = {"background-traffic", "scenario1-hybrid", "scenario2-hybrid", "stable-5.1",
+               "two-platoon-hybrid"}
     for path in sorted((ROOT / "scenarios").glob("*.toml")):
         findings = precheck(load_scenario(path))
         expected = {"prop4_ex_head_to_tail", "prop5_hybrid"} if path.stem in warned else set()
+        if path.stem in warned | sampled:
+            expected = expected | {"discrete_ex_head_to_tail"}
         assert {f.condition for f in findings} == expected, (path.name, precheck_messages(findings))
 
 
