@@ -28,6 +28,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         "downstream detector; another position is read from the FCD)")
     p.add_argument("--ttc-star", type=float, default=2.0, metavar="S",
                    help="TTC threshold TTC* in s (default: %(default)s)")
+    p.add_argument("--jmax-scope", choices=("members", "leader"), default=None,
+                   help="J_max over every member or member 1 alone (default: the run's "
+                        "convention set, members for 'default')")
+    p.add_argument("--passing-times", choices=("interpolated", "step"), default=None,
+                   help="Q's passing times: SUMO's interpolated events or on the step grid "
+                        "(default: the run's convention set, interpolated for 'default')")
     p.set_defaults(func=main)
 
 
@@ -35,10 +41,13 @@ def main(args: argparse.Namespace) -> int:
     from sumo_platoon.measures.moe import moe_column
     from sumo_platoon.measures.run import MOE_CSV, MOE_JSON, MoeConventions, moe_for_run
 
-    conv = MoeConventions(outflow_reading=args.outflow_reading,
-                          vtmicro_convention=args.vtmicro_convention,
-                          tit_form=args.tit, ttc_star_s=args.ttc_star)
-    table = moe_for_run(args.run_dir, args.position_m, **conv.__dict__)
+    given = dict(outflow_reading=args.outflow_reading, vtmicro_convention=args.vtmicro_convention,
+                 tit_form=args.tit, ttc_star_s=args.ttc_star)
+    # left out when not given: the run's convention set chooses them (measures/run.py)
+    given.update({k: v for k, v in (("jmax_scope", args.jmax_scope),
+                                    ("passing_times", args.passing_times)) if v is not None})
+    conv = MoeConventions(**given)
+    table = moe_for_run(args.run_dir, args.position_m, **given)
     shown = [moe_column(m, conv) for m in ("Q", "DR", "Fuel", "CO2", "TET", "TIT", "Jmax")]
     for row in table.to_dict("records"):
         label = "system" if row["scope"] == "system" else f"platoon {row['platoon']}"

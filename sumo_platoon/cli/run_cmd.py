@@ -21,6 +21,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("scenario", type=Path, help="scenario file (.toml) or SUMO config (.sumocfg)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario field (dotted keys, e.g. platoon.n=7); repeatable")
+    p.add_argument("--conventions", default=None, choices=("default", "paper"),
+                   help="convention set (sumo_platoon/conventions.py); same as --set "
+                        "conventions=NAME, and the scenario's own keys still win")
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="run folder (default results/<scenario>-<timestamp>)")
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (TraCI)")
@@ -43,7 +46,10 @@ def main(args: argparse.Namespace) -> int:
     from sumo_platoon.progress import ProgressBar
     from sumo_platoon.sumo.engine import RunOptions, run_any
 
-    scenario = load_scenario(args.scenario, list(args.overrides))
+    overrides = list(args.overrides)
+    if args.conventions is not None:
+        overrides.insert(0, f"conventions={args.conventions}")
+    scenario = load_scenario(args.scenario, overrides)
     # prints each finding, then raises StabilityPrecheckError (exit 2) if the run is refused
     findings = check_before_run(
         scenario, strict=args.strict, warn=lambda line: print(line, file=sys.stderr)

@@ -42,6 +42,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--compare", action="append", default=[], metavar="NAME",
                    help="with --plot: add a panel for this preset (same --n and --set), e.g. "
                         "--preset stable-5.1 --compare unstable-5.1 draws both panels of Figure 2")
+    p.add_argument("--step", type=float, default=None, metavar="DT",
+                   help="also analyse the loop as it runs on this step (exact z-domain: local "
+                        "poles and |a_n/a_0| beside the continuous verdict)")
+    p.add_argument("--lag-method", choices=("zoh", "euler"), default="zoh",
+                   help="with --step: the lag discretisation (default zoh)")
+    p.add_argument("--step-method", choices=("ballistic", "euler"), default="ballistic",
+                   help="with --step: SUMO's position update (default ballistic)")
+    p.add_argument("--interpolate-delays", action="store_true",
+                   help="with --step: interpolate delays that are not whole steps")
+    p.add_argument("--leader-acceleration", choices=("sensed", "profile"), default="sensed",
+                   help="with --step: vehicle 0's acceleration as sensed or broadcast")
     p.add_argument("--strict", action="store_true", help="exit 1 if any applicable check fails")
     p.set_defaults(func=run)
 
@@ -72,8 +83,42 @@ def run(args: argparse.Namespace) -> int:
             other = apply_overrides(preset(name, size=args.n), args.overrides)
             panels.append((name + (" (modified)" if args.overrides else ""), other))
         plot_figure2(panels, args.plot, grid)
-    out = report.to_json() if args.json else report.to_table()
+    verdict = _discrete(args, params)
+    if args.json:
+        import json
+
+        doc = report.to_dict()
+        if verdict is not None:
+            doc["discrete"] = verdict.as_dict()
+        out = json.dumps(doc, indent=2, allow_nan=False)
+    else:
+        out = report.to_table() + ("" if verdict is None else "\n" + _discrete_text(verdict))
     sys.stdout.write(out + "\n")
     if args.plot and not args.json:
         sys.stdout.write(f"Figure 2 written to {args.plot}\n")
-    return 1 if args.strict and not report.all_hold else 0
+    held = report.all_hold and (verdict is None or (verdict.locally_stable and
+                                                    (params.system == "cs" or verdict.tail_attenuates)))
+    return 1 if args.strict and not held else 0
+
+
+def _discrete(args: argparse.Namespace, params):
+    if args.step is None:
+        return None
+    from sumo_platoon.stability.discrete import LoopSetting, discrete_verdict
+
+    if not args.step > 0:
+        raise ParameterError(f"--step {args.step!r}: must be > 0")
+    setting = LoopSetting(args.step, args.lag_method, args.step_method, args.interpolate_delays,
+                          args.leader_acceleration)
+    return discrete_verdict(params, setting)
+
+
+def _discrete_text(v) -> str:
+    ok = "holds" if v.tail_attenuates else "FAILS"
+    return "\n".join([
+        f"loop as run (step {v.step_s:g} s, lag {v.lag_method}; exact z-domain):",
+        f"  local: largest own-loop |pole| {v.local_radius:.4f} "
+        f"({'stable' if v.locally_stable else 'UNSTABLE'})",
+        f"  |a_n/a_0| <= 1: {ok}, max {v.tail_ratio_max:.4f} at w = {v.tail_ratio_w_rad_s:.3g} rad/s"
+        f" (continuous model: {v.continuous_tail_ratio_max:.4f} at "
+        f"{v.continuous_tail_ratio_w_rad_s:.3g} rad/s)"])

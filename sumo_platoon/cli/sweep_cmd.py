@@ -23,6 +23,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("file", help="the sweep file (.toml)")
     p.add_argument("--jobs", "-j", type=int, default=1, help="points run at once (default 1)")
+    p.add_argument("--conventions", default=None, choices=("default", "paper"),
+                   help="convention set of every point (as fixed.conventions; a grid or case "
+                        "key still wins)")
     p.add_argument("--out", default=None, metavar="DIR",
                    help="output folder (default sweeps/<sweep name>)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
@@ -56,6 +59,8 @@ def run(args: argparse.Namespace) -> int:
     spec = load_sweep(args.file)
     if args.backend:
         spec = replace(spec, backend=args.backend)
+    if args.conventions is not None:
+        spec = replace(spec, fixed={"conventions": args.conventions, **spec.fixed})
     points = spec.points()
     invalid = check_points(points)
     out = Path(args.out) if args.out else Path("sweeps") / spec.name
