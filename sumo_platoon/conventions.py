@@ -3,7 +3,8 @@
 A set is a list of separately named options, each a scenario key (what is simulated) or
 a measure convention (how a run is measured). ``default`` is the physically right
 reading (docs/measures.md, "Convention sets"); ``paper`` is the reading that reproduces
-Tables 2, 3 and 6 (REPRODUCTION.md, its second generated block). A scenario selects a set
+Tables 2, 3 and 6 (REPRODUCTION.md, its second generated block); ``paper-euler`` is the
+same with the Euler lag for the jerk (it misses Table 3's Scenario 2 DR by 0.2 %). A scenario selects a set
 with the top-level key ``conventions = "paper"``; every option of the set is then applied
 unless the scenario file (or a ``--set``) gives that key itself, so a set is a bundle of
 defaults, never a lock.
@@ -16,9 +17,13 @@ The options of ``paper``, with the evidence for each (numbers in docs/measures.m
 - ``communicated_acceleration``: followers receive vehicle 0's acceleration as the state
   its profile gives (``leader.acceleration = "profile"``), not as the backward difference
   of its speed; a controlled vehicle's sensed acceleration already equals its lag state.
-- ``euler_lag``: the actuation lag by forward Euler (``lag_method = "euler"``); with the
-  previous option vehicle 1's first-step jerk is k_a * 2.5 / phi = 4.20 (CTG, hybrid) and
-  2.5 / phi = 5.00 (CS), Table 6's Scenario 2 values.
+- ``lag_jerk``: J_max as the jerk of Eq. 3 at each step, (u - a) / phi (the measure's
+  ``jerk_reading = "lag"``), the continuous model's own; with the previous option vehicle
+  1's first-step jerk is k_a * 2.5 / phi = 4.20 (CTG, hybrid) and 2.5 / phi = 5.00 (CS),
+  Table 6's Scenario 2 values, under the exact (ZOH) lag.
+- ``euler_lag`` (in ``paper-euler`` instead of ``lag_jerk``): the actuation lag by forward
+  Euler (``lag_method = "euler"``), under which the difference of the samples is that
+  jerk; same J_max, but every Scenario 2 DR 1-1.5 % lower than under the ZOH lag.
 - ``cs_vehicle1_leader``: CS followers take vehicle 1 as leader (``cs_leader = "first"``).
 - ``jmax_leader``: J_max over vehicle 1 only (the measure's ``jmax_scope = "leader"``).
 - ``stepped_passing``: Q's passing times on the step grid (``passing_times = "step"``): a
@@ -58,12 +63,17 @@ OPTIONS: dict[str, Option] = {
     "cs_vehicle1_leader": Option("cs_vehicle1_leader", platoon=(("cs_leader", "first"),)),
     "jmax_leader": Option("jmax_leader", measures=(("jmax_scope", "leader"),)),
     "stepped_passing": Option("stepped_passing", measures=(("passing_times", "step"),)),
+    "lag_jerk": Option("lag_jerk", measures=(("jerk_reading", "lag"),)),
 }
 
 CONVENTION_SETS: dict[str, tuple[str, ...]] = {
     "default": (),
-    "paper": ("uncompensated_spacing", "communicated_acceleration", "euler_lag",
+    "paper": ("uncompensated_spacing", "communicated_acceleration", "lag_jerk",
               "cs_vehicle1_leader", "jmax_leader", "stepped_passing"),
+    # the issue's first composition: the Euler lag instead of the lag-state jerk; it gives
+    # the same J_max but every Scenario 2 DR 1-1.5 % lower (REPRODUCTION.md)
+    "paper-euler": ("uncompensated_spacing", "communicated_acceleration", "euler_lag",
+                    "cs_vehicle1_leader", "jmax_leader", "stepped_passing"),
 }
 
 

@@ -51,6 +51,24 @@ def test_euler_lag_with_the_broadcast_acceleration_gives_table6_s2(name, expecte
     assert abs(_jerks(name, "euler", "sensed")[1] / expected - 1) > 0.05
 
 
+def test_lag_jerk_reading_gives_table6_s2_under_the_zoh_lag():
+    from sumo_platoon.measures.jerk import lag_jerk_factor
+    from sumo_platoon.studies.backends import reference_moe
+
+    # (dt/phi) / (1 - exp(-dt/phi)) at dt = 0.1 s, phi = 0.5 s; 1 for the Euler lag
+    assert lag_jerk_factor(0.5, 0.1, "zoh") == pytest.approx(0.2 / (1 - math.exp(-0.2)))
+    assert lag_jerk_factor(0.5, 0.1, "euler") == pytest.approx(1.0)
+    for label, expected in (("hybrid", K_A * STEP_MPS2 / PHI), ("cs", STEP_MPS2 / PHI)):
+        sc = load_scenario(ROOT / "scenarios" / f"scenario2-{label}.toml", ["conventions=paper"])
+        moe = reference_moe(sc)["moe"]
+        assert moe["Jmax_mps3"].iloc[-1] == pytest.approx(expected, rel=1e-3)
+        assert moe["conv_jerk_reading"].iloc[-1] == "lag"
+    with pytest.raises(ParameterError, match="needs each vehicle's actuation_lag_s"):
+        compute_moe(pd.DataFrame({"time_s": [0.0, 0.1], "vehicle": ["a", "a"], "x_m": [0, 1.0],
+                                  "speed_mps": [1.0, 1.0], "accel_mps2": [0.0, 0.0]}),
+                    [{"id": "a", "platoon": 0, "member": 1}], jerk_reading="lag")
+
+
 def test_profile_acceleration_is_right_continuous():
     prof = LargeDecelAccel()
     # at the corners the slope about to be driven (what the leader broadcasts at t)
@@ -103,16 +121,21 @@ def test_jmax_scope_leader_takes_member_1_only():
 
 def test_paper_set_expands_into_named_options_and_explicit_keys_win():
     assert set(CONVENTION_SETS["paper"]) == {
-        "uncompensated_spacing", "communicated_acceleration", "euler_lag", "cs_vehicle1_leader",
+        "uncompensated_spacing", "communicated_acceleration", "lag_jerk", "cs_vehicle1_leader",
         "jmax_leader", "stepped_passing"}
+    assert set(CONVENTION_SETS["paper-euler"]) ^ set(CONVENTION_SETS["paper"]) == {
+        "lag_jerk", "euler_lag"}
     sc = load_scenario(ROOT / "scenarios" / "scenario2-cs.toml", ["conventions=paper"])
     p = sc.platoons[0].params
     assert (sc.conventions, sc.lag_method, sc.leader.acceleration, p.cs_leader) == (
-        "paper", "euler", "profile", "first")
+        "paper", "zoh", "profile", "first")
     assert p.delays.g_s == 0.0
-    assert measure_conventions("paper") == {"jmax_scope": "leader", "passing_times": "step"}
+    assert measure_conventions("paper") == {"jmax_scope": "leader", "passing_times": "step",
+                                            "jerk_reading": "lag"}
+    euler = load_scenario(ROOT / "scenarios" / "scenario2-cs.toml", ["conventions=paper-euler"])
+    assert euler.lag_method == "euler" and "jerk_reading" not in measure_conventions("paper-euler")
     kept = load_scenario(ROOT / "scenarios" / "scenario2-cs.toml",
-                         ["conventions=paper", "lag_method=zoh"])
+                         ["conventions=paper-euler", "lag_method=zoh"])
     assert kept.lag_method == "zoh" and kept.leader.acceleration == "profile"
     raw = {"conventions": "paper", "platoon": [{"delays": {"sensor_delay_s": 0.05}}]}
     assert expand(raw)["platoon"][0]["delays"]["sensor_delay_s"] == 0.05

@@ -12,6 +12,7 @@ import signal
 import sys
 from pathlib import Path
 
+from sumo_platoon.conventions import CONVENTION_SETS
 from sumo_platoon.progress import ProgressBar
 
 
@@ -60,7 +61,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--doc", default="REPRODUCTION.md", metavar="FILE",
                    help="splice the generated report into this file (default REPRODUCTION.md)")
     p.add_argument("--no-doc", action="store_true", help="do not touch the report file")
-    p.add_argument("--conventions", default="default", choices=("default", "paper"),
+    p.add_argument("--conventions", default="default", choices=tuple(CONVENTION_SETS),
                    help="the convention set of every run (default: the physical reading; "
                         "paper: the reading that reproduces Tables 2, 3 and 6, "
                         "sumo_platoon/conventions.py); it has its own block in the report")

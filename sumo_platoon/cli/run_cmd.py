@@ -11,6 +11,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from sumo_platoon.conventions import CONVENTION_SETS
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
@@ -21,7 +23,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("scenario", type=Path, help="scenario file (.toml) or SUMO config (.sumocfg)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario field (dotted keys, e.g. platoon.n=7); repeatable")
-    p.add_argument("--conventions", default=None, choices=("default", "paper"),
+    p.add_argument("--conventions", default=None, choices=tuple(CONVENTION_SETS),
                    help="convention set (sumo_platoon/conventions.py); same as --set "
                         "conventions=NAME, and the scenario's own keys still win")
     p.add_argument("--out", type=Path, default=None, metavar="DIR",

@@ -12,6 +12,7 @@ import signal
 import sys
 from pathlib import Path
 
+from sumo_platoon.conventions import CONVENTION_SETS
 from sumo_platoon.progress import ProgressBar
 
 
@@ -23,7 +24,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("file", help="the sweep file (.toml)")
     p.add_argument("--jobs", "-j", type=int, default=1, help="points run at once (default 1)")
-    p.add_argument("--conventions", default=None, choices=("default", "paper"),
+    p.add_argument("--conventions", default=None, choices=tuple(CONVENTION_SETS),
                    help="convention set of every point (as fixed.conventions; a grid or case "
                         "key still wins)")
     p.add_argument("--out", default=None, metavar="DIR",

@@ -12,6 +12,20 @@ import numpy as np
 
 from sumo_platoon.errors import ParameterError
 
+JERK_READINGS = ("difference", "lag")
+
+
+def lag_jerk_factor(actuation_lag_s: float, step_s: float, lag_method: str) -> float:
+    """What turns a step's difference (a[k+1] - a[k]) / dt into the jerk of Eq. 3 at the
+    start of the step, (u[k] - a[k]) / phi (the "lag" reading: the continuous model's own
+    jerk, Table 6's reading). a[k+1] - a[k] = (1 - alpha)(u - a), so the factor is
+    dt / (phi (1 - alpha)): 1 for the Euler lag (alpha = 1 - dt/phi), and
+    (dt/phi) / (1 - exp(-dt/phi)) = 1.1033 for the ZOH lag at dt = 0.1 s, phi = 0.5 s."""
+    from sumo_platoon.core.vehicle import lag_factor
+
+    alpha = float(lag_factor(actuation_lag_s, step_s, lag_method))  # type: ignore[arg-type]
+    return step_s / (actuation_lag_s * (1.0 - alpha))
+
 
 def jerk_mps3(accel_mps2: np.ndarray, step_s: float) -> np.ndarray:
     """Forward-difference jerk series (one shorter than the input)."""

@@ -47,6 +47,9 @@ class MoeConventions:
     # passing times of Q: SUMO's interpolated detector events, or on the step grid ("step",
     # from the FCD; the reading of Table 2's Scenario 2 column, docs/measures.md)
     passing_times: str = "interpolated"
+    # J_max from the difference of the accelerations ("difference", Eq. 37 on the samples)
+    # or as the jerk of Eq. 3 at each step, (u - a) / phi ("lag"; needs each member's lag)
+    jerk_reading: str = "difference"
 
     def __post_init__(self) -> None:
         if self.jmax_scope not in JMAX_SCOPES:
@@ -54,6 +57,9 @@ class MoeConventions:
                                  f"{', '.join(JMAX_SCOPES)}")
         outflow.check_reading(self.outflow_reading)
         outflow.check_passing(self.passing_times)
+        if self.jerk_reading not in jerk.JERK_READINGS:
+            raise ParameterError(f"jerk_reading {self.jerk_reading!r}: must be one of "
+                                 f"{', '.join(jerk.JERK_READINGS)}")
         vtmicro.check_convention(self.vtmicro_convention)
         if self.tit_form not in ttc.TIT_FORMS:
             raise ParameterError(f"TIT form {self.tit_form!r}: must be one of {', '.join(ttc.TIT_FORMS)}")
@@ -195,6 +201,8 @@ def compute_moe(
     vehicle_length_m: float | Mapping[str, float] = 5.0,
     position_column: str | None = None,
     conventions: MoeConventions | None = None,
+    actuation_lag_s: Mapping[str, float] | None = None,
+    lag_method: str | None = None,
     **convention_kw: Any,
 ) -> pd.DataFrame:
     """One row per platoon and one for the system (see the module docstring).
@@ -274,6 +282,13 @@ def compute_moe(
         raise ParameterError("compute_moe: no platoon member (member >= 1) among the vehicles")
     c = conventions
     per_vehicle = _per_vehicle(speed, accel, closing_ttc, step_s, c)
+    if c.jerk_reading == "lag":
+        if actuation_lag_s is None or lag_method is None:
+            raise ParameterError("jerk_reading 'lag' needs each vehicle's actuation_lag_s and "
+                                 "the run's lag_method")
+        factor = np.array([jerk.lag_jerk_factor(float(actuation_lag_s[vid]), step_s, lag_method)
+                           if vid in actuation_lag_s else np.nan for vid in ids])
+        per_vehicle["jmax"] = per_vehicle["jmax"] * factor
     column_of = {vid: k for k, vid in enumerate(ids)}
     first_members = {str(v["id"]) for v in vehicles if int(v.get("member", 0)) == 1}
     rows_out = []

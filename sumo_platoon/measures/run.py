@@ -96,6 +96,28 @@ def vehicle_lengths_m(manifest: dict[str, Any]) -> dict[str, float]:
     return out
 
 
+def vehicle_lags_s(manifest: dict[str, Any]) -> dict[str, float]:
+    """Per vehicle, its platoon's actuation lag phi in the resolved scenario (for the "lag"
+    jerk reading); vehicles of a platoon without one are left out."""
+    scenario = manifest.get("scenario")
+    platoons = scenario.get("platoons") if isinstance(scenario, dict) else None
+    by_platoon: dict[int, float] = {}
+    for k, spec in enumerate(platoons or []):
+        try:
+            by_platoon[k] = float(spec["params"]["vehicle"]["actuation_lag_s"])
+        except (KeyError, TypeError, ValueError):
+            continue
+    return {str(v["id"]): by_platoon[int(v["platoon"])] for v in manifest["vehicles"]
+            if int(v["platoon"]) in by_platoon}
+
+
+def run_lag_method(manifest: dict[str, Any]) -> str | None:
+    for holder in (manifest.get("discretisation"), manifest.get("scenario"), manifest):
+        if isinstance(holder, dict) and isinstance(holder.get("lag_method"), str):
+            return holder["lag_method"]
+    return None
+
+
 def _downstream_detector(d: Path, manifest: dict[str, Any]) -> tuple[float | None, Path | None]:
     """(position along the corridor, its instantInductionLoop file if there) of the most
     downstream detector."""
@@ -133,6 +155,7 @@ def run_inputs(run_dir: str | Path, measurement_position_m: float | None = None)
         "fcd": fcd, "vehicles": manifest["vehicles"], "passing_times_s": passing,
         "detector_position_m": downstream, "step_s": _step_s(manifest),
         "vehicle_length_m": vehicle_lengths_m(manifest),
+        "actuation_lag_s": vehicle_lags_s(manifest), "lag_method": run_lag_method(manifest),
     }
 
 

@@ -72,7 +72,9 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
                         "x_m": frame["position_m"], "speed_mps": frame["speed_mps"],
                         "accel_mps2": frame["accel_mps2"]})
     detector_m = max(scenario.detectors.positions_m) if scenario.detectors.positions_m else None
-    kw = dict(detector_position_m=detector_m, step_s=scenario.step_s, vehicle_length_m=lengths)
+    kw = dict(detector_position_m=detector_m, step_s=scenario.step_s, vehicle_length_m=lengths,
+              actuation_lag_s=dict(zip(topology.vehicle_ids, topology.lag_s.tolist(), strict=True)),
+              lag_method=scenario.lag_method)
     trace = frame[["time_s", "vehicle", "platoon", "member", "speed_mps", "accel_mps2",
                    "spacing_error_m"]]
     return {"moe": compute_moe(fcd, vehicles, **kw, **measures),
@@ -104,7 +106,12 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
     ``measures.run.moe_table_for_run`` does, once for two conventions)."""
     from sumo_platoon.conventions import measure_conventions
     from sumo_platoon.measures.moe import compute_moe
-    from sumo_platoon.measures.run import detector_positions_m, read_manifest
+    from sumo_platoon.measures.run import (
+        detector_positions_m,
+        read_manifest,
+        run_lag_method,
+        vehicle_lags_s,
+    )
     from sumo_platoon.outputs.detectors import passing_times_s, read_instant
     from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 
@@ -126,7 +133,8 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
     lengths = {str(v["id"]): float(v.get("length_m", 5.0)) for v in vehicles}
     step_s = manifest.get("step_s") or (manifest.get("scenario") or {}).get("step_s")
     kw = dict(passing_times_s=passing, detector_position_m=downstream, step_s=step_s,
-              vehicle_length_m=lengths)
+              vehicle_length_m=lengths, actuation_lag_s=vehicle_lags_s(manifest),
+              lag_method=run_lag_method(manifest))
     return (compute_moe(fcd, vehicles, **kw, **measures),
             compute_moe(fcd, vehicles, **kw, **_paper_conventions(measures)))
 

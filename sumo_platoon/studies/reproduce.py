@@ -98,7 +98,7 @@ def study_points(backend: str = "sumo", n_values: Sequence[int] = PAPER_N,
                               "n": n, "platoons": k}
                     overrides = {**fixed, "platoon.n": n, "platoons": k,
                                  "outputs.engine_log": False}
-                    if conventions == "paper" and scen in PAPER_DETECTORS_M:
+                    if conventions != "default" and scen in PAPER_DETECTORS_M:
                         overrides.setdefault("detectors.positions_m", [PAPER_DETECTORS_M[scen]])
                     specs.append((sdir / f"scenario{scen[1]}-{label}.toml", values, overrides))
     if figure3:
@@ -279,8 +279,8 @@ def generated_markdown(rep: Reproduction, info: dict[str, Any], comp_phys: pd.Da
     elif info["reused"]:
         lines += ["(Runs reused from an earlier invocation do not count in this wall time; "
                   "a timing is only meaningful for a fresh output folder.)", ""]
-    if conv == "paper":
-        lines += paper_target_lines(comp, rep.ranking)
+    if conv.startswith("paper"):
+        lines += paper_target_lines(comp, rep.ranking, conv)
     summary = deviation_summary(comp)
     if not summary.empty:
         lines += ["### How far each measure is from the paper", "",
@@ -355,8 +355,8 @@ def paper_targets(comp: pd.DataFrame, ranking: pd.DataFrame) -> list[dict[str, A
     return out
 
 
-def paper_target_lines(comp: pd.DataFrame, ranking: pd.DataFrame) -> list[str]:
-    lines = ["### Targets of the `paper` conventions (issue 13)", "",
+def paper_target_lines(comp: pd.DataFrame, ranking: pd.DataFrame, name: str = "paper") -> list[str]:
+    lines = [f"### Targets of the `{name}` conventions (issue 13)", "",
              "| target | ours | bound | met |", "|---|---|---|---|"]
     for t in paper_targets(comp, ranking):
         value = t.get("text") or _pct_precise(t["value"])
