@@ -31,6 +31,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--jmax-scope", choices=("members", "leader"), default=None,
                    help="J_max over every member or member 1 alone (default: the run's "
                         "convention set, members for 'default')")
+    p.add_argument("--jerk-reading", choices=("difference", "lag"), default=None,
+                   help="J_max from the samples' difference or as Eq. 3's jerk (u - a)/phi "
+                        "(default: the run's convention set, difference for 'default')")
     p.add_argument("--passing-times", choices=("interpolated", "step"), default=None,
                    help="Q's passing times: SUMO's interpolated events or on the step grid "
                         "(default: the run's convention set, interpolated for 'default')")
@@ -45,7 +48,8 @@ def main(args: argparse.Namespace) -> int:
                  tit_form=args.tit, ttc_star_s=args.ttc_star)
     # left out when not given: the run's convention set chooses them (measures/run.py)
     given.update({k: v for k, v in (("jmax_scope", args.jmax_scope),
-                                    ("passing_times", args.passing_times)) if v is not None})
+                                    ("passing_times", args.passing_times),
+                                    ("jerk_reading", args.jerk_reading)) if v is not None})
     conv = MoeConventions(**given)
     table = moe_for_run(args.run_dir, args.position_m, **given)
     shown = [moe_column(m, conv) for m in ("Q", "DR", "Fuel", "CO2", "TET", "TIT", "Jmax")]
