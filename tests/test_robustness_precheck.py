@@ -229,7 +229,11 @@ def test_sumocfg_path_checks_gaps_at_the_declared_leader_speed():
     sc = load_scenario(cfg, ["platoon[1].vehicle.standstill_gap_m=0"])
     # SUMO decides the speeds on a user's configuration: the gaps are judged at standstill,
     # where CS members keep d = 0 m, the vehicles' bumpers touching
-    (f,) = precheck(sc)
+    found = precheck(sc)
+    (f,) = [x for x in found if x.condition == "equilibrium_gap"]
     assert f.platoon == 1 and f.margin == 0.0 and "at standstill" in f.message
+    # the hybrid platoons of 10 as run (0.1 s, ZOH lag) amplify the tail by 3.9 %, which the
+    # continuous model (1.0000) does not show (stability/discrete.py)
+    assert {x.condition for x in found} - {"equilibrium_gap"} == {"discrete_ex_head_to_tail"}
     (g,) = precheck_platoons([s.params for s in sc.platoons], None, sc.chained)
     assert g.margin == f.margin
