@@ -377,7 +377,8 @@ def problems(case: Case, outcome: Outcome, ws: Path) -> list[str]:
     if missing:
         found.append(f"message lacks {missing}")
     if case.code == 2 and not case.listing and not case.traceback:
-        lines = outcome.stderr.strip().splitlines()
+        # pre-check warnings (e.g. the sampled loop's, stability/discrete.py) may come first
+        lines = [x for x in outcome.stderr.strip().splitlines() if not x.startswith("warning: ")]
         if len(lines) != 1 or not lines[0].startswith(f"sumo-platoon {case.command}: error: "):
             found.append(f"not one 'sumo-platoon {case.command}: error: ...' line: {lines!r}")
     return found
