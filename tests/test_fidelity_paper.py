@@ -243,3 +243,18 @@ def test_study_points_under_the_paper_set():
     assert "--conventions paper`" in paper_markers("paper")[0]
     with pytest.raises(ParameterError, match="convention set 'nope'"):
         study_points("reference", conventions="nope")
+
+
+def test_a_sweep_point_under_the_paper_set_is_measured_by_it(tmp_path):
+    from sumo_platoon.studies.backends import run_reference
+    from sumo_platoon.studies.sweep import SweepPoint
+
+    base = ROOT / "scenarios" / "scenario2-hybrid.toml"
+    point = SweepPoint(0, base, {}, {"conventions": "paper", "platoon.n": 4}, "reference")
+    moe = run_reference(point, tmp_path)["moe"].iloc[-1]
+    assert (moe["conv_jmax_scope"], moe["conv_jerk_reading"], moe["conv_passing_times"]) == (
+        "leader", "lag", "step")
+    assert moe["Jmax_mps3"] == pytest.approx(K_A * STEP_MPS2 / PHI, rel=1e-3)
+    plain = run_reference(SweepPoint(0, base, {}, {"platoon.n": 4}, "reference"), tmp_path)["moe"]
+    assert plain.iloc[-1]["conv_jmax_scope"] == "members"
+    assert plain.iloc[-1]["Jmax_mps3"] == pytest.approx(4.126, abs=1e-3)  # ZOH, sensed a_0
