@@ -360,13 +360,20 @@ class Fleet:
         self._new_roles = np.array(started, dtype=np.intp)
 
     # -- decide -----------------------------------------------------------------------
-    def step(self) -> FleetStep:
+    def step(self, known_accel_mps2: np.ndarray | None = None,
+             known: np.ndarray | None = None) -> FleetStep:
         """Remember this step's state, then the command and next speed of every controlled
-        slot (the engine has set ``odometer_m`` and ``speed_mps`` of every tracked slot)."""
+        slot (the engine has set ``odometer_m`` and ``speed_mps`` of every tracked slot).
+        ``known`` (slots) with ``known_accel_mps2``: accelerations the laws receive as
+        communicated state (a profile leader's own) instead of the sensed ones."""
         speed = self.speed_mps
         np.subtract(speed, self._prev_speed, out=self._accel)
         self._accel /= self.step_s
-        self.history.push(self.odometer_m, speed, self._accel)
+        told = self._accel
+        if known is not None:
+            told = self._accel.copy()
+            told[known] = known_accel_mps2
+        self.history.push(self.odometer_m, speed, told)
         command, error = self.controller()
         if self._new_roles.size:
             self._begin_transitions(self._new_roles)

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from sumo_platoon import limits
+from sumo_platoon.conventions import CONVENTION_SETS
 from sumo_platoon.params import (
     SYSTEMS,
     CSGains,
@@ -132,6 +133,8 @@ SCHEMA: dict[str, Any] = {
         "profile": FREE, "car_following_model": Key("str", "IDM", choices=CAR_FOLLOWING_MODELS),
         "car_following_params": FREE,
         "initial_speed_mps": Key("float", 30.0, "m/s", minimum=0, doc="kind sumo"),
+        "acceleration": Key("str", "sensed", choices=("sensed", "profile"),
+                            doc="kind profile: vehicle 0's acceleration as the laws receive it"),
     },
     "background": {
         "vehicles_per_hour_per_lane": _of(BackgroundTraffic, "vehicles_per_hour_per_lane",
@@ -166,6 +169,8 @@ SCHEMA: dict[str, Any] = {
         "engine_log": _of(OutputSpec, "engine_log", "bool"),
     },
     "sumo_args": _scenario("sumo_args", "list[str]"),
+    "conventions": Key("str", "default", choices=tuple(CONVENTION_SETS),
+                       doc="a convention set of sumo_platoon/conventions.py"),
 }
 # TOML key -> PlatoonParams field, where they differ
 PLATOON_FIELD_OF_KEY = {"n": "size", "r": "predecessors"}

@@ -40,6 +40,7 @@ class Plan:
     cav_types: dict[str, PlatoonParams]  # vType id -> the CAV parameters it declares
     cav_vehicles: dict[str, PlatoonParams] = field(default_factory=dict)  # by vehicle/flow id
     actor_speeds_mps: dict[str, np.ndarray] = field(default_factory=dict)  # profile-driven
+    actor_accels_mps2: dict[str, np.ndarray] = field(default_factory=dict)  # their own, broadcast
     communicating_types: frozenset[str] = frozenset()  # non-CAV vTypes that broadcast
     expected_at_start: tuple[str, ...] = ()
     declared_records: tuple[dict, ...] = ()
@@ -97,6 +98,7 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
     exo = set(topo.exogenous.tolist())
     description = None
     actors: dict[str, np.ndarray] = {}
+    actor_accels: dict[str, np.ndarray] = {}
     if sc.leader.kind == "profile":
         base = sc.source.parent if sc.source else None
         profile = profile_from_dict(dict(sc.leader.profile), base)
@@ -104,6 +106,9 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         speeds = profile.speed_mps(np.arange(n_steps + 1) * sc.step_s)
         v0 = float(speeds[0])
         actors = {topo.vehicle_ids[k]: speeds for k in sorted(exo)}
+        if sc.leader.acceleration == "profile":  # the conventions' communicated acceleration
+            accels = profile.accel_mps2(np.arange(n_steps + 1) * sc.step_s)
+            actor_accels = {vid: accels for vid in actors}
         description = profile.describe()
     else:
         v0 = sc.leader.initial_speed_mps
@@ -156,7 +161,7 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         command=setup.sumo_command(sc, files, routes, add, gui=gui),
         n_steps=n_steps,
         cav_types={f"cav_p{p}": spec.params for p, spec in enumerate(sc.platoons)},
-        actor_speeds_mps=actors,
+        actor_speeds_mps=actors, actor_accels_mps2=actor_accels,
         communicating_types=frozenset(
             f"leader_p{p}" for p in range(len(sc.platoons)) if sc.leader.kind == "sumo"),
         expected_at_start=tuple(topo.vehicle_ids),
