@@ -167,7 +167,10 @@ def test_metrics_cli(run_dir, capsys):
     assert cli(["metrics", str(run_dir), "--tit", "minderhoud", "--ttc-star", "3"]) == 0
     doc = json.loads((run_dir / "moe.json").read_text())
     assert doc["conventions"] == {"outflow_reading": "exogenous", "vtmicro_convention": "physical",
-                                  "tit_form": "minderhoud", "ttc_star_s": 3.0}
+                                  "tit_form": "minderhoud", "ttc_star_s": 3.0,
+                                  # the run's convention set (the default one) chooses these
+                                  "jerk_reading": "difference", "jmax_scope": "members",
+                                  "passing_times": "interpolated"}
     assert "TIT_s2" in pd.read_csv(run_dir / "moe.csv").columns
     assert "platoon 0" in capsys.readouterr().out
     assert cli(["metrics", str(run_dir / "nowhere")]) == 2

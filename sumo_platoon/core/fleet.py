@@ -126,6 +126,7 @@ class Fleet:
         self.max_accel = grown(g(self, "max_accel", None), np.inf)
         self.max_decel = grown(g(self, "max_decel", None), np.inf)
         self.max_speed = grown(g(self, "max_speed", None), np.inf)
+        self._top_speed_factor = grown(g(self, "_top_speed_factor", None), 1.0)
         self.communicates = grown(g(self, "communicates", None), False, bool)
         self.is_cav = grown(g(self, "is_cav", None), False, bool)
         self.is_controlled = grown(g(self, "is_controlled", None), False, bool)
@@ -290,6 +291,13 @@ class Fleet:
         if place is None:
             return None
         params = self.params[slot]
+        ring = (place.member == 1 and place.exogenous != NO_VEHICLE
+                and getattr(self.formation.place.get(place.exogenous), "platoon", None)
+                == place.platoon)
+        if ring:  # a ring of CAVs: the head would follow its own tail; it holds its speed
+            if np.isfinite(self.max_speed[slot]):
+                return cruise_spec(params, float(self.max_speed[slot])), (slot,), (0.0,)
+            return None
         if place.member == 1 and place.exogenous == NO_VEHICLE:
             if self.free_road == "sumo" or not np.isfinite(self.max_speed[slot]):
                 return None
@@ -347,6 +355,11 @@ class Fleet:
                     self.freed.append(slot)
                 continue
             spec, targets, anchors = role
+            # a follower may exceed its own top speed a little (simpla's follower
+            # speedFactor): behind a head at the road's limit a gap closes only so
+            member = self.formation.place[slot].member
+            self._top_speed_factor[slot] = (
+                self.transitions.params.catch_up_speed_factor if member > 1 else 1.0)
             layout = row_layout(spec, self.step_s, self.interpolate)
             self.controller.assign(slot, layout, np.array(targets), np.array(anchors))
             self._roles[slot] = role
@@ -384,7 +397,8 @@ class Fleet:
         if self._capped.size:
             # the top speed as a bound on the command, so the lag relation still holds
             c = self._capped
-            room = (self.max_speed[c] - speed[c] - self._accel_to_speed[c] * self._accel[c])
+            top = self.max_speed[c] * self._top_speed_factor[c]
+            room = (top - speed[c] - self._accel_to_speed[c] * self._accel[c])
             # above the top speed (a vehicle inserted at the lane's limit) it eases down at
             # OVERSPEED_DECEL_MPS2 rather than in one step
             bound = np.maximum(room / self._command_to_speed[c], -OVERSPEED_DECEL_MPS2)

@@ -112,4 +112,6 @@ class Scenario:
     formation_range_m: float = 150.0  # how far a CAV looks for the vehicle ahead
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
     free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range
+    speed_mode: int | None = None  # of controlled CAVs; None: 32 (every SUMO check off);
+    # 25 keeps SUMO's safe speed, right of way and red lights (junctions where CAVs yield)
     conventions: str = "default"  # the convention set it was built with (sumo_platoon.conventions)

@@ -157,6 +157,8 @@ SCHEMA: dict[str, Any] = {
                            doc="a head with nothing ahead in range: cruise, or SUMO's model"),
     "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0,
                                   doc="of controlled CAVs; unset: 513 (strategic only)"),
+    "speed_mode": _scenario("speed_mode", "int", minimum=0,
+                            doc="of controlled CAVs; unset: 32; 25 keeps right of way"),
     "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]",
                                      maximum="MAX_DETECTORS"),
                   "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,

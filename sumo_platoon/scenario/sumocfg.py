@@ -340,6 +340,8 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                             choices=("cruise", "sumo")),
         lane_change_mode=(None if raw.get("lane_change_mode") is None else
                           ck.integer("lane_change_mode", raw["lane_change_mode"], minimum=0)),
+        speed_mode=(None if raw.get("speed_mode") is None else
+                    ck.integer("speed_mode", raw["speed_mode"], minimum=0)),
     )
     if end is None:
         scenario = replace(scenario, description=f"the configuration has no end: the run "

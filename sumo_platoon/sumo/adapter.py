@@ -123,6 +123,8 @@ class SumoAdapter:
         self._set_speed = getattr(raw, "vehicle_setSpeed", v.setSpeed)
         self._get_leader = getattr(raw, "vehicle_getLeader", v.getLeader)
         self._lane_change_mode_before: dict[str, int] = {}
+        self._tau_before: dict[str, float] = {}
+        self._speed_factor_before: dict[str, float] = {}
 
     # -- life cycle ---------------------------------------------------------------------
     def start(self, command: Sequence[str], step_s: float) -> None:
@@ -184,14 +186,24 @@ class SumoAdapter:
         return tuple(self._t.simulation.getParkingEndingVehiclesIDList())
 
     def take_control(self, vehicle_ids: Sequence[str],
-                     lane_change_mode: int = LANE_CHANGE_MODE_NONE) -> None:
-        """Speed mode 32 and the given lane change mode: SUMO moves them only as told."""
+                     lane_change_mode: int = LANE_CHANGE_MODE_NONE,
+                     speed_mode: int = SPEED_MODE_NO_CHECKS, tau_s: float | None = None,
+                     speed_factor_scale: float = 1.0) -> None:
+        """The given speed mode (32: SUMO moves them only as told), lane change mode and,
+        if given, the reaction time SUMO's safe speed assumes and a scale of the speed
+        factor (the speed limit SUMO then allows them); both restored on release."""
         v = self._t.vehicle
         try:
             for vid in vehicle_ids:
                 self._lane_change_mode_before.setdefault(vid, v.getLaneChangeMode(vid))
-                v.setSpeedMode(vid, SPEED_MODE_NO_CHECKS)
+                v.setSpeedMode(vid, speed_mode)
                 v.setLaneChangeMode(vid, lane_change_mode)
+                if tau_s is not None:
+                    self._tau_before.setdefault(vid, v.getTau(vid))
+                    v.setTau(vid, tau_s)
+                if speed_factor_scale != 1.0:
+                    factor = self._speed_factor_before.setdefault(vid, v.getSpeedFactor(vid))
+                    v.setSpeedFactor(vid, factor * speed_factor_scale)
         except self._errors as exc:
             raise SimulationError(f"cannot take control of a vehicle: {exc}") from exc
 
@@ -203,11 +215,17 @@ class SumoAdapter:
                 v.setSpeed(vid, -1.0)
                 v.setSpeedMode(vid, SPEED_MODE_SUMO_DEFAULT)
                 v.setLaneChangeMode(vid, self._lane_change_mode_before.pop(vid, 1621))
+                if vid in self._tau_before:
+                    v.setTau(vid, self._tau_before.pop(vid))
+                if vid in self._speed_factor_before:
+                    v.setSpeedFactor(vid, self._speed_factor_before.pop(vid))
         except self._errors as exc:
             raise SimulationError(f"cannot hand a vehicle back to SUMO: {exc}") from exc
 
     def forget(self, vehicle_id: str) -> None:
         self._lane_change_mode_before.pop(vehicle_id, None)
+        self._tau_before.pop(vehicle_id, None)
+        self._speed_factor_before.pop(vehicle_id, None)
 
     def leaders(self, vehicle_ids: Sequence[str], range_m: float) -> list[tuple[str, float]]:
         """SUMO's leader of each vehicle and the gap to it (bumper to bumper minus the

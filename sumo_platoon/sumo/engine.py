@@ -428,6 +428,13 @@ class Engine:
         self.adapter.forget(vid)
         state.membership_changed = True
 
+    def _refresh_controlled(self, state: _State) -> None:
+        fleet = state.fleet
+        if fleet.controlled_changed:
+            state.controlled_slots = fleet.controlled_slots.copy()
+            state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
+            fleet.controlled_changed = False
+
     def _refresh_views(self, state: _State) -> None:
         fleet = state.fleet
         state.sense_ids, state.sense_slots = fleet.tracked()
@@ -439,6 +446,7 @@ class Engine:
     def _form(self, state: _State, events: PlatoonEventLog, t: float) -> None:
         ad, fleet, plan = self.adapter, state.fleet, state.plan
         if not state.cav_ids:
+            self._refresh_controlled(state)  # the last CAV may just have left
             return
         found = ad.leaders(state.cav_ids, plan.range_m)
         slot_of = fleet.slot_of
@@ -446,15 +454,18 @@ class Engine:
         leader_ids, gap_list = zip(*found, strict=True)
         gaps = np.array(gap_list, dtype=float)
         ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
-        ahead[(np.array(leader_ids, dtype=object) == "") | (gaps > plan.range_m)] = -1
-        unknown = np.flatnonzero(ahead == -2)
+        ahead[gaps > plan.range_m] = -1
+        unknown = np.flatnonzero(ahead == -2)  # no leader (''), or one not tracked yet
         for j in unknown:
             vid = leader_ids[j]
+            if not vid:
+                ahead[j] = -1
+                continue
             if vid not in slot_of:
                 communicates = ad.vehicle_type(vid) in plan.communicating_types
                 self._admit(state, vid, None, communicates=communicates)
             ahead[j] = slot_of[vid]
-        if unknown.size:
+        if state.membership_changed:
             self._refresh_views(state)
         safe = np.where(ahead >= 0, ahead, 0)
         ftf = gaps + fleet.min_gap_m[state.cav_slots] + fleet.length_m[safe]
@@ -467,14 +478,13 @@ class Engine:
         if state.membership_changed:
             self._refresh_views(state)
         if fleet.taken or fleet.freed:
-            ad.take_control([fleet.ids[s] for s in fleet.taken], plan.lane_change_mode)
+            ad.take_control([fleet.ids[s] for s in fleet.taken], plan.lane_change_mode,
+                            plan.speed_mode, plan.control_tau_s,
+                            plan.control_speed_factor_scale)
             ad.release_control([fleet.ids[s] for s in fleet.freed])
             fleet.taken.clear()
             fleet.freed.clear()
-        if new_events or fleet.controlled_changed:
-            state.controlled_slots = fleet.controlled_slots.copy()
-            state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
-            fleet.controlled_changed = False
+        self._refresh_controlled(state)
         if new_events:
             events.add(t, fleet, new_events)
             for slot, pid, member in _first_places(fleet, new_events):

@@ -31,6 +31,15 @@ from sumo_platoon.sumo import outputs_setup as setup
 
 DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and V2V range)
 USER_LANE_CHANGE_MODE = 0b10_0000_0001  # strategic changes only, respecting others' gaps
+# Speed mode of controlled CAVs on a user's network: 32 (every SUMO check off, as on the
+# corridor) by default, so SUMO applies the laws' speeds exactly. Junctions where CAVs must
+# yield need speed_mode = 25 (SUMO keeps its safe speed, right of way and red lights; bit 3
+# alone does nothing without the safe speed, measured: a priority vehicle had to brake at
+# 9 m/s^2). SUMO's safe speed then also caps a CAV whenever its Krauss rule asks, with a
+# reaction time of 0.05 s assumed for them (so a 7.5 m gap behind a leader at 30 m/s still
+# allows 30.9 m/s), and its speed limit with the followers' speedFactor scaled by 1.1.
+USER_SPEED_MODE = 32
+USER_CONTROL_TAU_S = 0.05
 
 
 @dataclass(frozen=True)
@@ -46,6 +55,11 @@ class Plan:
     declared_records: tuple[dict, ...] = ()
     range_m: float = DEFAULT_RANGE_M
     lane_change_mode: int = 0
+    speed_mode: int = 32  # of controlled CAVs: SUMO's checks off (25 keeps right of way)
+    control_tau_s: float | None = None  # the reaction time SUMO's safe speed assumes for them
+    # SUMO's speed limit for them: a follower may drive 10 % above its own top speed (simpla's
+    # follower speedFactor) to close up behind a head at the limit; heads stay at theirs
+    control_speed_factor_scale: float = 1.0
     transition: TransitionParams = field(default_factory=TransitionParams)
     saturate: bool = True  # commands within the vType's accel / decel
     check_stability: bool = True  # Props 1-5 of every platoon formed on the road
@@ -78,7 +92,8 @@ class Plan:
         return free_road_speed_mps if self.saturate else np.inf
 
     def describe(self) -> dict:
-        return {"range_m": self.range_m, "free_road": self.free_road, "lane_change_mode": self.lane_change_mode,
+        return {"range_m": self.range_m, "free_road": self.free_road,
+                "speed_mode": self.speed_mode, "control_tau_s": self.control_tau_s, "lane_change_mode": self.lane_change_mode,
                 "saturate": self.saturate, "check_stability": self.check_stability,
                 "transition": self.transition.__dict__,
                 "cav_types": sorted(self.cav_types), "cav_vehicles": sorted(self.cav_vehicles)}
@@ -186,6 +201,7 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         detectors = setup.plan_detectors(sc, net)
         add = files.staged("detectors.add.xml")
         setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
+    speed_mode = USER_SPEED_MODE if sc.speed_mode is None else sc.speed_mode
     plan = Plan(
         command=setup.sumo_command(sc, files, None, add, gui=gui),
         n_steps=int(round(sc.duration_s / sc.step_s)),
@@ -196,6 +212,10 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         else sc.lane_change_mode,
         stop_when_empty=True,
         free_road=sc.free_road,
+        speed_mode=speed_mode,
+        control_tau_s=USER_CONTROL_TAU_S if speed_mode & 1 else None,
+        control_speed_factor_scale=TransitionParams().catch_up_speed_factor if speed_mode & 1
+        else 1.0,
         warnings=(sc.description,) if sc.description.startswith("the configuration has no end")
         else (),
     )

@@ -1,0 +1,98 @@
+"""Platoons on a ring and through a junction, in real SUMO (networks built here by
+netconvert from the plain-XML sources in tests/data/ring and tests/data/junction).
+
+Ring: eight CAVs 75 m apart on a 600 m single-lane ring form one platoon whose head has its
+own tail ahead; the head holds the lane's speed and the followers close up, across the
+ring's four junction corners, to the CS equilibrium L + d + v g = 5 + 5 + 13.89 (0.1) m.
+
+Junction: a platoon of four CAVs turns left from a minor road at a priority junction while
+humans cross on the main road; with speed_mode = 25 SUMO keeps its right of way for the
+controlled CAVs, a human that merges in splits the platoon, every CAV arrives, nobody
+collides.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import sumolib
+from conftest import run_engine
+
+DATA = Path(__file__).resolve().parent / "data"
+V_LIMIT = 13.89
+CS_GAP_M = 5 + 5 + V_LIMIT * 0.1
+
+
+def _built(tmp_path: Path, name: str) -> Path:
+    folder = tmp_path / name
+    shutil.copytree(DATA / name, folder)
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", f"{name}.nod.xml", "-e",
+                    f"{name}.edg.xml", "-o", f"{name}.net.xml", "--no-turnarounds"],
+                   cwd=folder, check=True, capture_output=True)
+    return folder / f"{name}.sumocfg"
+
+
+@pytest.fixture(scope="module")
+def ring(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("ring")
+    run = run_engine(_built(tmp, "ring"), tmp / "run")
+    assert run.manifest["status"] == "ok"
+    return run
+
+
+@pytest.fixture(scope="module")
+def junction(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("junction")
+    run = run_engine(_built(tmp, "junction"), tmp / "run", overrides=["speed_mode=25"])
+    assert run.manifest["status"] == "ok"
+    return run
+
+
+def test_a_ring_of_cavs_is_one_platoon_that_closes_up_to_the_cs_gap(ring):
+    events = pd.read_csv(ring.run_dir / "platoons.csv")
+    start = events[events["time_s"] == 0]
+    assert sorted(zip(start["vehicle"], start["member"], strict=True)) == [
+        (f"c{i}", i + 1) for i in range(8)]
+    assert not events["event"].isin(["split", "cut-in", "leave", "dissolve"]).any()
+    assert ring.manifest["n_collisions"] == 0
+    fcd = pd.read_parquet(ring.run_dir / "fcd.parquet")
+    # the last step at which no CAV is on a corner's internal lane
+    on_edges = fcd.groupby("timestep_time")["vehicle_lane"].apply(
+        lambda lanes: not lanes.str.startswith(":").any())
+    t = on_edges[on_edges].index.max()
+    assert t > 440.0
+    last = fcd[fcd["timestep_time"] == t].set_index("vehicle_id")
+    offset = {"r0_0": 0.0, "r1_0": 150.0, "r2_0": 300.0, "r3_0": 450.0}
+    around = {v: offset[r.vehicle_lane] + r.vehicle_pos for v, r in last.iterrows()}
+    gaps = [(around[f"c{i - 1}"] - around[f"c{i}"]) % 600.0 for i in range(1, 8)]
+    assert gaps == pytest.approx([CS_GAP_M] * 7, abs=0.02)
+    assert last["vehicle_speed"].to_numpy() == pytest.approx([V_LIMIT] * 8, abs=0.01)
+    # the head's vehicle ahead is its own tail, 600 - 7 x 11.39 m away: it is not chased
+    assert (around["c7"] - around["c0"]) % 600.0 == pytest.approx(600 - 7 * CS_GAP_M, abs=0.2)
+
+
+def test_a_platoon_turning_at_a_priority_junction_yields_and_arrives(junction):
+    fcd = pd.read_parquet(junction.run_dir / "fcd.parquet")
+    events = pd.read_csv(junction.run_dir / "platoons.csv")
+    assert junction.manifest["n_collisions"] == 0
+    speed = fcd.groupby("vehicle_id")["vehicle_speed"].min()
+    priority = [v for v in speed.index if not v.startswith("c")]
+    assert len(priority) >= 5 and (speed[priority] >= V_LIMIT - 0.01).all()  # never impeded
+    assert speed["c1"] < 5.0  # the head yielded to h0 on the main road
+    assert sorted(events.loc[events["event"] == "leave", "vehicle"]) == ["c1", "c2", "c3", "c4"]
+    cut = events[events["event"] == "cut-in"]
+    assert list(cut["vehicle"]) == ["c3"]
+    behind = events[(events["vehicle"] == "c4") & (events["time_s"] == cut["time_s"].iloc[0])]
+    assert list(behind["event"]) == ["join"] and list(behind["member"]) == [2]
+    # the platoon crossed the junction's internal lane together: c2 followed c1 through it
+    c2 = fcd[fcd["vehicle_id"] == "c2"]
+    assert c2["vehicle_lane"].str.startswith(":c").any()
+    assert json.loads((junction.run_dir / "manifest.json").read_text())["formation"][
+        "speed_mode"] == 25
+    assert np.isfinite(speed.to_numpy()).all()
