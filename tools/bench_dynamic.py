@@ -204,7 +204,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--human-vph-per-lane", type=float, default=900.0)
     p.add_argument("--modes", default=",".join(MODES))
     p.add_argument("--out", type=Path, default=ROOT / "bench_results" / "dynamic.json")
+    p.add_argument("--membership", action="store_true",
+                   help="only the cost of membership changes (Fleet.observe, no SUMO)")
     args = p.parse_args(argv)
+    if args.membership:
+        rows = membership_cost()
+        print("| CAVs | vehicles whose vehicle ahead changes | observe CPU (ms) | per change (ms) |")
+        print("|---:|---:|---:|---:|")
+        for r in rows:
+            print(f"| {r['cavs']} | {r['changes']} | {r['observe_ms']:.2f} | "
+                  f"{r['observe_ms'] / r['changes']:.3f} |")
+        return 0
     modes = args.modes.split(",")
     results: dict[str, list[dict]] = {m: [] for m in modes}
     with tempfile.TemporaryDirectory(prefix="bench-dynamic-") as tmp:
@@ -240,6 +250,47 @@ def main(argv: list[str] | None = None) -> int:
         print(f"| {m} | {s['us_per_vehicle_step_median']:.3f} ({s['min']:.3f}-{s['max']:.3f}) "
               f"| {s['ratio_to_native']:.2f} | {size} |")
     return 0
+
+
+
+def membership_cost(sizes=(100, 1000, 5000), changes=(1, 10, 100), repeats=5) -> list[dict]:
+    """CPU of one Fleet.observe that changes the vehicle ahead of k CAVs in a fleet of N
+    (platoons of 10 in a chain): the cost of membership changes, without SUMO."""
+    import time
+
+    import numpy as np
+
+    sys.path.insert(0, str(ROOT))
+    from sumo_platoon.core.fleet import Fleet, VehicleInfo
+    from sumo_platoon.presets import preset
+
+    rows = []
+    params = preset("hybrid-5.2", size=10)
+    for n in sizes:
+        for k in changes:
+            if k > n // 10:
+                continue
+            times = []
+            for rep in range(repeats):
+                fleet = Fleet(0.1, max_delay_s=1.0, capacity=2 * n + 16)
+                info = VehicleInfo(length_m=5.0, communicates=True)
+                lead = fleet.admit_other("lead", info, 20.0, 0.0)
+                cav = np.array([fleet.admit_cav(f"c{i}", params, info, 20.0, -13.0 * (i + 1))
+                                for i in range(n)])
+                ahead = np.concatenate([[lead], cav[:-1]])
+                ftf = np.full(n, 13.0)
+                fleet.observe(cav, ahead, ftf)
+                fleet.step()
+                humans = np.array([fleet.admit_other(f"h{j}", info, 20.0, 0.0) for j in range(k)])
+                rng = np.random.default_rng(rep)
+                hit = rng.choice(np.arange(1, n), size=k, replace=False)  # cut-ins
+                changed = ahead.copy()
+                changed[hit] = humans
+                t = time.process_time()
+                fleet.observe(cav, changed, ftf)
+                times.append(time.process_time() - t)
+            rows.append({"cavs": n, "changes": k, "observe_ms": 1e3 * statistics.median(times)})
+    return rows
 
 
 if __name__ == "__main__":
