@@ -259,8 +259,8 @@ class Fleet:
         replan = set(self.formation.changed) | {int(s) for s in slots}
         self.formation.changed.clear()
         touched = {self.formation.place[s].platoon for s in replan if s in self.formation.place}
-        if touched:
-            replan |= {s for s, p in self.formation.place.items() if p.platoon in touched}
+        for platoon in touched:
+            replan |= self.formation.members.get(platoon, set())
         self._replan(sorted(replan))
         orphans = [int(a) for a in set(old_ahead.tolist()) - {NO_VEHICLE}
                    if not self.is_cav[a] and not self.formation.followers.get(int(a))]

@@ -73,6 +73,7 @@ class Formation:
         self.place: dict[int, Place] = {}
         self._head_of_platoon: dict[int, int] = {}
         self._size: dict[int, int] = {}
+        self.members: dict[int, set[int]] = {}  # platoon id -> its slots
         self._next_id = 0
         self.changed: set[int] = set()  # slots whose place changed since the caller cleared it
 
@@ -87,6 +88,7 @@ class Formation:
         self.changed.discard(slot)
         if place is not None:
             self._size[place.platoon] -= 1
+            self.members.get(place.platoon, set()).discard(slot)
             events.append(Event(slot, "leave", place.platoon, place.member, role_of(place)))
             events += self._shrink(place.platoon)
         behind = self.followers.pop(slot, set())
@@ -173,9 +175,11 @@ class Formation:
         events = self._events(slot, old, new, ahead)
         if old is not None and old.platoon != new.platoon:
             self._size[old.platoon] -= 1
+            self.members.get(old.platoon, set()).discard(slot)
             events += self._shrink(old.platoon)
         if old is None or old.platoon != new.platoon:
             self._size[new.platoon] = self._size.get(new.platoon, 0) + 1
+            self.members.setdefault(new.platoon, set()).add(slot)
         if new.member == 1:
             self._head_of_platoon[new.platoon] = slot
         return True, events
@@ -219,5 +223,6 @@ class Formation:
         if self._size.get(platoon, 0) > 0:
             return []
         self._size.pop(platoon, None)
+        self.members.pop(platoon, None)
         head = self._head_of_platoon.pop(platoon, NO_VEHICLE)
         return [Event(head, "dissolve", platoon, 0, "none")]
