@@ -20,7 +20,7 @@ NETWORKS = [(d, name) for d in build_networks.SOURCE_DIRS for name in build_netw
 
 def test_every_network_is_found():
     names = {name for _, name in NETWORKS}
-    assert {"corridor", "short", "example"} <= names
+    assert {"corridor", "short", "example", "ring", "junction"} <= names
 
 
 @pytest.mark.parametrize(("src_dir", "name"), NETWORKS, ids=[n for _, n in NETWORKS])

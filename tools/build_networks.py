@@ -31,6 +31,16 @@ NETCONVERT_OPTIONS = (
     "--no-turnarounds",
     "--offset.disable-normalization",
 )
+# The geometry networks (issue 12) keep SUMO's internal junction lanes: a vehicle on the
+# ring or turning at the junction drives them, which is what the measures must get right
+# (positions along the route from SUMO's odometer, not x or the lane position).
+WITH_INTERNAL_LINKS = frozenset({"ring", "junction"})
+
+
+def netconvert_options(name: str) -> tuple[str, ...]:
+    if name in WITH_INTERNAL_LINKS:
+        return tuple(o for o in NETCONVERT_OPTIONS if o != "--no-internal-links")
+    return NETCONVERT_OPTIONS
 
 _OPTIONAL_SOURCES = {"typ.xml": "--type-files", "con.xml": "--connection-files"}
 _HEADER_RE = re.compile(r"<!-- generated on .*?-->\s*", re.DOTALL)
@@ -65,7 +75,7 @@ def build_network(name: str, out_path: Path, src_dir: Path = NETWORKS_DIR) -> Pa
     for suffix, option in _OPTIONAL_SOURCES.items():
         if (src_dir / f"{name}.{suffix}").exists():
             cmd += [option, f"{name}.{suffix}"]
-    cmd += [*NETCONVERT_OPTIONS, "--output-file", os.path.relpath(Path(out_path).resolve(), src_dir)]
+    cmd += [*netconvert_options(name), "--output-file", os.path.relpath(Path(out_path).resolve(), src_dir)]
     # relative source names keep the machine's paths out of the header
     proc = subprocess.run(cmd, cwd=src_dir, capture_output=True, text=True)
     if proc.returncode != 0:
