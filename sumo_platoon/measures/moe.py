@@ -28,6 +28,7 @@ import pandas as pd
 from sumo_platoon.errors import OutputReadError, ParameterError
 from sumo_platoon.measures import jerk, outflow, ttc, vtmicro
 from sumo_platoon.measures.dampening import dampening_ratio
+from sumo_platoon.measures.route_position import route_positions_m, start_positions_from_manifest
 
 SPECIES_COLUMNS = vtmicro.SPECIES
 
@@ -77,17 +78,32 @@ def infer_step_s(time_s: np.ndarray) -> float:
     return float(np.median(np.diff(t)))
 
 
+ROUTE_POSITION = "route_pos_m"  # computed from odometer_m (measures/route_position.py)
+
+
 def along_road_column(fcd: pd.DataFrame) -> str:
     """Column giving each vehicle's front-bumper position along the road.
 
-    ``pos_m`` (SUMO's lane position) when the whole run is on one edge; else ``x_m``,
-    which assumes the straight corridor along x that the project's networks use.
+    ``route_pos_m`` (start + SUMO's odometer, measures/route_position.py) whenever the FCD
+    has ``odometer_m``: right on any geometry. Without an odometer (an FCD written without
+    it, or a reference-integrator frame): ``pos_m`` when the whole run is on one lane;
+    ``x_m`` only when the road is straight along x (no ``y_m``, or one y for every sample);
+    anything else is refused rather than measured wrong (x on a ring goes up and down).
     """
+    if "odometer_m" in fcd.columns:
+        return ROUTE_POSITION
     if "pos_m" in fcd.columns and "lane" in fcd.columns and fcd["lane"].nunique() <= 1:
         return "pos_m"
     if "x_m" in fcd.columns:
-        return "x_m"
-    raise OutputReadError("FCD has neither a single-lane pos_m nor x_m to measure gaps with")
+        y = fcd["y_m"].to_numpy(dtype=float) if "y_m" in fcd.columns else np.zeros(1)
+        y = y[np.isfinite(y)]
+        if y.size == 0 or float(np.ptp(y)) <= 1e-6:
+            return "x_m"
+        raise OutputReadError(
+            f"FCD has no odometer and the road is not straight along x (y spans "
+            f"{float(np.ptp(y)):.3g} m): x is not a position along the road; write the FCD "
+            "with --fcd-output.attributes ...,odometer (the engine does)")
+    raise OutputReadError("FCD has neither odometer_m, a single-lane pos_m nor x_m to measure gaps with")
 
 
 def _time_rows(time_s: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
@@ -220,7 +236,7 @@ def compute_moe(
             infer_step_s(times)  # raises: fewer than two time steps
         step_s = inferred_step_s
     if position_column is None:
-        where_cols = [c for c in ("pos_m", "lane", "x_m") if c in fcd.columns]
+        where_cols = [c for c in ("odometer_m", "pos_m", "lane", "x_m", "y_m") if c in fcd.columns]
         pos_col = along_road_column(fcd[where_cols] if every_row else fcd.loc[keep, where_cols])
     else:
         pos_col = position_column
@@ -234,7 +250,18 @@ def compute_moe(
     def wide(name: str) -> np.ndarray:
         return scatter.dense(column(name) if every_time else column(name)[timed])
 
-    pos = wide(pos_col)
+    if pos_col == ROUTE_POSITION and ROUTE_POSITION not in fcd.columns:
+        lane_code = None
+        if "lane" in fcd.columns and "pos_m" in fcd.columns:
+            codes = fcd["lane"].astype("category").cat.codes.to_numpy().astype(float)
+            codes = np.where(codes < 0, np.nan, codes)
+            codes = codes if every_row else codes[keep]
+            lane_code = scatter.dense(codes if every_time else codes[timed])
+        pos = route_positions_m(
+            wide("odometer_m"), wide("pos_m") if lane_code is not None else None, lane_code,
+            start_positions_from_manifest(list(vehicles)))
+    else:
+        pos = wide(pos_col)
     speed = wide("speed_mps")
     if "accel_mps2" in fcd.columns:
         accel = wide("accel_mps2")

@@ -6,8 +6,9 @@ calls it again with other conventions. Inputs, per docs/architecture.md ("The ru
 corridor position and instant file; the step), the FCD (``fcd.parquet``, ``fcd.xml`` or
 ``fcd.xml.gz``) and, for the outflow, the instantInductionLoop output ``instant_<pos>.xml`` at the most downstream detector position
 (without it the passings are interpolated from the FCD at that position). Positions along
-the corridor, for gaps and interpolated passings, are SUMO's lane position when the
-platoons stay on one lane of one edge, else x (the project's corridors run along x from 0).
+the road, for gaps and interpolated passings, are each vehicle's route position: its
+``start_position_m`` in the manifest plus SUMO's odometer (measures/route_position.py), on
+any geometry.
 """
 
 from __future__ import annotations

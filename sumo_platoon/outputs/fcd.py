@@ -10,7 +10,10 @@ front bumper), lane, slope_deg`` and, when SUMO wrote them, ``accel_mps2``
 (``--fcd-output.acceleration``), ``kilometrage_m`` (``--fcd-output.distance``: SUMO's
 linear-referencing position, the lane position on edges without a distance attribute, not
 the distance driven), ``edge``,
-``z_m``. Other attributes are kept under their SUMO names.
+``z_m``, ``odometer_m`` (the distance driven since insertion; ``FCD_ATTRIBUTES``). SUMO's
+Parquet writer stores pos, speed, acceleration, distance and odometer as float32 (x and y as
+doubles): about 2.4e-4 m of rounding at 8 km; the XML at ``--precision 6`` keeps 1e-6 m.
+Other attributes are kept under their SUMO names.
 """
 
 from __future__ import annotations
@@ -40,7 +43,13 @@ FCD_COLUMNS: dict[str, str] = {
     "slope": "slope_deg",
     "acceleration": "accel_mps2",
     "distance": "kilometrage_m",  # linear referencing, NOT an odometer
+    "odometer": "odometer_m",  # distance driven since insertion
 }
+# What the engine asks SUMO for (--fcd-output.attributes): SUMO's defaults plus the
+# acceleration, the kilometrage and the odometer, from which measures and plots take the
+# position along each vehicle's route (measures/route_position.py).
+FCD_ATTRIBUTES: tuple[str, ...] = ("x", "y", "angle", "type", "speed", "pos", "lane", "slope",
+                                   "acceleration", "distance", "odometer")
 _TEXT_COLUMNS = {"vehicle", "type", "lane", "edge"}
 EMPTY_FCD_COLUMNS = ["time_s", "vehicle", "x_m", "y_m", "speed_mps", "pos_m", "lane"]
 

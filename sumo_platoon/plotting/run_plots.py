@@ -9,7 +9,8 @@
   ``engine_log.csv`` that lacks the engine's columns is an ``OutputReadError``, not a
   reason to fall back.
 - ``speed.png``: speed of every vehicle against time.
-- ``trajectory.png``: position along the corridor against time.
+- ``trajectory.png``: position along each vehicle's route (start + SUMO's odometer, so right
+  on a ring or through a junction too) against time.
 """
 
 from __future__ import annotations
@@ -21,7 +22,8 @@ import pandas as pd
 
 from sumo_platoon.atomic import ensure_dir
 from sumo_platoon.errors import OutputReadError
-from sumo_platoon.measures.moe import along_road_column
+from sumo_platoon.measures.moe import ROUTE_POSITION, along_road_column
+from sumo_platoon.measures.route_position import route_position_frame
 from sumo_platoon.measures.run import read_manifest, vehicle_lengths_m
 from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 from sumo_platoon.plotting.figures import save_png
@@ -43,7 +45,7 @@ def _label(vehicle: dict) -> str:
 ENGINE_LOG_COLUMNS = ("time_s", "vehicle", "spacing_error_m")
 
 
-def _spacing_error(run_dir: Path, fcd: pd.DataFrame, vehicles: list[dict], pos_col: str,
+def _spacing_error(run_dir: Path, pos: pd.DataFrame, vehicles: list[dict],
                    lengths: dict[str, float]) -> tuple[pd.DataFrame, str]:
     log = run_dir / "engine_log.csv"
     if log.exists() and log.stat().st_size > 0:
@@ -59,7 +61,6 @@ def _spacing_error(run_dir: Path, fcd: pd.DataFrame, vehicles: list[dict], pos_c
         wide = frame.pivot_table(index="time_s", columns="vehicle", values="spacing_error_m")
         return wide, "spacing error (m)"
     ids = [str(v["id"]) for v in vehicles]
-    pos = fcd.pivot_table(index="time_s", columns="vehicle", values=pos_col).reindex(columns=ids)
     gaps = {}
     for k in range(1, len(ids)):
         if int(vehicles[k].get("member", 0)) >= 1:
@@ -80,17 +81,22 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     if fcd.empty:
         raise OutputReadError(f"{d}: the FCD holds none of the manifest's vehicles")
     pos_col = along_road_column(fcd)
+    # the position along each vehicle's route (start + SUMO's odometer), on any geometry
+    position = (route_position_frame(fcd, vehicles) if pos_col == ROUTE_POSITION else
+                fcd.pivot_table(index="time_s", columns="vehicle", values=pos_col,
+                                observed=True).reindex(columns=ids))
     lengths = vehicle_lengths_m(manifest)
     out = ensure_dir(Path(out_dir) if out_dir is not None else d / "plots", "plot folder")
     plt = _pyplot()
     wide = {col: fcd.pivot_table(index="time_s", columns="vehicle", values=col).reindex(columns=ids)
-            for col in ("speed_mps", pos_col)}
+            for col in ("speed_mps",)}
+    wide["position"] = position
     if "accel_mps2" in fcd.columns:
         accel = fcd.pivot_table(index="time_s", columns="vehicle", values="accel_mps2").reindex(columns=ids)
     else:
         step = float(np.median(np.diff(wide["speed_mps"].index.to_numpy())))
         accel = wide["speed_mps"].diff() / step
-    spacing, spacing_label = _spacing_error(d, fcd, vehicles, pos_col, lengths)
+    spacing, spacing_label = _spacing_error(d, position, vehicles, lengths)
     by_id = {str(v["id"]): v for v in vehicles}
     title = manifest.get("scenario_name") or d.name
     written = []
@@ -112,7 +118,7 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     written.append(save_png(fig, out / "figure3.png"))
 
     for name, frame, ylabel in (("speed.png", wide["speed_mps"], "speed (m/s)"),
-                                ("trajectory.png", wide[pos_col], "position along the road (m)")):
+                                ("trajectory.png", wide["position"], "position along the route (m)")):
         fig, ax = plt.subplots(figsize=(8, 4.5))
         for vid in ids:
             ax.plot(frame.index, frame[vid], lw=1, color=color[vid], label=_label(by_id[vid]))

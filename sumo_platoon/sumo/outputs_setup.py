@@ -14,7 +14,8 @@ The SUMO options and why (docs/engine.md says more):
 - ``--collision.action warn``, ``--collision.mingap-factor 0``: a collision is a physical
   overlap of bumpers, it is logged and the vehicles stay (the default teleports them away).
 - ``--time-to-teleport -1``: no gridlock teleports either.
-- ``--fcd-output`` (Parquet by name) with ``.acceleration`` and ``.distance`` (odometer);
+- ``--fcd-output`` (Parquet by name) with ``--fcd-output.attributes`` = SUMO's defaults +
+  acceleration, distance (kilometrage) and odometer (distance driven);
   ``--precision`` from the scenario (6 decimals: 1 micrometre).
 """
 
@@ -33,6 +34,7 @@ import numpy as np
 
 from sumo_platoon.atomic import ensure_dir, write_text_atomic
 from sumo_platoon.errors import ScenarioError
+from sumo_platoon.outputs.fcd import FCD_ATTRIBUTES
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
 
@@ -283,8 +285,10 @@ def sumo_options(scenario: Scenario, files: RunFiles, ssm: bool) -> list[str]:
         opts += ["--step-method.ballistic", "true"]
     if scenario.outputs.fcd:
         name = "fcd.parquet" if scenario.outputs.fcd_format == "parquet" else "fcd.xml"
-        opts += ["--fcd-output", str(files.staged(name)), "--fcd-output.acceleration", "true",
-                 "--fcd-output.distance", "true"]
+        # SUMO's default attributes plus acceleration, kilometrage and the odometer (the
+        # position along the route that measures and plots use, on any geometry)
+        opts += ["--fcd-output", str(files.staged(name)),
+                 "--fcd-output.attributes", ",".join(FCD_ATTRIBUTES)]
     if ssm:
         opts += ["--device.ssm.file", str(files.staged("ssm.xml")),
                  # a TTC threshold no encounter exceeds: SUMO then logs every following
