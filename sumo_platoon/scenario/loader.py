@@ -49,8 +49,6 @@ CAR_FOLLOWING_MODELS = (
 OWNED_SUMO_OPTIONS = {
     "-n": "network", "--net-file": "network", "--step-length": "step_s",
     "--step-method.ballistic": "step_method", "-e": "duration_s", "--end": "duration_s",
-    "--collision.action": "nothing (the engine keeps collisions visible: warn)",
-    "--time-to-teleport": "nothing (the engine disables teleports)",
 }
 DEFAULT_SUMO_LEADER_SPEED_MPS = 30.0
 MAX_STEPS = 10_000_000  # far beyond any study; guards the profile check's arrays
@@ -83,6 +81,7 @@ SCHEMA: dict[str, Any] = {
         "fcd": "bool", "fcd_format": "str", "ssm": "bool", "precision": "int", "engine_log": "bool",
     },
     "sumo_args": "list[str]",
+    "seed": "int",
 }
 # TOML key -> PlatoonParams field, where they differ
 _PLATOON_FIELD_OF_KEY = {"n": "size", "r": "predecessors"}
@@ -388,7 +387,7 @@ def _outputs(ck: Checker, table: Any) -> OutputSpec:
     )
 
 
-def _sumo_args(ck: Checker, value: Any) -> tuple[str, ...]:
+def _sumo_args(ck: Checker, value: Any, file: str | None = None) -> tuple[str, ...]:
     args = ck.array("sumo_args", value)
     for k, a in enumerate(args):
         ck.string(f"sumo_args[{k}]", a)
@@ -396,6 +395,10 @@ def _sumo_args(ck: Checker, value: Any) -> tuple[str, ...]:
         if option in OWNED_SUMO_OPTIONS:
             raise ck.fail(f"sumo_args[{k}]", f"got {a!r}: the scenario sets this option "
                           f"itself; use {OWNED_SUMO_OPTIONS[option]}")
+    if args:  # SUMO's own option list: an unknown option or a bad value fails here, at load
+        from sumo_platoon.sumo.option_catalog import parse_sumo_args
+
+        parse_sumo_args(args, file=file)
     return tuple(args)
 
 
@@ -498,7 +501,8 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
                               choices=("ballistic", "euler")),
         detectors=_detectors(ck, raw.get("detectors", {}), net),
         outputs=_outputs(ck, raw.get("outputs", {})),
-        sumo_args=_sumo_args(ck, raw.get("sumo_args", [])),
+        sumo_args=_sumo_args(ck, raw.get("sumo_args", []), file),
+        seed=ck.integer("seed", raw["seed"], minimum=0, maximum=2**31 - 1) if "seed" in raw else None,
         interpolate_delays=interpolate,
         description=description,
     )

@@ -95,6 +95,8 @@ class Scenario:
     detectors: DetectorSpec = field(default_factory=DetectorSpec)
     outputs: OutputSpec = field(default_factory=OutputSpec)
     sumo_args: tuple[str, ...] = ()  # extra SUMO options, passed through
+    # SUMO's --seed; None: the sumocfg's or sumo_args' seed if any, else 42 (sumo/options.py)
+    seed: int | None = None
     sumocfg: Path | None = None  # set on the user-sumocfg path
     # Delays that are not a whole number of steps: False refuses them at load time, True
     # lets the state history interpolate between stored steps.

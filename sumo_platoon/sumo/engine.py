@@ -25,6 +25,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -43,6 +44,7 @@ from sumo_platoon.sumo.adapter import (
     error_messages,
     sumo_version,
 )
+from sumo_platoon.sumo.options import write_run_files
 
 ProgressFn = Callable[[int, int], None]
 LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
@@ -152,6 +154,7 @@ class _State:
     n_steps: int
     detectors: list[setup.Detector]
     command: list[str] = field(default_factory=list)
+    plan: Any = None  # sumo.options.SumoRunPlan: options, warnings, redirected outputs
     start_time_s: float = 0.0  # SUMO time of loop step 0 (0, or when a sumocfg platoon is in)
     timing_s: dict[str, float] = field(default_factory=lambda: dict.fromkeys(
         ("sense", "decide", "actuate", "sumo_step", "after_step"), 0.0))
@@ -175,11 +178,12 @@ class Engine:
         self.files.prepare()
         try:
             state = self._prepare()
-            state.warnings.extend(self.options.warnings)
+            state.warnings.extend([*state.plan.warnings, *state.plan.notes, *self.options.warnings])
         except BaseException:  # refused before SUMO started: leave no half-made run folder
             self.files.discard(remove_run_dir=not existed)
             raise
         manifest = mf.base_manifest(sc, sumo_version(), state.command)
+        manifest.update(state.plan.manifest_entries())  # sumo_command: the replay, final paths
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["leader_profile"] = self.profile_description
         manifest["detectors"] = [d.as_dict() for d in state.detectors]
@@ -269,8 +273,10 @@ class Engine:
         detectors = setup.plan_detectors(sc, net)
         add = self.files.staged("detectors.add.xml")
         setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
-        command = setup.sumo_command(sc, self.files, routes, add, gui=self.options.gui)
-        state = _State(
+        plan = setup.sumo_plan(sc, self.files, routes, add, gui=self.options.gui)
+        write_run_files(plan)
+        command = plan.command
+        state = _State(plan=plan,
             topology=topo, net=net, sumo_ids=list(topo.vehicle_ids), driven=driven,
             profile_driven=profile_driven, leader_speeds_mps=leader_speeds,
             start_position_m=positions, start_speed_mps=speeds, n_steps=n_steps,
@@ -299,9 +305,11 @@ class Engine:
         if detectors:
             add = self.files.staged("detectors.add.xml")
             setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
-        command = setup.sumo_command(sc, self.files, None, add, gui=self.options.gui)
+        plan = setup.sumo_plan(sc, self.files, None, add, gui=self.options.gui)
+        write_run_files(plan)
+        command = plan.command
         n = topo.n_vehicles
-        return _State(
+        return _State(plan=plan,
             topology=topo, net=net, sumo_ids=sumo_ids, driven=topo.controlled.astype(int),
             profile_driven=np.empty(0, dtype=int), leader_speeds_mps=None,
             start_position_m=np.full(n, np.nan), start_speed_mps=np.full(n, np.nan),

@@ -34,7 +34,6 @@ import numpy as np
 
 from sumo_platoon.atomic import ensure_dir, write_text_atomic
 from sumo_platoon.errors import ScenarioError
-from sumo_platoon.outputs.fcd import FCD_ATTRIBUTES
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
 
@@ -47,7 +46,6 @@ CAV_MAX_SPEED_MPS = 60.0
 CAV_ACCEL_MPS2 = 100.0
 CAV_DECEL_MPS2 = 9.0
 CAV_EMERGENCY_DECEL_MPS2 = 1000.0
-DEFAULT_SEED = 42
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -268,64 +266,20 @@ def routes_xml(
 
 
 # -- command line -----------------------------------------------------------------------
-def sumo_options(scenario: Scenario, files: RunFiles, ssm: bool) -> list[str]:
-    """The options the engine always sets (also on the user-sumocfg path)."""
-    opts = [
-        "--step-length", repr(scenario.step_s),
-        "--collision.action", "warn",
-        "--collision.mingap-factor", "0",
-        "--time-to-teleport", "-1",
-        "--precision", str(int(scenario.outputs.precision)),
-        # --log alone implies --verbose (every message also on stdout); warnings and
-        # errors still reach stderr, so a collision shows on the terminal as it happens
-        "--log", str(files.staged("sumo.log")), "--verbose", "false",
-        "--no-step-log", "true",
-    ]
-    if scenario.step_method == "ballistic":
-        opts += ["--step-method.ballistic", "true"]
-    if scenario.outputs.fcd:
-        name = "fcd.parquet" if scenario.outputs.fcd_format == "parquet" else "fcd.xml"
-        # SUMO's default attributes plus acceleration, kilometrage and the odometer (the
-        # position along the route that measures and plots use, on any geometry)
-        opts += ["--fcd-output", str(files.staged(name)),
-                 "--fcd-output.attributes", ",".join(FCD_ATTRIBUTES)]
-    if ssm:
-        opts += ["--device.ssm.file", str(files.staged("ssm.xml")),
-                 # a TTC threshold no encounter exceeds: SUMO then logs every following
-                 # encounter's TTC trajectory, a cross-check of the project's own TTC
-                 "--device.ssm.measures", "TTC", "--device.ssm.thresholds", "1e6",
-                 "--device.ssm.trajectories", "true"]
-        if scenario.vehicle_map:  # a user's vTypes carry no device param: name the vehicles
-            opts += ["--device.ssm.explicit", ",".join(b.sumo_id for b in scenario.vehicle_map)]
-    return opts
+def sumo_plan(scenario: Scenario, files: RunFiles, routes: Path | None, additional: Path | None,
+              gui: bool = False):
+    """The run's SUMO options, warnings, notes and redirected outputs (sumo/options.py)."""
+    from sumo_platoon.sumo.options import plan_sumo_run
+
+    return plan_sumo_run(scenario, files, routes, additional, gui=gui)
 
 
 def sumo_command(
     scenario: Scenario, files: RunFiles, routes: Path | None, additional: Path | None,
     gui: bool = False,
 ) -> list[str]:
-    if gui:  # TraCI starts this binary; libsumo ignores the name
-        import sumolib
-
-        binary = sumolib.checkBinary("sumo-gui")
-    else:
-        binary = "sumo"
-    cmd = [binary]
-    if scenario.sumocfg is not None:
-        cmd += ["-c", str(scenario.sumocfg)]
-    else:
-        cmd += ["-n", str(scenario.network), "--seed", str(DEFAULT_SEED), "--begin", "0"]
-    if routes is not None:
-        cmd += ["-r", str(routes)]
-    if additional is not None:
-        cmd += ["-a", str(additional)]
-    cmd += sumo_options(scenario, files, scenario.outputs.ssm)
-    if gui:
-        # run at once and close at the end: TraCI's close waits for sumo-gui to exit, so a
-        # window left open would hold the run folder until a person closed it
-        cmd += ["--start", "true", "--quit-on-end", "true"]
-    cmd += list(scenario.sumo_args)
-    return cmd
+    """The command SUMO is started with; ``sumo_plan(...)`` also says what it changed and why."""
+    return sumo_plan(scenario, files, routes, additional, gui=gui).command
 
 
 def check_finite_positions(departures: Sequence[Departure]) -> None:
