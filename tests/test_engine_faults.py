@@ -91,14 +91,25 @@ raise SystemExit(main(["run", {str(path)!r}, "--out", {str(out)!r}, "--quiet", "
     assert fcd["vehicle_speed"].notna().all()
 
 
-def test_sumo_rejecting_an_option_passes_its_message_on(tmp_path):
+def test_an_unknown_sumo_option_is_refused_before_the_run_folder_exists(tmp_path):
     path = write_scenario(tmp_path, "bad_option", '\nsumo_args = ["--no-such-option", "1"]\n'
+                          + SHORT % {"duration": 5.0})
+    run = run_engine(path, tmp_path / "run", check=False)
+    assert run.returncode == 2, run.stderr
+    assert "sumo_args[0]: '--no-such-option' is not a SUMO option" in run.stderr
+    assert "Traceback" not in run.stderr and not (tmp_path / "run").exists()
+
+
+def test_sumo_rejecting_an_option_passes_its_message_on(tmp_path):
+    # a well-formed value SUMO's option list cannot judge: SUMO refuses it at start
+    path = write_scenario(tmp_path, "bad_option",
+                          '\nsumo_args = ["--default.carfollowmodel", "Nonsense"]\n'
                           + SHORT % {"duration": 5.0})
     run = run_engine(path, tmp_path / "run", check=False)
     assert run.returncode == 1
     m = run.manifest
     assert m["status"] == "failed"
-    assert "No option with the name 'no-such-option' exists" in m["reason"]
+    assert "Unknown model 'Nonsense'" in m["reason"]
 
 
 def test_scenario_refused_before_sumo_starts_exits_2(tmp_path):

@@ -93,10 +93,13 @@ class SumoRunPlan:
 
     @property
     def command(self) -> list[str]:
-        """What SUMO is started with (libsumo or TraCI): every option spelled out."""
+        """What SUMO is started with (libsumo or TraCI): every option spelled out, but
+        ``end``: the engine stops SUMO at ``end_s`` itself (and asks the binary for SUMO's
+        reason with ``--end 0`` when libsumo refuses the command); run.sumocfg has it."""
         cmd = [self.binary]
         for name, value in (*self.options, *self.gui_options):
-            cmd += [f"--{name}", value]
+            if name != "end":
+                cmd += [f"--{name}", value]
         return cmd
 
     @property
