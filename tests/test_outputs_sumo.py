@@ -177,6 +177,10 @@ def test_export_detectors_cli(run_dir, tmp_path):
     out = tmp_path / "csv"
     assert cli(["export-detectors", str(run_dir), "--out", str(out)]) == 0
     index = pd.read_csv(out / "index.csv")
+    assert set(index["status"]) <= {"exported", "skipped"}
+    skipped = index[index["status"] == "skipped"]
+    assert skipped["reason"].notna().all()  # every file not exported says why
+    index = index[index["status"] == "exported"]
     assert dict(zip(index["source"], index["kind"], strict=True)) == {
         "a_out.xml": "e1", "b_out.xml": "e2", "c_out.xml": "e3", "instant_700.xml": "instant"}
     e1 = pd.read_csv(out / "a_out.csv")

@@ -1,4 +1,4 @@
-"""``sumo-platoon export-detectors RUN_DIR``: detector outputs as tidy CSV files."""
+"""``sumo-platoon export-detectors RUN_DIR``: SUMO's measurement outputs as tidy CSV files."""
 
 from __future__ import annotations
 
@@ -9,13 +9,15 @@ from pathlib import Path
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
-        "export-detectors", help="write every detector output of a folder as CSV",
-        description="Convert each inductionLoop (E1), instantInductionLoop, laneAreaDetector "
-                    "(E2) and entryExitDetector (E3) output in RUN_DIR, of this project's runs "
-                    "or any SUMO run, to one tidy CSV with units in the column names, plus "
-                    "index.csv listing what was written. The kind is read from the XML. "
-                    "Exit code 1 if a detector file could not be read (it is listed in the "
-                    "index with its error; the others are exported).",
+        "export-detectors", help="write every SUMO measurement output of a folder as CSV",
+        description="Convert every SUMO measurement output in RUN_DIR, of this project's "
+                    "runs or any SUMO run, to one tidy CSV with units in the column names: "
+                    "inductionLoop (E1), instantInductionLoop, laneAreaDetector (E2), "
+                    "entryExitDetector (E3), edgeData and laneData (traffic and emissions), "
+                    "tripinfo, summary and the emission output. The kind is read from the XML. "
+                    "index.csv lists every file of RUN_DIR: exported, skipped (with the "
+                    "reason) or unreadable (with its error). Exit code 1 only if a file could "
+                    "not be read (the others are exported).",
     )
     p.add_argument("run_dir", type=Path, help="folder holding SUMO detector output files")
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
@@ -30,12 +32,14 @@ def main(args: argparse.Namespace) -> int:
     index = export_detectors(args.run_dir, out)
     failed = 0
     for row in index.to_dict("records"):
-        if row["error"]:
+        if row["status"] == "unreadable":
             failed += 1
             print(f"{row['source']} ({row['kind']}): NOT exported: {row['error']}", file=sys.stderr)
-        else:
+        elif row["status"] == "exported":
             print(f"{row['source']} ({row['kind']}, {row['rows']} rows) -> {out / row['csv']}")
-    if index.empty:
-        print(f"no detector output found in {args.run_dir}")
+        else:
+            print(f"{row['source']}: skipped: {row['reason']}")
+    if not (index["status"] == "exported").any():
+        print(f"no measurement output found in {args.run_dir}")
     print(f"index: {out / INDEX_NAME}")
     return 1 if failed else 0
