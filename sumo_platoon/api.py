@@ -59,6 +59,10 @@ def run(
     """
     from sumo_platoon.sumo.engine import run_any
 
+    if gui:  # before anything starts: no minute of TraCI retries against no display
+        from sumo_platoon.sumo.display import check_display
+
+        check_display()
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario, list(overrides))
     findings = check_before_run(scenario, strict=strict)  # raises StabilityPrecheckError

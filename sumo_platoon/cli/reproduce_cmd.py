@@ -39,8 +39,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Run the paper's numerical study (Scenarios 1 and 2; CS, CTG r=2 and 3, "
                     "hybrid; n = 4..10; one and two platoons) and compare with the paper.",
     )
-    p.add_argument("--out", default="reproduction", metavar="DIR",
-                   help="output folder (default: reproduction)")
+    p.add_argument("--out", default=str(Path("results") / "reproduction"), metavar="DIR",
+                   help="output folder (default results/reproduction: results/ is git-ignored; "
+                        "the published one is --out reproduction)")
     p.add_argument("--jobs", "-j", type=int, default=2, help="runs at once (default 2)")
     p.add_argument("--backend", choices=("sumo", "reference"), default="sumo",
                    help="sumo (default): every run in SUMO; reference: the core integrator")
@@ -56,13 +57,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--vtmicro", choices=("paper", "physical"), default="paper",
                    help="VT-Micro convention of the fuel and emission tables (default paper, "
                         "the one Table 4 is comparable with)")
-    p.add_argument("--doc", default="REPRODUCTION.md", metavar="FILE",
-                   help="splice the generated report into this file (default REPRODUCTION.md)")
-    p.add_argument("--no-doc", action="store_true", help="do not touch the report file")
+    p.add_argument("--doc", nargs="?", const="REPRODUCTION.md", default=None, metavar="FILE",
+                   help="splice the generated report into FILE (bare --doc: REPRODUCTION.md); "
+                        "without it no report file is touched")
+    p.add_argument("--no-doc", action="store_true",
+                   help="do not touch the report file (the default; kept for old scripts)")
     p.add_argument("--conventions", action="store_true",
                    help="also test the open conventions against the paper's tables (reference "
                         "backend, about a minute; docs/studies.md)")
     p.set_defaults(func=run)
+
+
+def doc_target(args: argparse.Namespace) -> Path | None:
+    """The report file to splice into: only when asked (``--doc [FILE]``), never by default,
+    so that ``--out elsewhere`` leaves the tracked REPRODUCTION.md alone."""
+    return None if args.doc is None or args.no_doc else Path(args.doc)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -96,7 +105,9 @@ def run(args: argparse.Namespace) -> int:
                            progress=lambda done, todo: bar.update(done + total - todo))
     bar.close()
     out = Path(args.out)
-    if not args.no_doc:
+    doc_file = doc_target(args)
+    write_doc = doc_file is not None
+    if write_doc:
         info = json.loads((out / "timing.json").read_text())
         doc = Path(args.doc)
         from sumo_platoon.studies.tables import comparison
@@ -109,13 +120,13 @@ def run(args: argparse.Namespace) -> int:
         from sumo_platoon.studies.reproduce import CONVENTIONS_BEGIN, CONVENTIONS_END
 
         _, md = write_convention_study(out, jobs=args.jobs)
-        if not args.no_doc:
+        if write_doc:
             splice(Path(args.doc), _conventions_text(md), begin=CONVENTIONS_BEGIN,
                    end=CONVENTIONS_END)
     o = rep.outcome
     print(f"reproduce: {o.n_ok} of {o.n_points} runs ok, {o.n_failed} failed, in "
           f"{rep.wall_s:.0f} s (backend {args.backend}, {args.jobs} jobs); tables in "
-          f"{out / 'tables'}" + ("" if args.no_doc else f"; report in {args.doc}"),
+          f"{out / 'tables'}" + (f"; report in {args.doc}" if write_doc else ""),
           file=sys.stderr)
     if o.interrupted:
         print("reproduce: interrupted; run the same command again to resume", file=sys.stderr)

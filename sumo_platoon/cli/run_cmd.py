@@ -2,7 +2,8 @@
 
 Exit codes: 0 the run finished (collisions, if any, are printed); 1 the run failed
 mid-way (its outputs and a manifest saying why are kept) or, with ``--fail-on-collision``,
-a collision stopped it; 2 the scenario was refused before SUMO started; 130 Ctrl-C.
+a collision stopped it; 2 the scenario was refused (a ScenarioError, before SUMO started
+or after: the failed run's outputs are then kept); 130 Ctrl-C.
 """
 
 from __future__ import annotations
@@ -43,6 +44,10 @@ def main(args: argparse.Namespace) -> int:
     from sumo_platoon.progress import ProgressBar
     from sumo_platoon.sumo.engine import RunOptions, run_any
 
+    if args.gui:  # before anything starts: no minute of TraCI retries against no display
+        from sumo_platoon.sumo.display import check_display
+
+        check_display()
     scenario = load_scenario(args.scenario, list(args.overrides))
     # prints each finding, then raises StabilityPrecheckError (exit 2) if the run is refused
     findings = check_before_run(
@@ -77,7 +82,9 @@ def main(args: argparse.Namespace) -> int:
     if not result.ok:
         print(f"sumo-platoon run: FAILED: {m.get('reason')}", file=sys.stderr)
         print(f"partial outputs kept in {result.run_dir}", file=sys.stderr)
-        return 1
+        # a scenario the engine could only refuse once SUMO had started (e.g. a sumocfg's
+        # vehicle that does not fit its platoon) is still bad input: exit 2, as at load
+        return 2 if str(m.get("reason") or "").startswith("ScenarioError") else 1
     print(f"{scenario.name}: {m['steps']} steps ({m['simulated_s']:g} s simulated) in "
           f"{m['wall_time_s']:.2f} s, {len(m['vehicles'])} vehicles, "
           f"{len(collisions)} collision(s) -> {result.run_dir}")

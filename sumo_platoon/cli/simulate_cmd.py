@@ -45,7 +45,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--step", type=float, default=0.1, help="time step, s")
     parser.add_argument("--lag-method", choices=("zoh", "euler"), default="zoh")
     parser.add_argument("--step-method", choices=("ballistic", "euler"), default="ballistic")
-    parser.add_argument("--out", type=Path, default=Path("reference.csv"), help="CSV to write")
+    parser.add_argument("--out", type=Path, default=Path("results") / "reference.csv",
+                        help="CSV to write (default results/reference.csv: results/ is git-ignored)")
     parser.set_defaults(func=_run)
 
 

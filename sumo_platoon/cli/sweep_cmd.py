@@ -24,7 +24,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("file", help="the sweep file (.toml)")
     p.add_argument("--jobs", "-j", type=int, default=1, help="points run at once (default 1)")
     p.add_argument("--out", default=None, metavar="DIR",
-                   help="output folder (default sweeps/<sweep name>)")
+                   help="output folder (default results/sweeps/<sweep name>: results/ is git-ignored)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="run on this Dask distributed scheduler (e.g. tcp://host:8786); OUT "
                         "must be on a file system the Dask workers share")
@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
         spec = replace(spec, backend=args.backend)
     points = spec.points()
     invalid = check_points(points)
-    out = Path(args.out) if args.out else Path("sweeps") / spec.name
+    out = Path(args.out) if args.out else Path("results") / "sweeps" / spec.name
     bar = ProgressBar(len(points), label=f"sweep {spec.name}", force=args.progress, delay_s=0.5)
     _interrupt_on_sigterm()
     outcome = run_points(points, out, jobs=args.jobs, scheduler=args.scheduler,

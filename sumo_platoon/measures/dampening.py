@@ -4,8 +4,11 @@ The paper writes the ratio of the h2 norms of the Laplace transforms; by Parseva
 equal the time-domain L2 norms, sqrt(integral a(t)^2 dt). With samples on a common step the
 step cancels, so DR = sqrt(sum a_n[k]^2) / sqrt(sum a_0[k]^2) over the samples where both
 are finite. DR < 1: the last vehicle's acceleration is attenuated relative to vehicle 0.
-An exogenous vehicle that never accelerates (||a_0|| = 0) gives NaN: no disturbance,
-nothing to dampen.
+An exogenous vehicle that never accelerates gives NaN: no disturbance, nothing to dampen.
+"Never" means every |a_0| <= ``NO_DISTURBANCE_MPS2`` = 1e-6 m/s^2: at constant speed SUMO's
+accelerations are rounding noise (about 1e-13 m/s^2 at 30 m/s: an ulp of the speed over the
+step), and the ratio of two noises (0.92 in one run) is no dampening ratio; 1e-6 is also the
+resolution of an XML output at --precision 6. A real disturbance is many orders larger.
 """
 
 from __future__ import annotations
@@ -13,6 +16,8 @@ from __future__ import annotations
 import numpy as np
 
 from sumo_platoon.errors import ParameterError
+
+NO_DISTURBANCE_MPS2 = 1e-6
 
 
 def l2_norm(signal: np.ndarray, step_s: float = 1.0) -> float:
@@ -34,6 +39,8 @@ def dampening_ratio(accel_last_mps2: np.ndarray, accel_exogenous_mps2: np.ndarra
     # scale before squaring so that huge finite inputs do not overflow to inf/inf
     scale = max(float(np.max(np.abs(a_0[both]), initial=0.0)),
                 float(np.max(np.abs(a_n[both]), initial=0.0)))
+    if float(np.max(np.abs(a_0[both]), initial=0.0)) <= NO_DISTURBANCE_MPS2:
+        return float("nan")  # no disturbance (rounding noise at most): nothing to dampen
     if scale == 0.0:
         return float("nan")
     denom = l2_norm(a_0[both] / scale)
