@@ -48,6 +48,7 @@ class Case:
     # the command goes on past a bad file: its message is the stderr lines naming that file
     # (the first fragment of must_name)
     listing: bool = False
+    unset_env: tuple[str, ...] = ()  # environment variables removed for the case (DISPLAY)
 
     @property
     def command(self) -> str:
@@ -115,10 +116,23 @@ CASES: list[Case] = [
       ["victim.txt", "File exists"]),
     C("--out where no folder can be made", "run good.toml --out /proc/nope/run",
       ["/proc/nope", "No such file or directory"]),
-    C("extra SUMO option SUMO rejects (SUMO's message passed on)",
-      ["run", "good.toml", "--out", "r_opt", "--set", 'sumo_args=["--no-such-option"]'],
-      ["SUMO refused to start", "No option with the name 'no-such-option' exists",
-       "partial outputs kept in r_opt"], code=1, subprocess=True),
+    C("unknown SUMO option in sumo_args (refused at load, no run folder)",
+      ["run", "good.toml", "--out", "r_opt0", "--set", 'sumo_args=["--no-such-option"]'],
+      ["sumo_args[0]", "'--no-such-option' is not a SUMO option"]),
+    C("misspelt SUMO option in sumo_args (did-you-mean)",
+      ["run", "good.toml", "--out", "r_opt0", "--set", 'sumo_args=["--sed", "7"]'],
+      ["sumo_args[0]", "'--sed'", "did you mean '--seed'"]),
+    C("SUMO option value of the wrong type",
+      ["run", "good.toml", "--out", "r_opt0", "--set", 'sumo_args=["--seed", "seven"]'],
+      ["sumo_args[0]", "--seed 'seven'", "expected an integer"]),
+    C("SUMO option value only SUMO can judge (SUMO's message passed on)",
+      ["run", "good.toml", "--out", "r_opt", "--set",
+       'sumo_args=["--default.carfollowmodel", "Nonsense"]'],
+      ["SUMO refused to start", "Unknown model 'Nonsense'", "partial outputs kept in r_opt"],
+      code=1, subprocess=True),
+    C("negative seed", "run good.toml --set seed=-1", ["seed", "-1", ">= 0"]),
+    C("--gui without a display (DISPLAY unset)", "run good.toml --gui --out r_gui",
+      ["--gui", "DISPLAY is not set", "xvfb-run"], unset_env=("DISPLAY",)),
     # --- run: a user's sumocfg -----------------------------------------------------------
     C("missing sumocfg", "run cfg/missing.sumocfg", ["cfg/missing.sumocfg", "does not exist"]),
     C("vType param naming an unknown system", "run cfg/bad_system.sumocfg",
@@ -324,8 +338,9 @@ class Outcome:
 
 
 def start_subprocess(case: Case, ws: Path) -> subprocess.Popen:
+    env = {k: v for k, v in os.environ.items() if k not in case.unset_env}
     return subprocess.Popen([sys.executable, "-m", "sumo_platoon", *case.argv], cwd=ws,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
 
 
 def finish_subprocess(proc: subprocess.Popen) -> Outcome:
@@ -336,6 +351,7 @@ def finish_subprocess(proc: subprocess.Popen) -> Outcome:
 def run_in_process(case: Case, ws: Path) -> Outcome:
     out, err = io.StringIO(), io.StringIO()
     cwd = Path.cwd()
+    saved = {k: os.environ.pop(k) for k in case.unset_env if k in os.environ}
     os.chdir(ws)
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
@@ -348,6 +364,7 @@ def run_in_process(case: Case, ws: Path) -> Outcome:
                 code = 1
     finally:
         os.chdir(cwd)
+        os.environ.update(saved)
     return Outcome(code, out.getvalue(), err.getvalue())
 
 
