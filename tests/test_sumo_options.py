@@ -19,6 +19,7 @@ import sumolib
 from lxml import etree
 
 from sumo_platoon.errors import ScenarioError
+from sumo_platoon.outputs.fcd import read_fcd
 from sumo_platoon.scenario.model import OutputSpec, Scenario
 from sumo_platoon.sumo.option_catalog import parse_sumo_args, read_config_options
 from sumo_platoon.sumo.options import (
@@ -163,6 +164,9 @@ def test_sumo_runs_the_plan_everything_lands_in_the_run_folder_and_replays(tmp_p
     assert steps[0] == 10.0 and steps[-1] == pytest.approx(29.9)
     trips = etree.parse(str(files.final("trips.xml"))).getroot().findall("tripinfo")
     assert trips and all(float(t.get("depart")) >= 10.0 for t in trips)  # the cfg's routes ran
+    # the XML FCD is what SUMO's own Python tools read
+    fcd_rows = list(sumolib.xml.parse_fast(str(files.final("fcd.xml")), "vehicle", ["id", "x", "odometer"]))
+    assert len(fcd_rows) == len(read_fcd(files.final("fcd.xml"))) > 0
     # replay from the run folder with SUMO's own tool
     replay = subprocess.run([sumolib.checkBinary("sumo"), "-c", str(files.final("run.sumocfg")),
                              "--output-prefix", "replay-"], capture_output=True, text=True,

@@ -6,17 +6,8 @@ run that is killed never leaves a truncated ``fcd.parquet`` that looks complete.
 detector file names its outputs by bare file name: SUMO resolves them next to the
 additional file, so the same ``detectors.add.xml`` is valid in both places.
 
-The SUMO options and why (docs/engine.md says more):
-
-- ``--step-method.ballistic`` (or SUMO's Euler default): must match the position rule of
-  the core's vehicle model, x += (v_old + v_new)/2 dt, so SUMO and the reference
-  integrator move a vehicle identically.
-- ``--collision.action warn``, ``--collision.mingap-factor 0``: a collision is a physical
-  overlap of bumpers, it is logged and the vehicles stay (the default teleports them away).
-- ``--time-to-teleport -1``: no gridlock teleports either.
-- ``--fcd-output`` (Parquet by name) with ``--fcd-output.attributes`` = SUMO's defaults +
-  acceleration, distance (kilometrage) and odometer (distance driven);
-  ``--precision`` from the scenario (6 decimals: 1 micrometre).
+The SUMO options (which are the user's, which the project's, and why) are merged by
+``sumo/options.py``; ``sumo_plan`` / ``sumo_command`` here are the engine's entry to it.
 """
 
 from __future__ import annotations
