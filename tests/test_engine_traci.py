@@ -13,16 +13,14 @@ def test_traci_path_gives_the_libsumo_trajectories(tmp_path):
     out = tmp_path / "traci"
     code = f"""
 from sumo_platoon.scenario.loader import load_scenario
+from dataclasses import replace
 from sumo_platoon.sumo import engine, outputs_setup as setup
-gui_command = setup.sumo_command
+gui_plan = setup.sumo_plan
 def headless(*args, **kwargs):  # what --gui starts, with sumo in place of sumo-gui
-    command = gui_command(*args, **kwargs)
-    command[0] = "sumo"
-    for option in ("--start", "--quit-on-end"):
-        i = command.index(option)
-        del command[i:i + 2]
-    return command
-setup.sumo_command = headless
+    plan = gui_plan(*args, **kwargs)
+    assert dict(plan.gui_options) == {{"start": "true", "quit-on-end": "true"}}
+    return replace(plan, binary="sumo", gui_options=())
+setup.sumo_plan = headless
 sc = load_scenario({str(scenario)!r}, {overrides!r})
 result = engine.run_scenario(sc, {str(out)!r}, engine.RunOptions(gui=True, compute_moe=False))
 print(result.manifest["status"], result.manifest["reason"])

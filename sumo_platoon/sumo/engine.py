@@ -337,13 +337,13 @@ class Engine:
             ad.step()
             if wanted <= set(ad.vehicle_ids()):
                 break
-            if ad.time_s() >= sc.duration_s:
+            if ad.time_s() >= state.plan.end_s:  # SUMO's end: begin + duration_s
                 missing = sorted(wanted - set(ad.vehicle_ids()))
                 raise SimulationError(
                     f"declared vehicles {', '.join(missing[:5])} never entered the simulation "
-                    f"before its end ({sc.duration_s:g} s)")
+                    f"before its end ({state.plan.end_s:g} s)")
         state.start_time_s = ad.time_s()
-        state.n_steps = int(round((sc.duration_s - state.start_time_s) / sc.step_s))
+        state.n_steps = int(round((state.plan.end_s - state.start_time_s) / sc.step_s))
         topo = state.topology
         edges = set(state.net.edge_ids)
         odometer, speed = np.zeros(topo.n_vehicles), np.zeros(topo.n_vehicles)
