@@ -23,6 +23,7 @@ from sumo_platoon.outputs.fcd import read_fcd
 from sumo_platoon.scenario.model import OutputSpec, Scenario
 from sumo_platoon.sumo.option_catalog import parse_sumo_args, read_config_options
 from sumo_platoon.sumo.options import (
+    dry_check_config,
     plan_sumo_run,
     sumo_dry_check,
     write_run_files,
@@ -184,3 +185,23 @@ def test_dry_check_writes_nothing_and_reports_sumos_refusal(tmp_path, user_dir, 
     bad = sumo_dry_check(_scenario(user_dir / "user.sumocfg", sumo_args=("--collision.action", "explode")))
     assert bad is not None and "explode" in bad
     assert _listing(tmp_path) == before  # no myfcd.xml, trips.xml, user_e1.xml anywhere
+
+
+def test_dry_check_of_a_bare_sumocfg_writes_nothing_beside_it(tmp_path, user_dir, monkeypatch):
+    # what the sumocfg loader's "does SUMO load it" check can call instead of
+    # sumo -c FILE --end BEGIN, which leaves a one-step myfcd.xml, trips.xml, user_e1.xml
+    monkeypatch.chdir(tmp_path)
+    before = _listing(tmp_path)
+    assert dry_check_config(user_dir / "user.sumocfg") is None
+    assert _listing(tmp_path) == before
+    rou = user_dir / "user.rou.xml"
+    rou.write_text(rou.read_text().replace('route="routeRight"', 'route="nowhere"'))
+    before = _listing(tmp_path)
+    message = dry_check_config(user_dir / "user.sumocfg")
+    assert message is not None and "nowhere" in message
+    assert _listing(tmp_path) == before
+
+
+def test_the_users_fcd_is_redirected_too_when_the_project_writes_none(tmp_path, user_dir):
+    _, plan = _plan(tmp_path, user_dir, outputs=OutputSpec(fcd=False))
+    assert _opts(plan)["fcd-output"] == str(tmp_path / "run" / ".incomplete" / "myfcd.xml")

@@ -41,7 +41,7 @@ from xml.sax.saxutils import quoteattr
 
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.outputs.fcd import FCD_ATTRIBUTES
-from sumo_platoon.scenario.model import Scenario
+from sumo_platoon.scenario.model import OutputSpec, Scenario
 from sumo_platoon.sumo.option_catalog import (
     is_true,
     option_catalog,
@@ -321,10 +321,11 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
         m.require("device.ssm.trajectories", "true", why)
         if scenario.vehicle_map:
             m.require("device.ssm.explicit", ",".join(b.sumo_id for b in scenario.vehicle_map), why)
+    handled = {"log"} | ({"fcd-output"} if scenario.outputs.fcd else set()) | (
+        {"device.ssm.file"} if scenario.outputs.ssm else set())
     for name in list(m.values):
         info = catalog.options[name]
-        if info.is_output and m.source[name] in ("sumocfg", "sumo_args") and name not in (
-                "log", "fcd-output", "device.ssm.file"):
+        if info.is_output and m.source[name] in ("sumocfg", "sumo_args") and name not in handled:
             requested = m.values[name]
             stage(name, Path(requested).name, requested, m.source[name],
                   "every output goes into the run folder and its manifest")
@@ -457,6 +458,29 @@ def sumo_dry_check(scenario: Scenario, extra: Sequence[Path] = (), timeout_s: fl
     return " / ".join(errors) or f"sumo exited with code {proc.returncode}"
 
 
+def dry_check_config(cfg: str | Path, sumo_args: Sequence[str] = (), timeout_s: float = 60.0) -> str | None:
+    """``sumo_dry_check`` for a bare .sumocfg (before any Scenario exists, e.g. while the
+    sumocfg loader validates the file): SUMO loads the configuration and runs one step
+    with every output redirected into a throw-away folder, so that, unlike
+    ``sumo -c FILE --end BEGIN``, nothing (myfcd.xml, tripinfo, detector files) appears
+    beside the user's files. None if SUMO accepts it, else its error lines."""
+    path = Path(cfg)
+    try:
+        options = dict(read_config_options(path))
+    except ScenarioError as exc:
+        return str(exc)
+    net = options.get("net-file", "")
+    begin = float(options.get("begin", "0") or 0)
+    end = float(options["end"]) if options.get("end") else begin + 1.0
+    step = float(options.get("step-length", "1") or 1)
+    scenario = Scenario(name=path.stem, source=path, network=(path.parent / net).resolve(),
+                        sumocfg=path, step_s=step, duration_s=max(end - begin, step),
+                        step_method="ballistic" if is_true(options.get("step-method.ballistic", "false"))
+                        else "euler",
+                        outputs=OutputSpec(fcd=False, ssm=False), sumo_args=tuple(sumo_args))
+    return sumo_dry_check(scenario, timeout_s=timeout_s)
+
+
 def check_before_run(scenario: Scenario) -> None:
     """Refuse, before the run folder exists, options SUMO would refuse (ScenarioError)."""
     message = sumo_dry_check(scenario)
@@ -466,5 +490,5 @@ def check_before_run(scenario: Scenario) -> None:
                             key="sumo_args" if scenario.sumo_args else None)
 
 
-__all__ = ["REPLAY_CONFIG", "RedirectedOutput", "SumoRunPlan", "check_before_run",
+__all__ = ["REPLAY_CONFIG", "RedirectedOutput", "SumoRunPlan", "check_before_run", "dry_check_config",
            "plan_sumo_run", "sumo_dry_check", "write_replay_config", "write_run_files"]
