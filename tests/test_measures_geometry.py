@@ -67,6 +67,7 @@ def _wide(fcd, col):
 def run(request, tmp_path_factory):
     fcd_path, ssm_path = _run(tmp_path_factory.mktemp(request.param), request.param)
     fcd = read_fcd(fcd_path)
+    fcd.attrs["path"] = str(fcd_path)
     ssm = read_ssm_ttc(ssm_path)
     ssm = ssm[ssm["encounter_type"] == ENCOUNTER_FOLLOWING_FOLLOWER].dropna(subset=["ttc_s"])
     col = {vid: k for k, vid in enumerate(IDS)}
@@ -137,3 +138,30 @@ def test_route_position_grows_by_v_dt_where_x_does_not(run):
         assert np.max(np.abs(step)) < 2e-6, (net, IDS[k])  # two 5e-7 roundings + v dt's
         # while x goes back (ring) or stops growing (after the turn south)
         assert np.min(np.diff(x[ok, k])) < -0.1 or np.ptp(x[ok, k]) < pos[ok, k][-1] - pos[ok, k][0] - 50
+
+
+def test_plots_use_the_route_position(run, tmp_path, monkeypatch):
+    import json
+
+    from sumo_platoon.measures import route_position
+    from sumo_platoon.plotting.run_plots import plot_run
+
+    net, fcd, ssm = run
+    d = tmp_path / net
+    d.mkdir()
+    vehicles = [{"id": v, "platoon": 0, "member": k, "length_m": LENGTH_M[v]} for k, v in enumerate(IDS)]
+    (d / "manifest.json").write_text(json.dumps({"vehicles": vehicles, "step_s": 0.1}))
+    fcd_xml = Path(fcd.attrs["path"])
+    (d / "fcd.xml").write_bytes(fcd_xml.read_bytes())
+    drawn = {}
+    real = route_position.route_position_frame
+
+    def spy(frame, vs):
+        drawn["pos"] = real(frame, vs)
+        return drawn["pos"]
+
+    monkeypatch.setattr("sumo_platoon.plotting.run_plots.route_position_frame", spy)
+    written = plot_run(d)
+    assert {p.name for p in written} == {"figure3.png", "speed.png", "trajectory.png"}
+    _, _, pos = _project_ttc(fcd, ssm)
+    np.testing.assert_allclose(drawn["pos"].to_numpy(), pos, rtol=0, atol=1e-9)
