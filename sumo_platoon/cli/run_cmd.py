@@ -70,9 +70,10 @@ def main(args: argparse.Namespace) -> int:
         if bar is not None:
             bar.close()
     m = result.manifest
+    notes = set(m.get("sumo_option_notes", []))  # choices made where the user said nothing
     for w in m.get("warnings", []):
         if w not in warnings:
-            print(f"warning: {w}", file=sys.stderr)
+            print(f"{'note' if w in notes else 'warning'}: {w}", file=sys.stderr)
     collisions = m.get("collisions", [])
     for c in collisions[:10]:
         print(f"COLLISION t = {c['time_s']:g} s: {c['collider']} ran into {c['victim']} "
