@@ -160,9 +160,10 @@ def test_sumo_runs_the_plan_everything_lands_in_the_run_folder_and_replays(tmp_p
     for name in ("trips.xml", "summary.xml", "emissions.xml", "fcd.xml", "user_e1.xml",
                  "user_edges.xml", "e1_800.xml", "sumo.log", "run.sumocfg"):
         assert name in published, name
-    # begin and end as SUMO means them: the summary runs from 10 s to the step before 30 s
+    # begin and end: from the sumocfg's begin (10 s) to its end (30 s), the end step
+    # included as in the engine's FCD (t = begin .. end), so run.sumocfg ends one step later
     steps = [float(s.get("time")) for s in etree.parse(str(files.final("summary.xml"))).getroot()]
-    assert steps[0] == 10.0 and steps[-1] == pytest.approx(29.9)
+    assert steps[0] == 10.0 and steps[-1] == pytest.approx(30.0) and len(steps) == 201
     trips = etree.parse(str(files.final("trips.xml"))).getroot().findall("tripinfo")
     assert trips and all(float(t.get("depart")) >= 10.0 for t in trips)  # the cfg's routes ran
     # the XML FCD is what SUMO's own Python tools read
@@ -205,3 +206,25 @@ def test_dry_check_of_a_bare_sumocfg_writes_nothing_beside_it(tmp_path, user_dir
 def test_the_users_fcd_is_redirected_too_when_the_project_writes_none(tmp_path, user_dir):
     _, plan = _plan(tmp_path, user_dir, outputs=OutputSpec(fcd=False))
     assert _opts(plan)["fcd-output"] == str(tmp_path / "run" / ".incomplete" / "myfcd.xml")
+
+
+def test_an_engine_run_folder_replays_with_sumo(tmp_path):
+    from conftest import SCENARIOS, run_engine
+
+    run = run_engine(SCENARIOS / "scenario2-hybrid.toml", tmp_path / "run",
+                     overrides=["duration_s=5", "seed=3", "outputs.fcd_format=xml"])
+    m = run.manifest
+    assert m["sumo_command"] == ["sumo", "-c", str(run.run_dir / "run.sumocfg")]  # final paths
+    assert "run.sumocfg" in m["files"] and ".incomplete" not in " ".join(m["sumo_command"])
+    assert m["seed"] == 3 and m["scenario"]["seed"] == 3 and (m["begin_s"], m["end_s"]) == (0.0, 5.0)
+    assert {o["file"] for o in m["sumo_outputs"]} >= {"fcd.xml", "sumo.log"}
+    replay = subprocess.run([sumolib.checkBinary("sumo"), "-c", str(run.run_dir / "run.sumocfg"),
+                             "--output-prefix", "replay-"], capture_output=True, text=True,
+                            timeout=60, cwd=tmp_path)
+    assert replay.returncode == 0, replay.stderr
+    ran, again = read_fcd(run.run_dir / "fcd.xml"), read_fcd(run.run_dir / "replay-fcd.xml")
+    # the same scene: vehicles, times, start positions (SUMO then drives them itself)
+    assert set(ran["vehicle"]) == set(again["vehicle"])
+    assert ran["time_s"].max() == again["time_s"].max() == pytest.approx(5.0)
+    first = ran[ran["time_s"] == 0].set_index("vehicle")["x_m"]
+    assert (again[again["time_s"] == 0].set_index("vehicle")["x_m"] - first).abs().max() < 1e-6

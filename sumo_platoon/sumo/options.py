@@ -118,7 +118,11 @@ class SumoRunPlan:
                 parts.append(p.name if p.is_absolute() and p.parent == self.staging else part)
             return ",".join(parts)
 
-        return [(name, local(value)) for name, value in self.options]
+        step = float(dict(self.options).get("step-length", "1"))
+        # the engine's FCD holds t = end (its last step); SUMO stops before its end, so the
+        # replay runs one step further to write the same last time step
+        return [(name, repr(self.end_s + step) if name == "end" else local(value))
+                for name, value in self.options]
 
     def replay_config_xml(self) -> str:
         catalog = option_catalog()
