@@ -240,7 +240,7 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
     end = begin + scenario.duration_s
     if scenario.sumocfg is not None and m.user("end") is None:
         m.notes.append(f"end: the sumocfg sets none (SUMO would run until the last vehicle has "
-                       f"arrived); the run ends at begin + duration_s = {end:g} s")
+                       f"arrived); the run ends at begin + duration_s = {end:g} s at the latest")
     m.require("end", repr(end), f"begin + duration_s ({begin:g} + {scenario.duration_s:g} s)")
     m.require("step-length", repr(scenario.step_s), "the scenario's step_s: the control laws "
               "are discretised with it")
@@ -323,8 +323,11 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
         m.require("device.ssm.measures", "TTC", why)
         m.require("device.ssm.thresholds", "1e6", why)
         m.require("device.ssm.trajectories", "true", why)
-        if scenario.vehicle_map:
-            m.require("device.ssm.explicit", ",".join(b.sumo_id for b in scenario.vehicle_map), why)
+        vehicle_map = getattr(scenario, "vehicle_map", ())
+        if vehicle_map:
+            m.require("device.ssm.explicit", ",".join(b.sumo_id for b in vehicle_map), why)
+        elif scenario.sumocfg is not None:  # a user's vTypes carry no device param
+            m.require("device.ssm.probability", "1", why + ", for every vehicle of the sumocfg")
     handled = {"log"} | ({"fcd-output"} if scenario.outputs.fcd else set()) | (
         {"device.ssm.file"} if scenario.outputs.ssm else set())
     for name in list(m.values):
