@@ -11,7 +11,7 @@ import pytest
 from sumo_platoon.cli import run_cmd
 from sumo_platoon.cli.main import build_parser
 from sumo_platoon.cli.main import main as cli
-from sumo_platoon.cli.reproduce_cmd import doc_target
+from sumo_platoon.cli.reproduce_cmd import default_out, doc_target
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.measures.dampening import dampening_ratio
 from sumo_platoon.scenario.loader import load_scenario
@@ -76,7 +76,9 @@ def test_dr_is_nan_without_a_disturbance_and_a_ratio_with_one():
 def test_default_outputs_go_under_a_git_ignored_folder():
     parser = build_parser()
     assert parser.parse_args(["simulate"]).out == Path("results") / "reference.csv"
-    assert Path(parser.parse_args(["reproduce"]).out) == Path("results") / "reproduction"
+    assert parser.parse_args(["reproduce"]).out is None  # resolved by default_out
+    assert default_out() == Path("results") / "reproduction"
+    assert default_out("paper") == Path("results") / "reproduction" / "paper"
     src = (ROOT / "sumo_platoon" / "cli" / "sweep_cmd.py").read_text()
     assert 'Path("results") / "sweeps" / spec.name' in src
     ignore = (ROOT / ".gitignore").read_text().split()

@@ -12,6 +12,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from sumo_platoon.conventions import CONVENTION_SETS
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
@@ -22,6 +24,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("scenario", type=Path, help="scenario file (.toml) or SUMO config (.sumocfg)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario field (dotted keys, e.g. platoon.n=7); repeatable")
+    p.add_argument("--conventions", default=None, choices=tuple(CONVENTION_SETS),
+                   help="convention set (sumo_platoon/conventions.py); same as --set "
+                        "conventions=NAME, and the scenario's own keys still win")
     p.add_argument("--out", type=Path, default=None, metavar="DIR",
                    help="run folder (default results/<scenario>-<timestamp>)")
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (TraCI)")
@@ -48,7 +53,10 @@ def main(args: argparse.Namespace) -> int:
         from sumo_platoon.sumo.display import check_display
 
         check_display()
-    scenario = load_scenario(args.scenario, list(args.overrides))
+    overrides = list(args.overrides)
+    if args.conventions is not None:
+        overrides.insert(0, f"conventions={args.conventions}")
+    scenario = load_scenario(args.scenario, overrides)
     # prints each finding, then raises StabilityPrecheckError (exit 2) if the run is refused
     findings = check_before_run(
         scenario, strict=args.strict, warn=lambda line: print(line, file=sys.stderr)

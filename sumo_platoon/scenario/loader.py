@@ -17,6 +17,8 @@ from pathlib import Path
 from typing import Any
 
 from sumo_platoon import limits
+from sumo_platoon.conventions import CONVENTION_SETS
+from sumo_platoon.conventions import expand as expand_conventions
 from sumo_platoon.core.vehicle import lag_factor
 from sumo_platoon.errors import ParameterError, ScenarioError, SumoPlatoonError
 from sumo_platoon.params import PlatoonParams
@@ -290,10 +292,15 @@ def _leader(ck: Checker, table: Any, base_dir: Path | None, duration_s: float,
                               "leader's speed comes from its profile)")
         profile, speed = _profile(ck, table.get("profile", {"name": "scenario2"}), base_dir,
                                   duration_s, step_s)
-        return LeaderSpec(kind="profile", profile=profile), speed
+        accel = ck.string("leader.acceleration", table.get("acceleration", "sensed"),
+                          choices=("sensed", "profile"))
+        return LeaderSpec(kind="profile", profile=profile, acceleration=accel), speed  # type: ignore[arg-type]
     if "profile" in table:
         raise ck.fail("leader.profile", "only with leader.kind = 'profile' (a SUMO-driven "
                       "leader follows its car-following model)")
+    if table.get("acceleration", "sensed") != "sensed":
+        raise ck.fail("leader.acceleration", f"got {table['acceleration']!r}: a SUMO-driven "
+                      "leader's acceleration can only be sensed (use leader.kind = 'profile')")
     model = ck.string("leader.car_following_model", table.get("car_following_model", "IDM"),
                       choices=CAR_FOLLOWING_MODELS)
     raw_params = table.get("car_following_params", {})
@@ -419,6 +426,9 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
     ck = Checker(file)
     limits.check_tree(raw, None, ck.fail)  # depth and digits, before anything recurses
     ck.keys("", raw, SCHEMA)
+    conventions = ck.string("conventions", raw.get("conventions", "default"),
+                            choices=CONVENTION_SETS)
+    raw = expand_conventions(raw)
     base_dir = base_dir or Path.cwd()
     d = Scenario(name="", source=None, network=Path())
     name = ck.string("name", raw.get("name", default_name))
@@ -487,6 +497,7 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
         seed=ck.integer("seed", raw["seed"], minimum=0, maximum=2**31 - 1) if "seed" in raw else None,
         interpolate_delays=interpolate,
         description=description,
+        conventions=conventions,
     )
 
 

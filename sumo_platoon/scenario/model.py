@@ -28,6 +28,9 @@ class LeaderSpec:
     car_following_model: str = "IDM"
     car_following_params: dict[str, float] = field(default_factory=dict)
     initial_speed_mps: float | None = None  # kind "sumo"; for "profile" the profile decides
+    # what the laws receive as vehicle 0's acceleration: "sensed" (backward difference of its
+    # speed, as SUMO reports it) or "profile" (the profile's own, broadcast; kind "profile")
+    acceleration: Literal["sensed", "profile"] = "sensed"
 
 
 @dataclass(frozen=True)
@@ -111,3 +114,4 @@ class Scenario:
     formation_range_m: float = 150.0  # how far a CAV looks for the vehicle ahead
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
     free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range
+    conventions: str = "default"  # the convention set it was built with (sumo_platoon.conventions)

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from sumo_platoon import limits
+from sumo_platoon.conventions import CONVENTION_SETS
 from sumo_platoon.params import (
     SYSTEMS,
     CSGains,
@@ -132,6 +133,8 @@ SCHEMA: dict[str, Any] = {
         "profile": FREE, "car_following_model": Key("str", "IDM", choices=CAR_FOLLOWING_MODELS),
         "car_following_params": FREE,
         "initial_speed_mps": Key("float", 30.0, "m/s", minimum=0, doc="kind sumo"),
+        "acceleration": Key("str", "sensed", choices=("sensed", "profile"),
+                            doc="kind profile: vehicle 0's acceleration as the laws receive it"),
     },
     "background": {
         "vehicles_per_hour_per_lane": _of(BackgroundTraffic, "vehicles_per_hour_per_lane",
@@ -147,6 +150,13 @@ SCHEMA: dict[str, Any] = {
     "lag_method": _scenario("lag_method", "str", choices=("zoh", "euler")),
     "step_method": _scenario("step_method", "str", choices=("ballistic", "euler")),
     "interpolate_delays": _scenario("interpolate_delays", "bool"),
+    # platoons formed on the road (a user's .sumocfg; the corridor inserts them in formation)
+    "formation_range_m": _scenario("formation_range_m", "float", minimum=0, strict=True,
+                                   doc="how far a CAV looks for the vehicle ahead"),
+    "free_road": _scenario("free_road", "str", choices=("cruise", "sumo"),
+                           doc="a head with nothing ahead in range: cruise, or SUMO's model"),
+    "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0,
+                                  doc="of controlled CAVs; unset: 513 (strategic only)"),
     "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]",
                                      maximum="MAX_DETECTORS"),
                   "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,
@@ -161,6 +171,8 @@ SCHEMA: dict[str, Any] = {
     "sumo_args": _scenario("sumo_args", "list[str]"),
     "seed": _scenario("seed", "int", minimum=0,
                       doc="SUMO's --seed; unset: the sumocfg's or sumo_args' seed, else 42"),
+    "conventions": Key("str", "default", choices=tuple(CONVENTION_SETS),
+                       doc="a convention set of sumo_platoon/conventions.py"),
 }
 # TOML key -> PlatoonParams field, where they differ
 PLATOON_FIELD_OF_KEY = {"n": "size", "r": "predecessors"}

@@ -44,12 +44,13 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
                   base_dir: Path | None = None) -> dict[str, Any]:
     """The core integrator on ``scenario``, measured like a SUMO run folder (in memory):
     {"moe", "moe_paper", "trace", "vehicles", "profile", "simulate_wall_s"}."""
+    from sumo_platoon.conventions import measure_conventions
     from sumo_platoon.core.integrator import simulate
     from sumo_platoon.core.profiles import profile_from_dict
     from sumo_platoon.core.topology import build_topology
     from sumo_platoon.measures.moe import compute_moe
 
-    measures = measures or {}
+    measures = {**measure_conventions(getattr(scenario, "conventions", "default")), **(measures or {})}
     if scenario.leader.kind != "profile":
         raise ScenarioError("the reference backend needs a profile leader (leader.kind = "
                             "\"profile\"); use backend = \"sumo\" for a SUMO-driven leader",
@@ -61,7 +62,8 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
     frame = simulate(params, profile, scenario.duration_s, step_s=scenario.step_s,
                      lag_method=scenario.lag_method, step_method=scenario.step_method,
                      chained=scenario.chained, start_position_m=scenario.start_position_m,
-                     interpolate_delays=scenario.interpolate_delays)
+                     interpolate_delays=scenario.interpolate_delays,
+                     leader_acceleration=scenario.leader.acceleration)
     sim_s = time.perf_counter() - t0
     topology = build_topology(params, chained=scenario.chained)
     vehicles = topology.roles()
@@ -70,7 +72,9 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
                         "x_m": frame["position_m"], "speed_mps": frame["speed_mps"],
                         "accel_mps2": frame["accel_mps2"]})
     detector_m = max(scenario.detectors.positions_m) if scenario.detectors.positions_m else None
-    kw = dict(detector_position_m=detector_m, step_s=scenario.step_s, vehicle_length_m=lengths)
+    kw = dict(detector_position_m=detector_m, step_s=scenario.step_s, vehicle_length_m=lengths,
+              actuation_lag_s=dict(zip(topology.vehicle_ids, topology.lag_s.tolist(), strict=True)),
+              lag_method=scenario.lag_method)
     trace = frame[["time_s", "vehicle", "platoon", "member", "speed_mps", "accel_mps2",
                    "spacing_error_m"]]
     return {"moe": compute_moe(fcd, vehicles, **kw, **measures),
@@ -100,12 +104,19 @@ def run_reference(point: SweepPoint, run_dir: Path) -> dict[str, Any]:
 def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Both MOE tables of a SUMO run folder from one read of its outputs (what
     ``measures.run.moe_table_for_run`` does, once for two conventions)."""
+    from sumo_platoon.conventions import measure_conventions
     from sumo_platoon.measures.moe import compute_moe
-    from sumo_platoon.measures.run import detector_positions_m, read_manifest
+    from sumo_platoon.measures.run import (
+        detector_positions_m,
+        read_manifest,
+        run_lag_method,
+        vehicle_lags_s,
+    )
     from sumo_platoon.outputs.detectors import passing_times_s, read_instant
     from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 
     manifest = read_manifest(run_dir)
+    measures = {**measure_conventions(_manifest_conventions(manifest)), **measures}
     vehicles = manifest["vehicles"]
     fcd = read_fcd(find_fcd(run_dir))
     positions = detector_positions_m(manifest)
@@ -122,9 +133,17 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
     lengths = {str(v["id"]): float(v.get("length_m", 5.0)) for v in vehicles}
     step_s = manifest.get("step_s") or (manifest.get("scenario") or {}).get("step_s")
     kw = dict(passing_times_s=passing, detector_position_m=downstream, step_s=step_s,
-              vehicle_length_m=lengths)
+              vehicle_length_m=lengths, actuation_lag_s=vehicle_lags_s(manifest),
+              lag_method=run_lag_method(manifest))
     return (compute_moe(fcd, vehicles, **kw, **measures),
             compute_moe(fcd, vehicles, **kw, **_paper_conventions(measures)))
+
+
+def _manifest_conventions(manifest: dict[str, Any]) -> str:
+    """The convention set a run folder's scenario was built with (``default`` if unsaid)."""
+    scenario = manifest.get("scenario")
+    name = scenario.get("conventions") if isinstance(scenario, dict) else None
+    return name if isinstance(name, str) else "default"
 
 
 def run_sumo(point: SweepPoint, run_dir: Path) -> dict[str, Any]:

@@ -336,7 +336,12 @@ class Engine:
             if io_only:  # benchmark of the coupling alone: hold every speed, no law
                 target = fleet.speed_mps[state.controlled_slots]
             else:
-                result = fleet.step()
+                told = state.plan.actor_accels_mps2  # a profile leader's own, broadcast
+                if told and state.actor_ids:
+                    result = fleet.step(np.array([told[v][k] for v in state.actor_ids]),
+                                        np.array([fleet.slot_of[v] for v in state.actor_ids]))
+                else:
+                    result = fleet.step()
                 ctrl = state.controlled_slots
                 log.add(t, fleet.id_array[ctrl], result.command_mps2[ctrl],
                         result.spacing_error_m[ctrl])
