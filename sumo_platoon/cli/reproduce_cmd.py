@@ -41,8 +41,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "hybrid; n = 4..10; one and two platoons) and compare with the paper.",
     )
     p.add_argument("--out", default=None, metavar="DIR",
-                   help="output folder (default: reproduction, or reproduction/paper with "
-                        "--conventions paper)")
+                   help="output folder (default results/reproduction, or results/reproduction/"
+                        "paper with --conventions paper: results/ is git-ignored; the published "
+                        "one is --out reproduction)")
     p.add_argument("--jobs", "-j", type=int, default=2, help="runs at once (default 2)")
     p.add_argument("--backend", choices=("sumo", "reference"), default="sumo",
                    help="sumo (default): every run in SUMO; reference: the core integrator")
@@ -58,9 +59,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--vtmicro", choices=("paper", "physical"), default="paper",
                    help="VT-Micro convention of the fuel and emission tables (default paper, "
                         "the one Table 4 is comparable with)")
-    p.add_argument("--doc", default="REPRODUCTION.md", metavar="FILE",
-                   help="splice the generated report into this file (default REPRODUCTION.md)")
-    p.add_argument("--no-doc", action="store_true", help="do not touch the report file")
+    p.add_argument("--doc", nargs="?", const="REPRODUCTION.md", default=None, metavar="FILE",
+                   help="splice the generated report into FILE (bare --doc: REPRODUCTION.md); "
+                        "without it no report file is touched")
+    p.add_argument("--no-doc", action="store_true",
+                   help="do not touch the report file (the default; kept for old scripts)")
     p.add_argument("--conventions", default="default", choices=tuple(CONVENTION_SETS),
                    help="the convention set of every run (default: the physical reading; "
                         "paper: the reading that reproduces Tables 2, 3 and 6, "
@@ -69,6 +72,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="also test the open conventions one by one against the paper's tables "
                         "(reference backend, about a minute; docs/studies.md)")
     p.set_defaults(func=run)
+
+
+def default_out(conventions: str = "default") -> Path:
+    """results/reproduction (results/ is git-ignored), or results/reproduction/<set>."""
+    base = Path("results") / "reproduction"
+    return base if conventions == "default" else base / conventions
+
+
+def doc_target(args: argparse.Namespace) -> Path | None:
+    """The report file to splice into: only when asked (``--doc [FILE]``), never by default,
+    so that ``--out elsewhere`` leaves the tracked REPRODUCTION.md alone."""
+    return None if args.doc is None or args.no_doc else Path(args.doc)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -94,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
 
     signal.signal(signal.SIGTERM, on_sigterm)
     if args.out is None:
-        args.out = "reproduction" if args.conventions == "default" else f"reproduction/{args.conventions}"
+        args.out = str(default_out(args.conventions))
     n_values, platoons = _ints(args.n), _ints(args.platoons)
     total = len(n_values) * len(platoons) * len(scenarios) * 4 + 2
     bar = ProgressBar(total, label="reproduce", delay_s=0.5)
@@ -104,7 +119,9 @@ def run(args: argparse.Namespace) -> int:
                            conventions=args.conventions, progress=lambda done, todo: bar.update(done + total - todo))
     bar.close()
     out = Path(args.out)
-    if not args.no_doc:
+    doc_file = doc_target(args)
+    write_doc = doc_file is not None
+    if write_doc:
         info = json.loads((out / "timing.json").read_text())
         doc = Path(args.doc)
         from sumo_platoon.studies.tables import comparison
@@ -121,13 +138,13 @@ def run(args: argparse.Namespace) -> int:
         from sumo_platoon.studies.reproduce import CONVENTIONS_BEGIN, CONVENTIONS_END
 
         _, md = write_convention_study(out, jobs=args.jobs)
-        if not args.no_doc:
+        if write_doc:
             splice(Path(args.doc), _conventions_text(md), begin=CONVENTIONS_BEGIN,
                    end=CONVENTIONS_END)
     o = rep.outcome
     print(f"reproduce: {o.n_ok} of {o.n_points} runs ok, {o.n_failed} failed, in "
           f"{rep.wall_s:.0f} s (backend {args.backend}, {args.jobs} jobs); tables in "
-          f"{out / 'tables'}" + ("" if args.no_doc else f"; report in {args.doc}"),
+          f"{out / 'tables'}" + (f"; report in {args.doc}" if write_doc else ""),
           file=sys.stderr)
     if o.interrupted:
         print("reproduce: interrupted; run the same command again to resume", file=sys.stderr)

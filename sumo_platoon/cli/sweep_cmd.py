@@ -28,7 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="convention set of every point (as fixed.conventions; a grid or case "
                         "key still wins)")
     p.add_argument("--out", default=None, metavar="DIR",
-                   help="output folder (default sweeps/<sweep name>)")
+                   help="output folder (default results/sweeps/<sweep name>: results/ is git-ignored)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="run on this Dask distributed scheduler (e.g. tcp://host:8786); OUT "
                         "must be on a file system the Dask workers share")
@@ -64,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         spec = replace(spec, fixed={"conventions": args.conventions, **spec.fixed})
     points = spec.points()
     invalid = check_points(points)
-    out = Path(args.out) if args.out else Path("sweeps") / spec.name
+    out = Path(args.out) if args.out else Path("results") / "sweeps" / spec.name
     bar = ProgressBar(len(points), label=f"sweep {spec.name}", force=args.progress, delay_s=0.5)
     _interrupt_on_sigterm()
     outcome = run_points(points, out, jobs=args.jobs, scheduler=args.scheduler,

@@ -171,6 +171,8 @@ SCHEMA: dict[str, Any] = {
         "engine_log": _of(OutputSpec, "engine_log", "bool"),
     },
     "sumo_args": _scenario("sumo_args", "list[str]"),
+    "seed": _scenario("seed", "int", minimum=0,
+                      doc="SUMO's --seed; unset: the sumocfg's or sumo_args' seed, else 42"),
     "conventions": Key("str", "default", choices=tuple(CONVENTION_SETS),
                        doc="a convention set of sumo_platoon/conventions.py"),
 }

@@ -241,6 +241,8 @@ class Engine:
             self.files.discard(remove_run_dir=not existed)
             raise
         manifest = mf.base_manifest(sc, sumo_version(), state.command)
+        if state.plan.sumo is not None:  # sumo_command: the replay (run.sumocfg), final paths
+            manifest.update(state.plan.sumo.manifest_entries())
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["leader_profile"] = self.profile_description
         manifest["detectors"] = [d.as_dict() for d in state.detectors]

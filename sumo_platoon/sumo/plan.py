@@ -28,6 +28,7 @@ from sumo_platoon.params import PlatoonParams
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.sumo import outputs_setup as setup
+from sumo_platoon.sumo.options import write_run_files
 
 DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and V2V range)
 USER_LANE_CHANGE_MODE = 0b10_0000_0001  # strategic changes only, respecting others' gaps
@@ -67,6 +68,9 @@ class Plan:
     free_road: str = "sumo"  # "cruise": the head holds its free-road speed under our law
     stop_when_empty: bool = False  # a user's demand may end before the configuration's end
     profile_description: dict | None = None
+    # sumo.options.SumoRunPlan: SUMO's options, their warnings and notes, the redirected
+    # outputs and run.sumocfg (written into the staging area by compile_*)
+    sumo: object = None
 
     @property
     def max_delay_s(self) -> float:
@@ -172,8 +176,11 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
                         "member": int(topo.member[k]), "role": role,
                         "start_position_m": float(positions[k]), "start_speed_mps": float(v0)})
     widest = float(np.nanmax(topo.equilibrium_gaps_m(max(v0, 40.0)), initial=0.0))
+    sumo = setup.sumo_plan(sc, files, routes, add, gui=gui)
+    write_run_files(sumo)
     plan = Plan(
-        command=setup.sumo_command(sc, files, routes, add, gui=gui),
+        command=sumo.command,
+        sumo=sumo,
         n_steps=n_steps,
         cav_types={f"cav_p{p}": spec.params for p, spec in enumerate(sc.platoons)},
         actor_speeds_mps=actors, actor_accels_mps2=actor_accels,
@@ -185,7 +192,7 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         lane_change_mode=0,
         saturate=False,  # the paper's model has no actuator saturation
         check_stability=False,  # the pre-check judged the declared platoons before the run
-        warnings=tuple(warnings),
+        warnings=(*warnings, *sumo.warnings, *sumo.notes),
         profile_description=description,
     )
     return plan, net, detectors
@@ -202,9 +209,12 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         add = files.staged("detectors.add.xml")
         setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
     speed_mode = USER_SPEED_MODE if sc.speed_mode is None else sc.speed_mode
+    sumo = setup.sumo_plan(sc, files, None, add, gui=gui)
+    write_run_files(sumo)
     plan = Plan(
-        command=setup.sumo_command(sc, files, None, add, gui=gui),
-        n_steps=int(round(sc.duration_s / sc.step_s)),
+        command=sumo.command,
+        sumo=sumo,
+        n_steps=int(round((sumo.end_s - sumo.begin_s) / sc.step_s)),
         cav_types=dict(sc.cav_types),
         cav_vehicles=dict(sc.cav_vehicles),
         range_m=sc.formation_range_m,
@@ -216,8 +226,8 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         control_tau_s=USER_CONTROL_TAU_S if speed_mode & 1 else None,
         control_speed_factor_scale=TransitionParams().catch_up_speed_factor if speed_mode & 1
         else 1.0,
-        warnings=(sc.description,) if sc.description.startswith("the configuration has no end")
-        else (),
+        # the sumocfg's missing end, the step method, the seed... (sumo/options.py)
+        warnings=(*sumo.warnings, *sumo.notes),
     )
     return plan, net, detectors
 
