@@ -67,8 +67,21 @@ def atomic_path(path: str | Path, *, make_parent: bool = True) -> Iterator[Path]
         raise
 
 
+@contextlib.contextmanager
+def _naming(path: str | Path) -> Iterator[None]:
+    """A write that fails (a full disk, the file-size limit) names the file it was for."""
+    try:
+        yield
+    except OutputWriteError:
+        raise
+    except OSError as exc:
+        raise OutputWriteError(f"{path}: cannot write the file: {_reason(exc)}",
+                               path=path) from exc
+
+
 def write_bytes_atomic(path: str | Path, data: bytes, *, make_parent: bool = True) -> None:
-    with atomic_path(path, make_parent=make_parent) as tmp, open(tmp, "wb") as fh:
+    with _naming(path), atomic_path(path, make_parent=make_parent) as tmp, \
+            open(tmp, "wb") as fh:
         fh.write(data)
         fh.flush()
         os.fsync(fh.fileno())
@@ -76,7 +89,7 @@ def write_bytes_atomic(path: str | Path, data: bytes, *, make_parent: bool = Tru
 
 def write_text_atomic(path: str | Path, text: str, *, make_parent: bool = True) -> None:
     """UTF-8 text; an encoding error half-way through leaves the old file untouched."""
-    with atomic_path(path, make_parent=make_parent) as tmp, \
+    with _naming(path), atomic_path(path, make_parent=make_parent) as tmp, \
             open(tmp, "w", encoding="utf-8") as fh:
         fh.write(text)
         fh.flush()

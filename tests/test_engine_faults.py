@@ -12,6 +12,8 @@ import pandas as pd
 import pytest
 from conftest import REPO, SCENARIOS, _env, engine_command, run_engine, run_python, write_scenario
 
+from sumo_platoon.rundir import build_folders
+
 SHORT = """
 network = "{networks}/short.net.xml"
 duration_s = %(duration)s
@@ -137,7 +139,11 @@ def test_ctrl_c_stops_cleanly(tmp_path):
                             stderr=subprocess.PIPE, text=True, env=_env(), cwd=str(REPO))
     manifest = out / "manifest.json"
     deadline = time.monotonic() + 60
-    while not manifest.exists() and proc.poll() is None and time.monotonic() < deadline:
+
+    def started() -> bool:  # the run is built beside its folder (sumo_platoon/rundir.py)
+        return any((b / "manifest.json").exists() for b in build_folders(out))
+
+    while not started() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(1.0)  # well into the loop
     assert proc.poll() is None, proc.communicate()[1]

@@ -139,6 +139,14 @@ def test_reused_run_folder_drops_the_earlier_runs_files_only(tmp_path):
     for name in ("ssm.xml", "moe.json", "notes.txt"):
         (run / name).write_text("old")
     (tmp_path / "outside.txt").write_text("keep")
+    # without the tool's marker the folder is not the tool's: refused, nothing touched
+    from sumo_platoon.rundir import RUN_MARKER, FolderError
+
+    before = sorted(p.name for p in run.iterdir())
+    with pytest.raises(FolderError, match="no .sumo-platoon-run marker"):
+        setup.RunFiles(run).prepare()
+    assert sorted(p.name for p in run.iterdir()) == before
+    (run / RUN_MARKER).write_text("{}\n")
     setup.RunFiles(run).prepare()
-    assert sorted(p.name for p in run.iterdir()) == [".incomplete", "notes.txt"]
+    assert sorted(p.name for p in run.iterdir()) == [".incomplete", RUN_MARKER, "notes.txt"]
     assert (tmp_path / "outside.txt").exists()

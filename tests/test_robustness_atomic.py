@@ -8,6 +8,8 @@ writing its FCD, and the folder is inspected file by file.
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import os
 import shutil
@@ -90,39 +92,51 @@ def ws(tmp_path) -> Path:
     return tmp_path
 
 
-def test_sigkill_mid_run_leaves_no_output_that_looks_complete(ws):
+def test_sigkill_mid_run_keeps_the_earlier_run_and_the_next_run_names_the_stale_one(ws):
     run_dir = ws / "run"
-    # a completed run first: its outputs must not pass for those of the killed rerun
+    # a completed run first: a killed rerun must neither spoil it nor pass for it
     first = _cli(ws, "run", "atomic.toml", "--out", "run", "--quiet")
     assert first.wait(timeout=120) == 0, first.communicate()
     assert json.loads((run_dir / "manifest.json").read_text())["status"] == "ok"
-    assert (run_dir / "fcd.parquet").is_file()
+    before = {p.name: p.read_bytes() for p in _final_files(run_dir)}
+    assert "fcd.parquet" in before
 
-    staged_fcd = run_dir / STAGING_DIR / "fcd.xml"
     proc = _cli(ws, "run", "atomic.toml", "--out", "run", "--quiet", "--set", "duration_s=3000",
                 "--set", "outputs.fcd_format=xml")
+    build = ws / f".run.build-{proc.pid}"  # the rerun is built beside the run folder
+    staged_fcd = build / STAGING_DIR / "fcd.xml"
     # SIGKILL while SUMO is writing: the staged FCD has grown past 100 kB (about 4 s of run)
     _wait_for(lambda: staged_fcd.is_file() and staged_fcd.stat().st_size > 100_000, 60, proc)
     os.kill(proc.pid, signal.SIGKILL)
     assert proc.wait(timeout=30) == -signal.SIGKILL
 
-    # the FCD really was cut mid-way, and it sits under the hidden staging folder
+    # the FCD really was cut mid-way, and it sits in the build folder, not in the run folder
     assert not staged_fcd.read_bytes().rstrip().endswith(b"</fcd-export>")
     assert _complete(staged_fcd) is not None
-    manifest = json.loads((run_dir / "manifest.json").read_text())
+    manifest = json.loads((build / "manifest.json").read_text())
     assert manifest["status"] == "running" and "files" not in manifest
-    finals = _final_files(run_dir)
-    # the first run's outputs (fcd.parquet, moe.*, detectors) were removed before the rerun
-    assert [p.name for p in finals] == ["manifest.json"], finals
-    for p in finals:
+    assert manifest["process"]["pid"] == proc.pid
+    # the earlier run is exactly as it was, byte for byte, and every file of it whole
+    assert {p.name: p.read_bytes() for p in _final_files(run_dir)} == before
+    for p in _final_files(run_dir):
         assert _complete(p) is None, (p.name, _complete(p))
+    assert main(["metrics", str(run_dir)]) == 0
+    # the dead attempt is named as such by a command that reads it
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        assert main(["metrics", str(build)]) == 2
+    assert f"stale run (process {proc.pid} on" in err.getvalue() and "gone" in err.getvalue()
 
-    # the measures refuse the folder with one line instead of reading half a run
-    assert main(["metrics", str(run_dir)]) == 2
-
-    # a rerun into the same folder clears the leftovers and publishes whole files
+    # the next run into the folder marks the dead attempt failed, moves it aside, and
+    # publishes whole files
     again = _cli(ws, "run", "atomic.toml", "--out", "run", "--quiet")
-    assert again.wait(timeout=120) == 0, again.communicate()
+    out, errtext = again.communicate(timeout=120)
+    assert again.returncode == 0, errtext
+    assert f"stale run (process {proc.pid} gone)" in errtext.decode(), errtext
+    failed = sorted(ws.glob("run.failed-*"))
+    assert len(failed) == 1 and not build.exists()
+    stale = json.loads((failed[0] / "manifest.json").read_text())
+    assert stale["status"] == "failed" and f"stale run (process {proc.pid}" in stale["reason"]
     manifest = json.loads((run_dir / "manifest.json").read_text())
     assert manifest["status"] == "ok"
     assert not (run_dir / STAGING_DIR).exists()
@@ -135,16 +149,18 @@ def test_sigkill_mid_run_leaves_no_output_that_looks_complete(ws):
 
 
 def test_sigkill_right_after_start_leaves_no_ok_manifest(ws):
-    # killed as soon as the run folder exists: in preparation or at SUMO's start
+    # killed as soon as its build folder exists: in preparation or at SUMO's start
     run_dir = ws / "early"
     proc = _cli(ws, "run", "atomic.toml", "--out", "early", "--quiet", "--set", "duration_s=3000")
-    _wait_for(lambda: run_dir.is_dir(), 60, proc)
+    build = ws / f".early.build-{proc.pid}"
+    _wait_for(lambda: build.is_dir(), 60, proc)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait(timeout=30)
-    manifest = run_dir / "manifest.json"
+    assert not run_dir.exists()  # nothing was published under the name the user gave
+    manifest = build / "manifest.json"
     if manifest.exists():
         assert json.loads(manifest.read_text())["status"] == "running"
-    for p in _final_files(run_dir):
+    for p in _final_files(build):
         assert p.name == "manifest.json" and _complete(p) is None
 
 

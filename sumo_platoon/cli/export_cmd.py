@@ -29,12 +29,16 @@ def main(args: argparse.Namespace) -> int:
     out = args.out if args.out is not None else args.run_dir / "detectors_csv"
     index = export_detectors(args.run_dir, out)
     failed = 0
+    noted: set[str] = set()
     for row in index.to_dict("records"):
         if row["error"]:
             failed += 1
             print(f"{row['source']} ({row['kind']}): NOT exported: {row['error']}", file=sys.stderr)
         else:
             print(f"{row['source']} ({row['kind']}, {row['rows']} rows) -> {out / row['csv']}")
+        if row.get("note") and row["note"] not in noted:  # one note per clash
+            noted.add(row["note"])
+            print(f"note: {row['note']}", file=sys.stderr)
     if index.empty:
         print(f"no detector output found in {args.run_dir}")
     print(f"index: {out / INDEX_NAME}")

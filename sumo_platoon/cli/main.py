@@ -4,16 +4,19 @@ Each subcommand module exposes ``register(subparsers)``, which adds its parser a
 ``func`` to a callable taking the parsed arguments and returning an exit code. A
 ``SumoPlatoonError`` becomes one line on stderr and exit code 2 (a traceback only with
 ``--debug``); so does any other ``OSError`` (a safety net: it names ``exc.filename``).
+SIGTERM and SIGHUP end a command as Ctrl-C does (exit 128 + the signal's number), and
+SIGXFSZ is ignored so a write past ``ulimit -f`` fails with an error (``signals.py``).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 import traceback
 
-from sumo_platoon import __version__
+from sumo_platoon import __version__, signals
 from sumo_platoon.errors import SumoPlatoonError
 
 SUBCOMMAND_MODULES = (
@@ -66,7 +69,8 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
     try:
-        return int(args.func(args) or 0)
+        with signals.handling():  # SIGTERM/SIGHUP as Ctrl-C; SIGXFSZ -> an OSError
+            return int(args.func(args) or 0)
     except SumoPlatoonError as exc:
         if args.debug:
             traceback.print_exc()
@@ -77,6 +81,9 @@ def main(argv: list[str] | None = None) -> int:
             traceback.print_exc()
         print(f"sumo-platoon {args.command}: error: {_os_error_text(exc)}", file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        if isinstance(exc, signals.Interrupted) and exc.signum != signal.SIGINT:
+            print(f"sumo-platoon {args.command}: interrupted ({exc.name})", file=sys.stderr)
+            return exc.exit_code
         print(f"sumo-platoon {args.command}: interrupted", file=sys.stderr)
         return 130

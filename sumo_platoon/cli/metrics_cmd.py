@@ -45,6 +45,9 @@ def main(args: argparse.Namespace) -> int:
     from sumo_platoon.errors import ParameterError
     from sumo_platoon.measures.moe import moe_column
     from sumo_platoon.measures.run import MOE_CSV, MOE_JSON, MoeConventions, moe_for_run
+    from sumo_platoon.rundir import check_finished
+
+    check_finished(args.run_dir)  # a run under way or a stale one: say so, read nothing
 
     for flag, value in (("--at", args.position_m), ("--ttc-star", args.ttc_star)):
         # argparse's float() takes "nan" and "inf"; a measure at such a place is no number

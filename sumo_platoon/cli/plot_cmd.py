@@ -22,7 +22,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def main(args: argparse.Namespace) -> int:
     from sumo_platoon.plotting.platoon_plots import plot_platoons
     from sumo_platoon.plotting.run_plots import plot_run
+    from sumo_platoon.rundir import check_finished
 
+    check_finished(args.run_dir)  # a run under way or a stale one: say so, read nothing
     for path in plot_run(args.run_dir, args.out):
         print(f"wrote {path}")
     platoons = plot_platoons(args.run_dir, args.out)

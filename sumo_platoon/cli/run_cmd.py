@@ -2,7 +2,12 @@
 
 Exit codes: 0 the run finished (collisions, if any, are printed); 1 the run failed
 mid-way (its outputs and a manifest saying why are kept) or, with ``--fail-on-collision``,
-a collision stopped it; 2 the scenario was refused before SUMO started; 130 Ctrl-C.
+a collision stopped it, or an output could not be written whole; 2 the scenario or the
+run folder was refused before SUMO started; 130 Ctrl-C, 143 SIGTERM, 129 SIGHUP.
+
+The run is built beside ``--out`` and moved there when it succeeded; a failed rerun
+leaves the earlier run in place and keeps the attempt in ``OUT.failed-<UTC time>``
+(sumo_platoon/rundir.py).
 """
 
 from __future__ import annotations
@@ -69,6 +74,11 @@ def main(args: argparse.Namespace) -> int:
     )
     try:
         result = run_any(scenario, run_dir, options)
+    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM, SIGHUP: say where the attempt is
+        where = getattr(exc, "run_dir", None)
+        if where is not None:
+            print(f"sumo-platoon run: partial outputs kept in {where}", file=sys.stderr)
+        raise
     finally:
         if bar is not None:
             bar.close()
@@ -85,6 +95,8 @@ def main(args: argparse.Namespace) -> int:
     if not result.ok:
         print(f"sumo-platoon run: FAILED: {m.get('reason')}", file=sys.stderr)
         print(f"partial outputs kept in {result.run_dir}", file=sys.stderr)
+        if Path(result.run_dir) != Path(run_dir):
+            print(f"the earlier run in {run_dir} is unchanged", file=sys.stderr)
         return 1
     print(f"{scenario.name}: {m['steps']} steps ({m['simulated_s']:g} s simulated) in "
           f"{m['wall_time_s']:.2f} s, {len(m['vehicles'])} vehicles, "

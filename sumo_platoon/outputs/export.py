@@ -9,7 +9,9 @@ detectors, error. A detector file that cannot be read to its end (a run killed m
 gets no CSV and its error in the index; so does an ``*.xml`` file too damaged to tell its
 kind (0 bytes, cut before its first record), with kind "unknown". The others are still
 exported, so nothing already readable is lost; the command line exits 1 when any row has an
-error.
+error. Two inputs never share an output: sources whose CSV names would clash (``e1_600.xml``
+and ``e1_600.xml.gz``, or an ``index.xml`` against the index) are named by their whole
+file names, and the index's ``note`` column says so.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from sumo_platoon.atomic import atomic_path, ensure_dir
+from sumo_platoon.atomic import atomic_path
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.outputs.detectors import detector_kind, read_detector
 
@@ -62,16 +64,51 @@ def detector_files(folder: str | Path) -> list[tuple[Path, str, str]]:
     return out
 
 
+def csv_names(sources: list[Path]) -> dict[Path, tuple[str, str]]:
+    """source -> (CSV name, note). ``<stem>.csv``, unless two sources share a stem
+    (``e1_600.xml`` and ``e1_600.xml.gz``) or a stem is the index's: then each of those is
+    named by its whole file name (``e1_600.xml.csv``, ``e1_600.xml.gz.csv``,
+    ``index.xml.csv``), so no CSV overwrites another and none the index."""
+    by_stem: dict[str, list[Path]] = {}
+    for path in sources:
+        by_stem.setdefault(_stem(path), []).append(path)
+    index_stem = Path(INDEX_NAME).stem
+    out = {}
+    for stem, paths in by_stem.items():
+        if len(paths) == 1 and stem != index_stem:
+            out[paths[0]] = (f"{stem}.csv", "")
+            continue
+        if stem == index_stem and len(paths) == 1:
+            note = f"{paths[0].name} would be {INDEX_NAME}, the index: named by its file name"
+        else:
+            note = (f"{' and '.join(p.name for p in paths)} would all be {stem}.csv: each "
+                    f"named by its file name")
+        for path in paths:
+            out[path] = (f"{path.name}.csv", note)
+    return out
+
+
 def export_detectors(folder: str | Path, out_dir: str | Path | None = None) -> pd.DataFrame:
     """Write one CSV per detector output of ``folder`` into ``out_dir`` (default
-    ``folder/detectors_csv``) and the index; returns the index."""
+    ``folder/detectors_csv``) and the index; returns the index. ``out_dir`` must be new,
+    empty, or an earlier export's (its marker ``.sumo-platoon-export``), and no other
+    process may be exporting into it (``rundir.claim_folder``)."""
+    from sumo_platoon.rundir import EXPORT_MARKER, claim_folder
+
     src = Path(folder)
     if not src.is_dir():
         raise OutputReadError(f"{src}: not a folder")
     dest = Path(out_dir) if out_dir is not None else src / "detectors_csv"
-    ensure_dir(dest, "output folder")
+    with claim_folder(dest, EXPORT_MARKER, "output folder"):
+        return _export(src, dest)
+
+
+def _export(src: Path, dest: Path) -> pd.DataFrame:
     rows = []
-    for path, kind, error in detector_files(src):
+    found = detector_files(src)
+    names = csv_names([path for path, _kind, _error in found])
+    for path, kind, error in found:
+        csv_name, note = names[path]
         if not error:
             try:
                 kind, frame = read_detector(path)
@@ -80,16 +117,17 @@ def export_detectors(folder: str | Path, out_dir: str | Path | None = None) -> p
         if error:
             rows.append({"source": path.name, "kind": kind or "unknown",
                          "description": KIND_DESCRIPTION.get(kind, "unreadable"),
-                         "csv": "", "rows": 0, "detectors": "", "error": error})
+                         "csv": "", "rows": 0, "detectors": "", "error": error, "note": note})
             continue
-        csv = dest / f"{_stem(path)}.csv"
+        csv = dest / csv_name
         _write_csv(frame, csv)
         ids = sorted(frame["detector"].unique()) if "detector" in frame.columns else []
         rows.append({
             "source": path.name, "kind": kind, "description": KIND_DESCRIPTION[kind],
             "csv": csv.name, "rows": len(frame), "detectors": " ".join(map(str, ids)), "error": "",
+            "note": note,
         })
     index = pd.DataFrame(rows, columns=["source", "kind", "description", "csv", "rows",
-                                        "detectors", "error"])
+                                        "detectors", "error", "note"])
     _write_csv(index, dest / INDEX_NAME)
     return index

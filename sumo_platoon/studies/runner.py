@@ -28,7 +28,7 @@ from typing import Any
 
 import pandas as pd
 
-from sumo_platoon import limits
+from sumo_platoon import limits, rundir
 from sumo_platoon.errors import SimulationError
 from sumo_platoon.studies.backends import (
     MOE_CSV,
@@ -372,7 +372,12 @@ def run_points(points: Sequence[SweepPoint], out_dir: str | Path, *, jobs: int =
     """Run every point not yet completed; returns when all have finished or on Ctrl-C."""
     t0 = time.perf_counter()
     out_dir = Path(out_dir)
+    # only a new, empty, or earlier sweep's folder (its marker): never a user's folder
+    rundir.check_owned(out_dir, rundir.SWEEP_MARKER, "sweep folder",
+                       ignore=frozenset({LOCK_FILE}))
     out_dir.mkdir(parents=True, exist_ok=True)
+    if not rundir.is_marked(out_dir, rundir.SWEEP_MARKER):
+        rundir.mark(out_dir, rundir.SWEEP_MARKER)
     lock = _lock(out_dir)
     try:
         return _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed,

@@ -66,6 +66,7 @@ def main(argv: list[str] | None = None) -> int:
         fh.write(f"{time.time():.3f} pid {os.getpid()}\n")
     _stall_if_asked(doc)
 
+    from sumo_platoon import signals
     from sumo_platoon.studies.backends import atomic_write_json, run_point
     from sumo_platoon.studies.sweep import SweepPoint
 
@@ -76,6 +77,12 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     try:
         run_point(point, point_dir / "run")
+    except KeyboardInterrupt as exc:  # SIGTERM from the scheduler: recorded, then die by it
+        atomic_write_json(point_dir / FAILED_JSON, {
+            "status": "failed", "error": f"interrupted ({exc})", "pid": os.getpid()})
+        if isinstance(exc, signals.Interrupted):
+            signals.die_by(exc)
+        raise
     except Exception as exc:  # every failure becomes the point's recorded error
         atomic_write_json(point_dir / FAILED_JSON, {
             "status": "failed", "error": f"{type(exc).__name__}: {exc}",

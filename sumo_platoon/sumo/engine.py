@@ -21,6 +21,7 @@ written, and the manifest says "failed" and why.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -29,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+from sumo_platoon import rundir, signals
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.scenario.model import Scenario
@@ -88,6 +90,7 @@ class EngineLog:
         self._parts: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
         self._values = 0
         self._writer = None
+        self.error: OSError | None = None
         if enabled:
             import pyarrow as pa
             import pyarrow.csv as pacsv
@@ -113,6 +116,15 @@ class EngineLog:
     def flush(self) -> None:
         if self._writer is None or not self._parts:
             return
+        try:
+            self._write_parts()
+        except OSError as exc:  # a full disk or the file-size limit: stop logging, keep
+            self.error, self._writer = exc, None  # running; outputs/verify.py reports it
+            self.enabled, self._parts, self._values = False, [], 0
+            with contextlib.suppress(OSError):  # its buffer cannot be written either
+                self._fh.close()
+
+    def _write_parts(self) -> None:
         pa = self._pa
         times = np.concatenate([np.full(p[1].size, p[0]) for p in self._parts])
         vehicles = np.concatenate([p[1] for p in self._parts])
@@ -128,9 +140,15 @@ class EngineLog:
     def close(self) -> None:
         if self._writer is not None:
             self.flush()
-            self._writer.close()
+        if self._writer is not None:
+            try:
+                self._writer.close()
+                self._fh.close()
+            except OSError as exc:
+                self.error = exc
+                with contextlib.suppress(OSError):
+                    self._fh.close()
             self._writer = None
-            self._fh.close()
 
 
 class PlatoonEventLog:
@@ -144,26 +162,36 @@ class PlatoonEventLog:
         self.path = path
         self._fh = open(path, "w", newline="", encoding="utf-8")  # noqa: SIM115 - close()
         self._csv = csv.writer(self._fh)
-        self._csv.writerow(self.COLUMNS)
+        self.error: OSError | None = None
+        self._row(self.COLUMNS)
         self.counts: dict[str, int] = {}
+
+    def _row(self, row) -> None:
+        if self.error is not None:
+            return
+        try:
+            self._csv.writerow(row)
+        except OSError as exc:  # a full disk or the file-size limit: outputs/verify.py says so
+            self.error = exc
 
     def add(self, time_s: float, fleet: Fleet, events, names: dict | None = None) -> None:
         for e in events:
             vid = fleet.ids[e.slot] if 0 <= e.slot < len(fleet.ids) else None
             if names and e.slot in names:
                 vid = names[e.slot]
-            self._csv.writerow((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member,
-                                e.event, ""))
+            self._row((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member, e.event, ""))
             self.counts[e.event] = self.counts.get(e.event, 0) + 1
 
     def add_check(self, time_s: float, vehicle: str, platoon: int, size: int, finding) -> None:
-        self._csv.writerow((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable",
-                            finding))
+        self._row((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable", finding))
         self.counts["unstable"] = self.counts.get("unstable", 0) + 1
 
     def close(self) -> None:
         if not self._fh.closed:
-            self._fh.close()
+            try:
+                self._fh.close()
+            except OSError as exc:
+                self.error = exc
 
 
 class StepObserver:
@@ -257,7 +285,7 @@ class Engine:
                 observer.started(self, state)
             self._loop(state, log, events)
         except KeyboardInterrupt as exc:
-            status, reason, reraise = "failed", self._where(state, "interrupted (Ctrl-C)"), exc
+            status, reason, reraise = "failed", self._where(state, signals.describe(exc)), exc
         except SumoPlatoonError as exc:
             status, reason = "failed", f"{type(exc).__name__}: {exc}"
         except Exception as exc:  # a bug: record it, keep the outputs, then let it surface
@@ -575,8 +603,11 @@ def _compute_moe(run_dir: Path) -> dict:
 
 
 def run_scenario(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:
-    """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process)."""
-    return Engine(scenario, run_dir, options).run()
+    """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process),
+    built beside it and swapped in when it succeeded (sumo_platoon/rundir.py)."""
+    slot = rundir.claim(run_dir)
+    where, manifest = slot.finish(lambda build: Engine(scenario, build, options).run().manifest)
+    return RunResult(where, manifest)
 
 
 

@@ -3,6 +3,8 @@
 The manifest is written twice: with status "running" before the first step (so a run that
 is killed leaves a manifest that says it never finished) and once more at the end with
 "ok" or "failed" and the reason. Both writes are atomic (temporary file, then rename).
+It names the process and host that write it, so that a "running" manifest whose process
+is gone is recognised as a stale run (``rundir.unfinished``).
 """
 
 from __future__ import annotations
@@ -10,7 +12,9 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import os
 import platform
+import socket
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -68,6 +72,8 @@ def base_manifest(scenario: Any, sumo_version: str, command: list[str]) -> dict:
         },
         "sumo_command": command,
         "started_utc": now_iso(),
+        # who writes it: a "running" manifest whose process is gone is a stale run
+        "process": {"pid": os.getpid(), "host": socket.gethostname()},
     }
 
 

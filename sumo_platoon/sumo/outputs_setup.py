@@ -95,8 +95,15 @@ class RunFiles:
 
     def prepare(self) -> None:
         """Make the run folder (an OutputWriteError naming it if it cannot be made: a file
-        in the way, no such parent) and an empty staging folder in it."""
+        in the way, no such parent) and an empty staging folder in it. A non-empty folder
+        without the tool's marker is refused (``rundir.check_owned``). ``run_scenario``
+        gives the engine a fresh folder beside the run folder; this guards direct users."""
+        from sumo_platoon import rundir
+
+        rundir.check_owned(self.run_dir)  # never clear a folder another tool or a user made
         ensure_dir(self.run_dir, "run folder")
+        if not rundir.is_marked(self.run_dir):
+            rundir.mark(self.run_dir)
         self._clear_previous_run()
         if self.staging.exists():
             shutil.rmtree(self.staging)
@@ -119,9 +126,14 @@ class RunFiles:
 
     def discard(self, remove_run_dir: bool) -> None:
         """Drop the staging folder, and the run folder too if that leaves it empty."""
+        from sumo_platoon.rundir import RUN_MARKER
+
         shutil.rmtree(self.staging, ignore_errors=True)
-        if remove_run_dir and self.run_dir.is_dir() and not any(self.run_dir.iterdir()):
-            self.run_dir.rmdir()
+        if remove_run_dir and self.run_dir.is_dir():
+            if [p.name for p in self.run_dir.iterdir()] == [RUN_MARKER]:
+                (self.run_dir / RUN_MARKER).unlink()
+            if not any(self.run_dir.iterdir()):
+                self.run_dir.rmdir()
 
     def publish(self) -> list[str]:
         """Move every staged file into the run folder (one rename each); their names."""
