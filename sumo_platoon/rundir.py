@@ -363,13 +363,13 @@ class RunSlot:
                            and not p.name.startswith(".") and p.name != MANIFEST)
         names += [n for n in ("moe.csv", "moe.json")
                   if (self.build / n).is_file() and n not in names]
-        problems = check_run(self.build, names, manifest)
+        problems = check_run(self.build, names)
         short = [self._short(p) for p in problems]
         if manifest.get("status") == "ok" and short:
             manifest["status"] = "failed"
             manifest["reason"] = "incomplete output: " + " | ".join(short)
         elif short:  # failed anyway: say which files are cut, the reason says why
-            cut = [Path(n).name for n in names if check_run(self.build, [n], manifest)]
+            cut = [Path(n).name for n in names if check_run(self.build, [n])]
             manifest["reason"] = f"{manifest.get('reason')} | incomplete: {', '.join(cut)}"
         if short:
             manifest["incomplete_files"] = short

@@ -232,7 +232,7 @@ def test_a_file_size_limit_gives_failed_naming_the_file_and_the_os_error(ws, fmt
     assert fcd in m["reason"] and "File too large" in m["reason"], m["reason"]
     assert f"ulimit -f, is {limit} bytes" in m["reason"]
     assert any(p.startswith(fcd) for p in m["incomplete_files"])
-    # engine_log.csv passed the limit too: its rows fall short of 5 members x 601 steps
+    # engine_log.csv passed the limit too: it stops mid-line
     assert any(p.startswith("engine_log.csv") for p in m["incomplete_files"]), m
     assert "FAILED" in err and "steps (" not in err  # no success line
     if fmt == "xml":
@@ -272,39 +272,28 @@ def test_a_full_disk_gives_failed_naming_the_file(ws):
 def test_verify_finds_each_kind_of_cut_output_and_passes_whole_ones(tmp_path):
     from sumo_platoon.outputs.verify import check_output, check_run, os_error_for
 
-    steps, dt = 5, 0.1
-    vehicles = [{"id": "a", "role": "leader-profile"}, {"id": "b", "role": "member"},
-                {"id": "c", "role": "member"}]
-    manifest = {"status": "ok", "steps": steps, "discretisation": {"step_s": dt},
-                "control_start_s": 0.0, "vehicles": vehicles}
-    times = [round(k * dt, 6) for k in range(steps + 1)]
-    fcd = pd.DataFrame({"timestep_time": [t for t in times for _ in vehicles],
-                        "vehicle_id": [v["id"] for _ in times for v in vehicles]})
-    fcd.to_parquet(tmp_path / "fcd.parquet")
-    log = "time_s,vehicle,command_mps2,spacing_error_m\n" + "".join(
-        f"{t},{v},0,0\n" for t in times for v in ("b", "c"))
+    pd.DataFrame({"timestep_time": [0.0, 0.1], "vehicle_id": ["a", "a"]}).to_parquet(
+        tmp_path / "fcd.parquet")
+    log = "time_s,vehicle,command_mps2,spacing_error_m\n0,b,0,0\n0.1,b,0,0\n"
     (tmp_path / "engine_log.csv").write_text(log)
     (tmp_path / "e1.xml").write_text(_e1(0, 100))
     (tmp_path / "m.json").write_text("{}")
     names = ["fcd.parquet", "engine_log.csv", "e1.xml", "m.json"]
-    assert check_run(tmp_path, names, manifest) == []  # whole: 18 rows, 12 log rows
+    assert check_run(tmp_path, names) == []
     # the other side of each check
-    fcd[fcd["timestep_time"] < 0.45].to_parquet(tmp_path / "fcd.parquet")
-    assert "the last time step is 0.4 s, the run ended at 0.5 s" in check_output(
-        tmp_path / "fcd.parquet", manifest)
-    fcd.iloc[1:].to_parquet(tmp_path / "fcd.parquet")
-    assert "17 rows, expected at least 18 (3 vehicles x 6 steps)" in check_output(
-        tmp_path / "fcd.parquet", manifest)
-    whole = (tmp_path / "e1.xml").read_bytes()
-    (tmp_path / "fcd.parquet").write_bytes(b"PAR1" + b"\0" * 40)  # a head, no footer
-    assert "no Parquet footer" in check_output(tmp_path / "fcd.parquet", manifest)
-    (tmp_path / "engine_log.csv").write_text(log.rsplit("\n", 2)[0] + "\n")
-    assert "11 rows, expected 12 (2 controlled vehicles x 6 steps)" in check_output(
-        tmp_path / "engine_log.csv", manifest)
+    whole_parquet = (tmp_path / "fcd.parquet").read_bytes()
+    (tmp_path / "fcd.parquet").write_bytes(whole_parquet[:-10])  # the footer's end cut off
+    assert "no Parquet footer" in check_output(tmp_path / "fcd.parquet")
     (tmp_path / "engine_log.csv").write_text(log[:-3])
-    assert "ends mid-line" in check_output(tmp_path / "engine_log.csv", manifest)
+    assert "ends mid-line" in check_output(tmp_path / "engine_log.csv")
+    (tmp_path / "engine_log.csv").write_text("")
+    assert "empty (0 bytes)" in check_output(tmp_path / "engine_log.csv")
+    assert "missing" in check_output(tmp_path / "nothing.csv")
+    whole = (tmp_path / "e1.xml").read_bytes()
     (tmp_path / "e1.xml").write_bytes(whole[:-5])
     assert "truncated XML" in check_output(tmp_path / "e1.xml")
+    (tmp_path / "e1.xml").write_bytes(whole)
+    assert check_output(tmp_path / "e1.xml") is None
     (tmp_path / "m.json").write_text("{")
     assert check_output(tmp_path / "m.json") is not None
     # a file at the file-size limit is named with EFBIG; a limit above it is not blamed

@@ -6,11 +6,13 @@ SIGXFSZ ignored) or on a full disk it goes on and leaves an ``fcd.xml`` cut mid-
 
 - ``.xml`` / ``.xml.gz``: parsed to the end (in C, no tree built); a root that never
   closes is a cut file.
-- ``.parquet``: the footer is read (a cut file has none); for the FCD of a corridor
-  scenario (every vehicle declared and in for the whole run), the rows must reach the
-  run's last time step and hold every vehicle of every step.
-- ``.csv``: not empty, ends with a newline; on a corridor scenario ``engine_log.csv``
-  holds one row per controlled vehicle and step.
+- ``.parquet``: the footer is read (a cut file has none).
+- ``.csv``: not empty, ends with a newline.
+
+No row counts: on the dynamic engine vehicles join, leave and change roles mid-run, so no
+count of FCD or log rows is fixed in advance. A CSV cut exactly at a line end (about one
+in 40 for the engine log's rows) passes this check; the run is still "failed" when SUMO's
+files were cut too, as they are on a full disk.
 - ``.json``: parses.
 
 A problem is named with the file and, when the file system says why, the OS error:
@@ -24,9 +26,8 @@ import errno
 import json
 import os
 import resource
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any
 
 from sumo_platoon.errors import OutputReadError
 
@@ -85,76 +86,26 @@ def _xml_whole(path: Path) -> None:
         raise _xml_error(p, exc_named) from exc
 
 
-def _declared(manifest: Mapping[str, Any]) -> list[dict] | None:
-    """The vehicles of a run whose vehicles are all declared (a corridor scenario: each
-    has a role and is in from the first step to the last), else None: on the dynamic path
-    (flows, a user's sumocfg) vehicles come and go, and no count is fixed in advance."""
-    vehicles = manifest.get("vehicles") or []
-    if not vehicles or not all(isinstance(v, dict) and v.get("role") for v in vehicles):
-        return None
-    return vehicles
-
-
-def _parquet_whole(path: Path, manifest: Mapping[str, Any] | None) -> None:
+def _parquet_whole(path: Path) -> None:
     import pyarrow.parquet as pq
 
     try:
-        pf = pq.ParquetFile(path)
+        pq.ParquetFile(path).metadata  # noqa: B018 - reading the footer is the check
     except Exception as exc:  # noqa: BLE001 - a cut file has no footer: any error says so
         raise OutputReadError(f"{path}: no Parquet footer (truncated): {exc}") from exc
-    if manifest is None or path.name != "fcd.parquet" or manifest.get("status") != "ok":
-        return
-    steps, dt = manifest.get("steps"), (manifest.get("discretisation") or {}).get("step_s")
-    vehicles = _declared(manifest)
-    if (vehicles is None or not isinstance(steps, int) or not dt
-            or "timestep_time" not in pf.schema_arrow.names):
-        return
-    times = pf.read(columns=["timestep_time"]).column(0).to_numpy()
-    end_s = float(manifest.get("control_start_s") or 0.0) + steps * float(dt)
-    last = float(times.max()) if len(times) else float("nan")
-    if not abs(last - end_s) <= 1e-6 * max(1.0, end_s):
-        raise OutputReadError(f"{path}: the last time step is {last:g} s, the run ended at "
-                              f"{end_s:g} s")
-    need = len(vehicles) * (steps + 1)
-    if pf.metadata.num_rows < need:
-        raise OutputReadError(f"{path}: {pf.metadata.num_rows} rows, expected at least {need} "
-                              f"({len(vehicles)} vehicles x {steps + 1} steps)")
 
 
-def _count_lines(path: Path) -> int:
-    n = 0
-    with open(path, "rb") as fh:
-        while chunk := fh.read(1 << 20):
-            n += chunk.count(b"\n")
-    return n
-
-
-def _csv_whole(path: Path, manifest: Mapping[str, Any] | None) -> None:
+def _csv_whole(path: Path) -> None:
     size = path.stat().st_size
     if not size:  # every CSV the tool writes has at least its header
         raise OutputReadError(f"{path}: file is empty (0 bytes)")
-    if size:
-        with open(path, "rb") as fh:
-            fh.seek(size - 1)
-            if fh.read(1) != b"\n":
-                raise OutputReadError(f"{path}: ends mid-line (no final newline)")
-    if manifest is None or path.name != "engine_log.csv" or manifest.get("status") != "ok":
-        return
-    if manifest.get("io_only"):
-        return
-    steps = manifest.get("steps")
-    vehicles = _declared(manifest)
-    if vehicles is None or not isinstance(steps, int):
-        return
-    members = [v for v in vehicles if v.get("role") == "member"]
-    need = len(members) * (steps + 1)
-    rows = max(_count_lines(path) - 1, 0)  # less the header
-    if rows != need:
-        raise OutputReadError(f"{path}: {rows} rows, expected {need} ({len(members)} "
-                              f"controlled vehicles x {steps + 1} steps)")
+    with open(path, "rb") as fh:
+        fh.seek(size - 1)
+        if fh.read(1) != b"\n":
+            raise OutputReadError(f"{path}: ends mid-line (no final newline)")
 
 
-def check_output(path: Path, manifest: Mapping[str, Any] | None = None) -> str | None:
+def check_output(path: Path) -> str | None:
     """None if ``path`` is whole, else what is wrong with it (file named, OS error if any)."""
     path = Path(path)
     try:
@@ -164,9 +115,9 @@ def check_output(path: Path, manifest: Mapping[str, Any] | None = None) -> str |
         if name.endswith((".xml", ".xml.gz")):
             _xml_whole(path)
         elif name.endswith(".parquet"):
-            _parquet_whole(path, manifest)
+            _parquet_whole(path)
         elif name.endswith(".csv"):
-            _csv_whole(path, manifest)
+            _csv_whole(path)
         elif name.endswith(".json"):
             json.loads(path.read_text(encoding="utf-8"))
     except (OutputReadError, OSError, ValueError) as exc:
@@ -175,15 +126,14 @@ def check_output(path: Path, manifest: Mapping[str, Any] | None = None) -> str |
     return None
 
 
-def check_run(run_dir: Path, names: Iterable[str],
-              manifest: Mapping[str, Any] | None = None) -> list[str]:
+def check_run(run_dir: Path, names: Iterable[str]) -> list[str]:
     """The problems of the named files of ``run_dir`` (empty: every one is whole).
     ``sumo.log`` is SUMO's diary, not an output: a cut log hides nothing the run needs."""
     problems = []
     for name in names:
         if name == "sumo.log":
             continue
-        problem = check_output(Path(run_dir) / name, manifest)
+        problem = check_output(Path(run_dir) / name)
         if problem:
             problems.append(problem)
     return problems
