@@ -51,7 +51,11 @@ def run(
     """Run one scenario in SUMO and return its run folder and manifest.
 
     A fault during the run does not raise: the result's manifest has status "failed" and
-    the reason (``result.ok`` is False). A scenario that cannot start raises its
+    the reason (``result.ok`` is False). The run is built beside ``out_dir`` and replaces
+    it only when it succeeded; a failed rerun leaves the earlier run and returns the
+    attempt's folder, ``OUT.failed-<UTC time>``, as ``result.run_dir``. A non-empty
+    ``out_dir`` this tool did not make, or one another run is writing, is refused
+    (``rundir.FolderError``) before anything is written. A scenario that cannot start raises its
     ``SumoPlatoonError``; Ctrl-C raises ``KeyboardInterrupt`` after the outputs are kept.
     The pre-check's findings (``sumo_platoon.precheck``: violated stability conditions,
     unsafe starts) go into the manifest's ``warnings``; an unsafe start always refuses the
