@@ -227,9 +227,13 @@ def _free_name(parent: Path, name: str) -> Path:
 
 
 def _read_manifest(folder: Path) -> dict | None:
+    """The manifest if it is a readable JSON object within the limits, else None (the
+    command that reads the folder then says what is wrong with it, in its own words)."""
+    from sumo_platoon.limits import read_json_file
+
     try:
-        doc = json.loads((folder / MANIFEST).read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+        doc = read_json_file(folder / MANIFEST)
+    except (OSError, ValueError, RecursionError, SumoPlatoonError):
         return None
     return doc if isinstance(doc, dict) else None
 
