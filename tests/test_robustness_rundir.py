@@ -89,7 +89,9 @@ def _manifest(folder: Path) -> dict:
 
 
 def _record(key: str, fault: str, command: str, code: int, message: str, ws: Path) -> None:
-    text = " / ".join(ln.strip() for ln in message.strip().splitlines() if ln.strip())
+    # the pre-check's stability warnings are not about the fault: left out of the table
+    text = " / ".join(ln.strip() for ln in message.strip().splitlines()
+                      if ln.strip() and not ln.startswith("warning: platoon"))
     FAULT_ROWS[key] = (fault, command, code, text.replace(str(ws) + "/", ""))
 
 
@@ -129,8 +131,9 @@ def test_a_foreign_folder_is_refused_and_left_byte_for_byte(ws):
     with contextlib.redirect_stderr(err):
         code = main(["run", str(ws / "rd.toml"), "--out", str(foreign), "--quiet"])
     assert code == 2
-    line = err.getvalue().strip()
-    assert line.count("\n") == 0 and line.startswith("sumo-platoon run: error: ")
+    # the pre-check's warnings may come first; the refusal is one line, the last
+    line = err.getvalue().strip().splitlines()[-1]
+    assert line.startswith("sumo-platoon run: error: ")
     for fragment in (str(foreign), "not a sumo-platoon run folder", RUN_MARKER,
                      "thesis.tex", "nothing was written or deleted"):
         assert fragment in line, line
@@ -175,9 +178,9 @@ def test_a_second_concurrent_run_is_refused_and_sigterm_ends_the_first_failed(ws
     build = _wait_building(ws, "run", first)
     second_code, second_err = _done(_cli(ws, "run", "rd.toml", "--out", "run", "--quiet"))
     assert second_code == 2, second_err
-    line = second_err.strip()
+    line = second_err.strip().splitlines()[-1]  # after the pre-check's warnings, if any
     assert f"another run is writing into this folder (process {first.pid} on" in line, line
-    assert line.startswith("sumo-platoon run: error: ") and "\n" not in line
+    assert line.startswith("sumo-platoon run: error: ")
     assert first.poll() is None  # the first run is not disturbed
     shown = re.sub(r"started [^)]*\)", "started <UTC time>)", line.replace(str(first.pid), "<pid>"))
     _record("concurrent", "a second run into a folder a run is writing", "run rd.toml --out run",
@@ -240,7 +243,7 @@ def test_a_file_size_limit_gives_failed_naming_the_file_and_the_os_error(ws, fmt
                 "run rd.toml --out lim --set duration_s=60 --set outputs.fcd_format=xml", code,
                 # where lxml stops depends on the length of the paths in SUMO's header
                 re.sub(r"is closed \(.*?\(fcd\.xml, line \d+\)\)", "is closed (lxml: where)",
-                       err.splitlines()[0])[:400] + " ...", ws)
+                       next(ln for ln in err.splitlines() if "FAILED" in ln))[:400] + " ...", ws)
 
 
 def test_a_full_disk_gives_failed_naming_the_file(ws):
