@@ -31,6 +31,7 @@ def main(args: argparse.Namespace) -> int:
     out = args.out if args.out is not None else args.run_dir / "detectors_csv"
     index = export_detectors(args.run_dir, out)
     failed = 0
+    noted: set[str] = set()
     for row in index.to_dict("records"):
         if row["status"] == "unreadable":
             failed += 1
@@ -39,6 +40,9 @@ def main(args: argparse.Namespace) -> int:
             print(f"{row['source']} ({row['kind']}, {row['rows']} rows) -> {out / row['csv']}")
         else:
             print(f"{row['source']}: skipped: {row['reason']}")
+        if row.get("note") and row["note"] not in noted:  # one note per clash
+            noted.add(row["note"])
+            print(f"note: {row['note']}", file=sys.stderr)
     if not (index["status"] == "exported").any():
         print(f"no measurement output found in {args.run_dir}")
     print(f"index: {out / INDEX_NAME}")

@@ -13,7 +13,10 @@ A measurement file that cannot be read to its end (a run killed mid-way) gets no
 error in the index; so does an ``*.xml`` file too damaged to tell its kind (0 bytes, cut
 before its first record), with kind "unknown". The others are still exported, so nothing
 already readable is lost; the command line exits 1 when any file is unreadable (and only
-then).
+then). Two inputs never share an output: sources whose CSV names would clash
+(``e1_600.xml`` and ``e1_600.xml.gz``, or an ``index.xml`` against the index) are named by
+their whole file names, and the index's ``note`` column says so. The output folder is the
+tool's own (its marker ``.sumo-platoon-export``) and locked while an export writes it.
 """
 
 from __future__ import annotations
@@ -22,14 +25,14 @@ from pathlib import Path
 
 import pandas as pd
 
-from sumo_platoon.atomic import atomic_path, ensure_dir
+from sumo_platoon.atomic import atomic_path
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.outputs import measurements
 from sumo_platoon.outputs.detectors import detector_kind, read_detector
 from sumo_platoon.outputs.xmlstream import first_child
 
 INDEX_NAME = "index.csv"
-INDEX_COLUMNS = ["source", "kind", "description", "status", "reason", "csv", "rows",
+INDEX_COLUMNS = ["source", "kind", "description", "status", "reason", "note", "csv", "rows",
                  "detectors", "error"]
 KIND_DESCRIPTION = {
     "e1": "inductionLoop interval aggregates",
@@ -111,25 +114,59 @@ def _read(path: Path, kind: str) -> pd.DataFrame:
     return measurements.read_measurement(path)[1]
 
 
+def csv_names(sources: list[Path]) -> dict[Path, tuple[str, str]]:
+    """source -> (CSV name, note). ``<stem>.csv``, unless two sources share a stem
+    (``e1_600.xml`` and ``e1_600.xml.gz``) or a stem is the index's: then each of those is
+    named by its whole file name (``e1_600.xml.csv``, ``e1_600.xml.gz.csv``,
+    ``index.xml.csv``), so no CSV overwrites another and none the index."""
+    by_stem: dict[str, list[Path]] = {}
+    for path in sources:
+        by_stem.setdefault(_stem(path), []).append(path)
+    index_stem = Path(INDEX_NAME).stem
+    out = {}
+    for stem, paths in by_stem.items():
+        if len(paths) == 1 and stem != index_stem:
+            out[paths[0]] = (f"{stem}.csv", "")
+            continue
+        if stem == index_stem and len(paths) == 1:
+            note = f"{paths[0].name} would be {INDEX_NAME}, the index: named by its file name"
+        else:
+            note = (f"{' and '.join(p.name for p in paths)} would all be {stem}.csv: each "
+                    f"named by its file name")
+        for path in paths:
+            out[path] = (f"{path.name}.csv", note)
+    return out
+
+
 def export_detectors(folder: str | Path, out_dir: str | Path | None = None) -> pd.DataFrame:
     """Write one CSV per measurement output of ``folder`` into ``out_dir`` (default
-    ``folder/detectors_csv``) and the index of every file; returns the index."""
+    ``folder/detectors_csv``) and the index of every file; returns the index. ``out_dir``
+    must be new, empty, or an earlier export's (its marker ``.sumo-platoon-export``), and no
+    other process may be exporting into it (``rundir.claim_folder``)."""
+    from sumo_platoon.rundir import EXPORT_MARKER, claim_folder
+
     src = Path(folder)
     if not src.is_dir():
         raise OutputReadError(f"{src}: not a folder")
     dest = Path(out_dir) if out_dir is not None else src / "detectors_csv"
-    ensure_dir(dest, "output folder")
+    with claim_folder(dest, EXPORT_MARKER, "output folder"):
+        return _export(src, dest)
+
+
+def _export(src: Path, dest: Path) -> pd.DataFrame:
     rows = []
-    for path in sorted(src.iterdir()):
-        if not path.is_file() or path.resolve().parent == dest.resolve():
-            continue
-        kind, reason, error = classify(path)
+    files = [p for p in sorted(src.iterdir())
+             if p.is_file() and p.resolve().parent != dest.resolve()]
+    classified = [(path, *classify(path)) for path in files]
+    names = csv_names([p for p, _kind, reason, error in classified if error or not reason])
+    for path, kind, reason, error in classified:
         row = {"source": path.name, "kind": kind or "unknown", "csv": "", "rows": 0,
-               "detectors": "", "error": "", "reason": reason}
+               "detectors": "", "error": "", "reason": reason, "note": ""}
         if reason and not error:
             rows.append({**row, "kind": kind or "other", "status": "skipped",
                          "description": "not exported"})
             continue
+        csv_name, row["note"] = names[path]
         if not error:
             try:
                 frame = _read(path, kind)
@@ -139,7 +176,7 @@ def export_detectors(folder: str | Path, out_dir: str | Path | None = None) -> p
             rows.append({**row, "status": "unreadable", "reason": "unreadable",
                          "description": KIND_DESCRIPTION.get(kind, "unreadable"), "error": error})
             continue
-        csv = dest / f"{_stem(path)}.csv"
+        csv = dest / csv_name
         _write_csv(frame, csv)
         id_col = next((c for c in ("detector", "edge", "vehicle") if c in frame.columns), None)
         ids = sorted(frame[id_col].astype(str).unique()) if id_col and kind not in (
