@@ -149,18 +149,19 @@ def test_a_failing_rerun_keeps_the_earlier_run_and_keeps_the_attempt_aside(ws):
     (run / "notes.txt").write_text("my notes on this run\n")  # the user's, inside the folder
     before = _snapshot(run)
     code, err = _done(_cli(ws, "run", "rd.toml", "--out", "run", "--quiet",
-                           "--set", 'sumo_args=["--no-such-option"]'))
+                           "--set", 'sumo_args=["--default.carfollowmodel", "Nonsense"]'))
     assert code == 1, err
     assert _snapshot(run) == before  # every byte of the earlier run, and the user's notes
     failed = sorted(ws.glob("run.failed-*"))
     assert len(failed) == 1, os.listdir(ws)
     m = _manifest(failed[0])
-    assert m["status"] == "failed" and "no-such-option" in m["reason"]
+    assert m["status"] == "failed" and "Nonsense" in m["reason"]
     assert f"partial outputs kept in {failed[0].name}" in err
     assert "the earlier run in run is unchanged" in err
     assert not build_folders(run) and not (ws / ".run.lock").exists()
-    _record("rerun", "a rerun SUMO refuses to start (`sumo_args=[\"--no-such-option\"]`) "
-            "into a good run folder", "run rd.toml --out run --set sumo_args=[...]", code,
+    _record("rerun", "a rerun SUMO refuses to start (`sumo_args=[\"--default.carfollowmodel\", "
+            "\"Nonsense\"]`) into a good run folder", "run rd.toml --out run --set sumo_args=[...]",
+            code,
             "\n".join(err.splitlines()[-2:]).replace(failed[0].name, "run.failed-<UTC time>"), ws)
 
     # a rerun that succeeds replaces the run, and carries the user's file over

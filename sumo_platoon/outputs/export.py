@@ -155,8 +155,9 @@ def export_detectors(folder: str | Path, out_dir: str | Path | None = None) -> p
 
 def _export(src: Path, dest: Path) -> pd.DataFrame:
     rows = []
-    files = [p for p in sorted(src.iterdir())
-             if p.is_file() and p.resolve().parent != dest.resolve()]
+    # hidden files are the tool's own bookkeeping (markers, locks), never SUMO outputs
+    files = [p for p in sorted(src.iterdir()) if p.is_file() and not p.name.startswith(".")
+             and p.resolve().parent != dest.resolve()]
     classified = [(path, *classify(path)) for path in files]
     names = csv_names([p for p, _kind, reason, error in classified if error or not reason])
     for path, kind, reason, error in classified:

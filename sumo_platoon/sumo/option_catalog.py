@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import difflib
 import subprocess
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -18,7 +17,7 @@ from pathlib import Path
 
 from lxml import etree
 
-from sumo_platoon.errors import ScenarioError
+from sumo_platoon.errors import ScenarioError, SimulationError
 
 OUTPUT_EXTRA = frozenset({
     "log", "message-log", "error-log", "save-state.files", "save-state.prefix",
@@ -72,11 +71,15 @@ def _sumo_binary() -> str:
 
 @lru_cache(maxsize=1)
 def option_catalog() -> OptionCatalog:
-    with tempfile.TemporaryDirectory(prefix="sumo-template-") as tmp:
-        path = Path(tmp) / "template.xml"
-        subprocess.run([_sumo_binary(), "--save-template", str(path)], check=True,
-                       capture_output=True, timeout=60)
-        root = etree.parse(str(path)).getroot()
+    # read from SUMO's stdout: no file is written (a file-size limit or a full disk must not
+    # keep the catalog from loading, and the run folder gets nothing of it)
+    try:
+        proc = subprocess.run([_sumo_binary(), "--save-template", "stdout"], check=True,
+                              capture_output=True, timeout=60)
+        root = etree.fromstring(proc.stdout, etree.XMLParser(resolve_entities=False))
+    except (OSError, subprocess.SubprocessError, etree.XMLSyntaxError) as exc:
+        raise SimulationError(f"cannot read SUMO's option list (sumo --save-template): "
+                              f"{exc}") from exc
     options: dict[str, OptionInfo] = {}
     synonyms: dict[str, str] = {}
     for section in root:
