@@ -349,10 +349,34 @@ class RunSlot:
             raise
         self._verify(manifest)
         where = self._commit(manifest)
+        moved = self._relocated(manifest, where)
         if self.notes:  # stale runs cleared, files carried over: on record, and shown
             manifest.setdefault("warnings", []).extend(self.notes)
+        if moved or self.notes:
             _write_manifest(where, manifest)
         return where, manifest
+
+    def _relocated(self, manifest: dict, where: Path) -> bool:
+        """Paths the run recorded inside its build folder (the replay command), now under
+        the folder it was moved to; True if any changed."""
+        build, final = str(self.build), str(where)
+
+        def fix(value):
+            if isinstance(value, str):
+                return value.replace(build, final)
+            if isinstance(value, list):
+                return [fix(v) for v in value]
+            if isinstance(value, dict):
+                return {k: fix(v) for k, v in value.items()}
+            return value
+
+        changed = False
+        for key, value in list(manifest.items()):
+            fixed = fix(value)
+            if fixed != value:
+                manifest[key] = fixed
+                changed = True
+        return changed
 
     def _short(self, text: str) -> str:
         """Paths inside the build folder, by their names in the run folder."""

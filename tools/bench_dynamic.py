@@ -222,7 +222,10 @@ def main(argv: list[str] | None = None) -> int:
         prepared = {m: prepare(work, m, args) for m in modes}
         for r in range(args.rounds):
             for m in modes:
-                res = run_mode(m, *prepared[m], args.duration)
+                cfg, extra = prepared[m]
+                if m == "engine":  # a fresh run folder each round
+                    extra = f"{extra}-{r}"
+                res = run_mode(m, cfg, extra, args.duration)
                 res["us_per_vehicle_step"] = 1e6 * res["cpu_s"] / max(res["vehicle_steps"], 1)
                 results[m].append(res)
                 print(f"round {r + 1} {m:12s} {res['us_per_vehicle_step']:.3f} us/veh-step "
