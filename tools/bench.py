@@ -41,7 +41,6 @@ Writes BENCH.json and BENCH.md into --out (default bench_results/).
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import gc
 import json
 import math
@@ -78,7 +77,7 @@ from sumo_platoon.scenario.model import (  # noqa: E402
 from sumo_platoon.scenario.network_info import read_network  # noqa: E402
 from sumo_platoon.sumo import outputs_setup as setup  # noqa: E402
 from sumo_platoon.sumo.adapter import SumoAdapter, sumo_version  # noqa: E402
-from sumo_platoon.sumo.engine import Engine, RunOptions  # noqa: E402
+from sumo_platoon.sumo.engine import Engine, RunOptions, StepObserver  # noqa: E402
 from sumo_platoon.sumo.fast_io import SENSE_PATTERNS, SensingAdapter  # noqa: E402
 
 ADAPTER_PATTERN = "builtins-map"  # what SumoAdapter.sense does
@@ -230,55 +229,44 @@ def scenario_for(size: Size, system: str, fcd: bool = False, engine_log: bool = 
     )
 
 
-# -- prototype of a proposed core change ---------------------------------------------------
 # -- the modes ---------------------------------------------------------------------------
-class _TimedEngine(Engine):
-    """The engine, its step loop timed (start-up, outputs and manifest excluded)."""
+class LoopTimer(StepObserver):
+    """Times the engine's step loop through its public hooks (start-up, SUMO's close,
+    outputs and manifest excluded): from ``started`` to ``stopped``."""
 
     loop_s = math.nan
     loop_cpu_s = math.nan
 
-    def _loop(self, state, log_, events=None):
-        t0, c0 = time.perf_counter(), time.process_time()
-        try:
-            super()._loop(state, log_, events)
-        finally:
-            self.loop_s = time.perf_counter() - t0
-            self.loop_cpu_s = time.process_time() - c0
+    def started(self, engine, state):
+        self._t0, self._c0 = time.perf_counter(), time.process_time()
+
+    def stopped(self, engine, state):
+        self.loop_s = time.perf_counter() - self._t0
+        self.loop_cpu_s = time.process_time() - self._c0
 
 
-class _IoOnlyEngine(_TimedEngine):
-    """Engine._loop with the control law taken out: sense, setSpeed, step, check."""
+class LineTracer(StepObserver):
+    """Counts the Python lines the step loop executes (sys.settrace between the hooks)."""
 
-    def _loop(self, state, log_, events=None):
-        ad, n = self.adapter, state.topology.n_vehicles
-        ids = state.sumo_ids
-        driven_ids = [ids[k] for k in state.driven]
-        target = state.start_speed_mps[state.driven].copy()  # at equilibrium: what the law says
-        odometer, speed, pos = np.zeros(n), np.zeros(n), np.zeros(n)
-        ours = set(ids)
-        t0, c0 = time.perf_counter(), time.process_time()
-        for k in range(state.n_steps + 1):
-            ad.sense(ids, odometer, speed)
-            np.add(state.start_position_m, odometer, out=pos)
-            state.steps_done = k
-            if k == state.n_steps:
-                break
-            ad.set_speeds(driven_ids, target)
-            ad.step()
-            self._after_step(state, ours)
-        self.loop_s = time.perf_counter() - t0
-        self.loop_cpu_s = time.process_time() - c0
+    counter: _LineCounter | None = None
+
+    def started(self, engine, state):
+        self.counter = _LineCounter()
+        sys.settrace(self.counter)
+
+    def stopped(self, engine, state):
+        sys.settrace(None)
+
+
+def _timed_engine(scenario, run_dir: Path, options: RunOptions) -> tuple[Engine, LoopTimer]:
+    timer = LoopTimer()
+    return Engine(scenario, run_dir, options, observers=[timer]), timer
 
 
 def run_engine(size: Size, system: str, work: Path, io_only=False) -> dict:
     run_dir = Path(tempfile.mkdtemp(dir=work, prefix="run-"))
-    if io_only and "io_only" in {f.name for f in dataclasses.fields(RunOptions)}:
-        eng = _TimedEngine(scenario_for(size, system), run_dir,
-                           RunOptions(compute_moe=False, io_only=True))
-    else:  # an engine without the option: our copy of its loop, the law taken out
-        eng = (_IoOnlyEngine if io_only else _TimedEngine)(
-            scenario_for(size, system), run_dir, RunOptions(compute_moe=False))
+    eng, timer = _timed_engine(scenario_for(size, system), run_dir,
+                               RunOptions(compute_moe=False, io_only=io_only))
     t0 = time.perf_counter()
     result = eng.run()
     total = time.perf_counter() - t0
@@ -289,7 +277,7 @@ def run_engine(size: Size, system: str, work: Path, io_only=False) -> dict:
     shutil.rmtree(run_dir, ignore_errors=True)
     # the engine's own wall-clock split of its loop, when it reports one
     stages = result.manifest.get("timing_us_per_vehicle_step") or {}
-    return {"loop_s": eng.loop_s, "loop_cpu_s": eng.loop_cpu_s, "total_s": total,
+    return {"loop_s": timer.loop_s, "loop_cpu_s": timer.loop_cpu_s, "total_s": total,
             "stages_us": {k: float(v) for k, v in stages.items()}}
 
 
@@ -544,8 +532,8 @@ def bench_memory(size: Size, work: Path, fcd: bool) -> dict:
     gc.collect()
     tracemalloc.start()
     try:
-        eng = _TimedEngine(scenario_for(size, "hybrid", fcd=fcd), run_dir,
-                           RunOptions(compute_moe=False, progress=progress))
+        eng, _ = _timed_engine(scenario_for(size, "hybrid", fcd=fcd), run_dir,
+                               RunOptions(compute_moe=False, progress=progress))
         result = eng.run()
         _, peak = tracemalloc.get_traced_memory()
     finally:
@@ -589,20 +577,6 @@ class _LineCounter:
         return self
 
 
-class _TracedEngine(_TimedEngine):
-    """The engine with its step loop (and only it) under the line counter."""
-
-    counter: _LineCounter | None = None
-
-    def _loop(self, state, log_, events=None):
-        self.counter = _LineCounter()
-        sys.settrace(self.counter)
-        try:
-            super()._loop(state, log_, events)
-        finally:
-            sys.settrace(None)
-
-
 def bench_python_loops(sizes_k: tuple[int, ...], steps: int, speed_mps: float, cache: Path,
                        work: Path) -> dict:
     """Python lines executed per step by ControlLoop.step and by the engine's step loop, at
@@ -627,12 +601,13 @@ def bench_python_loops(sizes_k: tuple[int, ...], steps: int, speed_mps: float, c
         engine_lines = []
         for n_steps in (steps, 2 * steps):  # the difference drops the loop's one-off set-up
             run_dir = Path(tempfile.mkdtemp(dir=work, prefix="lines-"))
-            eng = _TracedEngine(replace(scenario_for(size, "hybrid"), duration_s=n_steps * STEP_S),
-                                run_dir, RunOptions(compute_moe=False))
+            tracer = LineTracer()
+            eng = Engine(replace(scenario_for(size, "hybrid"), duration_s=n_steps * STEP_S),
+                         run_dir, RunOptions(compute_moe=False), observers=[tracer])
             if not eng.run().ok:
                 raise RuntimeError("traced engine run failed")
             shutil.rmtree(run_dir, ignore_errors=True)
-            engine_lines.append(eng.counter.lines)
+            engine_lines.append(tracer.counter.lines)
         out["by_vehicles"][str(size.n_vehicles)] = {
             "control_loop_lines_per_step": counter.lines / steps,
             "engine_loop_lines_per_step": (engine_lines[1] - engine_lines[0]) / steps,
@@ -655,7 +630,7 @@ def bench_postprocessing(n_platoons: int, duration_s: float, speed_mps: float, c
     shutil.rmtree(run_dir, ignore_errors=True)
     sc = scenario_for(size, "hybrid", fcd=True, engine_log=False)
     sc = replace(sc, detectors=DetectorSpec(positions_m=(size.start_position_m + 0.5 * speed_mps * duration_s,)))
-    eng = _TimedEngine(sc, run_dir, RunOptions(compute_moe=False))
+    eng, timer = _timed_engine(sc, run_dir, RunOptions(compute_moe=False))
     gc.collect()
     reset_peak_rss()
     base = rss_mb()
@@ -681,7 +656,7 @@ def bench_postprocessing(n_platoons: int, duration_s: float, speed_mps: float, c
     out = {
         "cavs": size.n_cavs, "simulated_s": duration_s, "fcd_rows": rows,
         "fcd_mb": fcd_path.stat().st_size / 1e6, "engine_run_s": run_s,
-        "engine_loop_s": eng.loop_s, "read_fcd_s": read_s,
+        "engine_loop_s": timer.loop_s, "read_fcd_s": read_s,
         "engine_run_rss_mb_before_peak": [base, run_peak],
         "read_fcd_rss_mb_before_peak": [read_base, read_peak],
         "fcd_frame_mb": frame_mb,

@@ -203,6 +203,9 @@ class StepObserver:
     def stepped(self, engine: Engine, state: _State, step: int) -> None:  # after each step
         pass
 
+    def stopped(self, engine: Engine, state: _State) -> None:  # the loop ended, SUMO open
+        pass
+
     def finished(self, engine: Engine, state: _State) -> None:  # SUMO closed
         pass
 
@@ -293,6 +296,8 @@ class Engine:
         except Exception as exc:  # a bug: record it, keep the outputs, then let it surface
             status, reason, reraise = "failed", self._where(state, f"internal error {exc!r}"), exc
         finally:
+            for observer in self.observers:
+                observer.stopped(self, state)
             log.close()
             events.close()
             self.adapter.close()  # SUMO flushes its outputs here
