@@ -26,8 +26,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--out", default=None, metavar="DIR",
                    help="output folder (default sweeps/<sweep name>)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                   help="run on this Dask distributed scheduler (e.g. tcp://host:8786); OUT "
-                        "must be on a file system the Dask workers share")
+                   help="run on this Dask distributed scheduler (e.g. tcp://host:8786); the "
+                        "workers need no shared disk: each point's scenario and input files "
+                        "travel with it and its results come back")
+    p.add_argument("--fetch-runs", action="store_true",
+                   help="with --scheduler: bring every run folder back whole (FCD, SUMO "
+                        "outputs), not only its MOE tables and manifest")
+    p.add_argument("--shared-inputs", action="store_true",
+                   help="with --scheduler: the workers read the input files at the client's "
+                        "paths (a shared disk) instead of receiving them")
     p.add_argument("--backend", choices=("sumo", "reference"), default=None,
                    help="override the sweep file's backend")
     p.add_argument("--no-retry-failed", action="store_true",
@@ -63,7 +70,8 @@ def run(args: argparse.Namespace) -> int:
     _interrupt_on_sigterm()
     outcome = run_points(points, out, jobs=args.jobs, scheduler=args.scheduler,
                          progress=lambda done, total: bar.update(done + (len(points) - total)),
-                         retry_failed=not args.no_retry_failed, invalid=invalid)
+                         retry_failed=not args.no_retry_failed, invalid=invalid,
+                         fetch_runs=args.fetch_runs, ship_inputs=not args.shared_inputs)
     bar.close()
     print(f"sweep {spec.name}: {outcome.n_ok} ok ({outcome.n_reused} from before), "
           f"{outcome.n_failed} failed, of {outcome.n_points} points in {outcome.wall_s:.1f} s; "

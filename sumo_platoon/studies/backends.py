@@ -79,10 +79,11 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
             "simulate_wall_s": sim_s}
 
 
-def run_reference(point: SweepPoint, run_dir: Path) -> dict[str, Any]:
+def run_reference(point: SweepPoint, run_dir: Path, scenario: Any = None,
+                  base_dir: Path | None = None) -> dict[str, Any]:
     """The core integrator on the point's scenario, written like a SUMO run folder."""
-    scenario = point_scenario(point)
-    out = reference_moe(scenario, point.measures, base_dir=point.base.parent)
+    scenario = scenario or point_scenario(point)
+    out = reference_moe(scenario, point.measures, base_dir=base_dir or point.base.parent)
     with atomic_path(run_dir / TRACE_PARQUET) as tmp:
         out["trace"].to_parquet(tmp, index=False)
     atomic_write_text(run_dir / MOE_CSV, out["moe"].to_csv(index=False))
@@ -127,12 +128,14 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
             compute_moe(fcd, vehicles, **kw, **_paper_conventions(measures)))
 
 
-def run_sumo(point: SweepPoint, run_dir: Path) -> dict[str, Any]:
+def run_sumo(point: SweepPoint, run_dir: Path, scenario: Any = None,
+             base_dir: Path | None = None) -> dict[str, Any]:
     """A real SUMO run through the engine API, then both MOE tables of its run folder."""
     from sumo_platoon import api
     from sumo_platoon.errors import SimulationError
 
-    scenario = point_scenario(point)
+    del base_dir  # the scenario's paths are resolved already
+    scenario = scenario or point_scenario(point)
     result = api.run(scenario, run_dir, compute_moe=False)
     if not result.ok:
         raise SimulationError(f"the SUMO run failed: {result.manifest.get('reason')}")
@@ -145,10 +148,13 @@ def run_sumo(point: SweepPoint, run_dir: Path) -> dict[str, Any]:
 BACKEND_FUNCTIONS = {"reference": run_reference, "sumo": run_sumo}
 
 
-def run_point(point: SweepPoint, run_dir: Path) -> dict[str, Any]:
+def run_point(point: SweepPoint, run_dir: Path, scenario: Any = None,
+              base_dir: Path | None = None) -> dict[str, Any]:
+    """Run a point into ``run_dir``; ``scenario`` (and the folder its relative paths start
+    from) when the point arrived packed, without its base file (studies/bundle.py)."""
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
-    return BACKEND_FUNCTIONS[point.backend](point, run_dir)
+    return BACKEND_FUNCTIONS[point.backend](point, run_dir, scenario, base_dir)
 
 
 def finite_or_none(value: Any) -> Any:

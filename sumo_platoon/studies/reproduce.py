@@ -179,8 +179,9 @@ def run_reproduction(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo
     cpu0 = _cpu_s()
     out_dir = Path(out_dir)
     points = study_points(backend, n_values, scenarios, platoons, fixed=fixed)
+    # on Dask only the Figure 3 runs come back whole (their FCD and engine log are plotted)
     outcome = run_points(points, out_dir / "sweep", jobs=jobs, scheduler=scheduler,
-                         progress=progress)
+                         progress=progress, fetch_runs=lambda p: p.values.get("study") == "figure3")
     results = outcome.results
     tables_results = results[results.get("study") == "tables"] if "study" in results else results
     comp = comparison(tables_results, vtmicro=vtmicro)

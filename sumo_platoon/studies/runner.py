@@ -18,6 +18,7 @@ the same folder: points with ``done.json`` are read, not run.
 from __future__ import annotations
 
 import json
+import logging
 import signal
 import subprocess
 import sys
@@ -43,6 +44,8 @@ RESULTS_CSV = "results.csv"
 RESULTS_LONG_CSV = "results_long.csv"
 LOCK_FILE = ".sweep.lock"
 TERMINATE_GRACE_S = 5.0
+
+logger = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -326,30 +329,56 @@ def run_in_subprocess(pdir: str) -> int:
 
 
 def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _Results,
-             on_progress: Callable[[int], None], client: Any = None) -> tuple[int, int, bool]:
-    """The same points on a Dask distributed cluster. The output folder must be on a file
-    system every Dask worker sees (the point folders are the protocol)."""
+             on_progress: Callable[[int], None], client: Any = None,
+             fetch_runs: bool | Callable[[SweepPoint], bool] = False,
+             ship_inputs: bool = True) -> tuple[int, int, bool]:
+    """The same points on a Dask distributed cluster that need not share the client's disk:
+    each task carries its point's resolved scenario, its input files are scattered once by
+    content (studies/bundle.py), and the reply (MOE tables, manifest, the run folder as an
+    archive if ``fetch_runs`` says so for the point) is written here by the client. Keys
+    are ``sumo-platoon-<sweep token>-<point id>``: unique per invocation, so two sweeps of
+    one grid on one cluster never share a task."""
+    import uuid
+
     from dask.distributed import Client, as_completed
+
+    from sumo_platoon.studies.bundle import pack_point, run_packed, unpack_reply
 
     own = client is None
     client = client or Client(address)
+    token = uuid.uuid4().hex[:10]
     ok = failed = 0
     futures = {}
+    store: dict[str, bytes] = {}
+    tasks = [(p, pack_point(p, store, ship_inputs=ship_inputs)) for p in todo]
     try:
-        for p in todo:
-            fut = client.submit(run_in_subprocess, str(point_dir(out_dir, p)),
-                                key=f"sumo-platoon-{p.point_id}", pure=False, retries=0)
+        # one scattered copy per distinct input, named by its content
+        scattered = client.scatter({f"sumo-platoon-input-{d}": data for d, data in store.items()},
+                                   hash=False) if store else {}
+        blobs = {d: scattered[f"sumo-platoon-input-{d}"] for d in store}
+        for p, task in tasks:
+            fetch = fetch_runs(p) if callable(fetch_runs) else bool(fetch_runs)
+            mine = {i["sha256"]: blobs[i["sha256"]] for i in task["inputs"] if "sha256" in i}
+            fut = client.submit(run_packed, task, mine, fetch, key=f"sumo-platoon-{token}-{p.point_id}",
+                                pure=False, retries=0)
             futures[fut] = p
+        logger.info("submitted %d points to %s (%d distinct input files, %.1f MB)", len(futures),
+                    client.scheduler.address if hasattr(client, "scheduler") else address,
+                    len(store), sum(map(len, store.values())) / 1e6)
         for fut in as_completed(list(futures)):
             p = futures[fut]
+            pdir = point_dir(out_dir, p)
             try:
-                code = fut.result()
-            except Exception as exc:  # a Dask worker lost mid-task
-                code = None
-                atomic_write_json(point_dir(out_dir, p) / "dask_error.json", {"error": repr(exc)})
-            status = settle(point_dir(out_dir, p), code)
+                status = unpack_reply(pdir, fut.result())
+            except Exception as exc:  # not the point's failure: Dask's (workers lost too
+                # often, a worker without sumo_platoon or with another version of it)
+                atomic_write_json(pdir / "dask_error.json", {"error": repr(exc)})
+                status = {"status": "failed", "error": f"the Dask task failed: {exc!r}"}
+                atomic_write_json(pdir / FAILED_JSON, status)
             ok += status.get("status") == "ok"
             failed += status.get("status") != "ok"
+            if status.get("status") != "ok":
+                logger.warning("point %s failed: %s", p.point_id, status.get("error"))
             results.record(p, status)
             results.write()
             on_progress(ok + failed)
@@ -365,15 +394,22 @@ def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _
 def run_points(points: Sequence[SweepPoint], out_dir: str | Path, *, jobs: int = 1,
                scheduler: str | None = None, progress: Callable[[int, int], None] | None = None,
                retry_failed: bool = True, invalid: dict[str, str] | None = None,
-               dask_client: Any = None, start_method: str | None = None) -> SweepOutcome:
-    """Run every point not yet completed; returns when all have finished or on Ctrl-C."""
+               dask_client: Any = None, start_method: str | None = None,
+               fetch_runs: bool | Callable[[SweepPoint], bool] = False,
+               ship_inputs: bool = True) -> SweepOutcome:
+    """Run every point not yet completed; returns when all have finished or on Ctrl-C.
+
+    On Dask (``scheduler`` or ``dask_client``) the points travel packed
+    (studies/bundle.py); ``fetch_runs`` (all points, or a predicate) brings each run folder
+    back whole, otherwise only its MOE tables and manifest come back; ``ship_inputs=False``
+    makes the workers read the inputs at the client's paths (a shared disk)."""
     t0 = time.perf_counter()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     lock = _lock(out_dir)
     try:
         return _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed,
-                                  invalid, dask_client, start_method)
+                                  invalid, dask_client, start_method, fetch_runs, ship_inputs)
     finally:
         lock.close()
 
@@ -394,7 +430,7 @@ def _lock(out_dir: Path):
 
 
 def _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed, invalid,
-                       dask_client, start_method) -> SweepOutcome:
+                       dask_client, start_method, fetch_runs, ship_inputs) -> SweepOutcome:
     todo, results, reused = prepare(out_dir, points, invalid, retry_failed)
     results.write()
     total = len(todo)
@@ -408,7 +444,8 @@ def _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_fai
                                             start_method)
     else:
         ok, failed, interrupted = run_dask(scheduler or "", out_dir, todo, results, on_progress,
-                                           client=dask_client)
+                                           client=dask_client, fetch_runs=fetch_runs,
+                                           ship_inputs=ship_inputs)
     table = results.write()
     n_failed = int((table["status"] == "failed").sum())
     return SweepOutcome(out_dir=out_dir, results=table, n_points=len(points), n_ok=ok + reused,

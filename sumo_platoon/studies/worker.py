@@ -9,6 +9,9 @@ point, so every point gets a fresh process. The folder protocol:
   is never run again;
 - ``failed.json``: the error of the last failed attempt.
 
+A packed point (``studies/bundle.py``, a Dask worker without the client's disk) also has
+its resolved raw scenario in ``point.json`` and its input files under ``inputs/``.
+
 The worker ignores SIGINT (the scheduler decides what Ctrl-C means and stops its workers
 with SIGTERM) and exits on its own if the scheduler that started it disappears, so a
 killed sweep leaves no orphan still writing into the folders a resumed sweep uses.
@@ -75,7 +78,13 @@ def main(argv: list[str] | None = None) -> int:
     shutil.rmtree(point_dir / "run", ignore_errors=True)
     t0 = time.perf_counter()
     try:
-        run_point(point, point_dir / "run")
+        if "scenario" not in doc:
+            run_point(point, point_dir / "run")
+        else:  # a packed point (studies/bundle.py): its inputs are in this folder
+            from sumo_platoon.studies.bundle import scenario_of_task
+
+            run_point(point, point_dir / "run", scenario=scenario_of_task(doc, point_dir),
+                      base_dir=point_dir)
     except Exception as exc:  # every failure becomes the point's recorded error
         atomic_write_json(point_dir / FAILED_JSON, {
             "status": "failed", "error": f"{type(exc).__name__}: {exc}",
