@@ -15,6 +15,7 @@ the distance driven), ``edge``,
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -105,8 +106,9 @@ def _sort_order(time_s: np.ndarray, vehicle_rank: np.ndarray) -> np.ndarray | No
     return np.lexsort((vehicle_rank, t))
 
 
-def read_fcd_parquet(path: PathLike) -> pd.DataFrame:
-    """FCD from SUMO's Parquet output.
+def read_fcd_parquet(path: PathLike, columns: Sequence[str] | None = None) -> pd.DataFrame:
+    """FCD from SUMO's Parquet output; ``columns`` (tidy names) reads only those besides
+    ``time_s`` and ``vehicle``, which are always there.
 
     The text columns are read straight into dictionaries (Parquet stores them so) and
     become pandas categoricals: a corridor run repeats a thousand vehicle ids over 6 M rows,
@@ -151,36 +153,55 @@ def read_fcd_parquet(path: PathLike) -> pd.DataFrame:
     def rows_of(values: np.ndarray) -> np.ndarray:
         return values if take is None else values[take]
 
-    columns: dict[str, object] = {}
+    wanted = None if columns is None else {"time_s", "vehicle", *columns}
+    if wanted is not None:
+        tidy = {"time_s", *(FCD_COLUMNS.get(n[len("vehicle_"):], n[len("vehicle_"):])
+                            if n.startswith("vehicle_") else n for n in schema.names)}
+        unknown = sorted(wanted - tidy)
+        if unknown:
+            raise OutputReadError(f"{p}: no FCD column {', '.join(unknown)} (it has "
+                                  f"{', '.join(sorted(tidy))})")
+    out: dict[str, object] = {}
     for col in schema.names:
         key = col[len("vehicle_"):] if col.startswith("vehicle_") else None
         name = "time_s" if col == "timestep_time" else (FCD_COLUMNS.get(key, key) if key else col)
+        if wanted is not None and name not in wanted:
+            continue
         if col == "vehicle_id":
-            columns[name] = pd.Categorical.from_codes(rows_of(vehicle_rank), categories=vehicle_names)
+            out[name] = pd.Categorical.from_codes(rows_of(vehicle_rank), categories=vehicle_names)
             continue
         data = column(col)
         if col in text:
             codes, cats = _dictionary(data)
-            columns[name] = pd.Categorical.from_codes(rows_of(codes), categories=cats)
+            out[name] = pd.Categorical.from_codes(rows_of(codes), categories=cats)
         elif pa.types.is_floating(data.type) or pa.types.is_integer(data.type):
-            columns[name] = rows_of(data.to_numpy().astype(np.float64, copy=False))
+            out[name] = rows_of(data.to_numpy().astype(np.float64, copy=False))
         else:  # anything else as the XML reader would have it
             series = pd.Series(rows_of(data.to_numpy(zero_copy_only=False)))
             converted = pd.to_numeric(series, errors="coerce")
-            columns[name] = (converted.astype(np.float64)
+            out[name] = (converted.astype(np.float64)
                              if converted.notna().any() or series.isna().all() else series)
         del data
-    return pd.DataFrame(columns, copy=False)  # no second copy of the float columns
+    return pd.DataFrame(out, copy=False)  # no second copy of the float columns
 
 
-def read_fcd(path: PathLike) -> pd.DataFrame:
-    """FCD from any of the three encodings, chosen by content (Parquet magic) or name."""
+def read_fcd(path: PathLike, columns: Sequence[str] | None = None) -> pd.DataFrame:
+    """FCD from any of the three encodings, chosen by content (Parquet magic) or name;
+    ``columns`` as in ``read_fcd_parquet`` (XML is parsed whole, then cut)."""
     p = check_file(path)
     with open(p, "rb") as fh:
         magic = fh.read(4)
     if magic == b"PAR1" or p.suffix == ".parquet":
-        return read_fcd_parquet(p)
-    return read_fcd_xml(p)
+        return read_fcd_parquet(p, columns)
+    frame = read_fcd_xml(p)
+    if columns is None:
+        return frame
+    keep = ["time_s", "vehicle", *[c for c in columns if c not in ("time_s", "vehicle")]]
+    unknown = [c for c in keep if c not in frame.columns]
+    if unknown:
+        raise OutputReadError(f"{p}: no FCD column {', '.join(unknown)} (it has "
+                              f"{', '.join(map(str, frame.columns))})")
+    return frame[keep]
 
 
 def find_fcd(run_dir: PathLike) -> Path:

@@ -8,8 +8,9 @@ worker sends back everything the client keeps:
   with every override applied: the worker never reads the base file) with each file it names
   rewritten to ``inputs/<sha256[:16]>/<name>``, and the list of those inputs;
 - the inputs as bytes, keyed by their SHA-256: a network shared by 100 points is read once
-  and scattered once to the cluster (``Client.scatter(..., hash=False)`` under the content
-  key), not sent with every task;
+  and sent once to the cluster, as a task under its content key (recomputed from the
+  scheduler's copy if the worker holding it dies, where scattered data would be lost), not
+  with every task;
 - the answer (``PointReply``): status, error, wall time, ``moe.csv``, ``moe_paper.csv``,
   ``manifest.json``, the worker log's tail, which host ran it, and the whole run folder as a
   ``.tar.gz`` when asked (``fetch_run``). The client writes them into ``OUT/runs/<id>/``.

@@ -258,15 +258,18 @@ def default_start_method() -> str:
     return "fork" if sys.platform.startswith("linux") else "spawn"
 
 
+# what every worker needs, imported before forking so each point starts warm; libsumo stays
+# out: each worker loads it for its own single simulation
+PRELOAD_MODULES = ("sumo_platoon.core.integrator", "sumo_platoon.measures.moe",
+                   "sumo_platoon.outputs.detectors", "sumo_platoon.outputs.fcd",
+                   "sumo_platoon.scenario.loader", "sumo_platoon.studies.backends")
+
+
 def preload() -> None:
-    """Import what every worker needs before forking, so each point starts warm. libsumo
-    stays out: each worker loads it for its own single simulation."""
-    import sumo_platoon.core.integrator  # noqa: F401
-    import sumo_platoon.measures.moe  # noqa: F401
-    import sumo_platoon.outputs.detectors  # noqa: F401
-    import sumo_platoon.outputs.fcd  # noqa: F401
-    import sumo_platoon.scenario.loader  # noqa: F401
-    import sumo_platoon.studies.backends  # noqa: F401
+    import importlib
+
+    for name in PRELOAD_MODULES:
+        importlib.import_module(name)
 
 
 def _stop(procs: Sequence[_Proc]) -> None:
@@ -321,11 +324,21 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
     return ok, failed, False
 
 
-def run_in_subprocess(pdir: str) -> int:
-    """Run one point's worker as a child process and return its exit code: the function a
-    Dask worker executes, so libsumo still gets a process of its own per point."""
-    proc = _Proc(Path(pdir), "spawn")
-    return int(proc.wait() or 0)
+def run_in_subprocess(pdir: str) -> int | None:
+    """Run one point's worker as a child process and return its exit code (negative: the
+    signal that killed it; None: its parent died): what a Dask worker does per point, so
+    libsumo still gets a process of its own. On Linux the child is forked from a warm
+    zygote (studies/zygote.py: a fresh interpreter per point cost about 1.1 s of imports);
+    elsewhere a fresh interpreter."""
+    if default_start_method() == "fork":
+        from sumo_platoon.studies.zygote import run_forked
+
+        return run_forked(pdir)
+    return _Proc(Path(pdir), "spawn").wait()
+
+
+def _input_bytes(data: bytes) -> bytes:
+    return data
 
 
 def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _Results,
@@ -333,7 +346,7 @@ def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _
              fetch_runs: bool | Callable[[SweepPoint], bool] = False,
              ship_inputs: bool = True) -> tuple[int, int, bool]:
     """The same points on a Dask distributed cluster that need not share the client's disk:
-    each task carries its point's resolved scenario, its input files are scattered once by
+    each task carries its point's resolved scenario, its input files are sent once by
     content (studies/bundle.py), and the reply (MOE tables, manifest, the run folder as an
     archive if ``fetch_runs`` says so for the point) is written here by the client. Keys
     are ``sumo-platoon-<sweep token>-<point id>``: unique per invocation, so two sweeps of
@@ -352,10 +365,11 @@ def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _
     store: dict[str, bytes] = {}
     tasks = [(p, pack_point(p, store, ship_inputs=ship_inputs)) for p in todo]
     try:
-        # one scattered copy per distinct input, named by its content
-        scattered = client.scatter({f"sumo-platoon-input-{d}": data for d, data in store.items()},
-                                   hash=False) if store else {}
-        blobs = {d: scattered[f"sumo-platoon-input-{d}"] for d in store}
+        # one task per distinct input, named by its content: sent once, fetched by the
+        # workers that need it, and recomputed from the scheduler's copy if the worker
+        # holding it dies (scattered data would be lost with it, and its points cancelled)
+        blobs = {d: client.submit(_input_bytes, data, key=f"sumo-platoon-input-{d}")
+                 for d, data in store.items()}
         for p, task in tasks:
             fetch = fetch_runs(p) if callable(fetch_runs) else bool(fetch_runs)
             mine = {i["sha256"]: blobs[i["sha256"]] for i in task["inputs"] if "sha256" in i}

@@ -32,6 +32,7 @@ from sumo_platoon.core.loop import ControlLoop
 from sumo_platoon.core.profiles import profile_from_dict
 from sumo_platoon.core.topology import Topology, build_topology
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
+from sumo_platoon.results import RunFrames
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.sumo import manifest as mf
@@ -49,7 +50,7 @@ LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
 
 
 @dataclass(frozen=True)
-class RunResult:
+class RunResult(RunFrames):  # .fcd(), .engine_log(), .moe(), .detectors(), .platoons()
     run_dir: Path
     manifest: dict
 
