@@ -67,3 +67,81 @@ class ProgressBar:
             self.stream.write("\n")
             self.stream.flush()
             self._drawn = False
+
+
+# ---------------------------------------------------------------------------------------
+# tqdm bars (tqdm.auto: a widget in a notebook, text on a terminal) for run, sweep and
+# reproduce. The CLI's -q turns every bar off (``set_quiet``); elsewhere a bar is drawn
+# when stderr is a terminal or a notebook is the frontend, unless the caller says.
+
+_quiet = False
+
+
+def set_quiet(quiet: bool) -> None:
+    """Switch every bar of this process off (the CLI's ``-q``)."""
+    global _quiet
+    _quiet = bool(quiet)
+
+
+def _in_notebook() -> bool:
+    try:
+        from IPython import get_ipython  # type: ignore[import-not-found]
+    except ImportError:
+        return False
+    shell = get_ipython()
+    return shell is not None and type(shell).__name__ == "ZMQInteractiveShell"
+
+
+def bars_wanted(force: bool | None = None) -> bool:
+    """Draw a bar? ``force`` True/False decides; None: on a terminal or in a notebook."""
+    if _quiet:
+        return False
+    if force is not None:
+        return bool(force)
+    return bool(getattr(sys.stderr, "isatty", lambda: False)()) or _in_notebook()
+
+
+class StepBar:
+    """Steps of one SUMO run: ``bar(k, n)`` is the engine's ``progress`` callback."""
+
+    def __init__(self, total: int, label: str = "", enabled: bool | None = None):
+        from tqdm.auto import tqdm
+
+        self.bar = tqdm(total=int(total), desc=label, unit="step", disable=not bars_wanted(enabled),
+                        leave=False, mininterval=0.5, delay=1.0)
+
+    def __call__(self, done: int, total: int | None = None) -> None:
+        self.bar.update(int(done) - self.bar.n)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+class StudyBar:
+    """Points of a sweep or a reproduction: how many finished of how many, how many failed.
+
+    ``progress(done, todo)`` is ``run_points``'s ``progress`` (points finished in this
+    invocation, of those it runs: the bar starts at the points completed before) and
+    ``status(point, status)`` its ``on_status`` (counts ok and failed)."""
+
+    def __init__(self, total: int, label: str = "", enabled: bool | None = None):
+        from tqdm.auto import tqdm
+
+        self.total = int(total)
+        self.ok = 0
+        self.failed = 0
+        self.bar = tqdm(total=self.total, desc=label, unit="pt", disable=not bars_wanted(enabled),
+                        mininterval=0.2, delay=0.5)
+
+    def progress(self, done: int, todo: int) -> None:
+        self.bar.update(int(done) + (self.total - int(todo)) - self.bar.n)
+
+    def status(self, point: object, status: dict) -> None:
+        if status.get("status") == "ok":
+            self.ok += 1
+        else:
+            self.failed += 1
+        self.bar.set_postfix(ok=self.ok, failed=self.failed, refresh=False)
+
+    def close(self) -> None:
+        self.bar.close()

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import signal
-import sys
 from pathlib import Path
 
-from sumo_platoon.progress import ProgressBar
+from sumo_platoon.progress import StudyBar
+
+log = logging.getLogger(__name__)
 
 
 def _ints(text: str) -> list[int]:
@@ -89,12 +91,14 @@ def run(args: argparse.Namespace) -> int:
     signal.signal(signal.SIGTERM, on_sigterm)
     n_values, platoons = _ints(args.n), _ints(args.platoons)
     total = len(n_values) * len(platoons) * len(scenarios) * 4 + 2
-    bar = ProgressBar(total, label="reproduce", delay_s=0.5)
-    rep = run_reproduction(args.out, jobs=args.jobs, backend=args.backend,
-                           scheduler=args.scheduler, n_values=n_values, scenarios=scenarios,
-                           platoons=platoons, fixed=fixed, vtmicro=args.vtmicro,
-                           progress=lambda done, todo: bar.update(done + total - todo))
-    bar.close()
+    bar = StudyBar(total, label="reproduce")
+    try:
+        rep = run_reproduction(args.out, jobs=args.jobs, backend=args.backend,
+                               scheduler=args.scheduler, n_values=n_values, scenarios=scenarios,
+                               platoons=platoons, fixed=fixed, vtmicro=args.vtmicro,
+                               progress=bar.progress, on_status=bar.status)
+    finally:
+        bar.close()
     out = Path(args.out)
     if not args.no_doc:
         info = json.loads((out / "timing.json").read_text())
@@ -113,11 +117,10 @@ def run(args: argparse.Namespace) -> int:
             splice(Path(args.doc), _conventions_text(md), begin=CONVENTIONS_BEGIN,
                    end=CONVENTIONS_END)
     o = rep.outcome
-    print(f"reproduce: {o.n_ok} of {o.n_points} runs ok, {o.n_failed} failed, in "
-          f"{rep.wall_s:.0f} s (backend {args.backend}, {args.jobs} jobs); tables in "
-          f"{out / 'tables'}" + ("" if args.no_doc else f"; report in {args.doc}"),
-          file=sys.stderr)
+    log.info(f"reproduce: {o.n_ok} of {o.n_points} runs ok, {o.n_failed} failed, in "
+             f"{rep.wall_s:.0f} s (backend {args.backend}, {args.jobs} jobs); tables in "
+             f"{out / 'tables'}" + ("" if args.no_doc else f"; report in {args.doc}"))
     if o.interrupted:
-        print("reproduce: interrupted; run the same command again to resume", file=sys.stderr)
+        log.warning("reproduce: interrupted; run the same command again to resume")
         return 130
     return 1 if o.n_failed else 0

@@ -26,7 +26,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--gui", action="store_true", help="watch the run in sumo-gui (TraCI)")
     p.add_argument("--fail-on-collision", action="store_true",
                    help="stop the run at the first collision and mark it failed")
-    p.add_argument("--quiet", action="store_true", help="no progress bar, only the summary line")
     p.add_argument("--strict", action="store_true",
                    help="refuse to run a platoon that violates a stability condition of section 4 "
                    "(sumo_platoon.precheck lists which, per system)")
@@ -40,7 +39,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def main(args: argparse.Namespace) -> int:
     from sumo_platoon.api import default_run_dir, load_scenario
     from sumo_platoon.precheck import check_before_run, precheck_messages
-    from sumo_platoon.progress import ProgressBar
+    from sumo_platoon.progress import StepBar
     from sumo_platoon.sumo.engine import RunOptions, run_any
 
     scenario = load_scenario(args.scenario, list(args.overrides))
@@ -50,20 +49,17 @@ def main(args: argparse.Namespace) -> int:
     )
     warnings = precheck_messages(findings)
     run_dir = args.out if args.out is not None else default_run_dir(scenario)
-    bar = None
-    if not args.quiet:
-        total = int(round(scenario.duration_s / scenario.step_s))
-        bar = ProgressBar(total, label=scenario.name)
+    # -q (global, or after the subcommand) turns the bar off
+    bar = StepBar(int(round(scenario.duration_s / scenario.step_s)), label=scenario.name)
     options = RunOptions(
         gui=args.gui, fail_on_collision=args.fail_on_collision,
-        progress=(lambda k, n: bar.update(k)) if bar else None, sense_method=args.sense,
+        progress=bar, sense_method=args.sense,
         compute_moe=not args.no_moe, warnings=tuple(warnings),
     )
     try:
         result = run_any(scenario, run_dir, options)
     finally:
-        if bar is not None:
-            bar.close()
+        bar.close()
     m = result.manifest
     for w in m.get("warnings", []):
         if w not in warnings:

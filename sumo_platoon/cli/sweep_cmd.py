@@ -8,11 +8,13 @@ sweep file.
 from __future__ import annotations
 
 import argparse
+import logging
 import signal
-import sys
 from pathlib import Path
 
-from sumo_platoon.progress import ProgressBar
+from sumo_platoon.progress import StudyBar
+
+log = logging.getLogger(__name__)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -39,8 +41,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="override the sweep file's backend")
     p.add_argument("--no-retry-failed", action="store_true",
                    help="on resume, keep points that failed before as failed")
-    p.add_argument("--progress", action="store_true", help="draw the progress bar even when "
-                   "stderr is not a terminal")
+    p.add_argument("--progress", action="store_true", default=None,
+                   help="draw the progress bar even when stderr is not a terminal")
+    p.add_argument("--no-plots", action="store_true",
+                   help="do not write the study plots (OUT/plots/, as `plot OUT` does)")
     p.set_defaults(func=run)
 
 
@@ -66,18 +70,24 @@ def run(args: argparse.Namespace) -> int:
     points = spec.points()
     invalid = check_points(points)
     out = Path(args.out) if args.out else Path("sweeps") / spec.name
-    bar = ProgressBar(len(points), label=f"sweep {spec.name}", force=args.progress, delay_s=0.5)
+    bar = StudyBar(len(points), label=f"sweep {spec.name}", enabled=args.progress)
     _interrupt_on_sigterm()
-    outcome = run_points(points, out, jobs=args.jobs, scheduler=args.scheduler,
-                         progress=lambda done, total: bar.update(done + (len(points) - total)),
-                         retry_failed=not args.no_retry_failed, invalid=invalid,
-                         fetch_runs=args.fetch_runs, ship_inputs=not args.shared_inputs)
-    bar.close()
-    print(f"sweep {spec.name}: {outcome.n_ok} ok ({outcome.n_reused} from before), "
-          f"{outcome.n_failed} failed, of {outcome.n_points} points in {outcome.wall_s:.1f} s; "
-          f"results in {out / 'results.csv'}", file=sys.stderr)
+    try:
+        outcome = run_points(points, out, jobs=args.jobs, scheduler=args.scheduler,
+                             progress=bar.progress, on_status=bar.status,
+                             retry_failed=not args.no_retry_failed, invalid=invalid,
+                             fetch_runs=args.fetch_runs, ship_inputs=not args.shared_inputs)
+    finally:
+        bar.close()
+    log.info(f"sweep {spec.name}: {outcome.n_ok} ok ({outcome.n_reused} from before), "
+             f"{outcome.n_failed} failed, of {outcome.n_points} points in {outcome.wall_s:.1f} s; "
+             f"results in {out / 'results.csv'}")
     if outcome.interrupted:
-        print(f"sweep {spec.name}: interrupted; run the same command again to resume",
-              file=sys.stderr)
+        log.warning(f"sweep {spec.name}: interrupted; run the same command again to resume")
         return 130
+    if not args.no_plots and outcome.n_ok:
+        from sumo_platoon.plotting.sweep_plots import plot_sweep
+
+        for path in plot_sweep(out):
+            log.info(f"wrote {path}")
     return 1 if outcome.n_failed else 0

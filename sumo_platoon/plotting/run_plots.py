@@ -69,8 +69,45 @@ def _spacing_error(run_dir: Path, fcd: pd.DataFrame, vehicles: list[dict], pos_c
     return pd.DataFrame(gaps), "gap change from t0 (m) [no engine_log.csv]"
 
 
+def _plot_lines(ax, frame: pd.DataFrame, ids: list[str], styles: dict) -> None:
+    for vid in ids:
+        if vid not in frame.columns:
+            continue
+        st = styles[vid]
+        ax.plot(frame.index, frame[vid], lw=1.1 if st.member else 1.4, color=st.color,
+                linestyle=st.linestyle, label=st.label)
+
+
+def _timespace(ax, plt, fcd: pd.DataFrame, pos: pd.DataFrame, speed: pd.DataFrame,
+               ids: list[str], relative_to: str | None, norm):
+    """Each vehicle's position against time as a line coloured by its speed."""
+    from matplotlib.collections import LineCollection
+
+    t = pos.index.to_numpy()
+    ref = pos[relative_to].to_numpy() if relative_to is not None else 0.0
+    lines = None
+    for vid in ids:
+        y = pos[vid].to_numpy() - ref
+        v = speed[vid].to_numpy()
+        ok = np.isfinite(y) & np.isfinite(v)
+        if ok.sum() < 2:
+            continue
+        pts = np.column_stack([t[ok], y[ok]])
+        segs = np.stack([pts[:-1], pts[1:]], axis=1)
+        lines = LineCollection(segs, cmap="RdYlGn", norm=norm, linewidths=1.6)
+        lines.set_array(0.5 * (v[ok][:-1] + v[ok][1:]))
+        ax.add_collection(lines)
+    ax.autoscale()
+    return lines
+
+
 def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Path]:
-    """Write figure3.png, speed.png and trajectory.png; returns their paths."""
+    """Write figure3.png, speed.png, trajectory.png and timespace.png; returns their paths.
+
+    Every vehicle keeps its colour and line style in every panel (``plotting.colors``);
+    legends stand to the right of the data."""
+    from sumo_platoon.plotting.colors import legend_outside, vehicle_styles
+
     d = Path(run_dir)
     manifest = read_manifest(d)
     vehicles = [dict(v) for v in manifest["vehicles"]]
@@ -83,45 +120,74 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     lengths = vehicle_lengths_m(manifest)
     out = ensure_dir(Path(out_dir) if out_dir is not None else d / "plots", "plot folder")
     plt = _pyplot()
-    wide = {col: fcd.pivot_table(index="time_s", columns="vehicle", values=col).reindex(columns=ids)
+    wide = {col: fcd.pivot_table(index="time_s", columns="vehicle", values=col, observed=True).reindex(columns=ids)
             for col in ("speed_mps", pos_col)}
     if "accel_mps2" in fcd.columns:
-        accel = fcd.pivot_table(index="time_s", columns="vehicle", values="accel_mps2").reindex(columns=ids)
+        accel = fcd.pivot_table(index="time_s", columns="vehicle", values="accel_mps2",
+                                observed=True).reindex(columns=ids)
     else:
         step = float(np.median(np.diff(wide["speed_mps"].index.to_numpy())))
         accel = wide["speed_mps"].diff() / step
     spacing, spacing_label = _spacing_error(d, fcd, vehicles, pos_col, lengths)
-    by_id = {str(v["id"]): v for v in vehicles}
+    styles = vehicle_styles(vehicles)
     title = manifest.get("scenario_name") or d.name
     written = []
+    width = 9.5 if len(ids) <= 14 else 11.0
 
-    fig, (ax_e, ax_a) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
-    color = {vid: f"C{k % 10}" for k, vid in enumerate(ids)}  # same colour in every panel
-    for vid in spacing.columns:
-        ax_e.plot(spacing.index, spacing[vid], lw=1, color=color.get(vid))
+    fig, (ax_e, ax_a) = plt.subplots(2, 1, figsize=(width, 7), sharex=True)
+    _plot_lines(ax_e, spacing, [i for i in ids if i in spacing.columns], styles)
     ax_e.set_ylabel(spacing_label)
     ax_e.set_title(f"{title}: (a) spacing error")
-    for vid in ids:
-        ax_a.plot(accel.index, accel[vid], lw=1, color=color[vid], label=_label(by_id[vid]))
+    _plot_lines(ax_a, accel, ids, styles)
     ax_a.set_ylabel("acceleration (m/s$^2$)")
     ax_a.set_xlabel("time (s)")
     ax_a.set_title("(b) acceleration")
-    ax_a.legend(fontsize=7, ncol=2, loc="best")
     for ax in (ax_e, ax_a):
         ax.grid(True, alpha=0.3)
+    legend_outside(ax_a, title="vehicle")  # every vehicle is in (b); (a) uses the same look
     written.append(save_png(fig, out / "figure3.png"))
 
-    for name, frame, ylabel in (("speed.png", wide["speed_mps"], "speed (m/s)"),
-                                ("trajectory.png", wide[pos_col], "position along the road (m)")):
-        fig, ax = plt.subplots(figsize=(8, 4.5))
-        for vid in ids:
-            ax.plot(frame.index, frame[vid], lw=1, color=color[vid], label=_label(by_id[vid]))
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(ylabel)
-        ax.set_title(title)
+    fig, ax = plt.subplots(figsize=(width, 4.5))
+    _plot_lines(ax, wide["speed_mps"], ids, styles)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("speed (m/s)")
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    legend_outside(ax, title="vehicle")
+    written.append(save_png(fig, out / "speed.png"))
+
+    # on a corridor of kilometres the vehicles are one band: (b) shows each one's distance
+    # behind vehicle 0, where the platoon's spacing and its changes are visible
+    lead = ids[0]
+    fig, (ax_p, ax_r) = plt.subplots(2, 1, figsize=(width, 7), sharex=True)
+    _plot_lines(ax_p, wide[pos_col], ids, styles)
+    rel = wide[pos_col].sub(wide[pos_col][lead], axis=0)
+    _plot_lines(ax_r, rel, ids, styles)
+    ax_p.set_ylabel("position along the road (m)")
+    ax_p.set_title(f"{title}: (a) trajectories")
+    ax_r.set_ylabel(f"position relative to {lead} (m)")
+    ax_r.set_title(f"(b) position relative to {lead} (front bumpers)")
+    ax_r.set_xlabel("time (s)")
+    for ax in (ax_p, ax_r):
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7, ncol=2, loc="best")
-        written.append(save_png(fig, out / name))
+    legend_outside(ax_p, title="vehicle")
+    written.append(save_png(fig, out / "trajectory.png"))
+
+    from matplotlib.colors import Normalize
+
+    speeds = wide["speed_mps"].to_numpy()
+    norm = Normalize(vmin=float(np.nanmin(speeds)), vmax=float(np.nanmax(speeds)))
+    fig, (ax_t, ax_u) = plt.subplots(2, 1, figsize=(9.5, 7), sharex=True)
+    lines = _timespace(ax_t, plt, fcd, wide[pos_col], wide["speed_mps"], ids, None, norm)
+    _timespace(ax_u, plt, fcd, wide[pos_col], wide["speed_mps"], ids, lead, norm)
+    ax_t.set_ylabel("position along the road (m)")
+    ax_t.set_title(f"{title}: (a) time-space diagram, coloured by speed")
+    ax_u.set_ylabel(f"position relative to {lead} (m)")
+    ax_u.set_title(f"(b) the same relative to {lead}: one line per vehicle, the head on top")
+    ax_u.set_xlabel("time (s)")
+    for ax in (ax_t, ax_u):
+        ax.grid(True, alpha=0.3)
+    if lines is not None:
+        fig.colorbar(lines, ax=[ax_t, ax_u], label="speed (m/s)", pad=0.02)
+    written.append(save_png(fig, out / "timespace.png", tight=False))
     return written
-
-

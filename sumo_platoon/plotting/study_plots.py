@@ -43,20 +43,27 @@ def run_traces(run_dir: str | Path) -> pd.DataFrame:
 
 def plot_figure3(instances: Sequence[tuple[str, str | Path]], path: str | Path) -> Path:
     """Two panels per instance (spacing error, acceleration), the paper's (a)-(d) order:
-    ``instances`` = [(title, run_dir), ...]."""
+    ``instances`` = [(title, run_dir), ...]. A vehicle has one colour in all panels
+    (``plotting.colors``: vehicle 0 black, the members through viridis by index); the
+    legend of each row stands right of its panels."""
+    from sumo_platoon.plotting.colors import legend_outside, vehicle_styles
+
     path = Path(path)
-    fig, axes = plt.subplots(len(instances), 2, figsize=(11, 3.6 * len(instances)), squeeze=False)
+    fig, axes = plt.subplots(len(instances), 2, figsize=(12, 3.6 * len(instances)), squeeze=False)
     letters = "abcdefgh"
     for row, (title, run_dir) in enumerate(instances):
         traces = run_traces(run_dir)
+        first = traces.groupby("vehicle", sort=False, observed=True)["member"].first()
+        styles = vehicle_styles([{"id": v, "platoon": 0, "member": int(m)} for v, m in first.items()])
         ax_e, ax_a = axes[row]
-        for _vehicle, g in traces.groupby("vehicle", sort=False):
-            m = int(g["member"].iloc[0])
-            label = f"vehicle {m}"
-            if m >= 1:
-                ax_e.plot(g["time_s"], g["spacing_error_m"], label=label, linewidth=1)
-            ax_a.plot(g["time_s"], g["accel_mps2"], label=label, linewidth=1,
-                      linestyle="--" if m == 0 else "-")
+        for vehicle, g in traces.groupby("vehicle", sort=False, observed=True):
+            st = styles[str(vehicle)]
+            label = f"vehicle {st.member}" + (" (exogenous)" if st.member == 0 else "")
+            if st.member >= 1:
+                ax_e.plot(g["time_s"], g["spacing_error_m"], label=label, linewidth=1,
+                          color=st.color)
+            ax_a.plot(g["time_s"], g["accel_mps2"], label=label, linewidth=1.3 if st.member == 0 else 1,
+                      color=st.color, linestyle="--" if st.member == 0 else "-")
         ax_e.set_title(f"({letters[2 * row]}) spacing error, {title}")
         ax_a.set_title(f"({letters[2 * row + 1]}) acceleration, {title}")
         ax_e.set_ylabel("spacing error [m]")
@@ -64,5 +71,5 @@ def plot_figure3(instances: Sequence[tuple[str, str | Path]], path: str | Path) 
         for ax in (ax_e, ax_a):
             ax.set_xlabel("time [s]")
             ax.grid(True, alpha=0.3)
-            ax.legend(loc="upper right", fontsize=7, ncol=2)
+        legend_outside(ax_a)
     return save_png(fig, path, dpi=110)

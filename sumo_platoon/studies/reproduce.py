@@ -174,14 +174,16 @@ def run_reproduction(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo
                      scenarios: Sequence[str] = PAPER_SCENARIOS,
                      platoons: Sequence[int] = PAPER_PLATOONS, fixed: dict[str, Any] | None = None,
                      vtmicro: str = "paper",
-                     progress: Callable[[int, int], None] | None = None) -> Reproduction:
+                     progress: Callable[[int, int], None] | None = None,
+                     on_status: Callable[[SweepPoint, dict], None] | None = None) -> Reproduction:
     t0 = time.perf_counter()
     cpu0 = _cpu_s()
     out_dir = Path(out_dir)
     points = study_points(backend, n_values, scenarios, platoons, fixed=fixed)
     # on Dask only the Figure 3 runs come back whole (their FCD and engine log are plotted)
     outcome = run_points(points, out_dir / "sweep", jobs=jobs, scheduler=scheduler,
-                         progress=progress, fetch_runs=lambda p: p.values.get("study") == "figure3")
+                         progress=progress, on_status=on_status,
+                         fetch_runs=lambda p: p.values.get("study") == "figure3")
     results = outcome.results
     tables_results = results[results.get("study") == "tables"] if "study" in results else results
     comp = comparison(tables_results, vtmicro=vtmicro)
@@ -193,6 +195,10 @@ def run_reproduction(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo
     atomic_write_text(out_dir / "ranking.csv", rank.to_csv(index=False))
     atomic_write_text(out_dir / "ranking.md", ranking_markdown(rank))
     files.update(_figures(outcome, out_dir))
+    if np.isfinite(comp["ours"]).any():  # each measure against n, ours beside the paper's
+        from sumo_platoon.plotting.sweep_plots import plot_reproduction
+
+        files.update(plot_reproduction(comp[np.isfinite(comp["ours"])], out_dir))
     wall_s = time.perf_counter() - t0
     cpu_s = _cpu_s() - cpu0
     info = {"cpu_s": cpu_s, "load_average_1min_at_end": os.getloadavg()[0],"finished_utc": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"), "wall_s": wall_s,

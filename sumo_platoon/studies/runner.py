@@ -148,6 +148,8 @@ class _Results:
         self.points = list(points)
         self.rows: dict[str, dict[str, Any]] = {}
         self.long: dict[str, list[dict[str, Any]]] = {}
+        # called for each point finished by this invocation (set once prepare is done)
+        self.on_status: Callable[[SweepPoint, dict[str, Any]], None] | None = None
 
     def record(self, point: SweepPoint, status: dict[str, Any]) -> None:
         pdir = point_dir(self.out_dir, point)
@@ -157,6 +159,13 @@ class _Results:
         ok = status.get("status") == "ok"
         self.rows[point.point_id] = {**base, **(_measure_row(pdir) if ok else {})}
         self.long[point.point_id] = _long_rows(pdir, base) if ok else [base]
+        if ok:
+            logger.debug("point %s ok in %s s", point.point_id, status.get("wall_s"))
+        else:
+            logger.warning("point %s (%s) failed: %s", point.point_id, point.values,
+                           status.get("error"))
+        if self.on_status is not None:
+            self.on_status(point, status)
 
     def frame(self) -> pd.DataFrame:
         rows = []
@@ -391,8 +400,6 @@ def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _
                 atomic_write_json(pdir / FAILED_JSON, status)
             ok += status.get("status") == "ok"
             failed += status.get("status") != "ok"
-            if status.get("status") != "ok":
-                logger.warning("point %s failed: %s", p.point_id, status.get("error"))
             results.record(p, status)
             results.write()
             on_progress(ok + failed)
@@ -410,20 +417,24 @@ def run_points(points: Sequence[SweepPoint], out_dir: str | Path, *, jobs: int =
                retry_failed: bool = True, invalid: dict[str, str] | None = None,
                dask_client: Any = None, start_method: str | None = None,
                fetch_runs: bool | Callable[[SweepPoint], bool] = False,
-               ship_inputs: bool = True) -> SweepOutcome:
+               ship_inputs: bool = True,
+               on_status: Callable[[SweepPoint, dict[str, Any]], None] | None = None) -> SweepOutcome:
     """Run every point not yet completed; returns when all have finished or on Ctrl-C.
 
     On Dask (``scheduler`` or ``dask_client``) the points travel packed
     (studies/bundle.py); ``fetch_runs`` (all points, or a predicate) brings each run folder
     back whole, otherwise only its MOE tables and manifest come back; ``ship_inputs=False``
-    makes the workers read the inputs at the client's paths (a shared disk)."""
+    makes the workers read the inputs at the client's paths (a shared disk).
+    ``progress(done, todo)`` and ``on_status(point, status)`` are called as each point of
+    this invocation finishes (``progress.StudyBar`` takes both)."""
     t0 = time.perf_counter()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     lock = _lock(out_dir)
     try:
         return _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed,
-                                  invalid, dask_client, start_method, fetch_runs, ship_inputs)
+                                  invalid, dask_client, start_method, fetch_runs, ship_inputs,
+                                  on_status)
     finally:
         lock.close()
 
@@ -444,9 +455,13 @@ def _lock(out_dir: Path):
 
 
 def _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed, invalid,
-                       dask_client, start_method, fetch_runs, ship_inputs) -> SweepOutcome:
+                       dask_client, start_method, fetch_runs, ship_inputs,
+                       on_status) -> SweepOutcome:
     todo, results, reused = prepare(out_dir, points, invalid, retry_failed)
     results.write()
+    results.on_status = on_status
+    logger.info("%d points: %d completed before, %d to run, into %s", len(points), reused,
+                len(todo), out_dir)
     total = len(todo)
 
     def on_progress(done: int) -> None:

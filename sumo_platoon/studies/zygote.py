@@ -9,9 +9,12 @@ of these: a single-threaded process that imported the heavy modules once and for
 child per point.
 
 Protocol on its stdin/stdout: one point folder per line in, one exit code per line out
-(negative: the signal that killed the child, as ``subprocess`` reports it). It asks the
-kernel to kill it when its parent dies (``PR_SET_PDEATHSIG``) and its children likewise
-when it dies, so a SIGKILLed Dask worker leaves no point running behind it.
+(negative: the signal that killed the child, as ``subprocess`` reports it). A thread of the
+zygote watches its parent and, when the parent is gone, kills the running point and exits;
+each point asks the kernel to kill it when the zygote dies (``PR_SET_PDEATHSIG``), so a
+SIGKILLed Dask worker leaves no point running behind it. The zygotes of a process are a
+pool (one per concurrently running point), not one per thread: a worker's threads may
+come and go.
 """
 
 from __future__ import annotations
@@ -36,9 +39,25 @@ def die_with_parent() -> None:
         pass
 
 
+_child = {"pid": 0}
+
+
+def _watch_parent(parent_pid: int) -> None:
+    import time
+
+    while os.getppid() == parent_pid:
+        time.sleep(0.2)
+    if _child["pid"]:
+        try:
+            os.kill(_child["pid"], signal.SIGKILL)
+        except OSError:
+            pass
+    os._exit(3)
+
+
 def serve() -> int:
-    die_with_parent()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    threading.Thread(target=_watch_parent, args=(os.getppid(),), daemon=True).start()
     from sumo_platoon.studies.runner import preload
     from sumo_platoon.studies.worker import forked_main
 
@@ -60,29 +79,33 @@ def serve() -> int:
                 code = exc.code if isinstance(exc.code, int) else 1
             finally:
                 os._exit(code)
+        _child["pid"] = pid
         _, status = os.waitpid(pid, 0)
+        _child["pid"] = 0
         out.write(f"{os.waitstatus_to_exitcode(status)}\n")
         out.flush()
     return 0
 
 
-_local = threading.local()
+_idle: list[subprocess.Popen] = []
+_lock = threading.Lock()
 
 
-def _zygote() -> subprocess.Popen:
-    proc = getattr(_local, "proc", None)
-    if proc is None or proc.poll() is not None:
-        proc = subprocess.Popen([sys.executable, "-m", "sumo_platoon.studies.zygote"],
-                                stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-                                bufsize=1)
-        _local.proc = proc
-    return proc
+def _take() -> subprocess.Popen:
+    with _lock:
+        while _idle:
+            proc = _idle.pop()
+            if proc.poll() is None:
+                return proc
+    return subprocess.Popen([sys.executable, "-m", "sumo_platoon.studies.zygote"],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
 
 
 def run_forked(pdir: str | Path) -> int | None:
-    """Run one point through this thread's zygote; its exit code, or None if the zygote
-    itself died (the caller then settles the point as a dead worker)."""
-    proc = _zygote()
+    """Run one point through an idle zygote of this process (started if none is idle);
+    its exit code, or None if the zygote itself died (the caller then settles the point as
+    a dead worker)."""
+    proc = _take()
     try:
         assert proc.stdin is not None and proc.stdout is not None
         proc.stdin.write(f"{pdir}\n")
@@ -93,8 +116,9 @@ def run_forked(pdir: str | Path) -> int | None:
     if not line:
         proc.kill()
         proc.wait()
-        _local.proc = None
         return None
+    with _lock:
+        _idle.append(proc)
     return int(line)
 
 
