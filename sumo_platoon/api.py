@@ -82,7 +82,8 @@ def run(
         scenario = load_scenario(scenario, list(overrides))
     findings = check_before_run(scenario, strict=strict)  # raises StabilityPrecheckError
     warnings = precheck_messages(findings)
-    run_dir = Path(out_dir) if out_dir is not None else default_run_dir(scenario)
+    # absolute, so the result's DataFrame accessors work after a notebook changes folder
+    run_dir = (Path(out_dir) if out_dir is not None else default_run_dir(scenario)).absolute()
     bar = None
     if progress is True:
         from sumo_platoon.progress import StepBar
@@ -105,7 +106,7 @@ def open_run(run_dir: str | Path) -> RunResult:
     ``RunResult``, for its DataFrames."""
     from sumo_platoon.measures.run import read_manifest
 
-    return RunResult(run_dir=Path(run_dir), manifest=read_manifest(run_dir))
+    return RunResult(run_dir=Path(run_dir).absolute(), manifest=read_manifest(run_dir))
 
 
 def sweep(
@@ -145,7 +146,7 @@ def sweep(
         spec = replace(spec, backend=backend)
     points = spec.points()
     invalid = check_points(points)
-    out = Path(out_dir) if out_dir is not None else Path("sweeps") / spec.name
+    out = (Path(out_dir) if out_dir is not None else Path("sweeps") / spec.name).absolute()
     bar = StudyBar(len(points), label=f"sweep {spec.name}", enabled=progress)
     try:
         outcome = run_points(points, out, jobs=jobs, scheduler=scheduler, dask_client=dask_client,
