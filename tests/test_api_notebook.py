@@ -106,3 +106,30 @@ def test_the_reproduction_compares_with_the_paper(notebook):
     assert ns["study_plots"] == [f"study_table{k}.png" for k in (2, 3, 4, 5, 6)]
     for name in ns["study_plots"]:
         assert (ns["_root"] / "notebook-demo" / "repro" / name).stat().st_size > 10_000
+
+
+def test_bad_or_missing_files_are_named(notebook, tmp_path):
+    from sumo_platoon import api
+    from sumo_platoon.errors import OutputReadError
+
+    result = notebook["result"]
+    with pytest.raises(OutputReadError, match=r"fcd.parquet: no FCD column speed_kmh"):
+        result.fcd(columns=["speed_kmh"])
+    # a copy of the run folder without its engine log, with a platoons.csv of its own
+    import shutil
+
+    copy = tmp_path / "run"
+    shutil.copytree(result.run_dir, copy)
+    (copy / "engine_log.csv").unlink()
+    opened = api.open_run(copy)
+    with pytest.raises(OutputReadError, match=r"engine_log.csv: no engine log.*outputs.engine_log"):
+        opened.engine_log()
+    (copy / "platoons.csv").write_text("time_s,vehicle,platoon,role,member,event\n"
+                                       "12.5,p0.v3,1,leader,0,split\n")
+    events = opened.platoons()
+    assert events.to_dict("records") == [{"time_s": 12.5, "vehicle": "p0.v3", "platoon": 1,
+                                          "role": "leader", "member": 0, "event": "split"}]
+    (copy / "platoons.csv").write_text("time_s,vehicle\n1.0,p0.v1\n")
+    with pytest.raises(OutputReadError, match=r"platoons.csv: lacks the column\(s\) platoon, role"):
+        opened.platoons()
+    assert opened.detectors(kind="e2").empty and set(opened.detectors()["kind"]) == {"e1", "instant"}

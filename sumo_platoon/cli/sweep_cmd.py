@@ -86,8 +86,12 @@ def run(args: argparse.Namespace) -> int:
         log.warning(f"sweep {spec.name}: interrupted; run the same command again to resume")
         return 130
     if not args.no_plots and outcome.n_ok:
+        from sumo_platoon.errors import OutputReadError
         from sumo_platoon.plotting.sweep_plots import plot_sweep
 
-        for path in plot_sweep(out):
-            log.info(f"wrote {path}")
+        try:
+            for path in plot_sweep(out):
+                log.info(f"wrote {path}")
+        except OutputReadError as exc:  # the sweep's results stand without their plot
+            log.warning(f"sweep {spec.name}: no study plot: {exc}")
     return 1 if outcome.n_failed else 0
