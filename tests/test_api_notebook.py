@@ -133,3 +133,12 @@ def test_bad_or_missing_files_are_named(notebook, tmp_path):
     with pytest.raises(OutputReadError, match=r"platoons.csv: lacks the column\(s\) platoon, role"):
         opened.platoons()
     assert opened.detectors(kind="e2").empty and set(opened.detectors()["kind"]) == {"e1", "instant"}
+
+
+def test_the_run_plots_are_written(notebook, tmp_path):
+    from sumo_platoon.cli.main import main
+
+    assert main(["-q", "plot", str(notebook["result"].run_dir), "--out", str(tmp_path)]) == 0
+    names = sorted(p.name for p in tmp_path.glob("*.png"))
+    assert names == ["figure3.png", "speed.png", "timespace.png", "trajectory.png"]
+    assert all((tmp_path / n).stat().st_size > 20_000 for n in names)
