@@ -35,9 +35,13 @@ def main(args: argparse.Namespace) -> int:
     d = args.run_dir
     if (d / "manifest.json").exists() or not ((d / "results.csv").exists()
                                               or (d / "comparison.csv").exists()):
+        from sumo_platoon.plotting.platoon_plots import plot_platoons
         from sumo_platoon.plotting.run_plots import plot_run
 
         paths = plot_run(d, args.out)
+        platoons = plot_platoons(d, args.out)  # platoons.csv of a dynamic run, if any
+        if platoons is not None:
+            paths.append(platoons)
     elif (d / "results.csv").exists():
         from sumo_platoon.plotting.sweep_plots import plot_sweep
 

@@ -102,9 +102,11 @@ class StateHistory:
              whole_steps: np.ndarray | int) -> np.ndarray:
         """Offsets of the samples of ``quantity`` of vehicles ``indices`` ``whole_steps``
         steps old (the newest sample is 0 steps old), for ``take``; arrays broadcast."""
-        indices, quantity, whole_steps = np.broadcast_arrays(
-            np.asarray(indices, dtype=np.intp), np.asarray(quantity, dtype=np.intp),
-            np.asarray(whole_steps, dtype=np.intp))
+        indices = np.asarray(indices, dtype=np.intp)
+        quantity = np.asarray(quantity, dtype=np.intp)
+        whole_steps = np.asarray(whole_steps, dtype=np.intp)
+        if not (indices.shape == quantity.shape == whole_steps.shape):
+            indices, quantity, whole_steps = np.broadcast_arrays(indices, quantity, whole_steps)
         if whole_steps.size and (whole_steps.min() < 0 or whole_steps.max() > self.capacity - 1):
             raise ParameterError(
                 f"a delayed look-up of {int(whole_steps.max())} steps exceeds the history "
@@ -139,5 +141,49 @@ class StateHistory:
             values.append(newer)
         return tuple(values)
 
+    def positions_at(self, indices: np.ndarray, delay_steps: np.ndarray) -> np.ndarray:
+        """Positions of vehicles ``indices`` ``delay_steps`` steps ago (whole or, with
+        interpolation on, fractional): the one-off look-up of a transition's start."""
+        whole, fraction = split_delay(np.asarray(delay_steps, dtype=float))
+        if whole.size and whole.max() + (fraction > 0).any() > self.capacity - 1:
+            raise ParameterError("a delayed look-up reaches past the start of the history")
+        rows = self._rows
+        newer = rows[self._newest - whole + self.capacity, POSITION, indices]
+        if not np.any(fraction > 0):
+            return newer
+        older = rows[self._newest - whole - 1 + self.capacity, POSITION, indices]
+        return (1.0 - fraction) * newer + fraction * older
+
     def _sample(self, offsets: np.ndarray) -> np.ndarray:
         return self._flat[offsets + self._newest * self._row_size]
+
+    # -- a fleet whose vehicles come and go (the dynamic engine) ------------------------
+    def resize(self, n_vehicles: int) -> None:
+        """Room for ``n_vehicles`` (>= today's); stored samples keep their values. Offsets
+        planned before are void: plan again."""
+        if n_vehicles < self.n_vehicles:
+            raise ValueError("a history does not shrink")
+        rows = np.zeros((2 * self.capacity, 3, int(n_vehicles)))
+        rows[:, :, : self.n_vehicles] = self._rows
+        self._rows = rows
+        self._flat = rows.reshape(-1)
+        self.n_vehicles = int(n_vehicles)
+        self._row_size = 3 * self.n_vehicles
+
+    def fill_steady_columns(self, columns: np.ndarray, position_m: np.ndarray,
+                            speed_mps: np.ndarray) -> None:
+        """The steady past of vehicles that reach ``position_m`` at the coming push, for
+        the given columns only (a vehicle taken over mid-run)."""
+        if self._newest < 0:
+            raise ValueError("fill_steady first: the history has no time base yet")
+        ages = np.arange(1, self.capacity + 1, dtype=float)[:, None]  # row newest - j: age j+1
+        rows = (self._newest - np.arange(self.capacity)) % self.capacity
+        past = position_m[None, :] - ages * self.step_s * speed_mps[None, :]
+        for copy in (rows, rows + self.capacity):
+            self._rows[copy[:, None], POSITION, columns[None, :]] = past
+            self._rows[copy[:, None], SPEED, columns[None, :]] = speed_mps[None, :]
+            self._rows[copy[:, None], ACCEL, columns[None, :]] = 0.0
+
+    def shift_positions(self, column: int, delta_m: float) -> None:
+        """Every stored position of one vehicle moved by ``delta_m`` (its frame re-anchored)."""
+        self._rows[:, POSITION, column] += delta_m
