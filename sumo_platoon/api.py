@@ -176,13 +176,15 @@ def reproduce(
     scenarios: Sequence[str] = ("S1", "S2"),
     overrides: dict[str, Any] | None = None,
     vtmicro: str = "paper",
+    conventions: str = "default",
     progress: bool | None = None,
 ) -> Reproduction:
     """The paper's reproduction (``sumo-platoon reproduce`` without touching
     REPRODUCTION.md): ``rep.comparison`` is the long DataFrame of every cell (table, moe,
     scenario, system, n, paper, ours, rel_diff), ``rep.ranking`` the systems' order per
     measure, ``rep.files`` the tables and figures written under ``out_dir`` (the study
-    plots ``study_table{k}.png`` among them), ``rep.outcome.results`` the runs."""
+    plots ``study_table{k}.png`` among them), ``rep.outcome.results`` the runs.
+    ``conventions``: a named convention set (``sumo_platoon.conventions``)."""
     from sumo_platoon.progress import StudyBar
     from sumo_platoon.studies.reproduce import run_reproduction
 
@@ -192,7 +194,8 @@ def reproduce(
         return run_reproduction(out_dir, jobs=jobs, backend=backend, scheduler=scheduler,
                                 n_values=tuple(n), scenarios=tuple(scenarios),
                                 platoons=tuple(platoons), fixed=dict(overrides or {}),
-                                vtmicro=vtmicro, progress=bar.progress, on_status=bar.status)
+                                vtmicro=vtmicro, conventions=conventions,
+                                progress=bar.progress, on_status=bar.status)
     finally:
         bar.close()
 

@@ -56,8 +56,12 @@ def test_the_run_frames_hold_what_sumo_did(notebook):
     system = ns["system"]
     assert int(system["n_members"]) == 4
     assert "fuel_paper" in ns["moe_paper"].columns and "fuel_paper" not in ns["moe"].columns
-    assert ns["events"].empty
-    assert list(ns["events"].columns) == ["time_s", "vehicle", "platoon", "role", "member", "event"]
+    # the four members form one platoon at t = 0: member 1 leads it, 2-4 join
+    events = ns["events"]
+    assert list(events.columns[:6]) == ["time_s", "vehicle", "platoon", "role", "member", "event"]
+    at0 = events[events["time_s"] == 0]
+    assert sorted(zip(at0["vehicle"], at0["member"], strict=True)) == [(f"p0.v{m}", m) for m in range(1, 5)]
+    assert set(at0["platoon"]) == {0} and set(at0["event"]) <= {"form", "join"}
 
 
 def test_the_detector_passings_agree_with_the_fcd(notebook):
@@ -121,7 +125,10 @@ def test_bad_or_missing_files_are_named(notebook, tmp_path):
     copy = tmp_path / "run"
     shutil.copytree(result.run_dir, copy)
     (copy / "engine_log.csv").unlink()
+    (copy / "platoons.csv").unlink(missing_ok=True)
     opened = api.open_run(copy)
+    assert opened.platoons().empty  # no platoons.csv: the documented columns, no rows
+    assert list(opened.platoons().columns) == ["time_s", "vehicle", "platoon", "role", "member", "event"]
     with pytest.raises(OutputReadError, match=r"engine_log.csv: no engine log.*outputs.engine_log"):
         opened.engine_log()
     (copy / "platoons.csv").write_text("time_s,vehicle,platoon,role,member,event\n"
@@ -140,5 +147,7 @@ def test_the_run_plots_are_written(notebook, tmp_path):
 
     assert main(["-q", "plot", str(notebook["result"].run_dir), "--out", str(tmp_path)]) == 0
     names = sorted(p.name for p in tmp_path.glob("*.png"))
-    assert names == ["figure3.png", "speed.png", "timespace.png", "trajectory.png"]
+    # timespace_platoons.png: the dynamic engine's membership plot (plotting/platoon_plots.py)
+    assert names == ["figure3.png", "speed.png", "timespace.png", "timespace_platoons.png",
+                     "trajectory.png"]
     assert all((tmp_path / n).stat().st_size > 20_000 for n in names)

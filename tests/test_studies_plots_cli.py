@@ -98,7 +98,7 @@ def test_every_command_takes_q_and_v_before_or_after():
 def _required(name: str) -> list[str]:
     # positional arguments of each command, whatever they are (parse only, nothing runs)
     return {"run": ["x.toml"], "metrics": ["d"], "export-detectors": ["d"], "plot": ["d"],
-            "sweep": ["s.toml"]}.get(name, [])
+            "sweep": ["s.toml"], "comm-sweep": ["--out", "d"]}.get(name, [])
 
 
 def test_plot_sweep_refuses_a_folder_without_results(tmp_path):

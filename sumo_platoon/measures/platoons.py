@@ -37,7 +37,8 @@ EPISODE_COLUMNS = ("platoon", "start_s", "end_s", "duration_s", "max_size", "mea
 def read_events(path: str | Path) -> pd.DataFrame:
     p = Path(path)
     try:
-        events = pd.read_csv(p, dtype={"vehicle": str, "event": str, "role": str})
+        # time_s float even when every event falls on a whole second (merge_asof needs one type)
+        events = pd.read_csv(p, dtype={"vehicle": str, "event": str, "role": str, "time_s": float})
     except (OSError, ValueError) as exc:
         raise OutputReadError(f"{p}: unreadable platoon events: {exc}") from exc
     missing = {"time_s", "vehicle", "platoon", "member", "role", "event"} - set(events.columns)
