@@ -8,6 +8,9 @@ Each subcommand module exposes ``register(subparsers)``, which adds its parser a
 ``-q`` / ``-v`` work before or after the subcommand, on every one: ``-q`` turns the progress
 bars and the summary lines off (warnings and errors stay), ``-v`` shows the library's
 ``sumo_platoon`` log at INFO (what each sweep point did), ``-vv`` at DEBUG.
+
+SIGTERM and SIGHUP end a command as Ctrl-C does (exit 128 + the signal's number), and
+SIGXFSZ is ignored so a write past ``ulimit -f`` fails with an error (``signals.py``).
 """
 
 from __future__ import annotations
@@ -15,10 +18,11 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
+import signal
 import sys
 import traceback
 
-from sumo_platoon import __version__
+from sumo_platoon import __version__, signals
 from sumo_platoon.errors import SumoPlatoonError
 
 SUBCOMMAND_MODULES = (
@@ -119,7 +123,8 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_USAGE
     configure_logging(bool(getattr(args, "quiet", False)), int(getattr(args, "verbose", 0) or 0))
     try:
-        return int(args.func(args) or 0)
+        with signals.handling():  # SIGTERM/SIGHUP as Ctrl-C; SIGXFSZ -> an OSError
+            return int(args.func(args) or 0)
     except SumoPlatoonError as exc:
         if args.debug:
             traceback.print_exc()
@@ -130,6 +135,9 @@ def main(argv: list[str] | None = None) -> int:
             traceback.print_exc()
         print(f"sumo-platoon {args.command}: error: {_os_error_text(exc)}", file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        if isinstance(exc, signals.Interrupted) and exc.signum != signal.SIGINT:
+            print(f"sumo-platoon {args.command}: interrupted ({exc.name})", file=sys.stderr)
+            return exc.exit_code
         print(f"sumo-platoon {args.command}: interrupted", file=sys.stderr)
         return 130

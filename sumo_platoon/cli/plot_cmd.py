@@ -37,7 +37,9 @@ def main(args: argparse.Namespace) -> int:
                                               or (d / "comparison.csv").exists()):
         from sumo_platoon.plotting.platoon_plots import plot_platoons
         from sumo_platoon.plotting.run_plots import plot_run
+        from sumo_platoon.rundir import check_finished
 
+        check_finished(d)  # a run under way or a stale one: say so, read nothing
         paths = plot_run(d, args.out)
         platoons = plot_platoons(d, args.out)  # platoons.csv of a dynamic run, if any
         if platoons is not None:

@@ -2,7 +2,13 @@
 
 Exit codes: 0 the run finished (collisions, if any, are printed); 1 the run failed
 mid-way (its outputs and a manifest saying why are kept) or, with ``--fail-on-collision``,
-a collision stopped it; 2 the scenario was refused before SUMO started; 130 Ctrl-C.
+a collision stopped it, or an output could not be written whole; 2 the scenario or the
+run folder was refused (a ScenarioError, before SUMO started or after: the failed run's
+outputs are then kept); 130 Ctrl-C, 143 SIGTERM, 129 SIGHUP.
+
+The run is built beside ``--out`` and moved there when it succeeded; a failed rerun
+leaves the earlier run in place and keeps the attempt in ``OUT.failed-<UTC time>``
+(sumo_platoon/rundir.py).
 """
 
 from __future__ import annotations
@@ -47,6 +53,10 @@ def main(args: argparse.Namespace) -> int:
     from sumo_platoon.progress import StepBar
     from sumo_platoon.sumo.engine import RunOptions, run_any
 
+    if args.gui:  # before anything starts: no minute of TraCI retries against no display
+        from sumo_platoon.sumo.display import check_display
+
+        check_display()
     overrides = list(args.overrides)
     if args.conventions is not None:
         overrides.insert(0, f"conventions={args.conventions}")
@@ -66,12 +76,18 @@ def main(args: argparse.Namespace) -> int:
     )
     try:
         result = run_any(scenario, run_dir, options)
+    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM, SIGHUP: say where the attempt is
+        where = getattr(exc, "run_dir", None)
+        if where is not None:
+            print(f"sumo-platoon run: partial outputs kept in {where}", file=sys.stderr)
+        raise
     finally:
         bar.close()
     m = result.manifest
+    notes = set(m.get("sumo_option_notes", []))  # choices made where the user said nothing
     for w in m.get("warnings", []):
         if w not in warnings:
-            print(f"warning: {w}", file=sys.stderr)
+            print(f"{'note' if w in notes else 'warning'}: {w}", file=sys.stderr)
     collisions = m.get("collisions", [])
     for c in collisions[:10]:
         print(f"COLLISION t = {c['time_s']:g} s: {c['collider']} ran into {c['victim']} "
@@ -81,7 +97,11 @@ def main(args: argparse.Namespace) -> int:
     if not result.ok:
         print(f"sumo-platoon run: FAILED: {m.get('reason')}", file=sys.stderr)
         print(f"partial outputs kept in {result.run_dir}", file=sys.stderr)
-        return 1
+        if Path(result.run_dir) != Path(run_dir):
+            print(f"the earlier run in {run_dir} is unchanged", file=sys.stderr)
+        # a scenario the engine could only refuse once SUMO had started (e.g. a sumocfg's
+        # vehicle that does not fit its platoon) is still bad input: exit 2, as at load
+        return 2 if str(m.get("reason") or "").startswith("ScenarioError") else 1
     print(f"{scenario.name}: {m['steps']} steps ({m['simulated_s']:g} s simulated) in "
           f"{m['wall_time_s']:.2f} s, {len(m['vehicles'])} vehicles, "
           f"{len(collisions)} collision(s) -> {result.run_dir}")

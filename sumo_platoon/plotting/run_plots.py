@@ -9,7 +9,8 @@
   ``engine_log.csv`` that lacks the engine's columns is an ``OutputReadError``, not a
   reason to fall back.
 - ``speed.png``: speed of every vehicle against time.
-- ``trajectory.png``: position along the corridor against time.
+- ``trajectory.png``: position along each vehicle's route (start + SUMO's odometer, so right
+  on a ring or through a junction too) against time.
 """
 
 from __future__ import annotations
@@ -21,7 +22,8 @@ import pandas as pd
 
 from sumo_platoon.atomic import ensure_dir
 from sumo_platoon.errors import OutputReadError
-from sumo_platoon.measures.moe import along_road_column
+from sumo_platoon.measures.moe import ROUTE_POSITION, along_road_column
+from sumo_platoon.measures.route_position import route_position_frame
 from sumo_platoon.measures.run import read_manifest, vehicle_lengths_m
 from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 from sumo_platoon.plotting.figures import save_png
@@ -43,7 +45,7 @@ def _label(vehicle: dict) -> str:
 ENGINE_LOG_COLUMNS = ("time_s", "vehicle", "spacing_error_m")
 
 
-def _spacing_error(run_dir: Path, fcd: pd.DataFrame, vehicles: list[dict], pos_col: str,
+def _spacing_error(run_dir: Path, pos: pd.DataFrame, vehicles: list[dict],
                    lengths: dict[str, float]) -> tuple[pd.DataFrame, str]:
     log = run_dir / "engine_log.csv"
     if log.exists() and log.stat().st_size > 0:
@@ -59,7 +61,6 @@ def _spacing_error(run_dir: Path, fcd: pd.DataFrame, vehicles: list[dict], pos_c
         wide = frame.pivot_table(index="time_s", columns="vehicle", values="spacing_error_m")
         return wide, "spacing error (m)"
     ids = [str(v["id"]) for v in vehicles]
-    pos = fcd.pivot_table(index="time_s", columns="vehicle", values=pos_col).reindex(columns=ids)
     gaps = {}
     for k in range(1, len(ids)):
         if int(vehicles[k].get("member", 0)) >= 1:
@@ -117,18 +118,23 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     if fcd.empty:
         raise OutputReadError(f"{d}: the FCD holds none of the manifest's vehicles")
     pos_col = along_road_column(fcd)
+    # the position along each vehicle's route (start + SUMO's odometer), on any geometry
+    position = (route_position_frame(fcd, vehicles) if pos_col == ROUTE_POSITION else
+                fcd.pivot_table(index="time_s", columns="vehicle", values=pos_col,
+                                observed=True).reindex(columns=ids))
     lengths = vehicle_lengths_m(manifest)
     out = ensure_dir(Path(out_dir) if out_dir is not None else d / "plots", "plot folder")
     plt = _pyplot()
-    wide = {col: fcd.pivot_table(index="time_s", columns="vehicle", values=col, observed=True).reindex(columns=ids)
-            for col in ("speed_mps", pos_col)}
+    wide = {"speed_mps": fcd.pivot_table(index="time_s", columns="vehicle", values="speed_mps",
+                                         observed=True).reindex(columns=ids),
+            "position": position}
     if "accel_mps2" in fcd.columns:
         accel = fcd.pivot_table(index="time_s", columns="vehicle", values="accel_mps2",
                                 observed=True).reindex(columns=ids)
     else:
         step = float(np.median(np.diff(wide["speed_mps"].index.to_numpy())))
         accel = wide["speed_mps"].diff() / step
-    spacing, spacing_label = _spacing_error(d, fcd, vehicles, pos_col, lengths)
+    spacing, spacing_label = _spacing_error(d, position, vehicles, lengths)
     styles = vehicle_styles(vehicles)
     title = manifest.get("scenario_name") or d.name
     written = []
@@ -160,10 +166,10 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     # behind vehicle 0, where the platoon's spacing and its changes are visible
     lead = ids[0]
     fig, (ax_p, ax_r) = plt.subplots(2, 1, figsize=(width, 7), sharex=True)
-    _plot_lines(ax_p, wide[pos_col], ids, styles)
-    rel = wide[pos_col].sub(wide[pos_col][lead], axis=0)
+    _plot_lines(ax_p, wide["position"], ids, styles)
+    rel = wide["position"].sub(wide["position"][lead], axis=0)
     _plot_lines(ax_r, rel, ids, styles)
-    ax_p.set_ylabel("position along the road (m)")
+    ax_p.set_ylabel("position along the route (m)")
     ax_p.set_title(f"{title}: (a) trajectories")
     ax_r.set_ylabel(f"position relative to {lead} (m)")
     ax_r.set_title(f"(b) position relative to {lead} (front bumpers)")
@@ -178,9 +184,9 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     speeds = wide["speed_mps"].to_numpy()
     norm = Normalize(vmin=float(np.nanmin(speeds)), vmax=float(np.nanmax(speeds)))
     fig, (ax_t, ax_u) = plt.subplots(2, 1, figsize=(9.5, 7), sharex=True)
-    lines = _timespace(ax_t, plt, fcd, wide[pos_col], wide["speed_mps"], ids, None, norm)
-    _timespace(ax_u, plt, fcd, wide[pos_col], wide["speed_mps"], ids, lead, norm)
-    ax_t.set_ylabel("position along the road (m)")
+    lines = _timespace(ax_t, plt, fcd, wide["position"], wide["speed_mps"], ids, None, norm)
+    _timespace(ax_u, plt, fcd, wide["position"], wide["speed_mps"], ids, lead, norm)
+    ax_t.set_ylabel("position along the route (m)")
     ax_t.set_title(f"{title}: (a) time-space diagram, coloured by speed")
     ax_u.set_ylabel(f"position relative to {lead} (m)")
     ax_u.set_title(f"(b) the same relative to {lead}: one line per vehicle, the head on top")

@@ -98,6 +98,8 @@ class Scenario:
     detectors: DetectorSpec = field(default_factory=DetectorSpec)
     outputs: OutputSpec = field(default_factory=OutputSpec)
     sumo_args: tuple[str, ...] = ()  # extra SUMO options, passed through
+    # SUMO's --seed; None: the sumocfg's or sumo_args' seed if any, else 42 (sumo/options.py)
+    seed: int | None = None
     sumocfg: Path | None = None  # set on the user-sumocfg path
     # Delays that are not a whole number of steps: False refuses them at load time, True
     # lets the state history interpolate between stored steps.
@@ -112,4 +114,6 @@ class Scenario:
     formation_range_m: float = 150.0  # how far a CAV looks for the vehicle ahead
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
     free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range
+    speed_mode: int | None = None  # of controlled CAVs; None: 32 (every SUMO check off);
+    # 25 keeps SUMO's safe speed, right of way and red lights (junctions where CAVs yield)
     conventions: str = "default"  # the convention set it was built with (sumo_platoon.conventions)

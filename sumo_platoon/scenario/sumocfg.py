@@ -24,7 +24,6 @@ apply to it as to a scenario file (``platoon.cs.lam=0.3``, ``detectors.positions
 from __future__ import annotations
 
 import math
-import subprocess
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -223,32 +222,14 @@ def _platoon_table(merged: dict[str, tuple[str, _Source]], n: int) -> dict[str, 
 def sumo_rejection(cfg: Path, timeout_s: float = 60.0) -> str | None:
     """SUMO's own error messages for the configuration, or None if SUMO loads it.
 
-    Runs the ``sumo`` binary (not libsumo: no simulation is opened in this process) up to
-    the configuration's begin time, so the network, the vTypes and the first routes are
-    parsed by SUMO itself; routes further ahead than SUMO's read-ahead are checked at run time.
+    SUMO (the binary, not libsumo) loads the configuration and runs one step with every
+    output redirected into a throw-away folder (sumo/options.py, ``dry_check_config``), so
+    the check writes nothing beside the user's files; routes further ahead than SUMO's
+    read-ahead are checked at run time.
     """
-    import sumolib
+    from sumo_platoon.sumo.options import dry_check_config
 
-    try:
-        proc = subprocess.run(
-            [sumolib.checkBinary("sumo"), "-c", str(cfg), "--end", _begin_of(cfg),
-             "--no-step-log", "--duration-log.disable", "--no-warnings"],
-            capture_output=True, text=True, timeout=timeout_s,
-        )
-    except (OSError, subprocess.TimeoutExpired) as exc:
-        return f"could not run sumo to check it: {exc}"
-    if proc.returncode == 0:
-        return None
-    lines = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines()
-             if ln.strip() and not ln.startswith("Quitting")]
-    return " / ".join(lines) or f"sumo exited with code {proc.returncode}"
-
-
-def _begin_of(cfg: Path) -> str:
-    try:
-        return _option(etree.parse(str(cfg)).getroot(), "begin") or "0"
-    except etree.XMLSyntaxError:
-        return "0"
+    return dry_check_config(cfg, timeout_s=timeout_s)
 
 
 def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
@@ -340,6 +321,8 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                             choices=("cruise", "sumo")),
         lane_change_mode=(None if raw.get("lane_change_mode") is None else
                           ck.integer("lane_change_mode", raw["lane_change_mode"], minimum=0)),
+        speed_mode=(None if raw.get("speed_mode") is None else
+                    ck.integer("speed_mode", raw["speed_mode"], minimum=0)),
     )
     if end is None:
         scenario = replace(scenario, description=f"the configuration has no end: the run "

@@ -21,6 +21,7 @@ written, and the manifest says "failed" and why.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -29,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+from sumo_platoon import rundir, signals
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.results import RunFrames
@@ -89,6 +91,7 @@ class EngineLog:
         self._parts: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
         self._values = 0
         self._writer = None
+        self.error: OSError | None = None
         if enabled:
             import pyarrow as pa
             import pyarrow.csv as pacsv
@@ -114,6 +117,15 @@ class EngineLog:
     def flush(self) -> None:
         if self._writer is None or not self._parts:
             return
+        try:
+            self._write_parts()
+        except OSError as exc:  # a full disk or the file-size limit: stop logging, keep
+            self.error, self._writer = exc, None  # running; outputs/verify.py reports it
+            self.enabled, self._parts, self._values = False, [], 0
+            with contextlib.suppress(OSError):  # its buffer cannot be written either
+                self._fh.close()
+
+    def _write_parts(self) -> None:
         pa = self._pa
         times = np.concatenate([np.full(p[1].size, p[0]) for p in self._parts])
         vehicles = np.concatenate([p[1] for p in self._parts])
@@ -129,9 +141,15 @@ class EngineLog:
     def close(self) -> None:
         if self._writer is not None:
             self.flush()
-            self._writer.close()
+        if self._writer is not None:
+            try:
+                self._writer.close()
+                self._fh.close()
+            except OSError as exc:
+                self.error = exc
+                with contextlib.suppress(OSError):
+                    self._fh.close()
             self._writer = None
-            self._fh.close()
 
 
 class PlatoonEventLog:
@@ -145,26 +163,36 @@ class PlatoonEventLog:
         self.path = path
         self._fh = open(path, "w", newline="", encoding="utf-8")  # noqa: SIM115 - close()
         self._csv = csv.writer(self._fh)
-        self._csv.writerow(self.COLUMNS)
+        self.error: OSError | None = None
+        self._row(self.COLUMNS)
         self.counts: dict[str, int] = {}
+
+    def _row(self, row) -> None:
+        if self.error is not None:
+            return
+        try:
+            self._csv.writerow(row)
+        except OSError as exc:  # a full disk or the file-size limit: outputs/verify.py says so
+            self.error = exc
 
     def add(self, time_s: float, fleet: Fleet, events, names: dict | None = None) -> None:
         for e in events:
             vid = fleet.ids[e.slot] if 0 <= e.slot < len(fleet.ids) else None
             if names and e.slot in names:
                 vid = names[e.slot]
-            self._csv.writerow((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member,
-                                e.event, ""))
+            self._row((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member, e.event, ""))
             self.counts[e.event] = self.counts.get(e.event, 0) + 1
 
     def add_check(self, time_s: float, vehicle: str, platoon: int, size: int, finding) -> None:
-        self._csv.writerow((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable",
-                            finding))
+        self._row((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable", finding))
         self.counts["unstable"] = self.counts.get("unstable", 0) + 1
 
     def close(self) -> None:
         if not self._fh.closed:
-            self._fh.close()
+            try:
+                self._fh.close()
+            except OSError as exc:
+                self.error = exc
 
 
 class StepObserver:
@@ -242,6 +270,8 @@ class Engine:
             self.files.discard(remove_run_dir=not existed)
             raise
         manifest = mf.base_manifest(sc, sumo_version(), state.command)
+        if state.plan.sumo is not None:  # sumo_command: the replay (run.sumocfg), final paths
+            manifest.update(state.plan.sumo.manifest_entries())
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["leader_profile"] = self.profile_description
         manifest["detectors"] = [d.as_dict() for d in state.detectors]
@@ -258,7 +288,7 @@ class Engine:
                 observer.started(self, state)
             self._loop(state, log, events)
         except KeyboardInterrupt as exc:
-            status, reason, reraise = "failed", self._where(state, "interrupted (Ctrl-C)"), exc
+            status, reason, reraise = "failed", self._where(state, signals.describe(exc)), exc
         except SumoPlatoonError as exc:
             status, reason = "failed", f"{type(exc).__name__}: {exc}"
         except Exception as exc:  # a bug: record it, keep the outputs, then let it surface
@@ -429,6 +459,13 @@ class Engine:
         self.adapter.forget(vid)
         state.membership_changed = True
 
+    def _refresh_controlled(self, state: _State) -> None:
+        fleet = state.fleet
+        if fleet.controlled_changed:
+            state.controlled_slots = fleet.controlled_slots.copy()
+            state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
+            fleet.controlled_changed = False
+
     def _refresh_views(self, state: _State) -> None:
         fleet = state.fleet
         state.sense_ids, state.sense_slots = fleet.tracked()
@@ -440,6 +477,7 @@ class Engine:
     def _form(self, state: _State, events: PlatoonEventLog, t: float) -> None:
         ad, fleet, plan = self.adapter, state.fleet, state.plan
         if not state.cav_ids:
+            self._refresh_controlled(state)  # the last CAV may just have left
             return
         found = ad.leaders(state.cav_ids, plan.range_m)
         slot_of = fleet.slot_of
@@ -447,15 +485,18 @@ class Engine:
         leader_ids, gap_list = zip(*found, strict=True)
         gaps = np.array(gap_list, dtype=float)
         ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
-        ahead[(np.array(leader_ids, dtype=object) == "") | (gaps > plan.range_m)] = -1
-        unknown = np.flatnonzero(ahead == -2)
+        ahead[gaps > plan.range_m] = -1
+        unknown = np.flatnonzero(ahead == -2)  # no leader (''), or one not tracked yet
         for j in unknown:
             vid = leader_ids[j]
+            if not vid:
+                ahead[j] = -1
+                continue
             if vid not in slot_of:
                 communicates = ad.vehicle_type(vid) in plan.communicating_types
                 self._admit(state, vid, None, communicates=communicates)
             ahead[j] = slot_of[vid]
-        if unknown.size:
+        if state.membership_changed:
             self._refresh_views(state)
         safe = np.where(ahead >= 0, ahead, 0)
         ftf = gaps + fleet.min_gap_m[state.cav_slots] + fleet.length_m[safe]
@@ -468,14 +509,13 @@ class Engine:
         if state.membership_changed:
             self._refresh_views(state)
         if fleet.taken or fleet.freed:
-            ad.take_control([fleet.ids[s] for s in fleet.taken], plan.lane_change_mode)
+            ad.take_control([fleet.ids[s] for s in fleet.taken], plan.lane_change_mode,
+                            plan.speed_mode, plan.control_tau_s,
+                            plan.control_speed_factor_scale)
             ad.release_control([fleet.ids[s] for s in fleet.freed])
             fleet.taken.clear()
             fleet.freed.clear()
-        if new_events or fleet.controlled_changed:
-            state.controlled_slots = fleet.controlled_slots.copy()
-            state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
-            fleet.controlled_changed = False
+        self._refresh_controlled(state)
         if new_events:
             events.add(t, fleet, new_events)
             for slot, pid, member in _first_places(fleet, new_events):
@@ -576,8 +616,11 @@ def _compute_moe(run_dir: Path) -> dict:
 
 
 def run_scenario(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:
-    """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process)."""
-    return Engine(scenario, run_dir, options).run()
+    """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process),
+    built beside it and swapped in when it succeeded (sumo_platoon/rundir.py)."""
+    slot = rundir.claim(run_dir)
+    where, manifest = slot.finish(lambda build: Engine(scenario, build, options).run().manifest)
+    return RunResult(where, manifest)
 
 
 
