@@ -162,6 +162,6 @@ def test_plots_use_the_route_position(run, tmp_path, monkeypatch):
 
     monkeypatch.setattr("sumo_platoon.plotting.run_plots.route_position_frame", spy)
     written = plot_run(d)
-    assert {p.name for p in written} == {"figure3.png", "speed.png", "trajectory.png"}
+    assert {p.name for p in written} == {"figure3.png", "speed.png", "trajectory.png", "timespace.png"}
     _, _, pos = _project_ttc(fcd, ssm)
     np.testing.assert_allclose(drawn["pos"].to_numpy(), pos, rtol=0, atol=1e-9)
