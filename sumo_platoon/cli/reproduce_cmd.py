@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import signal
-import sys
 from pathlib import Path
 
 from sumo_platoon.conventions import CONVENTION_SETS
-from sumo_platoon.progress import ProgressBar
+from sumo_platoon.progress import StudyBar
+
+log = logging.getLogger(__name__)
 
 
 def _ints(text: str) -> list[int]:
@@ -112,12 +114,15 @@ def run(args: argparse.Namespace) -> int:
         args.out = str(default_out(args.conventions))
     n_values, platoons = _ints(args.n), _ints(args.platoons)
     total = len(n_values) * len(platoons) * len(scenarios) * 4 + 2
-    bar = ProgressBar(total, label="reproduce", delay_s=0.5)
-    rep = run_reproduction(args.out, jobs=args.jobs, backend=args.backend,
-                           scheduler=args.scheduler, n_values=n_values, scenarios=scenarios,
-                           platoons=platoons, fixed=fixed, vtmicro=args.vtmicro,
-                           conventions=args.conventions, progress=lambda done, todo: bar.update(done + total - todo))
-    bar.close()
+    bar = StudyBar(total, label="reproduce")
+    try:
+        rep = run_reproduction(args.out, jobs=args.jobs, backend=args.backend,
+                               scheduler=args.scheduler, n_values=n_values, scenarios=scenarios,
+                               platoons=platoons, fixed=fixed, vtmicro=args.vtmicro,
+                               conventions=args.conventions,
+                               progress=bar.progress, on_status=bar.status)
+    finally:
+        bar.close()
     out = Path(args.out)
     doc_file = doc_target(args)
     write_doc = doc_file is not None
@@ -142,11 +147,10 @@ def run(args: argparse.Namespace) -> int:
             splice(Path(args.doc), _conventions_text(md), begin=CONVENTIONS_BEGIN,
                    end=CONVENTIONS_END)
     o = rep.outcome
-    print(f"reproduce: {o.n_ok} of {o.n_points} runs ok, {o.n_failed} failed, in "
-          f"{rep.wall_s:.0f} s (backend {args.backend}, {args.jobs} jobs); tables in "
-          f"{out / 'tables'}" + (f"; report in {args.doc}" if write_doc else ""),
-          file=sys.stderr)
+    log.info(f"reproduce: {o.n_ok} of {o.n_points} runs ok, {o.n_failed} failed, in "
+             f"{rep.wall_s:.0f} s (backend {args.backend}, {args.jobs} jobs); tables in "
+             f"{out / 'tables'}" + (f"; report in {args.doc}" if write_doc else ""))
     if o.interrupted:
-        print("reproduce: interrupted; run the same command again to resume", file=sys.stderr)
+        log.warning("reproduce: interrupted; run the same command again to resume")
         return 130
     return 1 if o.n_failed else 0

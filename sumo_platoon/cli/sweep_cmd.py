@@ -8,12 +8,14 @@ sweep file.
 from __future__ import annotations
 
 import argparse
+import logging
 import signal
-import sys
 from pathlib import Path
 
 from sumo_platoon.conventions import CONVENTION_SETS
-from sumo_platoon.progress import ProgressBar
+from sumo_platoon.progress import StudyBar
+
+log = logging.getLogger(__name__)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -30,14 +32,23 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--out", default=None, metavar="DIR",
                    help="output folder (default results/sweeps/<sweep name>: results/ is git-ignored)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                   help="run on this Dask distributed scheduler (e.g. tcp://host:8786); OUT "
-                        "must be on a file system the Dask workers share")
+                   help="run on this Dask distributed scheduler (e.g. tcp://host:8786); the "
+                        "workers need no shared disk: each point's scenario and input files "
+                        "travel with it and its results come back")
+    p.add_argument("--fetch-runs", action="store_true",
+                   help="with --scheduler: bring every run folder back whole (FCD, SUMO "
+                        "outputs), not only its MOE tables and manifest")
+    p.add_argument("--shared-inputs", action="store_true",
+                   help="with --scheduler: the workers read the input files at the client's "
+                        "paths (a shared disk) instead of receiving them")
     p.add_argument("--backend", choices=("sumo", "reference"), default=None,
                    help="override the sweep file's backend")
     p.add_argument("--no-retry-failed", action="store_true",
                    help="on resume, keep points that failed before as failed")
-    p.add_argument("--progress", action="store_true", help="draw the progress bar even when "
-                   "stderr is not a terminal")
+    p.add_argument("--progress", action="store_true", default=None,
+                   help="draw the progress bar even when stderr is not a terminal")
+    p.add_argument("--no-plots", action="store_true",
+                   help="do not write the study plots (OUT/plots/, as `plot OUT` does)")
     p.set_defaults(func=run)
 
 
@@ -65,17 +76,28 @@ def run(args: argparse.Namespace) -> int:
     points = spec.points()
     invalid = check_points(points)
     out = Path(args.out) if args.out else Path("results") / "sweeps" / spec.name
-    bar = ProgressBar(len(points), label=f"sweep {spec.name}", force=args.progress, delay_s=0.5)
+    bar = StudyBar(len(points), label=f"sweep {spec.name}", enabled=args.progress)
     _interrupt_on_sigterm()
-    outcome = run_points(points, out, jobs=args.jobs, scheduler=args.scheduler,
-                         progress=lambda done, total: bar.update(done + (len(points) - total)),
-                         retry_failed=not args.no_retry_failed, invalid=invalid)
-    bar.close()
-    print(f"sweep {spec.name}: {outcome.n_ok} ok ({outcome.n_reused} from before), "
-          f"{outcome.n_failed} failed, of {outcome.n_points} points in {outcome.wall_s:.1f} s; "
-          f"results in {out / 'results.csv'}", file=sys.stderr)
+    try:
+        outcome = run_points(points, out, jobs=args.jobs, scheduler=args.scheduler,
+                             progress=bar.progress, on_status=bar.status,
+                             retry_failed=not args.no_retry_failed, invalid=invalid,
+                             fetch_runs=args.fetch_runs, ship_inputs=not args.shared_inputs)
+    finally:
+        bar.close()
+    log.info(f"sweep {spec.name}: {outcome.n_ok} ok ({outcome.n_reused} from before), "
+             f"{outcome.n_failed} failed, of {outcome.n_points} points in {outcome.wall_s:.1f} s; "
+             f"results in {out / 'results.csv'}")
     if outcome.interrupted:
-        print(f"sweep {spec.name}: interrupted; run the same command again to resume",
-              file=sys.stderr)
+        log.warning(f"sweep {spec.name}: interrupted; run the same command again to resume")
         return 130
+    if not args.no_plots and outcome.n_ok:
+        from sumo_platoon.errors import OutputReadError
+        from sumo_platoon.plotting.sweep_plots import plot_sweep
+
+        try:
+            for path in plot_sweep(out):
+                log.info(f"wrote {path}")
+        except OutputReadError as exc:  # the sweep's results stand without their plot
+            log.warning(f"sweep {spec.name}: no study plot: {exc}")
     return 1 if outcome.n_failed else 0

@@ -17,6 +17,7 @@ the same folder: points with ``done.json`` are read, not run.
 
 from __future__ import annotations
 
+import logging
 import signal
 import subprocess
 import sys
@@ -43,6 +44,8 @@ RESULTS_CSV = "results.csv"
 RESULTS_LONG_CSV = "results_long.csv"
 LOCK_FILE = ".sweep.lock"
 TERMINATE_GRACE_S = 5.0
+
+logger = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -148,6 +151,8 @@ class _Results:
         self.points = list(points)
         self.rows: dict[str, dict[str, Any]] = {}
         self.long: dict[str, list[dict[str, Any]]] = {}
+        # called for each point finished by this invocation (set once prepare is done)
+        self.on_status: Callable[[SweepPoint, dict[str, Any]], None] | None = None
 
     def record(self, point: SweepPoint, status: dict[str, Any]) -> None:
         pdir = point_dir(self.out_dir, point)
@@ -157,6 +162,13 @@ class _Results:
         ok = status.get("status") == "ok"
         self.rows[point.point_id] = {**base, **(_measure_row(pdir) if ok else {})}
         self.long[point.point_id] = _long_rows(pdir, base) if ok else [base]
+        if ok:
+            logger.debug("point %s ok in %s s", point.point_id, status.get("wall_s"))
+        else:
+            logger.warning("point %s (%s) failed: %s", point.point_id, point.values,
+                           status.get("error"))
+        if self.on_status is not None:
+            self.on_status(point, status)
 
     def frame(self) -> pd.DataFrame:
         rows = []
@@ -258,15 +270,18 @@ def default_start_method() -> str:
     return "fork" if sys.platform.startswith("linux") else "spawn"
 
 
+# what every worker needs, imported before forking so each point starts warm; libsumo stays
+# out: each worker loads it for its own single simulation
+PRELOAD_MODULES = ("sumo_platoon.core.integrator", "sumo_platoon.measures.moe",
+                   "sumo_platoon.outputs.detectors", "sumo_platoon.outputs.fcd",
+                   "sumo_platoon.scenario.loader", "sumo_platoon.studies.backends")
+
+
 def preload() -> None:
-    """Import what every worker needs before forking, so each point starts warm. libsumo
-    stays out: each worker loads it for its own single simulation."""
-    import sumo_platoon.core.integrator  # noqa: F401
-    import sumo_platoon.measures.moe  # noqa: F401
-    import sumo_platoon.outputs.detectors  # noqa: F401
-    import sumo_platoon.outputs.fcd  # noqa: F401
-    import sumo_platoon.scenario.loader  # noqa: F401
-    import sumo_platoon.studies.backends  # noqa: F401
+    import importlib
+
+    for name in PRELOAD_MODULES:
+        importlib.import_module(name)
 
 
 def _stop(procs: Sequence[_Proc]) -> None:
@@ -321,36 +336,71 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
     return ok, failed, False
 
 
-def run_in_subprocess(pdir: str) -> int:
-    """Run one point's worker as a child process and return its exit code: the function a
-    Dask worker executes, so libsumo still gets a process of its own per point."""
-    proc = _Proc(Path(pdir), "spawn")
-    return int(proc.wait() or 0)
+def run_in_subprocess(pdir: str) -> int | None:
+    """Run one point's worker as a child process and return its exit code (negative: the
+    signal that killed it; None: its parent died): what a Dask worker does per point, so
+    libsumo still gets a process of its own. On Linux the child is forked from a warm
+    zygote (studies/zygote.py: a fresh interpreter per point cost about 1.1 s of imports);
+    elsewhere a fresh interpreter."""
+    if default_start_method() == "fork":
+        from sumo_platoon.studies.zygote import run_forked
+
+        return run_forked(pdir)
+    return _Proc(Path(pdir), "spawn").wait()
+
+
+def _input_bytes(data: bytes) -> bytes:
+    return data
 
 
 def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _Results,
-             on_progress: Callable[[int], None], client: Any = None) -> tuple[int, int, bool]:
-    """The same points on a Dask distributed cluster. The output folder must be on a file
-    system every Dask worker sees (the point folders are the protocol)."""
+             on_progress: Callable[[int], None], client: Any = None,
+             fetch_runs: bool | Callable[[SweepPoint], bool] = False,
+             ship_inputs: bool = True) -> tuple[int, int, bool]:
+    """The same points on a Dask distributed cluster that need not share the client's disk:
+    each task carries its point's resolved scenario, its input files are sent once by
+    content (studies/bundle.py), and the reply (MOE tables, manifest, the run folder as an
+    archive if ``fetch_runs`` says so for the point) is written here by the client. Keys
+    are ``sumo-platoon-<sweep token>-<point id>``: unique per invocation, so two sweeps of
+    one grid on one cluster never share a task."""
+    import uuid
+
     from dask.distributed import Client, as_completed
+
+    from sumo_platoon.studies.bundle import pack_point, run_packed, unpack_reply
 
     own = client is None
     client = client or Client(address)
+    token = uuid.uuid4().hex[:10]
     ok = failed = 0
     futures = {}
+    store: dict[str, bytes] = {}
+    tasks = [(p, pack_point(p, store, ship_inputs=ship_inputs)) for p in todo]
     try:
-        for p in todo:
-            fut = client.submit(run_in_subprocess, str(point_dir(out_dir, p)),
-                                key=f"sumo-platoon-{p.point_id}", pure=False, retries=0)
+        # one task per distinct input, named by its content: sent once, fetched by the
+        # workers that need it, and recomputed from the scheduler's copy if the worker
+        # holding it dies (scattered data would be lost with it, and its points cancelled)
+        blobs = {d: client.submit(_input_bytes, data, key=f"sumo-platoon-input-{d}")
+                 for d, data in store.items()}
+        for p, task in tasks:
+            fetch = fetch_runs(p) if callable(fetch_runs) else bool(fetch_runs)
+            mine = {i["sha256"]: blobs[i["sha256"]] for i in task["inputs"] if "sha256" in i}
+            fut = client.submit(run_packed, task, mine, fetch, key=f"sumo-platoon-{token}-{p.point_id}",
+                                pure=False, retries=0)
             futures[fut] = p
+        logger.info("submitted %d points to %s (%d distinct input files, %.1f MB)", len(futures),
+                    client.scheduler.address if hasattr(client, "scheduler") else address,
+                    len(store), sum(map(len, store.values())) / 1e6)
         for fut in as_completed(list(futures)):
             p = futures[fut]
+            pdir = point_dir(out_dir, p)
             try:
-                code = fut.result()
-            except Exception as exc:  # a Dask worker lost mid-task
-                code = None
-                atomic_write_json(point_dir(out_dir, p) / "dask_error.json", {"error": repr(exc)})
-            status = settle(point_dir(out_dir, p), code)
+                status = unpack_reply(pdir, fut.result())
+            except Exception as exc:  # not the point's failure: Dask's (workers lost too
+                # often, a worker without sumo_platoon or with another version of it)
+                atomic_write_json(pdir / "dask_error.json", {"error": repr(exc)})
+                status = {"status": "failed", "error": f"the Dask task failed: {exc!r}"}
+                atomic_write_json(pdir / FAILED_JSON, status)
             ok += status.get("status") == "ok"
             failed += status.get("status") != "ok"
             results.record(p, status)
@@ -368,8 +418,18 @@ def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _
 def run_points(points: Sequence[SweepPoint], out_dir: str | Path, *, jobs: int = 1,
                scheduler: str | None = None, progress: Callable[[int, int], None] | None = None,
                retry_failed: bool = True, invalid: dict[str, str] | None = None,
-               dask_client: Any = None, start_method: str | None = None) -> SweepOutcome:
-    """Run every point not yet completed; returns when all have finished or on Ctrl-C."""
+               dask_client: Any = None, start_method: str | None = None,
+               fetch_runs: bool | Callable[[SweepPoint], bool] = False,
+               ship_inputs: bool = True,
+               on_status: Callable[[SweepPoint, dict[str, Any]], None] | None = None) -> SweepOutcome:
+    """Run every point not yet completed; returns when all have finished or on Ctrl-C.
+
+    On Dask (``scheduler`` or ``dask_client``) the points travel packed
+    (studies/bundle.py); ``fetch_runs`` (all points, or a predicate) brings each run folder
+    back whole, otherwise only its MOE tables and manifest come back; ``ship_inputs=False``
+    makes the workers read the inputs at the client's paths (a shared disk).
+    ``progress(done, todo)`` and ``on_status(point, status)`` are called as each point of
+    this invocation finishes (``progress.StudyBar`` takes both)."""
     t0 = time.perf_counter()
     out_dir = Path(out_dir)
     # only a new, empty, or earlier sweep's folder (its marker): never a user's folder
@@ -381,7 +441,8 @@ def run_points(points: Sequence[SweepPoint], out_dir: str | Path, *, jobs: int =
     lock = _lock(out_dir)
     try:
         return _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed,
-                                  invalid, dask_client, start_method)
+                                  invalid, dask_client, start_method, fetch_runs, ship_inputs,
+                                  on_status)
     finally:
         lock.close()
 
@@ -402,9 +463,13 @@ def _lock(out_dir: Path):
 
 
 def _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed, invalid,
-                       dask_client, start_method) -> SweepOutcome:
+                       dask_client, start_method, fetch_runs, ship_inputs,
+                       on_status) -> SweepOutcome:
     todo, results, reused = prepare(out_dir, points, invalid, retry_failed)
     results.write()
+    results.on_status = on_status
+    logger.info("%d points: %d completed before, %d to run, into %s", len(points), reused,
+                len(todo), out_dir)
     total = len(todo)
 
     def on_progress(done: int) -> None:
@@ -416,7 +481,8 @@ def _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_fai
                                             start_method)
     else:
         ok, failed, interrupted = run_dask(scheduler or "", out_dir, todo, results, on_progress,
-                                           client=dask_client)
+                                           client=dask_client, fetch_runs=fetch_runs,
+                                           ship_inputs=ship_inputs)
     table = results.write()
     n_failed = int((table["status"] == "failed").sum())
     return SweepOutcome(out_dir=out_dir, results=table, n_points=len(points), n_ok=ok + reused,

@@ -33,6 +33,7 @@ import numpy as np
 from sumo_platoon import rundir, signals
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
+from sumo_platoon.results import RunFrames
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
 from sumo_platoon.sumo import manifest as mf
@@ -52,7 +53,7 @@ LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
 
 
 @dataclass(frozen=True)
-class RunResult:
+class RunResult(RunFrames):  # .fcd(), .engine_log(), .moe(), .detectors(), .platoons()
     run_dir: Path
     manifest: dict
 
