@@ -17,7 +17,7 @@ import pandas as pd
 import pytest
 
 from sumo_platoon.errors import ScenarioError
-from sumo_platoon.studies.runner import point_dir, run_points
+from sumo_platoon.studies.runner import LOCK_FILE, point_dir, run_points
 from sumo_platoon.studies.sweep import apply_point, load_sweep, point_scenario, sweep_from_dict
 from sumo_platoon.studies.worker import ATTEMPTS_LOG, RUNS_LOG, STALL_ENV
 
@@ -88,6 +88,18 @@ def _wait_for(predicate, timeout_s: float = 60.0) -> None:
         time.sleep(0.05)
 
 
+def _lock_is_free(path) -> bool:
+    import fcntl
+
+    with open(path, "a+") as handle:
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            return False
+        fcntl.flock(handle, fcntl.LOCK_UN)
+        return True
+
+
 @pytest.mark.parametrize("how", [signal.SIGINT, signal.SIGKILL])
 def test_interrupted_sweep_resumes_and_runs_every_point_exactly_once(tmp_path, how):
     path = _sweep_file(tmp_path, '"platoon.n" = [3, 4, 5]\n"platoon.cs.lam" = [0.1, 0.2]\n')
@@ -105,7 +117,9 @@ def test_interrupted_sweep_resumes_and_runs_every_point_exactly_once(tmp_path, h
         assert set(table["status"]) <= {"ok", "pending"}
         assert (table["status"] == "ok").sum() >= 3
     finished_before = {p.point_id for p in done()}
-    time.sleep(0.5)  # an orphaned worker notices its scheduler is gone and exits
+    # an orphaned worker notices its scheduler is gone and exits, releasing the sweep's lock
+    # (it holds it on purpose: a second sweep beside it would run its point twice)
+    _wait_for(lambda: _lock_is_free(out / LOCK_FILE))
     again = _cli(path, out)
     _, err = again.communicate(timeout=60)
     assert again.returncode == 0, err
