@@ -1,0 +1,442 @@
+"""Mutation testing of one module: do its tests catch a wrong answer?
+
+    python tools/mutate.py sumo_platoon/core/laws.py            # the mapped tests
+    python tools/mutate.py core/vehicle.py --tests tests/test_core_laws.py tests/x.py::test_y
+    python tools/mutate.py measures/ttc.py --list                # the mutants only, no runs
+    python tools/mutate.py measures/ttc.py --line 40 -- -k closing   # after --: pytest args
+
+Each mutant changes one thing in the module's source (see ``OPERATORS`` and ``_sites``):
+an arithmetic operator (+ - * /, also in +=), a comparison (< <= > >= == !=), a number
+(0 -> 1, 1 -> 0 and 1 -> 2, n -> n + 1, x -> x * 1.01 for floats), a returned value
+(-> None), ``and``/``or``, or a unary minus removed. The module's tests then run in a
+fresh ``python -m pytest -x`` with a per-mutant timeout: a failing run kills the mutant,
+a passing one lets it survive, a run over time is a timeout (counted as killed, reported
+apart).
+
+The file on disk is never written. The mutated source goes to a temporary directory
+together with a ``sitecustomize.py`` that, in the pytest process and in every Python
+process it starts (the engine tests run SUMO in subprocesses), serves the mutant in place
+of the module on import. So no mutated file can be left behind, whatever stops the run
+(Ctrl-C included), and the module's own __pycache__ is not touched either; the file's
+hash is checked after every run anyway.
+
+Equivalent mutants (no test can tell them from the original) are listed in
+``tools/mutate_equivalent.toml`` as [[equivalent]] tables with ``module``, ``line``,
+``mutation`` (as printed by ``--list``) and ``reason``, and are left out of the score.
+An entry that matches no mutant is reported as stale.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import difflib
+import hashlib
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+EQUIVALENT_FILE = REPO / "tools" / "mutate_equivalent.toml"
+
+# the tests that guard each module: fast ones (no SUMO) unless a module has no other guard
+TESTS: dict[str, list[str]] = {
+    "sumo_platoon/core/laws.py": ["tests/test_core_laws.py", "tests/test_mutation_laws.py"],
+    "sumo_platoon/core/vehicle.py": ["tests/test_core_laws.py", "tests/test_mutation_vehicle.py"],
+    "sumo_platoon/core/control.py": ["tests/test_core_laws.py", "tests/test_core_equilibrium.py",
+                                     "tests/test_mutation_control.py"],
+    "sumo_platoon/stability/checks.py": ["tests/test_mutation_checks.py",
+                                         "tests/test_stability_section51.py",
+                                         "tests/test_stability_transfer.py"],
+    "sumo_platoon/stability/transfer.py": ["tests/test_core_transfer.py",
+                                           "tests/test_stability_transfer.py",
+                                           "tests/test_mutation_checks.py"],
+    "sumo_platoon/measures/dampening.py": ["tests/test_measures_dampening.py"],
+    "sumo_platoon/measures/jerk.py": ["tests/test_measures_jerk.py",
+                                      "tests/test_mutation_measures.py"],
+    "sumo_platoon/measures/outflow.py": ["tests/test_measures_outflow.py",
+                                         "tests/test_mutation_measures.py"],
+    "sumo_platoon/measures/ttc.py": ["tests/test_measures_ttc.py",
+                                     "tests/test_mutation_measures.py"],
+    "sumo_platoon/measures/vtmicro.py": ["tests/test_measures_vtmicro.py",
+                                         "tests/test_mutation_measures.py"],
+    "sumo_platoon/measures/moe.py": ["tests/test_measures_moe.py", "tests/test_measures_fast.py"],
+    "sumo_platoon/measures/run.py": ["tests/test_measures_moe.py", "tests/test_mutation_run.py"],
+}
+
+# (AST operator class, its text, the class it becomes)
+OPERATORS = {
+    ast.Add: ("+", ast.Sub), ast.Sub: ("-", ast.Add),
+    ast.Mult: ("*", ast.Div), ast.Div: ("/", ast.Mult),
+}
+OPERATOR_TEXT = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/"}
+COMPARISONS = {
+    ast.Lt: ("<", "<="), ast.LtE: ("<=", "<"), ast.Gt: (">", ">="), ast.GtE: (">=", ">"),
+    ast.Eq: ("==", "!="), ast.NotEq: ("!=", "=="),
+}
+_COMMENT = re.compile(rb"#[^\n]*")
+
+
+@dataclass(frozen=True)
+class Mutant:
+    line: int
+    mutation: str  # e.g. "`<` -> `<=`", what --list and the equivalent file name
+    start: int  # byte offsets into the source of the text replaced
+    end: int
+    replacement: bytes
+
+    def apply(self, source: bytes) -> bytes:
+        return source[:self.start] + self.replacement + source[self.end:]
+
+
+class _Offsets:
+    """(line, col in UTF-8 bytes) of the AST -> offset into the source bytes."""
+
+    def __init__(self, source: bytes) -> None:
+        self.starts = [0]
+        for k, byte in enumerate(source):
+            if byte == 0x0A:
+                self.starts.append(k + 1)
+
+    def __call__(self, line: int, col: int) -> int:
+        return self.starts[line - 1] + col
+
+    def start(self, node: ast.AST) -> int:
+        return self(node.lineno, node.col_offset)
+
+    def end(self, node: ast.AST) -> int:
+        return self(node.end_lineno, node.end_col_offset)
+
+
+def _docstring_nodes(tree: ast.AST) -> set[int]:
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+                out.add(id(body[0].value))
+    return out
+
+
+def _token_between(source: bytes, lo: int, hi: int, token: bytes) -> int | None:
+    """Offset of ``token`` in source[lo:hi] (comments blanked), as a whole operator."""
+    region = _COMMENT.sub(lambda m: b" " * len(m.group()), source[lo:hi])
+    pattern = re.escape(token)
+    if token.isalpha():
+        pattern = rb"\b" + pattern + rb"\b"
+    else:  # '<' is not the start of '<=' and '*' not part of '**'
+        pattern = rb"(?<![<>=!*/])" + pattern + rb"(?![<>=*/])"
+    found = [m.start() for m in re.finditer(pattern, region)]
+    return lo + found[0] if len(found) == 1 else None
+
+
+def _number_mutations(value) -> list[tuple[str, object]]:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return []
+    if isinstance(value, int):
+        if value == 0:
+            return [("1", 1)]
+        if value == 1:
+            return [("0", 0), ("2", 2)]
+        return [(repr(value + 1), value + 1)]
+    if value == 0.0:
+        return [("1.0", 1.0)]
+    if value == 1.0:
+        return [("0.0", 0.0), ("2.0", 2.0)]
+    return [(repr(value * 1.01), value * 1.01)]
+
+
+def mutants(source: bytes) -> list[Mutant]:
+    """Every mutant of ``source``, in source order."""
+    tree = ast.parse(source)
+    at = _Offsets(source)
+    docstrings = _docstring_nodes(tree)
+    # before 3.12 the positions of nodes inside f-strings are not reliable: leave them
+    in_fstring = {id(n) for f in ast.walk(tree) if isinstance(f, ast.JoinedStr)
+                  for n in ast.walk(f)}
+    out: list[Mutant] = []
+
+    def add(node, mutation, start, end, replacement: bytes):
+        out.append(Mutant(node.lineno, mutation, start, end, replacement))
+
+    def swap_token(node, lo, hi, old: str, new: str):
+        k = _token_between(source, lo, hi, old.encode())
+        if k is not None:
+            add(node, f"`{old}` -> `{new}`", k, k + len(old.encode()), new.encode())
+
+    for node in ast.walk(tree):
+        if id(node) in in_fstring:
+            continue
+        if isinstance(node, ast.BinOp) and type(node.op) in OPERATORS:
+            old, new_cls = OPERATORS[type(node.op)]
+            swap_token(node, at.end(node.left), at.start(node.right), old, OPERATOR_TEXT[new_cls])
+        elif isinstance(node, ast.AugAssign) and type(node.op) in OPERATORS:
+            old, new_cls = OPERATORS[type(node.op)]
+            swap_token(node, at.end(node.target), at.start(node.value), old + "=",
+                       OPERATOR_TEXT[new_cls] + "=")
+        elif isinstance(node, ast.Compare):
+            left = node.left
+            for op, right in zip(node.ops, node.comparators, strict=True):
+                if type(op) in COMPARISONS:
+                    old, new = COMPARISONS[type(op)]
+                    swap_token(node, at.end(left), at.start(right), old, new)
+                left = right
+        elif isinstance(node, ast.BoolOp):
+            old, new = ("and", "or") if isinstance(node.op, ast.And) else ("or", "and")
+            for left, right in zip(node.values, node.values[1:], strict=False):
+                swap_token(node, at.end(left), at.start(right), old, new)
+        elif isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+            value = node.operand.value if isinstance(node.operand, ast.Constant) else None
+            if isinstance(value, int | float) and not isinstance(value, bool):
+                # -1.5 is one number to a reader: nudge it, and drop its sign
+                for text, _ in _number_mutations(-value):
+                    add(node, f"`{ast.unparse(node)}` -> `{text}`", at.start(node), at.end(node),
+                        text.encode())
+            k = _token_between(source, at.start(node), at.start(node.operand), "-")
+            if k is not None:
+                add(node, "unary `-` removed", k, k + 1, b"")
+        elif isinstance(node, ast.Constant) and id(node) not in docstrings:
+            if _is_negated(tree, node):
+                continue
+            for text, _ in _number_mutations(node.value):
+                add(node, f"`{ast.get_source_segment(source.decode(), node)}` -> `{text}`",
+                    at.start(node), at.end(node), text.encode())
+        elif isinstance(node, ast.Return) and node.value is not None:
+            if not (isinstance(node.value, ast.Constant) and node.value.value is None):
+                add(node, "return value -> None", at.start(node.value), at.end(node.value), b"None")
+    out.sort(key=lambda m: (m.start, m.mutation))
+    # the same mutation twice on a line: number them, so that each has its own name
+    seen: dict[tuple[int, str], int] = {}
+    named = []
+    for m in out:
+        k = seen[(m.line, m.mutation)] = seen.get((m.line, m.mutation), 0) + 1
+        named.append(m if k == 1 else replace(m, mutation=f"{m.mutation} #{k}"))
+    return named
+
+
+_NEGATED_CACHE: dict[int, set[int]] = {}
+
+
+def _is_negated(tree: ast.AST, node: ast.Constant) -> bool:
+    """Is ``node`` the operand of a unary minus (mutated there as one number)?"""
+    key = id(tree)
+    if key not in _NEGATED_CACHE:
+        _NEGATED_CACHE[key] = {id(n.operand) for n in ast.walk(tree)
+                               if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub)
+                               and isinstance(n.operand, ast.Constant)}
+    return id(node) in _NEGATED_CACHE[key]
+
+
+def unified_diff(path: str, source: bytes, mutant: Mutant) -> str:
+    old = source.decode().splitlines(keepends=True)
+    new = mutant.apply(source).decode().splitlines(keepends=True)
+    return "".join(difflib.unified_diff(old, new, f"a/{path}", f"b/{path}", n=1))
+
+
+# --- running the tests against a mutant -------------------------------------------------
+
+SITECUSTOMIZE = '''\
+"""Written by tools/mutate.py: serve a mutant in place of one module on import."""
+import importlib.abc
+import importlib.util
+import os
+import sys
+
+_NAME = os.environ["MUTATE_MODULE"]
+_ORIGIN = os.environ["MUTATE_ORIGIN"]
+_SOURCE = os.environ["MUTATE_SOURCE"]
+
+
+class _MutantLoader(importlib.abc.Loader):
+    def create_module(self, spec):
+        return None
+
+    def exec_module(self, module):
+        with open(_SOURCE, "rb") as f:
+            code = compile(f.read(), _ORIGIN, "exec")  # tracebacks name the real file
+        exec(code, module.__dict__)
+
+
+class _MutantFinder(importlib.abc.MetaPathFinder):
+    def find_spec(self, fullname, path=None, target=None):
+        if fullname != _NAME:
+            return None
+        return importlib.util.spec_from_file_location(fullname, _ORIGIN, loader=_MutantLoader())
+
+
+sys.meta_path.insert(0, _MutantFinder())
+'''
+
+
+def _digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _run_tests(tests: list[str], extra: list[str], env: dict[str, str],
+               timeout_s: float) -> tuple[str, float, str]:
+    """("passed" | "failed" | "timeout", seconds, tail of the output)."""
+    cmd = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
+           "--no-header", "-o", "addopts=", *tests, *extra]
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(cmd, cwd=REPO, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        out, _ = proc.communicate(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        return "timeout", time.perf_counter() - t0, ""
+    except BaseException:  # Ctrl-C: take the test run (and SUMO under it) down too
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        raise
+    tail = out.decode(errors="replace")[-1500:]
+    return ("passed" if proc.returncode == 0 else "failed"), time.perf_counter() - t0, tail
+
+
+def _module_path(name: str) -> Path:
+    """sumo_platoon/core/laws.py, core/laws.py, core.laws or sumo_platoon.core.laws."""
+    candidates = [Path(name)]
+    if not name.endswith(".py"):
+        candidates.append(Path(name.replace(".", "/") + ".py"))
+    for c in list(candidates):
+        candidates.append(Path("sumo_platoon") / c)
+    for c in candidates:
+        p = c if c.is_absolute() else REPO / c
+        if p.is_file():
+            return p.resolve()
+    raise SystemExit(f"mutate: module {name!r}: no such file (tried {', '.join(map(str, candidates))})")
+
+
+def _equivalents(rel: str) -> tuple[dict[tuple[int, str], str], list[dict]]:
+    if not EQUIVALENT_FILE.exists():
+        return {}, []
+    try:
+        doc = tomllib.loads(EQUIVALENT_FILE.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise SystemExit(f"mutate: {EQUIVALENT_FILE}: not valid TOML ({exc})") from None
+    entries = [e for e in doc.get("equivalent", []) if e.get("module") == rel]
+    out = {}
+    for k, e in enumerate(entries):
+        missing = {"module", "line", "mutation", "reason"} - set(e)
+        if missing:
+            raise SystemExit(f"mutate: {EQUIVALENT_FILE}: equivalent entry {k} for {rel} "
+                             f"lacks {', '.join(sorted(missing))}")
+        out[(int(e["line"]), str(e["mutation"]))] = str(e["reason"])
+    return out, entries
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    extra: list[str] = []
+    if "--" in argv:
+        k = argv.index("--")
+        argv, extra = argv[:k], argv[k + 1:]
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("module", help="path or dotted name, e.g. core/laws.py or core.laws")
+    ap.add_argument("--tests", nargs="+", help="test files or node ids (default: the mapping in TESTS)")
+    ap.add_argument("--timeout", type=float, help="per-mutant timeout in s "
+                    "(default: 3 x the unmutated run + 10 s)")
+    ap.add_argument("--line", type=int, nargs="+", help="only the mutants on these lines")
+    ap.add_argument("--list", action="store_true", help="list the mutants and stop")
+    ap.add_argument("-v", "--verbose", action="store_true", help="the diff of every mutant, killed too")
+    args = ap.parse_args(argv)
+
+    path = _module_path(args.module)
+    rel = path.relative_to(REPO).as_posix()
+    dotted = rel[:-3].replace("/", ".")
+    tests = args.tests or TESTS.get(rel)
+    if not tests:
+        print(f"mutate: no tests mapped to {rel}; pass --tests", file=sys.stderr)
+        return 2
+    tests = [t for t in tests if (REPO / t.split("::")[0]).exists()] if not args.tests else tests
+    source = path.read_bytes()
+    every = mutants(source)
+    if args.line:
+        every = [m for m in every if m.line in set(args.line)]
+    equivalent, entries = _equivalents(rel)
+    if args.list:
+        for m in every:
+            tag = "  [equivalent]" if (m.line, m.mutation) in equivalent else ""
+            print(f"{rel}:{m.line}: {m.mutation}{tag}")
+        print(f"{len(every)} mutants")
+        return 0
+
+    digest = _digest(path)
+    tmp = Path(tempfile.mkdtemp(prefix="mutate-"))
+    results: list[tuple[Mutant, str, float]] = []
+    try:
+        (tmp / "sitecustomize.py").write_text(SITECUSTOMIZE)
+        mutant_file = tmp / "mutant.py"
+        env = dict(os.environ, MUTATE_MODULE=dotted, MUTATE_ORIGIN=str(path),
+                   MUTATE_SOURCE=str(mutant_file), PYTHONDONTWRITEBYTECODE="1",
+                   PYTHONPATH=os.pathsep.join([str(tmp), str(REPO), os.environ.get("PYTHONPATH", "")]))
+        mutant_file.write_bytes(source)  # the unmutated run goes through the same loader
+        status, base_s, tail = _run_tests(tests, extra, env, timeout_s=3600)
+        if status != "passed":
+            print(f"mutate: the tests fail on the unmutated {rel}:\n{tail}", file=sys.stderr)
+            return 2
+        timeout_s = args.timeout or 3 * base_s + 10
+        print(f"{rel}: {len(every)} mutants; tests {' '.join(tests)} {' '.join(extra)}: "
+              f"{base_s:.1f} s unmutated, timeout {timeout_s:.0f} s", flush=True)
+        for k, m in enumerate(every, 1):
+            if (m.line, m.mutation) in equivalent:
+                results.append((m, "equivalent", 0.0))
+                continue
+            mutated = m.apply(source)
+            try:
+                compile(mutated, str(path), "exec")
+            except SyntaxError:
+                results.append((m, "invalid", 0.0))
+                continue
+            mutant_file.write_bytes(mutated)
+            status, secs, _ = _run_tests(tests, extra, env, timeout_s)
+            if _digest(path) != digest:
+                raise SystemExit(f"mutate: {rel} changed on disk during the run; stopping")
+            verdict = {"failed": "killed", "passed": "survived", "timeout": "timeout"}[status]
+            results.append((m, verdict, secs))
+            print(f"[{k}/{len(every)}] {verdict:8s} {rel}:{m.line}: {m.mutation} ({secs:.1f} s)",
+                  flush=True)
+            if args.verbose or verdict == "survived":
+                print(unified_diff(rel, source, m), flush=True)
+    except KeyboardInterrupt:
+        print("\nmutate: interrupted; the score below covers the mutants run so far", file=sys.stderr)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+        assert _digest(path) == digest, f"{rel} changed on disk"
+
+    _report(rel, source, results, equivalent, entries, every)
+    return 0
+
+
+def _report(rel, source, results, equivalent, entries, every) -> None:
+    count = {v: sum(1 for _, r, _ in results if r == v)
+             for v in ("killed", "survived", "timeout", "equivalent", "invalid")}
+    survivors = [m for m, r, _ in results if r == "survived"]
+    if survivors:
+        print(f"\n=== {len(survivors)} survivors ===")
+        for m in survivors:
+            print(f"--- {rel}:{m.line}: {m.mutation}")
+            print(unified_diff(rel, source, m))
+    used = {(m.line, m.mutation) for m in every}
+    for e in entries:
+        if (int(e["line"]), str(e["mutation"])) not in used:
+            print(f"stale equivalent entry (no such mutant): line {e['line']}: {e['mutation']}")
+    scored = count["killed"] + count["timeout"] + count["survived"]
+    score = 100.0 * (count["killed"] + count["timeout"]) / scored if scored else float("nan")
+    print(f"\n{rel}: killed {count['killed']}, timeout {count['timeout']}, "
+          f"survived {count['survived']}, equivalent {count['equivalent']} (not scored), "
+          f"invalid {count['invalid']}; score {score:.1f} % of {scored} non-equivalent mutants")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
