@@ -1,10 +1,13 @@
-"""The vectorised compute_moe against the implementation it replaced (per-vehicle
-pivot_table columns, measures taken group by group), kept here as the reference, on SUMO's
-own FCD (tests/data/sumo_small: three vehicles, the followers braking hard behind a slow
-leader) and on variants of it that exercise gaps, duplicates, shuffling and chaining."""
+"""The vectorised compute_moe against a reference that shares no function with it: every
+measure written out here as a direct loop over samples (TTC, TET, TIT, VT-Micro from the
+coefficient file itself, J_max, DR, passings and Q), the vehicles grouped here too. On
+SUMO's own FCD (tests/data/sumo_small: three vehicles, the followers braking hard behind a
+slow leader) and on variants of it that exercise gaps, duplicates, shuffling and chaining."""
 
 from __future__ import annotations
 
+import csv
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict
 from pathlib import Path
@@ -15,27 +18,127 @@ import pandas as pd
 import pytest
 
 from sumo_platoon.errors import OutputReadError, ParameterError
-from sumo_platoon.measures import jerk, outflow, ttc, vtmicro
-from sumo_platoon.measures.dampening import dampening_ratio
-from sumo_platoon.measures.moe import (
-    SPECIES_COLUMNS,
-    MoeConventions,
-    _groups,
-    _species_column,
-    along_road_column,
-    compute_moe,
-    infer_step_s,
-    moe_column,
-)
+from sumo_platoon.measures import jerk, ttc, vtmicro
+from sumo_platoon.measures.moe import SPECIES_COLUMNS, MoeConventions, compute_moe
 from sumo_platoon.outputs.fcd import read_fcd
 
 DATA = Path(__file__).parent / "data" / "sumo_small"
+COEFFICIENTS = Path(__file__).parents[1] / "sumo_platoon" / "data" / "vt_micro_coefficients.csv"
+SPECIES = ("fuel", "HC", "CO", "NOx", "CO2")
 
 
 def _wide(fcd: pd.DataFrame, column: str, ids: Sequence[str]) -> pd.DataFrame:
     table = fcd.pivot_table(index="time_s", columns="vehicle", values=column, aggfunc="first",
                             observed=True)
     return table.reindex(columns=list(ids))
+
+
+def _read_coefficients() -> dict[tuple[str, str], list[list[float]]]:
+    """{(species, regime): e[i][j]} read straight from the CSV (not through vtmicro)."""
+    out: dict[tuple[str, str], list[list[float]]] = {}
+    with COEFFICIENTS.open() as f:
+        for row in csv.DictReader(f):
+            species = {"fuel": "fuel", "hc": "HC", "co": "CO", "nox": "NOx", "co2": "CO2"}[
+                row["species"].lower()]
+            e = out.setdefault((species, row["regime"]), [[math.nan] * 4 for _ in range(4)])
+            e[int(row["speed_power"])][int(row["accel_power"])] = float(row["coefficient"])
+    return out
+
+
+E = _read_coefficients()
+
+
+def _clamp(v_kmh: float, a_kmhps: float) -> tuple[float, float]:
+    """The envelope of docs/measures.md: 0..120 km/h, -1.5..3.7 m/s^2, a * v <= 50 W/kg."""
+    v = min(max(v_kmh, 0.0), 120.0)
+    a_max = 3.7 * 3.6 if v == 0.0 else min(3.7 * 3.6, 50.0 * 3.6 * 3.6 / v)
+    return v, min(max(a_kmhps, -1.5 * 3.6), a_max)
+
+
+def _rate(species: str, v: float, a: float) -> float:
+    e = E[(species, "L" if a >= 0 else "M")]
+    return math.exp(sum(e[i][j] * v ** i * a ** j for i in range(4) for j in range(4)))
+
+
+def _vtmicro(speeds: list[float], accels: list[float], step: float, convention: str):
+    """(totals by species, clamped samples, finite samples), sample by sample."""
+    factor = 3.6 if convention == "physical" else 1.0
+    totals = dict.fromkeys(SPECIES, 0.0)
+    clamped = finite = 0
+    for v_si, a_si in zip(speeds, accels, strict=True):
+        if math.isnan(v_si) or math.isnan(a_si):
+            continue
+        v, a = v_si * factor, a_si * factor
+        cv, ca = _clamp(v, a)
+        finite += 1
+        clamped += (cv, ca) != (v, a)
+        for s in SPECIES:
+            r = _rate(s, cv, ca) * (step if convention == "physical" else 1.0)
+            totals[s] += r if s == "fuel" else r / 1000.0
+    return totals, clamped, finite
+
+
+def _crossing(times: Sequence[float], xs: Sequence[float], at: float) -> float:
+    samples = sorted((t, x) for t, x in zip(times, xs, strict=True)
+                     if math.isfinite(t) and math.isfinite(x))
+    for k, (t, x) in enumerate(samples):
+        if x >= at:
+            if k == 0:
+                return t if x == at else math.nan
+            t0, x0 = samples[k - 1]
+            return t0 + (at - x0) / (x - x0) * (t - t0)
+    return math.nan
+
+
+def _outflow(t: list[float], reading: str) -> float:
+    n = len(t) - 1
+    count, start = {"exogenous": (n, t[0]), "paper": (n, t[1]), "gaps": (n - 1, t[1]),
+                    "inclusive": (n + 1, t[0])}[reading]
+    interval = t[-1] - start
+    if not math.isfinite(interval) or interval <= 0 or count <= 0:
+        return math.nan
+    return count / interval
+
+
+def _dampening(last: Sequence[float], first: Sequence[float]) -> float:
+    pairs = [(x, y) for x, y in zip(last, first, strict=True) if math.isfinite(x) and math.isfinite(y)]
+    den = sum(y * y for _, y in pairs)
+    return math.sqrt(sum(x * x for x, _ in pairs)) / math.sqrt(den) if den > 0 else math.nan
+
+
+def _ttc(gap: float, follower: float, leader: float) -> float:
+    if math.isnan(gap) or math.isnan(follower) or math.isnan(leader):
+        return math.nan
+    closing = follower - leader
+    return max(gap, 0.0) / closing if closing > 0 else math.inf
+
+
+def _max_jerk(accels: Sequence[float], step: float) -> float:
+    a = [x for x in accels if not math.isnan(x)]
+    diffs = [abs(a[k + 1] - a[k]) / step for k in range(len(a) - 1)]
+    return max(diffs) if diffs else math.nan
+
+
+def _groups_by_hand(vehicles):
+    """(scope, platoon, members, vehicle 0, last) as the module docstring of moe.py says."""
+    ids = [str(v["id"]) for v in vehicles]
+    platoons = sorted({int(v["platoon"]) for v in vehicles if int(v.get("member", 0)) >= 1})
+    out = []
+    for p in platoons:
+        members = [str(v["id"]) for v in vehicles
+                   if int(v["platoon"]) == p and int(v.get("member", 0)) >= 1]
+        k1 = ids.index(members[0])
+        out.append(("platoon", p, members, ids[k1 - 1] if k1 >= 1 else None, members[-1]))
+    every = [vid for vid in ids if any(vid in g[2] for g in out)]
+    if every:
+        out.append(("system", None, every, ids[0] if ids.index(every[0]) >= 1 else None, ids[-1]))
+    return out
+
+
+def _species_name(s: str, convention: str, per: str = "") -> str:
+    if convention == "paper":
+        return f"{s}_paper{per}"
+    return f"{s}_{'L' if s == 'fuel' else 'g'}{per}"
 
 
 def _reference_compute_moe(
@@ -46,91 +149,73 @@ def _reference_compute_moe(
     detector_position_m: float | None = None,
     step_s: float | None = None,
     vehicle_length_m: float | Mapping[str, float] = 5.0,
-    position_column: str | None = None,
     conventions: MoeConventions | None = None,
-    **convention_kw: Any,
 ) -> pd.DataFrame:
-    """The implementation before the vectorised one (same arguments).
-
-    ``passing_times_s``: vehicle -> time its front bumper passed the measurement position
-    (SUMO's instantInductionLoop ``enter`` events); without it, the passings are
-    interpolated from the FCD at ``detector_position_m``; with neither, Q is NaN.
-    Conventions come as ``conventions=MoeConventions(...)`` or as its fields by keyword.
-    """
-    if conventions is None:
-        conventions = MoeConventions(**convention_kw)
-    elif convention_kw:
-        raise ParameterError("give either conventions= or convention keywords, not both")
-    if not vehicles:
-        raise ParameterError("compute_moe: no vehicles given")
+    """compute_moe written out sample by sample (same arguments, same table)."""
+    c = conventions or MoeConventions()
     ids = [str(v["id"]) for v in vehicles]
-    if not fcd["vehicle"].isin(ids).any():
-        raise OutputReadError(f"FCD holds none of the run's vehicles ({', '.join(ids[:3])}, ...)")
-    fcd = fcd[fcd["vehicle"].isin(ids)]
+    fcd = fcd[fcd["vehicle"].astype(str).isin(ids)]
     if step_s is None:
-        step_s = infer_step_s(fcd["time_s"].to_numpy())
-    pos_col = position_column or along_road_column(fcd)
+        step_s = float(np.median(np.diff(np.unique(fcd["time_s"].to_numpy(dtype=float)))))
+    one_lane = "pos_m" in fcd.columns and "lane" in fcd.columns and fcd["lane"].nunique() <= 1
+    pos_col = "pos_m" if one_lane else "x_m"
     pos = _wide(fcd, pos_col, ids)
     speed = _wide(fcd, "speed_mps", ids)
-    if "accel_mps2" in fcd.columns:
-        accel = _wide(fcd, "accel_mps2", ids)
-    else:  # what SUMO itself would report: backward difference of the speeds
-        accel = speed.diff() / step_s
+    accel = _wide(fcd, "accel_mps2", ids) if "accel_mps2" in fcd.columns else speed.diff() / step_s
+    times = list(pos.index.to_numpy(dtype=float))
     length = {vid: float(vehicle_length_m[vid]) if isinstance(vehicle_length_m, Mapping)
               else float(vehicle_length_m) for vid in ids}
-
     if passing_times_s is None and detector_position_m is not None:
-        t = pos.index.to_numpy(dtype=float)
-        passing_times_s = {vid: outflow.crossing_times_s(t, pos[vid].to_numpy(), detector_position_m)
-                           for vid in ids}
-
-    # TTC of every vehicle to the one ahead (column k: vehicle k behind vehicle k-1)
-    gap = pd.DataFrame(np.nan, index=pos.index, columns=ids)
+        passing_times_s = {vid: _crossing(times, list(pos[vid]), detector_position_m) for vid in ids}
+    x = {vid: pos[vid].tolist() for vid in ids}
+    v = {vid: speed[vid].tolist() for vid in ids}
+    ttc_of = {ids[0]: [math.nan] * len(times)}
     for k in range(1, len(ids)):
-        gap[ids[k]] = pos[ids[k - 1]] - length[ids[k - 1]] - pos[ids[k]]
-    closing_ttc = pd.DataFrame(
-        ttc.ttc_s(gap.to_numpy(), speed.to_numpy(), speed.shift(1, axis=1).to_numpy()),
-        index=pos.index, columns=ids,
-    )
-
-    groups = _groups(vehicles)
-    if not groups:
-        raise ParameterError("compute_moe: no platoon member (member >= 1) among the vehicles")
-    c = conventions
+        ahead, me = ids[k - 1], ids[k]
+        ttc_of[me] = [_ttc(x[ahead][r] - length[ahead] - x[me][r], v[me][r], v[ahead][r])
+                      for r in range(len(times))]
     rows = []
-    for g in groups:
-        row: dict[str, Any] = {"scope": g.scope, "platoon": g.platoon, "n_members": len(g.members)}
-        if passing_times_s is not None and g.vehicle0 is not None:
-            times = [passing_times_s.get(g.vehicle0, np.nan)] + [passing_times_s.get(m, np.nan) for m in g.members]
-            row["Q_vehps"] = outflow.outflow_vehps(np.asarray(times, dtype=float), c.outflow_reading)
+    for scope, platoon, members, vehicle0, last in _groups_by_hand(vehicles):
+        row: dict[str, Any] = {"scope": scope, "platoon": platoon, "n_members": len(members)}
+        if passing_times_s is not None and vehicle0 is not None:
+            at = [passing_times_s.get(vid, math.nan) for vid in [vehicle0, *members]]
+            row["Q_vehps"] = _outflow([float(x) for x in at], c.outflow_reading)
         else:
-            row["Q_vehps"] = np.nan
-        if g.vehicle0 is not None and g.last is not None:
-            row["DR"] = dampening_ratio(accel[g.last].to_numpy(), accel[g.vehicle0].to_numpy())
-        else:
-            row["DR"] = np.nan
-        v = speed[g.members].to_numpy()
-        a = accel[g.members].to_numpy()
-        tot = vtmicro.totals(v, a, step_s, c.vtmicro_convention)
-        distance_km = float(np.nansum(v) * step_s / 1000.0)
-        for s in SPECIES_COLUMNS:
-            row[_species_column(s, c.vtmicro_convention)] = tot[s]
-        for s in SPECIES_COLUMNS:
-            row[_species_column(s, c.vtmicro_convention, "_per_veh")] = tot[s] / len(g.members)
+            row["Q_vehps"] = math.nan
+        row["DR"] = (_dampening(list(accel[last]), list(accel[vehicle0]))
+                     if vehicle0 is not None else math.nan)
+        tot = dict.fromkeys(SPECIES, 0.0)
+        clamped = finite = 0
+        distance_m = 0.0
+        for vid in members:
+            t, cl, fi = _vtmicro(list(speed[vid]), list(accel[vid]), step_s, c.vtmicro_convention)
+            for s in SPECIES:
+                tot[s] += t[s]
+            clamped, finite = clamped + cl, finite + fi
+            distance_m += sum(u * step_s for u in speed[vid] if not math.isnan(u))
+        distance_km = distance_m / 1000.0
+        for s in SPECIES:
+            row[_species_name(s, c.vtmicro_convention)] = tot[s]
+        for s in SPECIES:
+            row[_species_name(s, c.vtmicro_convention, "_per_veh")] = tot[s] / len(members)
         if c.vtmicro_convention == "physical":
-            for s in SPECIES_COLUMNS:
-                row[_species_column(s, "physical", "_per_km")] = (
-                    tot[s] / distance_km if distance_km > 0 else np.nan
-                )
+            for s in SPECIES:
+                row[_species_name(s, "physical", "_per_km")] = (
+                    tot[s] / distance_km if distance_km > 0 else math.nan)
         row["distance_km"] = distance_km
-        row["vtmicro_clamped_share"] = vtmicro.clamped_share(v, a, c.vtmicro_convention)
-        t_members = closing_ttc[g.members].to_numpy()
-        row["TET_s"] = ttc.tet_s(t_members, step_s, c.ttc_star_s)
-        row[moe_column("TIT", c)] = ttc.tit(t_members, step_s, c.ttc_star_s, c.tit_form)
-        jerks = [jerk.max_jerk_mps3(accel[m].dropna().to_numpy(), step_s) for m in g.members]
-        known = [j for j in jerks if not np.isnan(j)]
-        row["Jmax_mps3"] = float(max(known)) if known else np.nan
-        row["min_ttc_s"] = float(np.nanmin(t_members)) if np.isfinite(t_members).any() else np.inf
+        row["vtmicro_clamped_share"] = clamped / finite if finite else math.nan
+        samples = [x for vid in members for x in ttc_of[vid]]
+        exposed = [x for x in samples if 0 < x <= c.ttc_star_s]  # NaN compares False
+        row["TET_s"] = len(exposed) * step_s
+        if c.tit_form == "paper":
+            row["TIT"] = sum(1 / x - 1 / c.ttc_star_s for x in exposed) * step_s
+        else:
+            row["TIT_s2"] = sum(c.ttc_star_s - x for x in exposed) * step_s
+        jerks = [j for j in (_max_jerk(list(accel[vid]), step_s) for vid in members)
+                 if not math.isnan(j)]
+        row["Jmax_mps3"] = max(jerks) if jerks else math.nan
+        finite_ttc = [x for x in samples if math.isfinite(x)]
+        row["min_ttc_s"] = min(finite_ttc) if finite_ttc else math.inf
         row.update({f"conv_{k}": val for k, val in asdict(c).items()})
         row["step_s"] = step_s
         rows.append(row)
@@ -261,15 +346,15 @@ def test_per_column_pieces_match_the_single_array_functions(sumo_fcd):
 
 
 def _einsum_rate(species: str, v: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """The model as evaluated before (one einsum over stacked powers, both regimes)."""
+    """The model as evaluated before (one einsum over stacked powers, both regimes), with
+    the coefficients and the envelope of this file, not vtmicro's."""
     def poly(e, v, a):
         vp = np.stack([np.ones_like(v), v, v * v, v * v * v])
         ap = np.stack([np.ones_like(a), a, a * a, a * a * a])
-        return np.einsum("ij,in,jn->n", e, vp, ap)
-    table = vtmicro.coefficients()
-    v, a = vtmicro.envelope(v, a)
-    return np.where(a >= 0, np.exp(poly(table[(species, "L")], v, np.where(a >= 0, a, 0.0))),
-                    np.exp(poly(table[(species, "M")], v, np.where(a < 0, a, 0.0))))
+        return np.einsum("ij,in,jn->n", np.array(e), vp, ap)
+    v, a = np.vectorize(_clamp)(v, a)
+    return np.where(a >= 0, np.exp(poly(E[(species, "L")], v, np.where(a >= 0, a, 0.0))),
+                    np.exp(poly(E[(species, "M")], v, np.where(a < 0, a, 0.0))))
 
 
 def test_horner_rates_equal_the_einsum_rates():
