@@ -32,6 +32,7 @@ import argparse
 import ast
 import difflib
 import hashlib
+import json
 import os
 import re
 import shutil
@@ -49,27 +50,33 @@ EQUIVALENT_FILE = REPO / "tools" / "mutate_equivalent.toml"
 
 # the tests that guard each module: fast ones (no SUMO) unless a module has no other guard
 TESTS: dict[str, list[str]] = {
-    "sumo_platoon/core/laws.py": ["tests/test_core_laws.py", "tests/test_mutation_laws.py"],
-    "sumo_platoon/core/vehicle.py": ["tests/test_core_laws.py", "tests/test_mutation_vehicle.py"],
+    "sumo_platoon/core/laws.py": ["tests/test_mutation_laws.py", "tests/test_core_laws.py"],
+    "sumo_platoon/core/vehicle.py": ["tests/test_mutation_vehicle.py", "tests/test_core_laws.py"],
     "sumo_platoon/core/control.py": ["tests/test_core_laws.py", "tests/test_core_equilibrium.py",
                                      "tests/test_mutation_control.py"],
     "sumo_platoon/stability/checks.py": ["tests/test_mutation_checks.py",
                                          "tests/test_stability_section51.py",
-                                         "tests/test_stability_transfer.py"],
-    "sumo_platoon/stability/transfer.py": ["tests/test_core_transfer.py",
-                                           "tests/test_stability_transfer.py",
+                                         "tests/test_stability_transfer.py",
+                                         "tests/test_stability_local.py"],
+    "sumo_platoon/stability/transfer.py": ["tests/test_stability_transfer.py",
+                                           "tests/test_core_transfer.py",
+                                           "tests/test_stability_section51.py",
                                            "tests/test_mutation_checks.py"],
-    "sumo_platoon/measures/dampening.py": ["tests/test_measures_dampening.py"],
-    "sumo_platoon/measures/jerk.py": ["tests/test_measures_jerk.py",
-                                      "tests/test_mutation_measures.py"],
-    "sumo_platoon/measures/outflow.py": ["tests/test_measures_outflow.py",
-                                         "tests/test_mutation_measures.py"],
-    "sumo_platoon/measures/ttc.py": ["tests/test_measures_ttc.py",
-                                     "tests/test_mutation_measures.py"],
+    "sumo_platoon/measures/dampening.py": ["tests/test_measures_dampening.py",
+                                           "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/jerk.py": ["tests/test_mutation_measures.py", "tests/test_measures_jerk.py",
+                                      "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/outflow.py": ["tests/test_mutation_measures.py",
+                                         "tests/test_measures_outflow.py",
+                                         "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/ttc.py": ["tests/test_mutation_measures.py", "tests/test_measures_ttc.py",
+                                     "tests/test_measures_properties.py"],
     "sumo_platoon/measures/vtmicro.py": ["tests/test_measures_vtmicro.py",
-                                         "tests/test_mutation_measures.py"],
-    "sumo_platoon/measures/moe.py": ["tests/test_measures_moe.py", "tests/test_measures_fast.py"],
-    "sumo_platoon/measures/run.py": ["tests/test_measures_moe.py", "tests/test_mutation_run.py"],
+                                         "tests/test_mutation_measures.py",
+                                         "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/moe.py": ["tests/test_measures_moe.py", "tests/test_mutation_moe.py",
+                                     "tests/test_measures_fast.py"],
+    "sumo_platoon/measures/run.py": ["tests/test_mutation_run.py", "tests/test_measures_moe.py"],
 }
 
 # (AST operator class, its text, the class it becomes)
@@ -200,7 +207,7 @@ def mutants(source: bytes) -> list[Mutant]:
                 for text, _ in _number_mutations(-value):
                     add(node, f"`{ast.unparse(node)}` -> `{text}`", at.start(node), at.end(node),
                         text.encode())
-            k = _token_between(source, at.start(node), at.start(node.operand), "-")
+            k = _token_between(source, at.start(node), at.start(node.operand), b"-")
             if k is not None:
                 add(node, "unary `-` removed", k, k + 1, b"")
         elif isinstance(node, ast.Constant) and id(node) not in docstrings:
@@ -280,26 +287,107 @@ def _digest(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def _run_tests(tests: list[str], extra: list[str], env: dict[str, str],
-               timeout_s: float) -> tuple[str, float, str]:
-    """("passed" | "failed" | "timeout", seconds, tail of the output)."""
-    cmd = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
-           "--no-header", "-o", "addopts=", *tests, *extra]
-    t0 = time.perf_counter()
-    proc = subprocess.Popen(cmd, cwd=REPO, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, start_new_session=True)
-    try:
-        out, _ = proc.communicate(timeout=timeout_s)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.communicate()
-        return "timeout", time.perf_counter() - t0, ""
-    except BaseException:  # Ctrl-C: take the test run (and SUMO under it) down too
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.communicate()
-        raise
-    tail = out.decode(errors="replace")[-1500:]
-    return ("passed" if proc.returncode == 0 else "failed"), time.perf_counter() - t0, tail
+PYTEST_ARGS = ["-x", "-q", "-p", "no:cacheprovider", "--no-header", "-o", "addopts="]
+# imported once by the fork server, so that each mutant's run starts without their import
+# time (about half of a small test file's run); never a sumo_platoon module
+PRELOAD = ("numpy", "pandas", "pytest", "pyarrow.parquet", "lxml.etree")
+
+
+def _zygote() -> None:
+    """The fork server: preload, then per line "seconds" on stdin fork a fresh pytest run
+    (in its own session, so a timeout takes SUMO down too) and answer "status seconds"."""
+    import importlib
+
+    for name in PRELOAD:
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            pass
+    tests = json.loads(os.environ["MUTATE_PYTEST_ARGS"])
+    out = sys.stdout
+    for line in sys.stdin:
+        timeout_s = float(line)
+        t0 = time.perf_counter()
+        pid = os.fork()
+        if pid == 0:  # the child: one pytest run, its output thrown away
+            os.setsid()
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, 1)
+            os.dup2(devnull, 2)
+            import pytest
+
+            try:
+                code = pytest.main(tests)
+            except BaseException:
+                code = 3
+            os._exit(int(code))
+        status = "timeout"
+        while time.perf_counter() - t0 < timeout_s:
+            done, code = os.waitpid(pid, os.WNOHANG)
+            if done:
+                status = "passed" if os.waitstatus_to_exitcode(code) == 0 else "failed"
+                break
+            time.sleep(0.02)
+        else:
+            os.killpg(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+        out.write(f"{status} {time.perf_counter() - t0}\n")
+        out.flush()
+
+
+class Runner:
+    """Runs the tests against whatever ``MUTATE_SOURCE`` holds: through the fork server
+    (default), or one ``python -m pytest`` per run (``fork=False``, or where fork is missing)."""
+
+    def __init__(self, tests: list[str], extra: list[str], env: dict[str, str], fork: bool) -> None:
+        self.args = [*PYTEST_ARGS, *tests, *extra]
+        self.env = env
+        self.server = None
+        if fork and hasattr(os, "fork"):
+            env = dict(env, MUTATE_PYTEST_ARGS=json.dumps(self.args))
+            self.server = subprocess.Popen([sys.executable, __file__, "--_zygote"], cwd=REPO,
+                                           env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                           text=True, start_new_session=True)
+
+    def run(self, timeout_s: float) -> tuple[str, float]:
+        if self.server is not None:
+            self.server.stdin.write(f"{timeout_s}\n")
+            self.server.stdin.flush()
+            answer = self.server.stdout.readline().split()
+            if not answer:
+                raise SystemExit("mutate: the fork server died")
+            return answer[0], float(answer[1])
+        t0 = time.perf_counter()
+        proc = subprocess.Popen([sys.executable, "-m", "pytest", *self.args], cwd=REPO,
+                                env=self.env, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+        try:
+            code = proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+            return "timeout", time.perf_counter() - t0
+        except BaseException:  # Ctrl-C: take the test run (and SUMO under it) down too
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+            raise
+        return ("passed" if code == 0 else "failed"), time.perf_counter() - t0
+
+    def close(self) -> None:
+        if self.server is not None:
+            # its whole session: the server and any pytest run it forked
+            try:
+                os.killpg(self.server.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            self.server.wait()
+
+
+def _tail(tests: list[str], extra: list[str], env: dict[str, str]) -> str:
+    """The failing output of the unmutated run, to show why it failed."""
+    proc = subprocess.run([sys.executable, "-m", "pytest", *PYTEST_ARGS, *tests, *extra], cwd=REPO,
+                          env=env, capture_output=True, text=True)
+    return (proc.stdout + proc.stderr)[-3000:]
 
 
 def _module_path(name: str) -> Path:
@@ -349,6 +437,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--line", type=int, nargs="+", help="only the mutants on these lines")
     ap.add_argument("--list", action="store_true", help="list the mutants and stop")
     ap.add_argument("-v", "--verbose", action="store_true", help="the diff of every mutant, killed too")
+    ap.add_argument("--no-fork", action="store_true",
+                    help="one python -m pytest per mutant instead of the fork server")
     args = ap.parse_args(argv)
 
     path = _module_path(args.module)
@@ -374,6 +464,7 @@ def main(argv: list[str] | None = None) -> int:
     digest = _digest(path)
     tmp = Path(tempfile.mkdtemp(prefix="mutate-"))
     results: list[tuple[Mutant, str, float]] = []
+    runner = None
     try:
         (tmp / "sitecustomize.py").write_text(SITECUSTOMIZE)
         mutant_file = tmp / "mutant.py"
@@ -381,9 +472,11 @@ def main(argv: list[str] | None = None) -> int:
                    MUTATE_SOURCE=str(mutant_file), PYTHONDONTWRITEBYTECODE="1",
                    PYTHONPATH=os.pathsep.join([str(tmp), str(REPO), os.environ.get("PYTHONPATH", "")]))
         mutant_file.write_bytes(source)  # the unmutated run goes through the same loader
-        status, base_s, tail = _run_tests(tests, extra, env, timeout_s=3600)
+        runner = Runner(tests, extra, env, fork=not args.no_fork)
+        status, base_s = runner.run(timeout_s=3600)
         if status != "passed":
-            print(f"mutate: the tests fail on the unmutated {rel}:\n{tail}", file=sys.stderr)
+            print(f"mutate: the tests fail on the unmutated {rel}:\n{_tail(tests, extra, env)}",
+                  file=sys.stderr)
             return 2
         timeout_s = args.timeout or 3 * base_s + 10
         print(f"{rel}: {len(every)} mutants; tests {' '.join(tests)} {' '.join(extra)}: "
@@ -399,7 +492,7 @@ def main(argv: list[str] | None = None) -> int:
                 results.append((m, "invalid", 0.0))
                 continue
             mutant_file.write_bytes(mutated)
-            status, secs, _ = _run_tests(tests, extra, env, timeout_s)
+            status, secs = runner.run(timeout_s)
             if _digest(path) != digest:
                 raise SystemExit(f"mutate: {rel} changed on disk during the run; stopping")
             verdict = {"failed": "killed", "passed": "survived", "timeout": "timeout"}[status]
@@ -411,6 +504,8 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("\nmutate: interrupted; the score below covers the mutants run so far", file=sys.stderr)
     finally:
+        if runner is not None:
+            runner.close()
         shutil.rmtree(tmp, ignore_errors=True)
         assert _digest(path) == digest, f"{rel} changed on disk"
 
@@ -439,4 +534,7 @@ def _report(rel, source, results, equivalent, entries, every) -> None:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    if sys.argv[1:] == ["--_zygote"]:
+        _zygote()
+    else:
+        sys.exit(main())
