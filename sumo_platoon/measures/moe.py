@@ -105,11 +105,13 @@ def _time_rows(time_s: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     else:
         times, rows = np.unique(t, return_inverse=True)
         rows = rows.ravel()
-    step = infer_step_s(times) if times.size >= 2 else np.nan
     finite = ~np.isnan(times)
     if not finite.all():  # np.unique puts the NaN time last
         rows = np.where(rows >= int(finite.sum()), -1, rows)
         times = times[finite]
+    # from the finite times only: a NaN time made the inferred step NaN, and compute_moe
+    # then refused the run for a step nobody gave
+    step = infer_step_s(times) if times.size >= 2 else np.nan
     return times, rows, step
 
 
