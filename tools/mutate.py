@@ -462,6 +462,13 @@ def main(argv: list[str] | None = None) -> int:
         return 0
 
     digest = _digest(path)
+
+    def _stop(signum, frame):  # kill PID stops a run as Ctrl-C does (and cleans up the same)
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, _stop)
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:  # started with & from a script
+        signal.signal(signal.SIGINT, _stop)
     tmp = Path(tempfile.mkdtemp(prefix="mutate-"))
     results: list[tuple[Mutant, str, float]] = []
     runner = None
