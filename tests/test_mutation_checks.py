@@ -254,3 +254,34 @@ def test_check_result_refuses_inconsistent_verdicts():
         _result(margin=-1.005e-12, holds=True)
     with pytest.raises(ParameterError, match="disagrees"):
         _result(margin=-0.99e-12, holds=False)
+
+
+def test_transfer_functions_against_polyval():
+    from sumo_platoon.stability import transfer as tf
+
+    w = np.array([0.05, 0.7, 3.0])
+    z = 1j * w
+    ctg = CTGGains(k_s=0.1, k_v=0.7, k_a=0.84, time_gap_s=1.4)
+    cs = CSGains(q1=0.4, q3=0.9, q4=0.6, lam=0.3)
+    np.testing.assert_allclose(tf.jw(w), z)
+    np.testing.assert_allclose(tf.vehicle_g(w, PHI), 1 / np.polyval([PHI, 1, 0, 0], z), rtol=1e-14)
+    np.testing.assert_allclose(tf.controller_k(w, ctg), np.polyval([0.84, 0.7, 0.1], z), rtol=1e-14)
+    np.testing.assert_allclose(tf.controller_k(w, ctg, False), np.polyval([0.7, 0.1], z), rtol=1e-14)
+    np.testing.assert_allclose(tf.time_gap_f(w, ctg), 0.1 * z, rtol=1e-14)
+    den = np.polyval([PHI, 1.84, 0.7 + 1.4 * 0.1, 0.1], z)
+    np.testing.assert_allclose(tf.ctg_characteristic(w, ctg, PHI, 1.4), den, rtol=1e-14)
+    # (1 + G K + G F h) / G from its pieces
+    g, k, f = tf.vehicle_g(w, PHI), tf.controller_k(w, ctg), tf.time_gap_f(w, ctg)
+    np.testing.assert_allclose((1 + g * k + g * f * 1.4) / g, den, rtol=1e-12)
+    np.testing.assert_allclose(tf.leader_ratio(w, ctg, PHI, 1.4),
+                               np.polyval([0.84, 0.7, 0.1], z) / den, rtol=1e-14)
+    np.testing.assert_allclose(tf.leader_ratio(w, ctg, PHI, 1.4, g_s=0.12, accel_known=False),
+                               np.polyval([0.7, 0.1], z) / den * np.exp(-0.12 * z), rtol=1e-14)
+    a = np.polyval([1.9 * PHI, 1.9, 0.4 + 0.3 + 0.6 + 0.9 * 0.3, 1.0 * 0.3], z)
+    np.testing.assert_allclose(tf.cs_a(w, cs, PHI), a, rtol=1e-14)
+    np.testing.assert_allclose(tf.cs_b(w, cs), np.polyval([1, 0.7, 0.12], z), rtol=1e-14)
+    np.testing.assert_allclose(tf.cs_b(w, cs, False), np.polyval([0.7, 0.12], z), rtol=1e-14)
+    np.testing.assert_allclose(tf.cs_c(w, cs), np.polyval([0.9, 0.6 + 0.27, 0.18], z), rtol=1e-14)
+    np.testing.assert_allclose(tf.cs_c(w, cs, False), np.polyval([0.87, 0.18], z), rtol=1e-14)
+    np.testing.assert_allclose(tf.spacing_error_ratio(w, cs, PHI), np.polyval([1, 0.7, 0.12], z) / a,
+                               rtol=1e-14)

@@ -140,3 +140,37 @@ def test_outflow_readings_by_hand():
         pytest.approx(1.0, rel=1e-15)
     with pytest.raises(ParameterError, match="outflow reading 'last'"):
         outflow.outflow_vehps(times, "last")
+
+
+# --- VT-Micro, per column -----------------------------------------------------------------
+
+def _rate_by_hand(species, v_kmh, a_kmhps):
+    from sumo_platoon.measures import vtmicro
+
+    e = vtmicro.coefficients()[(species, "L" if a_kmhps >= 0 else "M")]
+    return math.exp(sum(e[i, j] * v_kmh ** i * a_kmhps ** j for i in range(4) for j in range(4)))
+
+
+@pytest.mark.parametrize("convention", ["physical", "paper"])
+def test_vtmicro_totals_and_clamped_counts_by_column_by_hand(convention):
+    from sumo_platoon.measures import vtmicro
+
+    # column 0: cruising, braking, accelerating; column 1: a NaN sample, a sample braking
+    # beyond -1.5 m/s^2 (clamped in either convention: -9 < -5.4), one at rest
+    v = np.array([[20.0, NAN], [15.0, 10.0], [16.0, 0.0]])
+    a = np.array([[0.0, 0.0], [-1.0, -9.0], [1.0, 0.0]])
+    f = 3.6 if convention == "physical" else 1.0
+    step = 0.1 if convention == "physical" else 1.0  # the paper convention sums rates
+    tot = vtmicro.totals_by_column(v, a, 0.1, convention)
+    for s in vtmicro.SPECIES:
+        unit = 1.0 if s == "fuel" else 1e-3
+        col0 = sum(_rate_by_hand(s, v[k, 0] * f, a[k, 0] * f) for k in range(3)) * step * unit
+        col1 = (_rate_by_hand(s, 10.0 * f, -5.4) + _rate_by_hand(s, 0.0, 0.0)) * step * unit
+        np.testing.assert_allclose(tot[s], [col0, col1], rtol=1e-12, err_msg=s)
+    clamped, finite = vtmicro.clamped_counts_by_column(v, a, convention)
+    np.testing.assert_array_equal(clamped, [0, 1])
+    np.testing.assert_array_equal(finite, [3, 2])
+    with pytest.raises(ParameterError, match="step_s"):
+        vtmicro.totals_by_column(v, a, 0.0, convention)
+    with pytest.raises(ParameterError, match="convention"):
+        vtmicro.totals_by_column(v, a, 0.1, "metric")
