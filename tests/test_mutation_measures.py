@@ -174,3 +174,16 @@ def test_vtmicro_totals_and_clamped_counts_by_column_by_hand(convention):
         vtmicro.totals_by_column(v, a, 0.0, convention)
     with pytest.raises(ParameterError, match="convention"):
         vtmicro.totals_by_column(v, a, 0.1, "metric")
+
+
+# --- dampening ratio ----------------------------------------------------------------------
+
+def test_dampening_ratio_where_the_scaled_norms_are_exactly_one():
+    from sumo_platoon.measures.dampening import dampening_ratio, l2_norm
+
+    # the largest magnitude is exactly 1 (the scale), and a_0's scaled norm is exactly 1
+    assert dampening_ratio(np.array([0.0, 1.0]), np.array([0.5, 0.5])) == pytest.approx(
+        1 / math.sqrt(0.5), rel=1e-15)
+    assert dampening_ratio(np.array([0.0, 1.0, 0.0]), np.array([0.0, 2.0, 0.0])) == pytest.approx(0.5)
+    assert dampening_ratio(np.array([1e300, 0.0]), np.array([0.0, 2e300])) == pytest.approx(0.5)
+    assert l2_norm(np.array([3.0, NAN, 4.0])) == pytest.approx(5.0, rel=1e-15)  # step 1 by default

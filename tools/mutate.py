@@ -63,6 +63,7 @@ TESTS: dict[str, list[str]] = {
                                            "tests/test_stability_section51.py",
                                            "tests/test_mutation_checks.py"],
     "sumo_platoon/measures/dampening.py": ["tests/test_measures_dampening.py",
+                                           "tests/test_mutation_measures.py",
                                            "tests/test_measures_properties.py"],
     "sumo_platoon/measures/jerk.py": ["tests/test_mutation_measures.py", "tests/test_measures_jerk.py",
                                       "tests/test_measures_properties.py"],
