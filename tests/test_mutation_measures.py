@@ -117,6 +117,9 @@ def test_crossing_is_interpolated_when_moving_less_than_a_metre_per_sample():
     assert math.isnan(outflow.crossing_times_s(t, x, 98.0))  # already beyond at the start
     assert outflow.crossing_times_s(t, x, 99.0) == 0.0  # exactly there at the first sample
     assert math.isnan(outflow.crossing_times_s(np.array([NAN]), np.array([1.0]), 0.0))
+    # a single sample passes only if it is exactly at the position
+    assert outflow.crossing_times_s(np.array([5.0]), np.array([10.0]), 10.0) == 5.0
+    assert math.isnan(outflow.crossing_times_s(np.array([5.0]), np.array([10.0]), 9.0))
 
 
 def test_outflow_readings_by_hand():
