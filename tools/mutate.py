@@ -96,6 +96,7 @@ _COMMENT = re.compile(rb"#[^\n]*")
 @dataclass(frozen=True)
 class Mutant:
     line: int
+    end_line: int
     mutation: str  # e.g. "`<` -> `<=`", what --list and the equivalent file name
     start: int  # byte offsets into the source of the text replaced
     end: int
@@ -173,7 +174,7 @@ def mutants(source: bytes) -> list[Mutant]:
     out: list[Mutant] = []
 
     def add(node, mutation, start, end, replacement: bytes):
-        out.append(Mutant(node.lineno, mutation, start, end, replacement))
+        out.append(Mutant(node.lineno, node.end_lineno, mutation, start, end, replacement))
 
     def swap_token(node, lo, hi, old: str, new: str):
         k = _token_between(source, lo, hi, old.encode())
@@ -294,9 +295,49 @@ PYTEST_ARGS = ["-x", "-q", "-p", "no:cacheprovider", "--no-header", "-o", "addop
 PRELOAD = ("numpy", "pandas", "pytest", "pyarrow.parquet", "lxml.etree")
 
 
+def _trace_plugin(target: str, out_path: str):
+    """A pytest plugin recording, per test, the lines of ``target`` it runs (settrace, only
+    in ``target``'s frames); lines run outside any test (the import) go under ""."""
+    import threading
+
+    import pytest
+
+    lines: dict[str, set[int]] = {}
+    current = [""]
+
+    def local(frame, event, arg):
+        if event == "line":
+            lines.setdefault(current[0], set()).add(frame.f_lineno)
+        return local
+
+    def calls(frame, event, arg):
+        if frame.f_code.co_filename != target:
+            return None
+        lines.setdefault(current[0], set()).add(frame.f_lineno)
+        return local
+
+    sys.settrace(calls)
+    threading.settrace(calls)
+
+    class Trace:
+        @pytest.hookimpl(hookwrapper=True)
+        def pytest_runtest_protocol(self, item, nextitem):
+            current[0] = item.nodeid
+            yield
+            current[0] = ""
+
+        def pytest_sessionfinish(self, session):
+            sys.settrace(None)
+            with open(out_path, "w") as f:
+                json.dump({k: sorted(v) for k, v in lines.items()}, f)
+
+    return Trace()
+
+
 def _zygote() -> None:
-    """The fork server: preload, then per line "seconds" on stdin fork a fresh pytest run
-    (in its own session, so a timeout takes SUMO down too) and answer "status seconds"."""
+    """The fork server: preload, then per JSON line {"timeout", "args", "trace"} on stdin
+    fork a fresh pytest run (in its own session, so a timeout takes SUMO down too) and
+    answer "status seconds"."""
     import importlib
 
     for name in PRELOAD:
@@ -304,10 +345,9 @@ def _zygote() -> None:
             importlib.import_module(name)
         except ImportError:
             pass
-    tests = json.loads(os.environ["MUTATE_PYTEST_ARGS"])
     out = sys.stdout
     for line in sys.stdin:
-        timeout_s = float(line)
+        request = json.loads(line)
         t0 = time.perf_counter()
         pid = os.fork()
         if pid == 0:  # the child: one pytest run, its output thrown away
@@ -318,12 +358,15 @@ def _zygote() -> None:
             import pytest
 
             try:
-                code = pytest.main(tests)
+                plugins = []
+                if request.get("trace"):
+                    plugins.append(_trace_plugin(os.environ["MUTATE_ORIGIN"], request["trace"]))
+                code = pytest.main(request["args"], plugins=plugins)
             except BaseException:
                 code = 3
             os._exit(int(code))
         status = "timeout"
-        while time.perf_counter() - t0 < timeout_s:
+        while time.perf_counter() - t0 < request["timeout"]:
             done, code = os.waitpid(pid, os.WNOHANG)
             if done:
                 status = "passed" if os.waitstatus_to_exitcode(code) == 0 else "failed"
@@ -338,28 +381,74 @@ def _zygote() -> None:
 
 class Runner:
     """Runs the tests against whatever ``MUTATE_SOURCE`` holds: through the fork server
-    (default), or one ``python -m pytest`` per run (``fork=False``, or where fork is missing)."""
+    (default), or one ``python -m pytest`` per run (``fork=False``, or where fork is missing).
 
-    def __init__(self, tests: list[str], extra: list[str], env: dict[str, str], fork: bool) -> None:
+    With the fork server the unmutated run also records which tests run which lines of
+    the module; a mutant then runs only the tests that run its lines (all of them for a
+    line run at import, or run by no test), and a survivor is confirmed on all the tests."""
+
+    def __init__(self, tests: list[str], extra: list[str], env: dict[str, str], fork: bool,
+                 trace_path: Path) -> None:
         self.args = [*PYTEST_ARGS, *tests, *extra]
         self.env = env
         self.server = None
+        self.trace_path = trace_path
+        self.by_line: dict[int, list[str]] | None = None
         if fork and hasattr(os, "fork"):
-            env = dict(env, MUTATE_PYTEST_ARGS=json.dumps(self.args))
             self.server = subprocess.Popen([sys.executable, __file__, "--_zygote"], cwd=REPO,
                                            env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                            text=True, start_new_session=True)
 
-    def run(self, timeout_s: float) -> tuple[str, float]:
+    def baseline(self) -> tuple[str, float]:
+        """The unmutated run (recording the lines each test runs, with the fork server)."""
+        if self.server is None:
+            return self._subprocess(self.args, 3600)
+        status, secs = self._ask(self.args, 3600, trace=str(self.trace_path))
+        if status == "passed" and self.trace_path.exists():
+            doc = json.loads(self.trace_path.read_text())
+            order = {node: k for k, node in enumerate(doc)}
+            by_line: dict[int, list[str]] = {}
+            for node, lines in doc.items():
+                for ln in lines:
+                    by_line.setdefault(ln, []).append(node)
+            self.at_import = set(doc.get("", []))
+            self.by_line = {ln: sorted(set(nodes) - {""}, key=order.get)
+                            for ln, nodes in by_line.items()}
+        return status, secs
+
+    def selection(self, first: int, last: int) -> list[str] | None:
+        """Node ids that run lines first..last, or None (run everything)."""
+        if self.by_line is None:
+            return None
+        lines = range(first, last + 1)
+        if any(ln in self.at_import for ln in lines):
+            return None
+        nodes: list[str] = []
+        for ln in lines:
+            nodes += [n for n in self.by_line.get(ln, []) if n not in nodes]
+        return nodes or None
+
+    def run(self, timeout_s: float, nodes: list[str] | None = None) -> tuple[str, float]:
+        args = self.args if nodes is None else [*PYTEST_ARGS, *nodes]
         if self.server is not None:
-            self.server.stdin.write(f"{timeout_s}\n")
-            self.server.stdin.flush()
-            answer = self.server.stdout.readline().split()
-            if not answer:
-                raise SystemExit("mutate: the fork server died")
-            return answer[0], float(answer[1])
+            status, secs = self._ask(args, timeout_s)
+            if status == "passed" and nodes is not None:  # a survivor: confirm on every test
+                status, more = self._ask(self.args, timeout_s)
+                secs += more
+            return status, secs
+        return self._subprocess(args, timeout_s)
+
+    def _ask(self, args: list[str], timeout_s: float, trace: str | None = None) -> tuple[str, float]:
+        self.server.stdin.write(json.dumps({"timeout": timeout_s, "args": args, "trace": trace}) + "\n")
+        self.server.stdin.flush()
+        answer = self.server.stdout.readline().split()
+        if not answer:
+            raise SystemExit("mutate: the fork server died")
+        return answer[0], float(answer[1])
+
+    def _subprocess(self, args: list[str], timeout_s: float) -> tuple[str, float]:
         t0 = time.perf_counter()
-        proc = subprocess.Popen([sys.executable, "-m", "pytest", *self.args], cwd=REPO,
+        proc = subprocess.Popen([sys.executable, "-m", "pytest", *args], cwd=REPO,
                                 env=self.env, stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL, start_new_session=True)
         try:
@@ -480,8 +569,8 @@ def main(argv: list[str] | None = None) -> int:
                    MUTATE_SOURCE=str(mutant_file), PYTHONDONTWRITEBYTECODE="1",
                    PYTHONPATH=os.pathsep.join([str(tmp), str(REPO), os.environ.get("PYTHONPATH", "")]))
         mutant_file.write_bytes(source)  # the unmutated run goes through the same loader
-        runner = Runner(tests, extra, env, fork=not args.no_fork)
-        status, base_s = runner.run(timeout_s=3600)
+        runner = Runner(tests, extra, env, fork=not args.no_fork, trace_path=tmp / "lines.json")
+        status, base_s = runner.baseline()
         if status != "passed":
             print(f"mutate: the tests fail on the unmutated {rel}:\n{_tail(tests, extra, env)}",
                   file=sys.stderr)
@@ -500,12 +589,14 @@ def main(argv: list[str] | None = None) -> int:
                 results.append((m, "invalid", 0.0))
                 continue
             mutant_file.write_bytes(mutated)
-            status, secs = runner.run(timeout_s)
+            nodes = runner.selection(m.line, m.end_line)
+            status, secs = runner.run(timeout_s, nodes)
             if _digest(path) != digest:
                 raise SystemExit(f"mutate: {rel} changed on disk during the run; stopping")
             verdict = {"failed": "killed", "passed": "survived", "timeout": "timeout"}[status]
             results.append((m, verdict, secs))
-            print(f"[{k}/{len(every)}] {verdict:8s} {rel}:{m.line}: {m.mutation} ({secs:.1f} s)",
+            ran = "all tests" if nodes is None else f"{len(nodes)} tests"
+            print(f"[{k}/{len(every)}] {verdict:8s} {rel}:{m.line}: {m.mutation} ({ran}, {secs:.1f} s)",
                   flush=True)
             if args.verbose or verdict == "survived":
                 print(unified_diff(rel, source, m), flush=True)
