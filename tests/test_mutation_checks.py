@@ -229,7 +229,7 @@ def test_prop2_margin_and_definition1_against_the_poles():
 
 
 def _result(**kw):
-    base = dict(name="x", equation="Eq. 1", applicable=True, holds=True, worst_frequency_rad_s=None,
+    base = dict(name="x", equation="Eq. 1", applicable=True, holds=True, worst_frequency_rad_s=1.0,
                 margin=0.5, description="d")
     base.update(kw)
     return CheckResult(**base)
@@ -246,7 +246,7 @@ def test_check_result_refuses_inconsistent_verdicts():
             _result(**bad)
     _result(margin=math.nan, holds=False)  # no margin to compare: either verdict
     _result(margin=math.nan, holds=True)
-    # the tolerance is 1e-12: rounding below it still holds, a margin beyond it fails
+    # frequency checks: the tolerance is 1e-12, rounding below it still holds
     assert TOLERANCE == 1e-12
     _result(margin=-0.99e-12, holds=True)
     _result(margin=-1.005e-12, holds=False)
@@ -254,6 +254,22 @@ def test_check_result_refuses_inconsistent_verdicts():
         _result(margin=-1.005e-12, holds=True)
     with pytest.raises(ParameterError, match="disagrees"):
         _result(margin=-0.99e-12, holds=False)
+    # algebraic checks (no frequency) are strict: zero slack fails
+    _result(worst_frequency_rad_s=None, margin=0.0, holds=False)
+    with pytest.raises(ParameterError, match="disagrees"):
+        _result(worst_frequency_rad_s=None, margin=0.0, holds=True)
+
+
+def test_a_zero_slack_is_not_local_stability():
+    # q4 = -q1: (q1 + q4) lam = 0, a CS pole at z = 0 (Prop. 1's second inequality is strict)
+    p1 = prop1_local_cs(preset("stable-5.1").with_(cs=CSGains(q1=0.4, q3=0.9, q4=-0.4, lam=0.1)))
+    assert p1.margin == 0.0 and not p1.holds and p1.status == "fails"
+    # k_s = 0: the CTG characteristic's constant term vanishes, a pole at z = 0
+    flat = CTG_R1.with_(ctg=CTGGains(k_s=0.0, k_v=KV, k_a=KA, time_gap_s=H))
+    p2 = prop2_local_ctg(flat)
+    assert p2.margin == 0.0 and not p2.holds
+    d1 = definition1_eigenvalues(flat)
+    assert d1.margin == pytest.approx(0.0, abs=1e-12) and d1.holds is (d1.margin > 0)
 
 
 def test_transfer_functions_against_polyval():

@@ -8,7 +8,8 @@ its DC value 1 as w -> 0, so margins there shrink like w^2 or w^4 (5.8e-7 for Eq
 1.8e-10 of excess for |a_5/a_1| at w = 1e-3 rad/s) and a larger tolerance would hide a
 real low-frequency violation. Algebraic checks (Prop. 1, Prop. 2,
 Definition 1) report no frequency, and their margin is the smallest slack of their
-inequalities (Definition 1: minus the largest real part of any pole).
+inequalities (Definition 1: minus the largest real part of any pole); they hold only when
+it is > 0 (a zero slack is marginal stability, which the propositions exclude).
 """
 
 from __future__ import annotations
@@ -57,8 +58,13 @@ class CheckResult:
             raise ParameterError(f"CheckResult {self.name}: a check that does not apply cannot hold")
         if self.applicable and self.margin is None:
             raise ParameterError(f"CheckResult {self.name}: an applicable check needs a margin")
-        if self.applicable and not math.isnan(self.margin) and self.holds != (self.margin >= -TOLERANCE):
-            raise ParameterError(f"CheckResult {self.name}: holds disagrees with margin {self.margin}")
+        if self.applicable and not math.isnan(self.margin):
+            # algebraic checks (no frequency) are strict: a zero slack is a pole on the
+            # imaginary axis, not asymptotic stability; frequency checks allow the rounding
+            holds = (self.margin > 0 if self.worst_frequency_rad_s is None
+                     else self.margin >= -TOLERANCE)
+            if self.holds != holds:
+                raise ParameterError(f"CheckResult {self.name}: holds disagrees with margin {self.margin}")
 
     @property
     def status(self) -> str:
