@@ -47,6 +47,11 @@ def test_tet_and_both_tit_forms_by_hand():
                                [(2 - 1 / 3) + (1 - 1 / 3) + (0.5 - 1 / 3), 1 / 15], rtol=1e-14)
     np.testing.assert_allclose(ttc.tit_sums_by_column(t, 3.0, "minderhoud"), [2.5 + 2.0 + 1.0, 0.5],
                                rtol=1e-14)
+    # a TTC* below 1 s is a TTC* too: 1/0.25 - 1/0.5 = 2 and 0.5 - 0.25
+    short = np.array([[0.25], [0.75]])
+    np.testing.assert_allclose(ttc.tit_sums_by_column(short, 0.5), [2.0], rtol=1e-15)
+    np.testing.assert_allclose(ttc.tit_sums_by_column(short, 0.5, "minderhoud"), [0.25], rtol=1e-15)
+    assert ttc.tit(short, 0.1, 0.5) == pytest.approx(0.2, rel=1e-14)
 
 
 @pytest.mark.parametrize("bad", [0.0, -0.1, NAN, INF])
