@@ -94,6 +94,12 @@ def test_max_jerk_does_not_take_a_difference_across_two_vehicles():
     out = jerk.max_jerk_by_column_mps3(one, 0.1)
     assert math.isnan(out[0]) and out[1] == pytest.approx(3.0, rel=1e-12)
     assert np.isnan(jerk.max_jerk_by_column_mps3(np.array([[1.0, 2.0]]), 0.1)).all()
+    # two samples in all, both of one vehicle: one difference, |2 - 1| / 0.5
+    two = jerk.max_jerk_by_column_mps3(np.array([[1.0, NAN], [2.0, NAN]]), 0.5)
+    assert two[0] == pytest.approx(2.0, rel=1e-15) and math.isnan(two[1])
+    # one sample in all, or none
+    assert np.isnan(jerk.max_jerk_by_column_mps3(np.array([[NAN, 1.0]]), 0.1)).all()
+    assert jerk.max_jerk_by_column_mps3(np.full((3, 2), NAN), 0.1).shape == (2,)
     assert math.isnan(jerk.max_jerk_mps3(np.array([1.0]), 0.1))
 
 
