@@ -201,3 +201,22 @@ def test_dampening_ratio_where_the_scaled_norms_are_exactly_one():
     assert dampening_ratio(np.array([0.0, 1.0, 0.0]), np.array([0.0, 2.0, 0.0])) == pytest.approx(0.5)
     assert dampening_ratio(np.array([1e300, 0.0]), np.array([0.0, 2e300])) == pytest.approx(0.5)
     assert l2_norm(np.array([3.0, NAN, 4.0])) == pytest.approx(5.0, rel=1e-15)  # step 1 by default
+
+
+@pytest.mark.parametrize("n_cols", [1, 3, 5])
+def test_vtmicro_column_passes_in_small_chunks(monkeypatch, n_cols):
+    """Chunks of 4 samples (instead of 2^20): every row is counted once, whatever the
+    number of columns (5 columns: fewer than one row per chunk, still one row a chunk)."""
+    from sumo_platoon.measures import vtmicro
+
+    monkeypatch.setattr(vtmicro, "_CHUNK_SAMPLES", 4)
+    rng = np.random.default_rng(3)
+    v = rng.uniform(5.0, 25.0, (7, n_cols))
+    a = rng.uniform(-1.0, 1.0, (7, n_cols))
+    a[2, 0] = -9.0  # one clamped sample
+    tot = vtmicro.totals_by_column(v, a, 0.1)
+    clamped, finite = vtmicro.clamped_counts_by_column(v, a)
+    for c in range(n_cols):
+        fuel = sum(_rate_by_hand("fuel", v[k, c] * 3.6, max(a[k, c] * 3.6, -5.4)) for k in range(7))
+        assert tot["fuel"][c] == pytest.approx(fuel * 0.1, rel=1e-12)
+        assert finite[c] == 7 and clamped[c] == (1 if c == 0 else 0)
