@@ -47,6 +47,15 @@ def test_time_rows_sorted_unsorted_and_nan():
     fcd = fcd_frame().astype({"time_s": float})
     fcd.loc[3, "time_s"] = np.nan
     assert compute_moe(fcd, VEHICLES).iloc[0]["step_s"] == pytest.approx(0.1)
+    # not sorted although every time is >= the first one
+    times, rows, _ = _time_rows(np.array([0.0, 0.2, 0.1]))
+    np.testing.assert_array_equal(rows, [0, 2, 1])
+    times, rows, step = _time_rows(np.array([0.0, 0.5]))
+    assert step == 0.5
+    times, rows, step = _time_rows(np.array([4.0]))
+    np.testing.assert_array_equal(times, [4.0])
+    np.testing.assert_array_equal(rows, [0])
+    assert math.isnan(step)
     times, rows, step = _time_rows(np.array([4.0, 4.0]))
     np.testing.assert_array_equal(rows, [0, 0])
     assert math.isnan(step)
