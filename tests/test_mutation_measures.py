@@ -220,3 +220,14 @@ def test_vtmicro_column_passes_in_small_chunks(monkeypatch, n_cols):
         fuel = sum(_rate_by_hand("fuel", v[k, c] * 3.6, max(a[k, c] * 3.6, -5.4)) for k in range(7))
         assert tot["fuel"][c] == pytest.approx(fuel * 0.1, rel=1e-12)
         assert finite[c] == 7 and clamped[c] == (1 if c == 0 else 0)
+
+
+def test_vtmicro_clamped_share_at_the_power_bound():
+    from sumo_platoon.measures import vtmicro
+
+    # paper convention (numbers put in as km/h and km/h/s): at 100 km/h the bound is
+    # 50 * 3.6^2 / 100 = 6.48 km/h/s: 6.0 is inside, 6.6 outside; 121 km/h is outside
+    assert vtmicro.clamped_share(np.array([100.0, 100.0]), np.array([6.0, 6.6]), "paper") == 0.5
+    assert vtmicro.clamped_share(np.array([119.0, 121.0]), np.array([0.0, 0.0]), "paper") == 0.5
+    # physical: 30 m/s = 108 km/h, bound 6 km/h/s = 1.667 m/s^2
+    assert vtmicro.clamped_share(np.array([30.0, 30.0]), np.array([1.6, 1.7])) == 0.5
