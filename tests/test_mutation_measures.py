@@ -145,6 +145,10 @@ def test_outflow_readings_by_hand():
     assert math.isnan(outflow.outflow_vehps(np.array([1.0, 3.0]), "paper"))
     assert math.isnan(outflow.outflow_vehps(np.array([1.0, 3.0]), "gaps"))
     assert math.isnan(outflow.outflow_vehps(np.array([1.0])))  # no member
+    for reading in outflow.OUTFLOW_READINGS:  # whatever the reading: no t_1 to read
+        assert math.isnan(outflow.outflow_vehps(np.array([1.0]), reading))
+    # an interval under 1 s: 2 members in 0.8 s
+    assert outflow.outflow_vehps(np.array([0.0, 0.4, 0.8])) == pytest.approx(2.5, rel=1e-15)
     assert math.isnan(outflow.outflow_vehps(np.array([1.0, NAN])))  # did not pass
     assert math.isnan(outflow.outflow_vehps(np.array([3.0, 3.0])))  # interval 0
     assert math.isnan(outflow.outflow_vehps(np.array([3.0, 2.0])))  # interval < 0
