@@ -301,3 +301,13 @@ def test_transfer_functions_against_polyval():
     np.testing.assert_allclose(tf.cs_c(w, cs, False), np.polyval([0.87, 0.18], z), rtol=1e-14)
     np.testing.assert_allclose(tf.spacing_error_ratio(w, cs, PHI), np.polyval([1, 0.7, 0.12], z) / a,
                                rtol=1e-14)
+
+
+def test_a_frequency_check_holds_down_to_minus_the_tolerance():
+    from sumo_platoon.stability.checks import _frequency_check
+
+    _result(margin=-1e-12, holds=True)  # exactly at the tolerance: holds
+    for level, holds in ((0.0, True), (0.5e-12, True), (-1e-12, True), (-2e-12, False)):
+        r = _frequency_check("x", "Eq. 0", "d", lambda w, c=level: np.full_like(w, c),
+                             lambda w: np.full_like(w, 7.0), DEFAULT_GRID)
+        assert r.holds is holds and r.margin == level and r.value == 7.0
