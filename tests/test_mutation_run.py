@@ -35,6 +35,8 @@ def test_read_manifest_refuses_what_is_not_a_run_manifest(tmp_path):
     with pytest.raises(OutputReadError, match=r"vehicles\[0\] lacks"):
         _manifest(tmp_path, {"vehicles": ["p0.v0"]})
     assert _manifest(tmp_path, {"vehicles": VEHICLES})["vehicles"][2]["id"] == "p0.v2"
+    bare = [{"id": "a", "platoon": 0, "member": 1}]  # exactly the keys needed
+    assert _manifest(tmp_path, {"vehicles": bare})["vehicles"] == bare
 
 
 @pytest.mark.parametrize("detectors, positions", [
