@@ -82,6 +82,9 @@ def test_groups_by_hand():
     g = _groups([{"id": "b", "platoon": 0, "member": 1}, {"id": "c", "platoon": 0, "member": 2}])
     assert g[0].vehicle0 is None and g[1].vehicle0 is None
     assert _groups([{"id": "a", "platoon": 0, "member": 0}]) == []
+    # a vehicle without a member number is no member
+    g = _groups([{"id": "z", "platoon": 0}, {"id": "b", "platoon": 0, "member": 1}])
+    assert g[0].members == ["b"] and g[0].vehicle0 == "z"
 
 
 def test_gaps_come_from_the_lane_position_on_one_lane():
@@ -114,3 +117,14 @@ def test_moe_column_names():
         MoeConventions(ttc_star_s=0.0)
     with pytest.raises(ParameterError, match="TIT form"):
         MoeConventions(tit_form="x")
+
+
+def test_the_step_two_time_steps_and_bad_steps():
+    fcd = fcd_frame()
+    two = fcd[fcd["time_s"] < 0.15]  # 0.0 and 0.1
+    assert compute_moe(two, VEHICLES).iloc[0]["step_s"] == pytest.approx(0.1)
+    with pytest.raises(ParameterError, match="fewer than two"):
+        compute_moe(fcd[fcd["time_s"] == 0.0], VEHICLES)
+    for bad in (0.0, -0.1, math.nan, math.inf):
+        with pytest.raises(ParameterError, match="step_s"):
+            compute_moe(fcd, VEHICLES, step_s=bad)

@@ -218,7 +218,7 @@ def compute_moe(
 
     times, rows, inferred_step_s = _time_rows(column("time_s"))
     if step_s is None:
-        if np.isnan(inferred_step_s) and times.size < 2:
+        if times.size < 2:
             infer_step_s(times)  # raises: fewer than two time steps
         step_s = inferred_step_s
     if position_column is None:
