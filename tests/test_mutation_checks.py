@@ -311,3 +311,18 @@ def test_a_frequency_check_holds_down_to_minus_the_tolerance():
         r = _frequency_check("x", "Eq. 0", "d", lambda w, c=level: np.full_like(w, c),
                              lambda w: np.full_like(w, 7.0), DEFAULT_GRID)
         assert r.holds is holds and r.margin == level and r.value == 7.0
+
+
+def test_prop4_bound_is_at_least_one():
+    # above about 1.6 rad/s |C|/(|A| - |B|) < 1 for the stable instance, so Eq. 18's bound
+    # is 1 there: on a 2..10 rad/s grid the margin is min |(1 + GK + GFh)/(GK)| - 1
+    from sumo_platoon.stability.grid import FrequencyGrid
+
+    band = np.logspace(np.log10(2.0), 1.0, 20_001)
+    a, b, c = (np.polyval(p, 1j * band) for p in (
+        [1.9 * PHI, 1.9, 0.4 + 0.1 + 0.6 + 0.09, 0.1], [1, 0.5, 0.04], [0.9, 0.69, 0.06]))
+    assert (np.abs(c) / (np.abs(a) - np.abs(b))).max() < 0.9
+    lhs = _eq18_lhs(band)
+    p4 = prop4_ex_head_to_tail(preset("stable-5.1"), FrequencyGrid(w_min_rad_s=2.0, w_max_rad_s=10.0))
+    assert p4.holds and p4.margin == pytest.approx(lhs.min() - 1.0, abs=1e-9)
+    assert p4.margin == pytest.approx(1.1482223040583772, abs=1e-9)
