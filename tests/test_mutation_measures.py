@@ -238,3 +238,22 @@ def test_vtmicro_clamped_share_at_the_power_bound():
     assert vtmicro.clamped_share(np.array([119.0, 121.0]), np.array([0.0, 0.0]), "paper") == 0.5
     # physical: 30 m/s = 108 km/h, bound 6 km/h/s = 1.667 m/s^2
     assert vtmicro.clamped_share(np.array([30.0, 30.0]), np.array([1.6, 1.7])) == 0.5
+
+
+def test_vtmicro_small_accelerations_zero_columns_and_bad_steps():
+    from sumo_platoon.measures import vtmicro
+
+    # 0 < a < 1 km/h/s is the L set at that acceleration (not at 0)
+    for a in (0.3, 0.9):
+        assert vtmicro.rate_from_model_units("fuel", 50.0, a) == pytest.approx(
+            _rate_by_hand("fuel", 50.0, a), rel=1e-12)
+        assert vtmicro.rate_from_model_units("fuel", 50.0, a) != vtmicro.rate_from_model_units(
+            "fuel", 50.0, 0.0)
+    # no vehicle at all: empty columns, no division by zero
+    tot = vtmicro.totals_by_column(np.zeros((3, 0)), np.zeros((3, 0)), 0.1)
+    assert all(tot[s].shape == (0,) for s in vtmicro.SPECIES)
+    clamped, finite = vtmicro.clamped_counts_by_column(np.zeros((3, 0)), np.zeros((3, 0)))
+    assert clamped.shape == finite.shape == (0,)
+    for bad in (0.0, -0.1, NAN, INF):
+        with pytest.raises(ParameterError, match="step_s"):
+            vtmicro.totals(np.ones(3), np.zeros(3), bad)
