@@ -56,7 +56,7 @@ def test_instant_file_matches_the_position_to_a_micrometre(tmp_path):
     assert run._instant_file(tmp_path, 250.0).name == "instant_250.xml"
     assert run._instant_file(tmp_path, 100.5).name == "instant_100.5.xml"
     assert run._instant_file(tmp_path, 250.0000009).name == "instant_250.xml"
-    assert run._instant_file(tmp_path, 250.00000102) is None  # beyond 1e-6 m
+    assert run._instant_file(tmp_path, 250.000001005) is None  # beyond 1e-6 m
     assert run._instant_file(tmp_path, 300.0) is None
 
 
