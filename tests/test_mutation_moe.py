@@ -115,6 +115,7 @@ def test_moe_column_names():
         moe_column("speed")
     with pytest.raises(ParameterError, match="TTC"):
         MoeConventions(ttc_star_s=0.0)
+    assert MoeConventions(ttc_star_s=0.5).ttc_star_s == 0.5  # a TTC* under 1 s is one
     with pytest.raises(ParameterError, match="TIT form"):
         MoeConventions(tit_form="x")
 
