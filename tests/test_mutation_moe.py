@@ -129,3 +129,16 @@ def test_the_step_two_time_steps_and_bad_steps():
     for bad in (0.0, -0.1, math.nan, math.inf):
         with pytest.raises(ParameterError, match="step_s"):
             compute_moe(fcd, VEHICLES, step_s=bad)
+
+
+def test_a_sample_without_a_vehicle_id_counts_for_nobody():
+    # read_fcd's categorical ids: a sample whose id is NaN (code -1) belongs to no column
+    fcd = fcd_frame().astype({"speed_mps": float})
+    stray = fcd.iloc[[0]].assign(vehicle=np.nan, speed_mps=99.0, pos_m=500.0, x_m=500.0)
+    with_stray = pd.concat([fcd, stray], ignore_index=True)
+    with_stray["vehicle"] = with_stray["vehicle"].astype("category")
+    got = compute_moe(with_stray, VEHICLES).iloc[0]
+    want = compute_moe(fcd.assign(vehicle=fcd["vehicle"].astype("category")), VEHICLES).iloc[0]
+    for col in ("TET_s", "fuel_L", "distance_km", "Jmax_mps3", "DR", "min_ttc_s"):
+        assert got[col] == pytest.approx(want[col], rel=1e-12), col
+    assert want["distance_km"] == pytest.approx((12 + 9) * 5 * 0.1 / 1000)
