@@ -142,3 +142,16 @@ def test_a_sample_without_a_vehicle_id_counts_for_nobody():
     for col in ("TET_s", "fuel_L", "distance_km", "Jmax_mps3", "DR", "min_ttc_s"):
         assert got[col] == pytest.approx(want[col], rel=1e-12), col
     assert want["distance_km"] == pytest.approx((12 + 9) * 5 * 0.1 / 1000)
+
+
+def test_a_platoon_with_no_vehicle_ahead_and_one_that_stands_still():
+    fcd = fcd_frame().astype({"speed_mps": float, "pos_m": float, "x_m": float})
+    # p0.v0 listed as a member: nobody opens the outflow interval or is a = a_0 for DR
+    members = [dict(v, member=k + 1) for k, v in enumerate(VEHICLES)]
+    row = compute_moe(fcd, members, passing_times_s={"p0.v0": 1.0, "p0.v1": 2.0, "p0.v2": 3.0}).iloc[0]
+    assert math.isnan(row["Q_vehps"]) and math.isnan(row["DR"]) and row["n_members"] == 3
+    # members standing still: no distance, so no per-km figures (not inf)
+    still = fcd.copy()
+    still.loc[still["vehicle"] != "p0.v0", ["speed_mps", "accel_mps2"]] = 0.0
+    row = compute_moe(still, VEHICLES).iloc[0]
+    assert row["distance_km"] == 0.0 and math.isnan(row["fuel_L_per_km"]) and row["fuel_L"] > 0
