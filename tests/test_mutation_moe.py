@@ -135,7 +135,7 @@ def test_a_sample_without_a_vehicle_id_counts_for_nobody():
     # read_fcd's categorical ids: a sample whose id is NaN (code -1) belongs to no column
     fcd = fcd_frame().astype({"speed_mps": float})
     stray = fcd.iloc[[0]].assign(vehicle=np.nan, speed_mps=99.0, pos_m=500.0, x_m=500.0)
-    with_stray = pd.concat([fcd, stray], ignore_index=True)
+    with_stray = pd.concat([stray, fcd], ignore_index=True)  # first: it would win a duplicate
     with_stray["vehicle"] = with_stray["vehicle"].astype("category")
     got = compute_moe(with_stray, VEHICLES).iloc[0]
     want = compute_moe(fcd.assign(vehicle=fcd["vehicle"].astype("category")), VEHICLES).iloc[0]
