@@ -12,6 +12,8 @@ import pandas as pd
 import pytest
 from conftest import REPO, SCENARIOS, _env, engine_command, run_engine, run_python, write_scenario
 
+from sumo_platoon.rundir import build_folders
+
 SHORT = """
 network = "{networks}/short.net.xml"
 duration_s = %(duration)s
@@ -41,22 +43,24 @@ def _assert_published(run_dir):
         assert (run_dir / name).is_file(), name
 
 
-def test_vehicle_leaving_the_network_fails_the_run(tmp_path):
-    """The short corridor ends after 1500 m: at 30 m/s vehicle 0 leaves at about 40 s."""
+def test_vehicles_leaving_the_network_are_logged_and_the_run_goes_on(tmp_path):
+    """The short corridor ends after 1500 m: at 30 m/s vehicle 0 leaves at about 40 s, the
+    members after it; each leave is an event in platoons.csv, never a failure."""
     path = write_scenario(tmp_path, "too_short", SHORT % {"duration": 120.0})
     run = run_engine(path, tmp_path / "run", check=False)
-    assert run.returncode == 1
+    assert run.returncode == 0, run.stderr
     m = run.manifest
-    assert m["status"] == "failed"
-    assert "p0.v0 left the simulation" in m["reason"]
-    assert 30 < m["simulated_s"] < 45 and m["steps"] < m["steps_planned"]
+    assert m["status"] == "ok"
+    assert m["steps"] == m["steps_planned"] == 1200
     _assert_published(run.run_dir)
-    fcd = pd.read_parquet(run.run_dir / "fcd.parquet")
-    assert fcd["timestep_time"].max() == pytest.approx(m["simulated_s"] + 0.1, abs=1e-6)
+    events = pd.read_csv(run.run_dir / "platoons.csv")
+    leaves = events[events["event"] == "leave"]
+    assert sorted(leaves["vehicle"]) == [f"p0.v{i}" for i in range(1, 5)]
+    # p0.v1 is 55 m behind p0.v0 at 30 m/s: it leaves about 1.8 s later, at 40-50 s
+    assert 35 < leaves["time_s"].min() < 50 and leaves["time_s"].max() < 60
+    assert (events["event"] == "dissolve").sum() == 1
     log = pd.read_csv(run.run_dir / "engine_log.csv")
-    assert log["time_s"].max() == pytest.approx(m["simulated_s"], abs=1e-6)
-    assert "left the simulation" in run.stderr
-
+    assert log["time_s"].max() < leaves["time_s"].max()
 
 def test_nan_in_the_loop_names_vehicle_step_and_quantity(tmp_path):
     path = write_scenario(tmp_path, "nan", SHORT % {"duration": 10.0})
@@ -64,16 +68,16 @@ def test_nan_in_the_loop_names_vehicle_step_and_quantity(tmp_path):
     code = f"""
 import numpy as np
 import sumo_platoon.core.control as control
-original = control.Controller.__call__
+original = control.SlotController.__call__
 calls = [0]
 def poisoned(self, *args, **kwargs):
     command, error = original(self, *args, **kwargs)
     calls[0] += 1
     if calls[0] > 20:  # from step 20 on, vehicle index 2's law returns NaN
         command = command.copy()
-        command[2] = np.nan
+        command[2] = np.nan  # slot 2: p0.v2, the third vehicle to depart
     return command, error
-control.Controller.__call__ = poisoned
+control.SlotController.__call__ = poisoned
 from sumo_platoon.cli.main import main
 raise SystemExit(main(["run", {str(path)!r}, "--out", {str(out)!r}, "--quiet", "--no-moe"]))
 """
@@ -91,14 +95,25 @@ raise SystemExit(main(["run", {str(path)!r}, "--out", {str(out)!r}, "--quiet", "
     assert fcd["vehicle_speed"].notna().all()
 
 
-def test_sumo_rejecting_an_option_passes_its_message_on(tmp_path):
+def test_an_unknown_sumo_option_is_refused_before_the_run_folder_exists(tmp_path):
     path = write_scenario(tmp_path, "bad_option", '\nsumo_args = ["--no-such-option", "1"]\n'
+                          + SHORT % {"duration": 5.0})
+    run = run_engine(path, tmp_path / "run", check=False)
+    assert run.returncode == 2, run.stderr
+    assert "sumo_args[0]: '--no-such-option' is not a SUMO option" in run.stderr
+    assert "Traceback" not in run.stderr and not (tmp_path / "run").exists()
+
+
+def test_sumo_rejecting_an_option_passes_its_message_on(tmp_path):
+    # a well-formed value SUMO's option list cannot judge: SUMO refuses it at start
+    path = write_scenario(tmp_path, "bad_option",
+                          '\nsumo_args = ["--default.carfollowmodel", "Nonsense"]\n'
                           + SHORT % {"duration": 5.0})
     run = run_engine(path, tmp_path / "run", check=False)
     assert run.returncode == 1
     m = run.manifest
     assert m["status"] == "failed"
-    assert "No option with the name 'no-such-option' exists" in m["reason"]
+    assert "Unknown model 'Nonsense'" in m["reason"]
 
 
 def test_scenario_refused_before_sumo_starts_exits_2(tmp_path):
@@ -135,7 +150,11 @@ def test_ctrl_c_stops_cleanly(tmp_path):
                             stderr=subprocess.PIPE, text=True, env=_env(), cwd=str(REPO))
     manifest = out / "manifest.json"
     deadline = time.monotonic() + 60
-    while not manifest.exists() and proc.poll() is None and time.monotonic() < deadline:
+
+    def started() -> bool:  # the run is built beside its folder (sumo_platoon/rundir.py)
+        return any((b / "manifest.json").exists() for b in build_folders(out))
+
+    while not started() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(1.0)  # well into the loop
     assert proc.poll() is None, proc.communicate()[1]
@@ -187,6 +206,11 @@ def test_stability_precheck_warns_and_strict_refuses(tmp_path):
                         args=("--no-moe", "--strict"), check=False)
     assert strict.returncode == 2 and "pre-check refused the run" in strict.stderr
     assert not (tmp_path / "strict").exists()
+    # the stable instance as run with the ZOH lag at 0.1 s amplifies by 0.19 % (the pre-check
+    # judges the sampled loop, stability/discrete.py); with the Euler lag it attenuates
     stable = run_engine(SCENARIOS / "stable-5.1.toml", tmp_path / "stable",
-                        overrides=["duration_s=5"], args=("--no-moe", "--strict"))
+                        overrides=["duration_s=5", "lag_method=euler"], args=("--no-moe", "--strict"))
     assert "warning" not in stable.stderr and stable.manifest["warnings"] == []
+    zoh = run_engine(SCENARIOS / "stable-5.1.toml", tmp_path / "zoh",
+                     overrides=["duration_s=5"], args=("--no-moe",))
+    assert "the loop as run (step 0.1 s, lag zoh) amplifies the tail: |a_n/a_0| = 1.0019" in zoh.stderr

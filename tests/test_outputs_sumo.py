@@ -167,7 +167,10 @@ def test_metrics_cli(run_dir, capsys):
     assert cli(["metrics", str(run_dir), "--tit", "minderhoud", "--ttc-star", "3"]) == 0
     doc = json.loads((run_dir / "moe.json").read_text())
     assert doc["conventions"] == {"outflow_reading": "exogenous", "vtmicro_convention": "physical",
-                                  "tit_form": "minderhoud", "ttc_star_s": 3.0}
+                                  "tit_form": "minderhoud", "ttc_star_s": 3.0,
+                                  # the run's convention set (the default one) chooses these
+                                  "jerk_reading": "difference", "jmax_scope": "members",
+                                  "passing_times": "interpolated"}
     assert "TIT_s2" in pd.read_csv(run_dir / "moe.csv").columns
     assert "platoon 0" in capsys.readouterr().out
     assert cli(["metrics", str(run_dir / "nowhere")]) == 2
@@ -177,6 +180,10 @@ def test_export_detectors_cli(run_dir, tmp_path):
     out = tmp_path / "csv"
     assert cli(["export-detectors", str(run_dir), "--out", str(out)]) == 0
     index = pd.read_csv(out / "index.csv")
+    assert set(index["status"]) <= {"exported", "skipped"}
+    skipped = index[index["status"] == "skipped"]
+    assert skipped["reason"].notna().all()  # every file not exported says why
+    index = index[index["status"] == "exported"]
     assert dict(zip(index["source"], index["kind"], strict=True)) == {
         "a_out.xml": "e1", "b_out.xml": "e2", "c_out.xml": "e3", "instant_700.xml": "instant"}
     e1 = pd.read_csv(out / "a_out.csv")

@@ -28,13 +28,28 @@ import numpy as np
 from sumo_platoon.core.control import SlotController
 from sumo_platoon.core.formation import NO_VEHICLE, Event, Formation, Place, role_of
 from sumo_platoon.core.history import StateHistory
-from sumo_platoon.core.roles import RowSpec, cs_spec, ctg_spec, law_of_member, row_layout
+from sumo_platoon.core.roles import (
+    RowSpec,
+    cruise_spec,
+    cs_spec,
+    ctg_spec,
+    law_of_member,
+    row_layout,
+)
 from sumo_platoon.core.transition import TransitionParams, Transitions
 from sumo_platoon.core.vehicle import LagMethod, lag_factor
 from sumo_platoon.errors import NumericsError
 from sumo_platoon.params import PlatoonParams
 
-LINK_DRIFT_TOLERANCE_M = 1e-6  # a link that moved more than this is measured again
+# a link that moved more than this is measured again (two routes meeting at a merge, a
+# junction's internal lanes): 1 cm of spacing error is nothing a law notices
+LINK_DRIFT_TOLERANCE_M = 0.01
+EMERGENCY_TTC_S = 3.0  # a transition never delays braking when a collision is this close
+EMERGENCY_GAP_M = 2.0
+OVERSPEED_DECEL_MPS2 = 1.0
+# a head with nothing ahead within range: SUMO's own model drives it, or it holds its
+# free-road speed under the cruise law
+FREE_ROAD = ("sumo", "cruise")
 
 
 @dataclass(frozen=True)
@@ -45,6 +60,7 @@ class VehicleInfo:
     min_gap_m: float = 0.0
     max_accel_mps2: float = np.inf
     max_decel_mps2: float = np.inf
+    max_speed_mps: float = np.inf  # the vehicle's own top speed (vType maxSpeed, road limit)
     communicates: bool = False  # non-members: broadcasts its acceleration (a profile leader)
 
 
@@ -63,7 +79,10 @@ class FleetStep:
 class Fleet:
     def __init__(self, step_s: float, lag_method: LagMethod = "zoh", interpolate: bool = False,
                  max_delay_s: float = 1.0, transition: TransitionParams | None = None,
-                 capacity: int = 64):
+                 capacity: int = 64, free_road: str = "sumo"):
+        if free_road not in FREE_ROAD:
+            raise ValueError(f"free_road {free_road!r}: must be one of {', '.join(FREE_ROAD)}")
+        self.free_road = free_road
         self.step_s = float(step_s)
         self.lag_method = lag_method
         self.interpolate = bool(interpolate)
@@ -78,12 +97,12 @@ class Fleet:
         self.slot_of: dict[str, int] = {}
         self.params: dict[int, PlatoonParams] = {}  # CAV slots only
         self._roles: dict[int, tuple] = {}  # slot -> (spec, targets, anchors) it runs
-        self._pending_events: list[Event] = []  # from releases, reported by the next observe
         self._unplaced: set[int] = set()  # CAVs admitted since the last observe
         self._new_roles = np.zeros(0, dtype=np.intp)
         self.taken: list[int] = []  # slots the engine must take from SUMO / give back
         self.freed: list[int] = []
         self.controlled_changed = False
+        self._capped = np.zeros(0, dtype=np.intp)
         self.id_array = np.array([], dtype=object)  # ids by slot, for logs (the engine's)
         self._resize(capacity)
         self.steps = 0
@@ -106,6 +125,8 @@ class Fleet:
         self.min_gap_m = grown(g(self, "min_gap_m", None), 0.0)
         self.max_accel = grown(g(self, "max_accel", None), np.inf)
         self.max_decel = grown(g(self, "max_decel", None), np.inf)
+        self.max_speed = grown(g(self, "max_speed", None), np.inf)
+        self._top_speed_factor = grown(g(self, "_top_speed_factor", None), 1.0)
         self.communicates = grown(g(self, "communicates", None), False, bool)
         self.is_cav = grown(g(self, "is_cav", None), False, bool)
         self.is_controlled = grown(g(self, "is_controlled", None), False, bool)
@@ -135,6 +156,7 @@ class Fleet:
         self.min_gap_m[slot] = info.min_gap_m
         self.max_accel[slot] = info.max_accel_mps2
         self.max_decel[slot] = info.max_decel_mps2
+        self.max_speed[slot] = info.max_speed_mps
         self.communicates[slot] = info.communicates
         self.odometer_m[slot] = odometer_m
         self.speed_mps[slot] = speed_mps
@@ -147,7 +169,7 @@ class Fleet:
         self.transitions.end(s)
         decel = info.max_decel_mps2 if np.isfinite(info.max_decel_mps2) else None
         if decel is not None:
-            self.transitions.max_decel_mps2[slot] = min(decel, 1e9)
+            self.transitions.max_decel_mps2[slot] = decel
         return slot
 
     def admit_cav(self, vehicle_id: str, params: PlatoonParams, info: VehicleInfo,
@@ -166,7 +188,8 @@ class Fleet:
         return self._take_slot(vehicle_id, info, speed_mps, odometer_m)
 
     def release(self, vehicle_id: str) -> list[Event]:
-        """A vehicle out of the fleet (arrived, teleported, parked, out of control)."""
+        """A vehicle out of the fleet (arrived, teleported, parked, out of control); the
+        events of the vehicle and of the CAVs behind it that re-form."""
         slot = self.slot_of.pop(vehicle_id, None)
         if slot is None:
             return []
@@ -178,6 +201,7 @@ class Fleet:
         self.is_cav[slot] = False
         self.is_controlled[slot] = False
         self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
         self.controlled_changed = True
         self.params.pop(slot, None)
         self._roles.pop(slot, None)
@@ -185,7 +209,6 @@ class Fleet:
         self.transitions.end(np.array([slot]))
         self.ids[slot] = None
         self._free.append(slot)
-        self._pending_events.extend(events)
         return events
 
     # -- formation callbacks ----------------------------------------------------------
@@ -196,6 +219,8 @@ class Fleet:
         a, b = self.params.get(slot), self.params.get(ahead)
         if a is None or b is None or a.system != b.system:
             return False
+        if self.max_decel[slot] < self.max_decel[ahead] - 1e-9:
+            return False  # a weaker braker does not close to a platoon gap behind a stronger one
         return a.system != "ctg" or a.predecessors == b.predecessors
 
     def _max_size(self, head: int) -> int:
@@ -212,7 +237,7 @@ class Fleet:
         """The vehicle ahead of each CAV (slot, ``NO_VEHICLE`` when none is in range) and
         the front-to-front distance to it; re-forms and re-plans what changed. Returns the
         events and the non-members no CAV has ahead any more (the engine may let them go)."""
-        events, self._pending_events = self._pending_events, []
+        events: list[Event] = []
         with np.errstate(invalid="ignore"):
             link = front_to_front_m - (self.odometer_m[ahead] - self.odometer_m[cav_slots])
             link[ahead == NO_VEHICLE] = np.nan
@@ -234,8 +259,8 @@ class Fleet:
         replan = set(self.formation.changed) | {int(s) for s in slots}
         self.formation.changed.clear()
         touched = {self.formation.place[s].platoon for s in replan if s in self.formation.place}
-        if touched:
-            replan |= {s for s, p in self.formation.place.items() if p.platoon in touched}
+        for platoon in touched:
+            replan |= self.formation.members.get(platoon, set())
         self._replan(sorted(replan))
         orphans = [int(a) for a in set(old_ahead.tolist()) - {NO_VEHICLE}
                    if not self.is_cav[a] and not self.formation.followers.get(int(a))]
@@ -263,9 +288,20 @@ class Fleet:
     def role(self, slot: int) -> tuple[RowSpec, tuple[int, ...], tuple[float, ...]] | None:
         """(spec, target slots, anchors in m) of a CAV's law now, or None (SUMO drives it)."""
         place = self.formation.place.get(slot)
-        if place is None or (place.member == 1 and place.exogenous == NO_VEHICLE):
+        if place is None:
             return None
         params = self.params[slot]
+        ring = (place.member == 1 and place.exogenous != NO_VEHICLE
+                and getattr(self.formation.place.get(place.exogenous), "platoon", None)
+                == place.platoon)
+        if ring:  # a ring of CAVs: the head would follow its own tail; it holds its speed
+            if np.isfinite(self.max_speed[slot]):
+                return cruise_spec(params, float(self.max_speed[slot])), (slot,), (0.0,)
+            return None
+        if place.member == 1 and place.exogenous == NO_VEHICLE:
+            if self.free_road == "sumo" or not np.isfinite(self.max_speed[slot]):
+                return None
+            return cruise_spec(params, float(self.max_speed[slot])), (slot,), (0.0,)
         law = law_of_member(params, place.member)
         if law == "ctg":
             r = params.predecessors if params.system == "ctg" else 1
@@ -319,6 +355,11 @@ class Fleet:
                     self.freed.append(slot)
                 continue
             spec, targets, anchors = role
+            # a follower may exceed its own top speed a little (simpla's follower
+            # speedFactor): behind a head at the road's limit a gap closes only so
+            member = self.formation.place[slot].member
+            self._top_speed_factor[slot] = (
+                self.transitions.params.catch_up_speed_factor if member > 1 else 1.0)
             layout = row_layout(spec, self.step_s, self.interpolate)
             self.controller.assign(slot, layout, np.array(targets), np.array(anchors))
             self._roles[slot] = role
@@ -327,24 +368,41 @@ class Fleet:
                 self.taken.append(slot)
             started.append(slot)  # the transition decides by the new error whether it acts
         self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
         self.controlled_changed = True
         self._new_roles = np.array(started, dtype=np.intp)
 
     # -- decide -----------------------------------------------------------------------
-    def step(self) -> FleetStep:
+    def step(self, known_accel_mps2: np.ndarray | None = None,
+             known: np.ndarray | None = None) -> FleetStep:
         """Remember this step's state, then the command and next speed of every controlled
-        slot (the engine has set ``odometer_m`` and ``speed_mps`` of every tracked slot)."""
+        slot (the engine has set ``odometer_m`` and ``speed_mps`` of every tracked slot).
+        ``known`` (slots) with ``known_accel_mps2``: accelerations the laws receive as
+        communicated state (a profile leader's own) instead of the sensed ones."""
         speed = self.speed_mps
         np.subtract(speed, self._prev_speed, out=self._accel)
         self._accel /= self.step_s
-        self.history.push(self.odometer_m, speed, self._accel)
+        told = self._accel
+        if known is not None:
+            told = self._accel.copy()
+            told[known] = known_accel_mps2
+        self.history.push(self.odometer_m, speed, told)
         command, error = self.controller()
-        new_roles = self._new_roles
-        if new_roles.size:
-            self.transitions.begin(new_roles, error[new_roles], self._accel[new_roles])
-            self._new_roles = new_roles[:0]
-        self.transitions.apply(command, error, self.controller.gap_sensitivity)
+        if self._new_roles.size:
+            self._begin_transitions(self._new_roles)
+            self._new_roles = self._new_roles[:0]
+        if self.transitions.any_active:
+            self.transitions.apply(command, error, self._closing_fast)
         np.clip(command, -self.max_decel, self.max_accel, out=command)
+        if self._capped.size:
+            # the top speed as a bound on the command, so the lag relation still holds
+            c = self._capped
+            top = self.max_speed[c] * self._top_speed_factor[c]
+            room = (top - speed[c] - self._accel_to_speed[c] * self._accel[c])
+            # above the top speed (a vehicle inserted at the lane's limit) it eases down at
+            # OVERSPEED_DECEL_MPS2 rather than in one step
+            bound = np.maximum(room / self._command_to_speed[c], -OVERSPEED_DECEL_MPS2)
+            command[c] = np.minimum(command[c], bound)
         nxt = self._next
         np.multiply(self._accel_to_speed, self._accel, out=nxt)
         np.multiply(self._command_to_speed, command, out=self._part)
@@ -353,13 +411,50 @@ class Fleet:
         np.maximum(nxt, 0.0, out=nxt)
         ctrl = self._controlled_slots
         if not np.all(np.isfinite(nxt[ctrl])):
-            bad = int(ctrl[~np.isfinite(nxt[ctrl])][0])
-            raise NumericsError(
-                f"non-finite next speed for vehicle {self.ids[bad]} at fleet step {self.steps}; "
-                f"nothing was sent to SUMO")
+            self._raise_non_finite(ctrl, command)
         self._prev_speed[:] = speed
         self.steps += 1
         return FleetStep(self._accel, command, error, nxt, ctrl)
+
+    def _raise_non_finite(self, ctrl: np.ndarray, command: np.ndarray) -> None:
+        for name, values in (("position_m", self.odometer_m), ("speed_mps", self.speed_mps),
+                             ("accel_mps2", self._accel), ("command_mps2", command),
+                             ("next_speed_mps", self._next)):
+            bad = ctrl[~np.isfinite(values[ctrl])]
+            if bad.size:
+                raise NumericsError(
+                    f"non-finite {name} = {values[bad[0]]!r} for vehicle {self.ids[bad[0]]} at "
+                    f"step {self.steps} (t = {self.steps * self.step_s:g} s after control "
+                    f"began); nothing was sent to SUMO")
+
+    def _begin_transitions(self, slots: np.ndarray) -> None:
+        """Each new role's spacing errors to its targets, now (the history holds this step)."""
+        for slot in slots.tolist():
+            spec, targets, anchors = self._roles[slot]
+            if spec.law == "cruise":
+                self.transitions.end(np.array([slot]))
+                continue
+            delays = np.round(np.array(spec.delay_s) / self.step_s)
+            if self.interpolate:
+                delays = np.array(spec.delay_s) / self.step_s
+            pos = self.history.positions_at(np.array(targets[1:]), delays)
+            # CTG: the same own-speed time gap the law uses; CS: none
+            errors = (pos + np.array(anchors[1:]) - self.odometer_m[slot]
+                      - np.array(spec.spacing_m) - np.array(spec.time_gap_s) * self.speed_mps[slot])
+            layout = row_layout(spec, self.step_s, self.interpolate)
+            self.transitions.begin(slot, errors, layout.gap_sensitivity, float(self._accel[slot]))
+
+    def _closing_fast(self, slots: np.ndarray) -> np.ndarray:
+        """Which of ``slots`` would close their bumper gap to the vehicle ahead within
+        ``EMERGENCY_TTC_S`` at the present speeds, or are within ``EMERGENCY_GAP_M``."""
+        ahead = self.ahead[slots]
+        has = ahead >= 0
+        safe = np.where(has, ahead, 0)
+        gap = (self.odometer_m[safe] - self.odometer_m[slots] + self.link_m[slots]
+               - self.length_m[safe])
+        closing = self.speed_mps[slots] - self.speed_mps[safe]
+        with np.errstate(invalid="ignore"):
+            return has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))
 
     @property
     def controlled_slots(self) -> np.ndarray:

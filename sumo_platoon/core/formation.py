@@ -6,7 +6,9 @@ alone:
 
 - a CAV behind a communicating, compatible CAV (same system and, for CTG-based platoons,
   the same r) joins that CAV's platoon as the next member, up to the platoon head's maximum
-  size (``PlatoonParams.size``); past it a new platoon starts;
+  size (``PlatoonParams.size``); past it a new platoon starts. A head with followers joins
+  the platoon ahead only if both platoons fit in one (a merge), so platoons keep their
+  identity when the one ahead shrinks;
 - any other CAV heads a platoon (member 1): behind whatever is ahead (a human driver, a
   profile leader, an incompatible or full platoon's tail: the exogenous vehicle 0), or
   behind nothing within range (free road: SUMO's own model drives it).
@@ -71,6 +73,7 @@ class Formation:
         self.place: dict[int, Place] = {}
         self._head_of_platoon: dict[int, int] = {}
         self._size: dict[int, int] = {}
+        self.members: dict[int, set[int]] = {}  # platoon id -> its slots
         self._next_id = 0
         self.changed: set[int] = set()  # slots whose place changed since the caller cleared it
 
@@ -85,6 +88,7 @@ class Formation:
         self.changed.discard(slot)
         if place is not None:
             self._size[place.platoon] -= 1
+            self.members.get(place.platoon, set()).discard(slot)
             events.append(Event(slot, "leave", place.platoon, place.member, role_of(place)))
             events += self._shrink(place.platoon)
         behind = self.followers.pop(slot, set())
@@ -132,7 +136,9 @@ class Formation:
                 events += evs
                 if changed:
                     queue.extend(f for f in self.followers.get(s, ()) if self._is_member(f))
-        return events
+        # a place settled twice in one pass says only where it ended
+        last = {(e.slot, e.event): k for k, e in enumerate(events)}
+        return [e for k, e in enumerate(events) if last[(e.slot, e.event)] == k]
 
     def _chain_to_settle(self, slot: int, seen: set[int]) -> list[int]:
         """``slot`` and the CAVs ahead of it whose place is not settled yet, front first."""
@@ -149,9 +155,12 @@ class Formation:
         old = self.place.get(slot)
         ahead = self.ahead.get(slot, NO_VEHICLE)
         front = self.place.get(ahead) if ahead != NO_VEHICLE else None
+        # a head with followers brings its whole platoon along, or stays a head: platoons
+        # merge only when both fit, so a leave at the front never re-chunks the corridor
+        bringing = self.size_of(old.platoon) if old is not None and old.member == 1 else 1
         joins = (
             front is not None and self._compatible(slot, ahead)
-            and front.member < self._max_size(front.head)
+            and front.member + bringing <= self._max_size(front.head)
             and not self._ahead_of_in_platoon(slot, front)
         )
         if joins:
@@ -166,9 +175,11 @@ class Formation:
         events = self._events(slot, old, new, ahead)
         if old is not None and old.platoon != new.platoon:
             self._size[old.platoon] -= 1
+            self.members.get(old.platoon, set()).discard(slot)
             events += self._shrink(old.platoon)
         if old is None or old.platoon != new.platoon:
             self._size[new.platoon] = self._size.get(new.platoon, 0) + 1
+            self.members.setdefault(new.platoon, set()).add(slot)
         if new.member == 1:
             self._head_of_platoon[new.platoon] = slot
         return True, events
@@ -212,5 +223,6 @@ class Formation:
         if self._size.get(platoon, 0) > 0:
             return []
         self._size.pop(platoon, None)
+        self.members.pop(platoon, None)
         head = self._head_of_platoon.pop(platoon, NO_VEHICLE)
         return [Event(head, "dissolve", platoon, 0, "none")]

@@ -1,9 +1,9 @@
 """Safe changes of role: a join, a split, a cut-in or a hand-over never makes a command jump.
 
 When a vehicle's law changes (it joins a platoon from a CTG gap and must close to a CS gap,
-a human cuts in and it must open a CTG gap, it takes over from SUMO), its new spacing error
-can be tens of metres. The transition hides that error behind an extra desired gap
-``offset_m`` equal to it at the switch (so the law first sees zero error), then walks the
+a human cuts in and it must open a CTG gap, it takes over from SUMO), its new spacing errors
+can be tens of metres. The transition hides each error behind an extra desired gap
+``offset_m`` equal to it at the switch (so the law first sees zero errors), then walks each
 offset to zero along a trapezoid of bounded rate and acceleration (``gap_rate_mps``,
 ``gap_accel_mps2``). While a transition lasts, the command is also rate-limited to
 ``max_jerk_mps3`` and held within [-``max_decel_mps2``, ``max_accel_mps2``]. The transition
@@ -12,13 +12,15 @@ untouched, so a platoon that starts in formation (the paper's runs) never sees o
 
 Default bounds come from the paper's own comfort figures: |a| <= 2.5 m/s^2 (Scenario 2's
 largest acceleration), jerk <= 5.0 m/s^3 (Table 6's largest maximum jerk, the CS-based
-platoon under Scenario 2). The braking bound is a vehicle's own deceleration where the
+platoon under Scenario 2). Safety comes first: a vehicle whose bumper gap would close
+within 3 s (or is under 2 m) brakes as its law says, jerk and braking bound aside. The braking bound is a vehicle's own deceleration where the
 engine knows it (its vType's ``decel``), 4.5 m/s^2 (SUMO's default) otherwise.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -34,6 +36,8 @@ class TransitionParams:
     gap_rate_mps: float = 2.0  # how fast the hidden gap error is handed to the law
     gap_accel_mps2: float = 0.5
     start_tolerance_m: float = 0.05  # smaller spacing errors at a switch need no transition
+    catch_up_speed_factor: float = 1.1  # a follower may exceed its top speed so (simpla's
+    # follower speedFactor): behind a head at the road's limit a gap closes only so
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -43,80 +47,116 @@ class TransitionParams:
 
 
 class Transitions:
-    """Offsets and limiter of every slot of a fleet; arrays of the fleet's capacity."""
+    """Hidden gaps and limiter of the slots of a fleet that are changing role.
+
+    A law may look at several vehicles (a CS follower at its predecessor and its leader, a
+    CTG-based follower at r predecessors); each of those spacing errors gets its own hidden
+    gap, so a follower that joins in formation behind its predecessor but far from its new
+    leader closes on neither. Only the slots in a transition are held, compactly: columns
+    of (targets, m) arrays, m the number of slots in transition, so a step costs the same
+    few numpy calls whether the fleet holds ten vehicles or two thousand.
+    """
 
     def __init__(self, capacity: int, step_s: float, params: TransitionParams | None = None):
         self.params = params or TransitionParams()
         self.step_s = float(step_s)
-        self.offset_m = np.zeros(0)
-        self.offset_rate_mps = np.zeros(0)
-        self.active = np.zeros(0, dtype=bool)
-        self.previous_command_mps2 = np.zeros(0)
-        self.max_decel_mps2 = np.zeros(0)
+        self.max_decel_mps2 = np.zeros(0)  # per slot of the fleet
+        self._rows = np.zeros(0, dtype=np.intp)
+        self._offset = np.zeros((0, 0))  # (targets, m): the hidden gap to each target
+        self._rate = np.zeros((0, 0))
+        self._sensitivity = np.zeros((0, 0))  # du / d(spacing of target j), 1/s^2
+        self._previous = np.zeros(0)  # the last command of each slot in transition
         self.resize(capacity)
 
     def resize(self, capacity: int) -> None:
-        def grown(a: np.ndarray, fill) -> np.ndarray:
-            out = np.full(capacity, fill, dtype=a.dtype)
-            out[: a.size] = a
-            return out
-
-        self.offset_m = grown(self.offset_m, 0.0)
-        self.offset_rate_mps = grown(self.offset_rate_mps, 0.0)
-        self.active = grown(self.active, False)
-        self.previous_command_mps2 = grown(self.previous_command_mps2, 0.0)
-        self.max_decel_mps2 = grown(self.max_decel_mps2, self.params.max_decel_mps2)
+        grown = np.full(capacity, self.params.max_decel_mps2)
+        grown[: self.max_decel_mps2.size] = self.max_decel_mps2
+        self.max_decel_mps2 = grown
 
     @property
     def any_active(self) -> bool:
-        return bool(self.active.any())
+        return self._rows.size > 0
 
-    def begin(self, slots: np.ndarray, spacing_error_m: np.ndarray,
-              accel_mps2: np.ndarray) -> np.ndarray:
-        """Start a transition on ``slots`` whose new law has ``spacing_error_m`` (raw, this
-        step) and whose vehicles accelerate at ``accel_mps2``; returns the slots that did
-        (a switch within ``start_tolerance_m`` of its new gap needs none)."""
-        slots = np.asarray(slots, dtype=np.intp)
-        error = np.asarray(spacing_error_m, dtype=float)
-        needed = np.isfinite(error) & (np.abs(error) > self.params.start_tolerance_m)
-        chosen = slots[needed]
-        self.offset_m[chosen] = error[needed]
-        self.offset_rate_mps[chosen] = 0.0
-        self.active[chosen] = True
-        self.previous_command_mps2[chosen] = np.asarray(accel_mps2, dtype=float)[needed]
-        return chosen
+    @property
+    def active_slots(self) -> np.ndarray:
+        return self._rows.copy()
+
+    def offset_of(self, slot: int) -> np.ndarray:
+        """The hidden gaps (m) of one slot, one per target; zeros when not in transition."""
+        at = np.flatnonzero(self._rows == slot)
+        return self._offset[:, at[0]].copy() if at.size else np.zeros(self._offset.shape[0])
+
+    def begin(self, slot: int, spacing_errors_m: np.ndarray, sensitivity: np.ndarray,
+              accel_mps2: float) -> bool:
+        """Start a transition on ``slot`` whose new law sees ``spacing_errors_m`` (one per
+        target, this step) with command ``sensitivity`` to each desired spacing; returns
+        whether it did (errors all within ``start_tolerance_m`` need none)."""
+        self.end(np.array([slot]))
+        errors = np.asarray(spacing_errors_m, dtype=float)
+        errors = np.where(np.isfinite(errors), errors, 0.0)
+        if not np.any(np.abs(errors) > self.params.start_tolerance_m):
+            return False
+        n = max(errors.size, self._offset.shape[0])
+
+        def column(values) -> np.ndarray:
+            out = np.zeros((n, 1))
+            out[: len(values), 0] = values
+            return out
+
+        def widened(a: np.ndarray) -> np.ndarray:
+            return np.vstack([a, np.zeros((n - a.shape[0], a.shape[1]))]) if a.shape[0] < n else a
+
+        self._rows = np.append(self._rows, slot)
+        self._offset = np.hstack([widened(self._offset), column(errors)])
+        self._rate = np.hstack([widened(self._rate), np.zeros((n, 1))])
+        self._sensitivity = np.hstack([widened(self._sensitivity), column(sensitivity)])
+        self._previous = np.append(self._previous, float(accel_mps2))
+        return True
 
     def end(self, slots: np.ndarray) -> None:
-        self.offset_m[slots] = 0.0
-        self.offset_rate_mps[slots] = 0.0
-        self.active[slots] = False
+        keep = ~np.isin(self._rows, slots)
+        if not keep.all():
+            self._keep(keep)
+
+    def _keep(self, keep: np.ndarray) -> None:
+        self._rows = self._rows[keep]
+        self._offset = self._offset[:, keep]
+        self._rate = self._rate[:, keep]
+        self._sensitivity = self._sensitivity[:, keep]
+        self._previous = self._previous[keep]
 
     def apply(self, command_mps2: np.ndarray, spacing_error_m: np.ndarray,
-              gap_sensitivity: np.ndarray) -> None:
-        """Shape this step's raw command and error in place, then advance the offsets."""
-        rows = np.flatnonzero(self.active)
+              urgent: Callable[[np.ndarray], np.ndarray] | None = None) -> None:
+        """Shape this step's raw command and error in place, then advance the offsets.
+
+        ``urgent(rows)`` says which of the transitioning slots have a collision close ahead:
+        those may brake at once (the limiter keeps only the acceleration bound for them)."""
+        rows = self._rows
         if rows.size == 0:
             return
         p, dt = self.params, self.step_s
-        offset = self.offset_m[rows]
-        wanted = command_mps2[rows] + gap_sensitivity[0, rows] * offset
-        spacing_error_m[rows] -= offset
-        previous = self.previous_command_mps2[rows]
+        offset, rate = self._offset, self._rate
+        # a hidden gap o_j is o_j metres more desired spacing to target j
+        wanted = command_mps2[rows] + np.einsum("jm,jm->m", self._sensitivity, offset)
+        spacing_error_m[rows] -= offset[0]
         step = p.max_jerk_mps3 * dt
-        limited = np.clip(wanted, previous - step, previous + step)
-        limited = np.clip(limited, -self.max_decel_mps2[rows], p.max_accel_mps2)
+        limited = np.minimum(np.maximum(wanted, self._previous - step), self._previous + step)
+        limited = np.minimum(np.maximum(limited, -self.max_decel_mps2[rows]), p.max_accel_mps2)
+        if urgent is not None:
+            hurry = urgent(rows) & (wanted < limited)
+            limited[hurry] = wanted[hurry]
         command_mps2[rows] = limited
-        self.previous_command_mps2[rows] = limited
-        # the hidden gap walks to zero: rate towards the braking curve sqrt(2 a |o|), capped
-        rate = self.offset_rate_mps[rows]
+        self._previous = limited
+        # each hidden gap walks to zero: its rate towards the braking curve sqrt(2 a |o|)
         target = -np.sign(offset) * np.minimum(p.gap_rate_mps,
                                                np.sqrt(2.0 * p.gap_accel_mps2 * np.abs(offset)))
-        rate = rate + np.clip(target - rate, -p.gap_accel_mps2 * dt, p.gap_accel_mps2 * dt)
+        dv = p.gap_accel_mps2 * dt
+        rate += np.minimum(np.maximum(target - rate, -dv), dv)
         moved = offset + rate * dt
         crossed = np.sign(moved) != np.sign(offset)
         moved[crossed] = 0.0
         rate[crossed] = 0.0
-        self.offset_m[rows] = moved
-        self.offset_rate_mps[rows] = rate
-        done = (moved == 0.0) & (np.abs(limited - wanted) < 1e-9)
-        self.active[rows[done]] = False
+        self._offset = moved
+        done = ~moved.any(axis=0) & (np.abs(limited - wanted) < 1e-9)
+        if done.any():
+            self._keep(~done)

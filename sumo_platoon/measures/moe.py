@@ -28,8 +28,10 @@ import pandas as pd
 from sumo_platoon.errors import OutputReadError, ParameterError
 from sumo_platoon.measures import jerk, outflow, ttc, vtmicro
 from sumo_platoon.measures.dampening import dampening_ratio
+from sumo_platoon.measures.route_position import route_positions_m, start_positions_from_manifest
 
 SPECIES_COLUMNS = vtmicro.SPECIES
+JMAX_SCOPES = ("members", "leader")
 
 
 @dataclass(frozen=True)
@@ -40,9 +42,25 @@ class MoeConventions:
     vtmicro_convention: str = "physical"
     tit_form: str = "paper"
     ttc_star_s: float = ttc.DEFAULT_TTC_STAR_S
+    # J_max (Eq. 37) over every member ("members") or over member 1 alone ("leader", the
+    # reading under which Table 6's Scenario 1 order is the paper's; docs/measures.md)
+    jmax_scope: str = "members"
+    # passing times of Q: SUMO's interpolated detector events, or on the step grid ("step",
+    # from the FCD; the reading of Table 2's Scenario 2 column, docs/measures.md)
+    passing_times: str = "interpolated"
+    # J_max from the difference of the accelerations ("difference", Eq. 37 on the samples)
+    # or as the jerk of Eq. 3 at each step, (u - a) / phi ("lag"; needs each member's lag)
+    jerk_reading: str = "difference"
 
     def __post_init__(self) -> None:
+        if self.jmax_scope not in JMAX_SCOPES:
+            raise ParameterError(f"jmax_scope {self.jmax_scope!r}: must be one of "
+                                 f"{', '.join(JMAX_SCOPES)}")
         outflow.check_reading(self.outflow_reading)
+        outflow.check_passing(self.passing_times)
+        if self.jerk_reading not in jerk.JERK_READINGS:
+            raise ParameterError(f"jerk_reading {self.jerk_reading!r}: must be one of "
+                                 f"{', '.join(jerk.JERK_READINGS)}")
         vtmicro.check_convention(self.vtmicro_convention)
         if self.tit_form not in ttc.TIT_FORMS:
             raise ParameterError(f"TIT form {self.tit_form!r}: must be one of {', '.join(ttc.TIT_FORMS)}")
@@ -77,17 +95,32 @@ def infer_step_s(time_s: np.ndarray) -> float:
     return float(np.median(np.diff(t)))
 
 
+ROUTE_POSITION = "route_pos_m"  # computed from odometer_m (measures/route_position.py)
+
+
 def along_road_column(fcd: pd.DataFrame) -> str:
     """Column giving each vehicle's front-bumper position along the road.
 
-    ``pos_m`` (SUMO's lane position) when the whole run is on one edge; else ``x_m``,
-    which assumes the straight corridor along x that the project's networks use.
+    ``route_pos_m`` (start + SUMO's odometer, measures/route_position.py) whenever the FCD
+    has ``odometer_m``: right on any geometry. Without an odometer (an FCD written without
+    it, or a reference-integrator frame): ``pos_m`` when the whole run is on one lane;
+    ``x_m`` only when the road is straight along x (no ``y_m``, or one y for every sample);
+    anything else is refused rather than measured wrong (x on a ring goes up and down).
     """
+    if "odometer_m" in fcd.columns:
+        return ROUTE_POSITION
     if "pos_m" in fcd.columns and "lane" in fcd.columns and fcd["lane"].nunique() <= 1:
         return "pos_m"
     if "x_m" in fcd.columns:
-        return "x_m"
-    raise OutputReadError("FCD has neither a single-lane pos_m nor x_m to measure gaps with")
+        y = fcd["y_m"].to_numpy(dtype=float) if "y_m" in fcd.columns else np.zeros(1)
+        y = y[np.isfinite(y)]
+        if y.size == 0 or float(np.ptp(y)) <= 1e-6:
+            return "x_m"
+        raise OutputReadError(
+            f"FCD has no odometer and the road is not straight along x (y spans "
+            f"{float(np.ptp(y)):.3g} m): x is not a position along the road; write the FCD "
+            "with --fcd-output.attributes ...,odometer (the engine does)")
+    raise OutputReadError("FCD has neither odometer_m, a single-lane pos_m nor x_m to measure gaps with")
 
 
 def _time_rows(time_s: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
@@ -186,6 +219,8 @@ def compute_moe(
     vehicle_length_m: float | Mapping[str, float] = 5.0,
     position_column: str | None = None,
     conventions: MoeConventions | None = None,
+    actuation_lag_s: Mapping[str, float] | None = None,
+    lag_method: str | None = None,
     **convention_kw: Any,
 ) -> pd.DataFrame:
     """One row per platoon and one for the system (see the module docstring).
@@ -222,7 +257,7 @@ def compute_moe(
             infer_step_s(times)  # raises: fewer than two time steps
         step_s = inferred_step_s
     if position_column is None:
-        where_cols = [c for c in ("pos_m", "lane", "x_m") if c in fcd.columns]
+        where_cols = [c for c in ("odometer_m", "pos_m", "lane", "x_m", "y_m") if c in fcd.columns]
         pos_col = along_road_column(fcd[where_cols] if every_row else fcd.loc[keep, where_cols])
     else:
         pos_col = position_column
@@ -236,7 +271,18 @@ def compute_moe(
     def wide(name: str) -> np.ndarray:
         return scatter.dense(column(name) if every_time else column(name)[timed])
 
-    pos = wide(pos_col)
+    if pos_col == ROUTE_POSITION and ROUTE_POSITION not in fcd.columns:
+        lane_code = None
+        if "lane" in fcd.columns and "pos_m" in fcd.columns:
+            codes = fcd["lane"].astype("category").cat.codes.to_numpy().astype(float)
+            codes = np.where(codes < 0, np.nan, codes)
+            codes = codes if every_row else codes[keep]
+            lane_code = scatter.dense(codes if every_time else codes[timed])
+        pos = route_positions_m(
+            wide("odometer_m"), wide("pos_m") if lane_code is not None else None, lane_code,
+            start_positions_from_manifest(list(vehicles)))
+    else:
+        pos = wide(pos_col)
     speed = wide("speed_mps")
     if "accel_mps2" in fcd.columns:
         accel = wide("accel_mps2")
@@ -246,8 +292,10 @@ def compute_moe(
     length = np.array([float(vehicle_length_m[vid]) if isinstance(vehicle_length_m, Mapping)
                        else float(vehicle_length_m) for vid in ids])
 
-    if passing_times_s is None and detector_position_m is not None:
-        passing_times_s = {vid: outflow.crossing_times_s(times, pos[:, k], detector_position_m)
+    stepped = conventions.passing_times == "step"
+    if (passing_times_s is None or stepped) and detector_position_m is not None:
+        passing_times_s = {vid: outflow.crossing_times_s(times, pos[:, k], detector_position_m,
+                                                         conventions.passing_times)
                            for k, vid in enumerate(ids)}
 
     # TTC of every vehicle to the one ahead (column k: vehicle k behind vehicle k-1)
@@ -263,7 +311,15 @@ def compute_moe(
         raise ParameterError("compute_moe: no platoon member (member >= 1) among the vehicles")
     c = conventions
     per_vehicle = _per_vehicle(speed, accel, closing_ttc, step_s, c)
+    if c.jerk_reading == "lag":
+        if actuation_lag_s is None or lag_method is None:
+            raise ParameterError("jerk_reading 'lag' needs each vehicle's actuation_lag_s and "
+                                 "the run's lag_method")
+        factor = np.array([jerk.lag_jerk_factor(float(actuation_lag_s[vid]), step_s, lag_method)
+                           if vid in actuation_lag_s else np.nan for vid in ids])
+        per_vehicle["jmax"] = per_vehicle["jmax"] * factor
     column_of = {vid: k for k, vid in enumerate(ids)}
+    first_members = {str(v["id"]) for v in vehicles if int(v.get("member", 0)) == 1}
     rows_out = []
     for g in groups:
         m = np.array([column_of[vid] for vid in g.members], dtype=np.intp)
@@ -295,6 +351,9 @@ def compute_moe(
         row["TET_s"] = float(np.sum(per_vehicle["exposed"][m]) * step_s)
         row[moe_column("TIT", c)] = float(np.sum(per_vehicle["tit"][m]) * step_s)
         jerks = per_vehicle["jmax"][m]
+        if c.jmax_scope == "leader":  # member 1 of each platoon in the group
+            jerks = per_vehicle["jmax"][[column_of[vid] for vid in g.members
+                                         if vid in first_members]]
         known = jerks[~np.isnan(jerks)]
         row["Jmax_mps3"] = float(known.max()) if known.size else np.nan
         row["min_ttc_s"] = (float(per_vehicle["min_ttc"][m].min())

@@ -28,6 +28,9 @@ class LeaderSpec:
     car_following_model: str = "IDM"
     car_following_params: dict[str, float] = field(default_factory=dict)
     initial_speed_mps: float | None = None  # kind "sumo"; for "profile" the profile decides
+    # what the laws receive as vehicle 0's acceleration: "sensed" (backward difference of its
+    # speed, as SUMO reports it) or "profile" (the profile's own, broadcast; kind "profile")
+    acceleration: Literal["sensed", "profile"] = "sensed"
 
 
 @dataclass(frozen=True)
@@ -95,6 +98,8 @@ class Scenario:
     detectors: DetectorSpec = field(default_factory=DetectorSpec)
     outputs: OutputSpec = field(default_factory=OutputSpec)
     sumo_args: tuple[str, ...] = ()  # extra SUMO options, passed through
+    # SUMO's --seed; None: the sumocfg's or sumo_args' seed if any, else 42 (sumo/options.py)
+    seed: int | None = None
     sumocfg: Path | None = None  # set on the user-sumocfg path
     # Delays that are not a whole number of steps: False refuses them at load time, True
     # lets the state history interpolate between stored steps.
@@ -108,3 +113,7 @@ class Scenario:
     cav_vehicles: tuple[tuple[str, PlatoonParams], ...] = ()
     formation_range_m: float = 150.0  # how far a CAV looks for the vehicle ahead
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
+    free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range
+    speed_mode: int | None = None  # of controlled CAVs; None: 32 (every SUMO check off);
+    # 25 keeps SUMO's safe speed, right of way and red lights (junctions where CAVs yield)
+    conventions: str = "default"  # the convention set it was built with (sumo_platoon.conventions)

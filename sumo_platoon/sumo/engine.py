@@ -21,13 +21,16 @@ written, and the manifest says "failed" and why.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from itertools import repeat
 from pathlib import Path
 
 import numpy as np
 
+from sumo_platoon import rundir, signals
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.scenario.model import Scenario
@@ -87,6 +90,7 @@ class EngineLog:
         self._parts: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
         self._values = 0
         self._writer = None
+        self.error: OSError | None = None
         if enabled:
             import pyarrow as pa
             import pyarrow.csv as pacsv
@@ -112,6 +116,15 @@ class EngineLog:
     def flush(self) -> None:
         if self._writer is None or not self._parts:
             return
+        try:
+            self._write_parts()
+        except OSError as exc:  # a full disk or the file-size limit: stop logging, keep
+            self.error, self._writer = exc, None  # running; outputs/verify.py reports it
+            self.enabled, self._parts, self._values = False, [], 0
+            with contextlib.suppress(OSError):  # its buffer cannot be written either
+                self._fh.close()
+
+    def _write_parts(self) -> None:
         pa = self._pa
         times = np.concatenate([np.full(p[1].size, p[0]) for p in self._parts])
         vehicles = np.concatenate([p[1] for p in self._parts])
@@ -127,9 +140,15 @@ class EngineLog:
     def close(self) -> None:
         if self._writer is not None:
             self.flush()
-            self._writer.close()
+        if self._writer is not None:
+            try:
+                self._writer.close()
+                self._fh.close()
+            except OSError as exc:
+                self.error = exc
+                with contextlib.suppress(OSError):
+                    self._fh.close()
             self._writer = None
-            self._fh.close()
 
 
 class PlatoonEventLog:
@@ -143,24 +162,36 @@ class PlatoonEventLog:
         self.path = path
         self._fh = open(path, "w", newline="", encoding="utf-8")  # noqa: SIM115 - close()
         self._csv = csv.writer(self._fh)
-        self._csv.writerow(self.COLUMNS)
+        self.error: OSError | None = None
+        self._row(self.COLUMNS)
         self.counts: dict[str, int] = {}
 
-    def add(self, time_s: float, fleet: Fleet, events) -> None:
+    def _row(self, row) -> None:
+        if self.error is not None:
+            return
+        try:
+            self._csv.writerow(row)
+        except OSError as exc:  # a full disk or the file-size limit: outputs/verify.py says so
+            self.error = exc
+
+    def add(self, time_s: float, fleet: Fleet, events, names: dict | None = None) -> None:
         for e in events:
             vid = fleet.ids[e.slot] if 0 <= e.slot < len(fleet.ids) else None
-            self._csv.writerow((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member,
-                                e.event, ""))
+            if names and e.slot in names:
+                vid = names[e.slot]
+            self._row((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member, e.event, ""))
             self.counts[e.event] = self.counts.get(e.event, 0) + 1
 
     def add_check(self, time_s: float, vehicle: str, platoon: int, size: int, finding) -> None:
-        self._csv.writerow((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable",
-                            finding))
+        self._row((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable", finding))
         self.counts["unstable"] = self.counts.get("unstable", 0) + 1
 
     def close(self) -> None:
         if not self._fh.closed:
-            self._fh.close()
+            try:
+                self._fh.close()
+            except OSError as exc:
+                self.error = exc
 
 
 class StepObserver:
@@ -238,6 +269,8 @@ class Engine:
             self.files.discard(remove_run_dir=not existed)
             raise
         manifest = mf.base_manifest(sc, sumo_version(), state.command)
+        if state.plan.sumo is not None:  # sumo_command: the replay (run.sumocfg), final paths
+            manifest.update(state.plan.sumo.manifest_entries())
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["leader_profile"] = self.profile_description
         manifest["detectors"] = [d.as_dict() for d in state.detectors]
@@ -254,7 +287,7 @@ class Engine:
                 observer.started(self, state)
             self._loop(state, log, events)
         except KeyboardInterrupt as exc:
-            status, reason, reraise = "failed", self._where(state, "interrupted (Ctrl-C)"), exc
+            status, reason, reraise = "failed", self._where(state, signals.describe(exc)), exc
         except SumoPlatoonError as exc:
             status, reason = "failed", f"{type(exc).__name__}: {exc}"
         except Exception as exc:  # a bug: record it, keep the outputs, then let it surface
@@ -289,7 +322,7 @@ class Engine:
             plan, net, detectors = compile_corridor(sc, self.files, gui=self.options.gui)
             self.profile_description = plan.profile_description
         fleet = Fleet(sc.step_s, sc.lag_method, sc.interpolate_delays, plan.max_delay_s,
-                      plan.transition)
+                      plan.transition, free_road=plan.free_road)
         state = _State(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
                        detectors=detectors, command=plan.command)
         state.warnings.extend(plan.warnings)
@@ -331,7 +364,12 @@ class Engine:
             if io_only:  # benchmark of the coupling alone: hold every speed, no law
                 target = fleet.speed_mps[state.controlled_slots]
             else:
-                result = fleet.step()
+                told = state.plan.actor_accels_mps2  # a profile leader's own, broadcast
+                if told and state.actor_ids:
+                    result = fleet.step(np.array([told[v][k] for v in state.actor_ids]),
+                                        np.array([fleet.slot_of[v] for v in state.actor_ids]))
+                else:
+                    result = fleet.step()
                 ctrl = state.controlled_slots
                 log.add(t, fleet.id_array[ctrl], result.command_mps2[ctrl],
                         result.spacing_error_m[ctrl])
@@ -358,6 +396,11 @@ class Engine:
             spent["after_step"] += clock() - f
             for observer in observers:
                 observer.stepped(self, state, k)
+            if state.plan.stop_when_empty and ad.vehicles_expected() == 0:
+                state.steps_done = k + 1
+                state.warnings.append(f"SUMO's demand ended at t = {t + sc.step_s:g} s, "
+                                      f"before the planned {state.n_steps} steps")
+                break
 
     # -- membership: who is in the fleet ------------------------------------------------
     def _membership(self, state: _State, events: PlatoonEventLog, t: float) -> None:
@@ -387,7 +430,8 @@ class Engine:
         ad.sense([vid], odo, spd)
         if params is not None:
             info = VehicleInfo(length, min_gap, state.plan.max_accel(accel),
-                               state.plan.max_decel(decel))
+                               state.plan.max_decel(decel), state.plan.max_speed(
+                                   ad.max_speed_mps(vid)))
             slot = fleet.admit_cav(vid, params, info, float(spd[0]), float(odo[0]))
             if abs(ad.action_step_s(vid) - self.scenario.step_s) > 1e-9:
                 raise ScenarioError(
@@ -407,11 +451,19 @@ class Engine:
 
     def _release(self, state: _State, vid: str, events: PlatoonEventLog, t: float) -> None:
         fleet = state.fleet
-        events.add(t, fleet, fleet.release(vid))
+        slot = fleet.slot_of[vid]
+        events.add(t, fleet, fleet.release(vid), names={slot: vid})
         if vid in state.actor_ids:
             state.actor_ids.remove(vid)
         self.adapter.forget(vid)
         state.membership_changed = True
+
+    def _refresh_controlled(self, state: _State) -> None:
+        fleet = state.fleet
+        if fleet.controlled_changed:
+            state.controlled_slots = fleet.controlled_slots.copy()
+            state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
+            fleet.controlled_changed = False
 
     def _refresh_views(self, state: _State) -> None:
         fleet = state.fleet
@@ -424,22 +476,26 @@ class Engine:
     def _form(self, state: _State, events: PlatoonEventLog, t: float) -> None:
         ad, fleet, plan = self.adapter, state.fleet, state.plan
         if not state.cav_ids:
+            self._refresh_controlled(state)  # the last CAV may just have left
             return
         found = ad.leaders(state.cav_ids, plan.range_m)
         slot_of = fleet.slot_of
-        leader_ids = [f[0] for f in found]
-        gaps = np.fromiter((f[1] for f in found), float, len(found))
-        ahead = np.fromiter((slot_of.get(i, -2) if i else -1 for i in leader_ids), np.intp,
-                            len(found))
+        # C-level passes only (map, zip): no Python line runs per CAV here
+        leader_ids, gap_list = zip(*found, strict=True)
+        gaps = np.array(gap_list, dtype=float)
+        ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
         ahead[gaps > plan.range_m] = -1
-        unknown = np.flatnonzero(ahead == -2)
+        unknown = np.flatnonzero(ahead == -2)  # no leader (''), or one not tracked yet
         for j in unknown:
             vid = leader_ids[j]
+            if not vid:
+                ahead[j] = -1
+                continue
             if vid not in slot_of:
                 communicates = ad.vehicle_type(vid) in plan.communicating_types
                 self._admit(state, vid, None, communicates=communicates)
             ahead[j] = slot_of[vid]
-        if unknown.size:
+        if state.membership_changed:
             self._refresh_views(state)
         safe = np.where(ahead >= 0, ahead, 0)
         ftf = gaps + fleet.min_gap_m[state.cav_slots] + fleet.length_m[safe]
@@ -452,14 +508,13 @@ class Engine:
         if state.membership_changed:
             self._refresh_views(state)
         if fleet.taken or fleet.freed:
-            ad.take_control([fleet.ids[s] for s in fleet.taken], plan.lane_change_mode)
+            ad.take_control([fleet.ids[s] for s in fleet.taken], plan.lane_change_mode,
+                            plan.speed_mode, plan.control_tau_s,
+                            plan.control_speed_factor_scale)
             ad.release_control([fleet.ids[s] for s in fleet.freed])
             fleet.taken.clear()
             fleet.freed.clear()
-        if new_events or fleet.controlled_changed:
-            state.controlled_slots = fleet.controlled_slots.copy()
-            state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
-            fleet.controlled_changed = False
+        self._refresh_controlled(state)
         if new_events:
             events.add(t, fleet, new_events)
             for slot, pid, member in _first_places(fleet, new_events):
@@ -543,16 +598,28 @@ def _compute_moe(run_dir: Path) -> dict:
         from sumo_platoon.measures.run import moe_for_run
     except ImportError:
         return {}
+    from sumo_platoon.measures.platoons import platoon_measures_for_run
+
+    out: dict = {}
+    try:
+        corridor = platoon_measures_for_run(run_dir)
+        if corridor is not None:
+            out["platoon_measures"] = corridor
+    except Exception as exc:  # noqa: BLE001 - a failing measure must not fail the run
+        out["platoon_measures_error"] = f"{type(exc).__name__}: {exc}"
     try:
         moe_for_run(run_dir)
     except Exception as exc:  # noqa: BLE001 - a failing measure must not fail the run
-        return {"moe_error": f"{type(exc).__name__}: {exc}"}
-    return {"moe": "moe.json"}
+        return {**out, "moe_error": f"{type(exc).__name__}: {exc}"}
+    return {**out, "moe": "moe.json"}
 
 
 def run_scenario(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:
-    """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process)."""
-    return Engine(scenario, run_dir, options).run()
+    """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process),
+    built beside it and swapped in when it succeeded (sumo_platoon/rundir.py)."""
+    slot = rundir.claim(run_dir)
+    where, manifest = slot.finish(lambda build: Engine(scenario, build, options).run().manifest)
+    return RunResult(where, manifest)
 
 
 

@@ -28,9 +28,19 @@ from sumo_platoon.params import PlatoonParams
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.sumo import outputs_setup as setup
+from sumo_platoon.sumo.options import write_run_files
 
 DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and V2V range)
 USER_LANE_CHANGE_MODE = 0b10_0000_0001  # strategic changes only, respecting others' gaps
+# Speed mode of controlled CAVs on a user's network: 32 (every SUMO check off, as on the
+# corridor) by default, so SUMO applies the laws' speeds exactly. Junctions where CAVs must
+# yield need speed_mode = 25 (SUMO keeps its safe speed, right of way and red lights; bit 3
+# alone does nothing without the safe speed, measured: a priority vehicle had to brake at
+# 9 m/s^2). SUMO's safe speed then also caps a CAV whenever its Krauss rule asks, with a
+# reaction time of 0.05 s assumed for them (so a 7.5 m gap behind a leader at 30 m/s still
+# allows 30.9 m/s), and its speed limit with the followers' speedFactor scaled by 1.1.
+USER_SPEED_MODE = 32
+USER_CONTROL_TAU_S = 0.05
 
 
 @dataclass(frozen=True)
@@ -40,16 +50,27 @@ class Plan:
     cav_types: dict[str, PlatoonParams]  # vType id -> the CAV parameters it declares
     cav_vehicles: dict[str, PlatoonParams] = field(default_factory=dict)  # by vehicle/flow id
     actor_speeds_mps: dict[str, np.ndarray] = field(default_factory=dict)  # profile-driven
+    actor_accels_mps2: dict[str, np.ndarray] = field(default_factory=dict)  # their own, broadcast
     communicating_types: frozenset[str] = frozenset()  # non-CAV vTypes that broadcast
     expected_at_start: tuple[str, ...] = ()
     declared_records: tuple[dict, ...] = ()
     range_m: float = DEFAULT_RANGE_M
     lane_change_mode: int = 0
+    speed_mode: int = 32  # of controlled CAVs: SUMO's checks off (25 keeps right of way)
+    control_tau_s: float | None = None  # the reaction time SUMO's safe speed assumes for them
+    # SUMO's speed limit for them: a follower may drive 10 % above its own top speed (simpla's
+    # follower speedFactor) to close up behind a head at the limit; heads stay at theirs
+    control_speed_factor_scale: float = 1.0
     transition: TransitionParams = field(default_factory=TransitionParams)
     saturate: bool = True  # commands within the vType's accel / decel
     check_stability: bool = True  # Props 1-5 of every platoon formed on the road
     warnings: tuple[str, ...] = ()
+    free_road: str = "sumo"  # "cruise": the head holds its free-road speed under our law
+    stop_when_empty: bool = False  # a user's demand may end before the configuration's end
     profile_description: dict | None = None
+    # sumo.options.SumoRunPlan: SUMO's options, their warnings and notes, the redirected
+    # outputs and run.sumocfg (written into the staging area by compile_*)
+    sumo: object = None
 
     @property
     def max_delay_s(self) -> float:
@@ -71,8 +92,12 @@ class Plan:
     def max_decel(self, vtype_decel_mps2: float) -> float:
         return vtype_decel_mps2 if self.saturate else np.inf
 
+    def max_speed(self, free_road_speed_mps: float) -> float:
+        return free_road_speed_mps if self.saturate else np.inf
+
     def describe(self) -> dict:
-        return {"range_m": self.range_m, "lane_change_mode": self.lane_change_mode,
+        return {"range_m": self.range_m, "free_road": self.free_road,
+                "speed_mode": self.speed_mode, "control_tau_s": self.control_tau_s, "lane_change_mode": self.lane_change_mode,
                 "saturate": self.saturate, "check_stability": self.check_stability,
                 "transition": self.transition.__dict__,
                 "cav_types": sorted(self.cav_types), "cav_vehicles": sorted(self.cav_vehicles)}
@@ -92,6 +117,7 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
     exo = set(topo.exogenous.tolist())
     description = None
     actors: dict[str, np.ndarray] = {}
+    actor_accels: dict[str, np.ndarray] = {}
     if sc.leader.kind == "profile":
         base = sc.source.parent if sc.source else None
         profile = profile_from_dict(dict(sc.leader.profile), base)
@@ -99,6 +125,9 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         speeds = profile.speed_mps(np.arange(n_steps + 1) * sc.step_s)
         v0 = float(speeds[0])
         actors = {topo.vehicle_ids[k]: speeds for k in sorted(exo)}
+        if sc.leader.acceleration == "profile":  # the conventions' communicated acceleration
+            accels = profile.accel_mps2(np.arange(n_steps + 1) * sc.step_s)
+            actor_accels = {vid: accels for vid in actors}
         description = profile.describe()
     else:
         v0 = sc.leader.initial_speed_mps
@@ -147,11 +176,14 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
                         "member": int(topo.member[k]), "role": role,
                         "start_position_m": float(positions[k]), "start_speed_mps": float(v0)})
     widest = float(np.nanmax(topo.equilibrium_gaps_m(max(v0, 40.0)), initial=0.0))
+    sumo = setup.sumo_plan(sc, files, routes, add, gui=gui)
+    write_run_files(sumo)
     plan = Plan(
-        command=setup.sumo_command(sc, files, routes, add, gui=gui),
+        command=sumo.command,
+        sumo=sumo,
         n_steps=n_steps,
         cav_types={f"cav_p{p}": spec.params for p, spec in enumerate(sc.platoons)},
-        actor_speeds_mps=actors,
+        actor_speeds_mps=actors, actor_accels_mps2=actor_accels,
         communicating_types=frozenset(
             f"leader_p{p}" for p in range(len(sc.platoons)) if sc.leader.kind == "sumo"),
         expected_at_start=tuple(topo.vehicle_ids),
@@ -160,7 +192,7 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         lane_change_mode=0,
         saturate=False,  # the paper's model has no actuator saturation
         check_stability=False,  # the pre-check judged the declared platoons before the run
-        warnings=tuple(warnings),
+        warnings=(*warnings, *sumo.warnings, *sumo.notes),
         profile_description=description,
     )
     return plan, net, detectors
@@ -176,14 +208,26 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         detectors = setup.plan_detectors(sc, net)
         add = files.staged("detectors.add.xml")
         setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
+    speed_mode = USER_SPEED_MODE if sc.speed_mode is None else sc.speed_mode
+    sumo = setup.sumo_plan(sc, files, None, add, gui=gui)
+    write_run_files(sumo)
     plan = Plan(
-        command=setup.sumo_command(sc, files, None, add, gui=gui),
-        n_steps=int(round(sc.duration_s / sc.step_s)),
+        command=sumo.command,
+        sumo=sumo,
+        n_steps=int(round((sumo.end_s - sumo.begin_s) / sc.step_s)),
         cav_types=dict(sc.cav_types),
         cav_vehicles=dict(sc.cav_vehicles),
         range_m=sc.formation_range_m,
         lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
         else sc.lane_change_mode,
+        stop_when_empty=True,
+        free_road=sc.free_road,
+        speed_mode=speed_mode,
+        control_tau_s=USER_CONTROL_TAU_S if speed_mode & 1 else None,
+        control_speed_factor_scale=TransitionParams().catch_up_speed_factor if speed_mode & 1
+        else 1.0,
+        # the sumocfg's missing end, the step method, the seed... (sumo/options.py)
+        warnings=(*sumo.warnings, *sumo.notes),
     )
     return plan, net, detectors
 
@@ -199,7 +243,8 @@ def platoon_findings(classes: tuple[PlatoonParams, ...], size: int) -> tuple[str
     for params in classes:
         n = max(size, params.predecessors if params.system == "ctg" else 1)
         for finding in _stability_findings(0, params.with_(size=n), DEFAULT_GRID):
-            out.append(f"{finding.equation} ({finding.label}) violated, margin "
+            out.append(f"members with phi = {params.vehicle.actuation_lag_s:g} s: "
+                       f"{finding.equation} ({finding.label}) violated, margin "
                        f"{finding.margin:.3g}"
                        + ("" if finding.worst_frequency_rad_s is None
                           else f" at w = {finding.worst_frequency_rad_s:.3g} rad/s"))
