@@ -207,6 +207,7 @@ def test_dampening_ratio_where_the_scaled_norms_are_exactly_one():
     # an a_0 of rounding noise (<= 1e-6 m/s^2) is no disturbance; just above it is one
     assert math.isnan(dampening_ratio(np.array([0.0, 5e-7]), np.array([1e-6, 0.0])))
     assert dampening_ratio(np.array([0.0, 1e-6]), np.array([2e-6, 0.0])) == pytest.approx(0.5)
+    assert dampening_ratio(np.array([0.0, 1.005e-6]), np.array([1.005e-6, 0.0])) == pytest.approx(1.0)
     assert dampening_ratio(np.array([0.0, 4e-6]), np.array([2e-6, 0.0])) == pytest.approx(2.0)
     assert l2_norm(np.array([3.0, NAN, 4.0])) == pytest.approx(5.0, rel=1e-15)  # step 1 by default
 
