@@ -120,3 +120,17 @@ def test_moe_json_is_two_space_indented_and_ends_with_a_newline(tmp_path):
     # p0.v0 passes 103.5 m at 0.35 s, the members never do: no outflow
     table = run.moe_table_for_run(folder, measurement_position_m=103.5)
     assert math.isnan(table.iloc[0]["Q_vehps"])
+
+
+def test_vehicle_lags_and_the_lag_method_from_the_manifest():
+    manifest = {
+        "vehicles": [{"id": "a", "platoon": 0, "member": 0}, {"id": "b", "platoon": 1, "member": 1}],
+        "scenario": {"platoons": [{"params": {"vehicle": {"actuation_lag_s": 0.5}}}, {"params": {}}],
+                     "lag_method": "euler"},
+        "discretisation": {"lag_method": "zoh"},
+    }
+    assert run.vehicle_lags_s(manifest) == {"a": 0.5}  # platoon 1 gives none: left out
+    assert run.run_lag_method(manifest) == "zoh"  # the discretisation first
+    del manifest["discretisation"]
+    assert run.run_lag_method(manifest) == "euler"
+    assert run.run_lag_method({"vehicles": []}) is None
