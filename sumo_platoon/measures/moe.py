@@ -138,11 +138,13 @@ def _time_rows(time_s: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     else:
         times, rows = np.unique(t, return_inverse=True)
         rows = rows.ravel()
-    step = infer_step_s(times) if times.size >= 2 else np.nan
     finite = ~np.isnan(times)
     if not finite.all():  # np.unique puts the NaN time last
         rows = np.where(rows >= int(finite.sum()), -1, rows)
         times = times[finite]
+    # from the finite times only: a NaN time made the inferred step NaN, and compute_moe
+    # then refused the run for a step nobody gave
+    step = infer_step_s(times) if times.size >= 2 else np.nan
     return times, rows, step
 
 
@@ -251,7 +253,7 @@ def compute_moe(
 
     times, rows, inferred_step_s = _time_rows(column("time_s"))
     if step_s is None:
-        if np.isnan(inferred_step_s) and times.size < 2:
+        if times.size < 2:
             infer_step_s(times)  # raises: fewer than two time steps
         step_s = inferred_step_s
     if position_column is None:

@@ -1,0 +1,639 @@
+"""Mutation testing of one module: do its tests catch a wrong answer?
+
+    python tools/mutate.py sumo_platoon/core/laws.py            # the mapped tests
+    python tools/mutate.py core/vehicle.py --tests tests/test_core_laws.py tests/x.py::test_y
+    python tools/mutate.py measures/ttc.py --list                # the mutants only, no runs
+    python tools/mutate.py measures/ttc.py --line 40 -- -k closing   # after --: pytest args
+
+Each mutant changes one thing in the module's source (see ``OPERATORS`` and ``_sites``):
+an arithmetic operator (+ - * /, also in +=), a comparison (< <= > >= == !=), a number
+(0 -> 1, 1 -> 0 and 1 -> 2, n -> n + 1, x -> x * 1.01 for floats), a returned value
+(-> None), ``and``/``or``, or a unary minus removed. The module's tests then run in a
+fresh ``python -m pytest -x`` with a per-mutant timeout: a failing run kills the mutant,
+a passing one lets it survive, a run over time is a timeout (counted as killed, reported
+apart).
+
+The file on disk is never written. The mutated source goes to a temporary directory
+together with a ``sitecustomize.py`` that, in the pytest process and in every Python
+process it starts (the engine tests run SUMO in subprocesses), serves the mutant in place
+of the module on import. So no mutated file can be left behind, whatever stops the run
+(Ctrl-C included), and the module's own __pycache__ is not touched either; the file's
+hash is checked after every run anyway.
+
+Equivalent mutants (no test can tell them from the original) are listed in
+``tools/mutate_equivalent.toml`` as [[equivalent]] tables with ``module``, ``line``,
+``mutation`` (as printed by ``--list``) and ``reason``, and are left out of the score.
+An entry that matches no mutant is reported as stale.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import difflib
+import hashlib
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+EQUIVALENT_FILE = REPO / "tools" / "mutate_equivalent.toml"
+
+# the tests that guard each module: fast ones (no SUMO) unless a module has no other guard
+TESTS: dict[str, list[str]] = {
+    "sumo_platoon/core/laws.py": ["tests/test_mutation_laws.py", "tests/test_core_laws.py"],
+    "sumo_platoon/core/vehicle.py": ["tests/test_mutation_vehicle.py", "tests/test_core_laws.py"],
+    "sumo_platoon/core/control.py": ["tests/test_core_laws.py", "tests/test_core_equilibrium.py",
+                                     "tests/test_core_fleet.py"],
+    "sumo_platoon/stability/checks.py": ["tests/test_mutation_checks.py",
+                                         "tests/test_stability_section51.py",
+                                         "tests/test_stability_transfer.py",
+                                         "tests/test_stability_local.py"],
+    "sumo_platoon/stability/transfer.py": ["tests/test_stability_transfer.py",
+                                           "tests/test_core_transfer.py",
+                                           "tests/test_stability_section51.py",
+                                           "tests/test_mutation_checks.py"],
+    "sumo_platoon/measures/dampening.py": ["tests/test_measures_dampening.py",
+                                           "tests/test_mutation_measures.py",
+                                           "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/jerk.py": ["tests/test_mutation_measures.py", "tests/test_measures_jerk.py",
+                                      "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/outflow.py": ["tests/test_mutation_measures.py",
+                                         "tests/test_measures_outflow.py",
+                                         "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/ttc.py": ["tests/test_mutation_measures.py", "tests/test_measures_ttc.py",
+                                     "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/vtmicro.py": ["tests/test_measures_vtmicro.py",
+                                         "tests/test_mutation_measures.py",
+                                         "tests/test_measures_properties.py"],
+    "sumo_platoon/measures/moe.py": ["tests/test_measures_moe.py", "tests/test_mutation_moe.py",
+                                     "tests/test_measures_fast.py"],
+    "sumo_platoon/measures/run.py": ["tests/test_mutation_run.py", "tests/test_measures_moe.py"],
+}
+
+# (AST operator class, its text, the class it becomes)
+OPERATORS = {
+    ast.Add: ("+", ast.Sub), ast.Sub: ("-", ast.Add),
+    ast.Mult: ("*", ast.Div), ast.Div: ("/", ast.Mult),
+}
+OPERATOR_TEXT = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/"}
+COMPARISONS = {
+    ast.Lt: ("<", "<="), ast.LtE: ("<=", "<"), ast.Gt: (">", ">="), ast.GtE: (">=", ">"),
+    ast.Eq: ("==", "!="), ast.NotEq: ("!=", "=="),
+}
+_COMMENT = re.compile(rb"#[^\n]*")
+
+
+@dataclass(frozen=True)
+class Mutant:
+    line: int
+    end_line: int
+    mutation: str  # e.g. "`<` -> `<=`", what --list and the equivalent file name
+    start: int  # byte offsets into the source of the text replaced
+    end: int
+    replacement: bytes
+
+    def apply(self, source: bytes) -> bytes:
+        return source[:self.start] + self.replacement + source[self.end:]
+
+
+class _Offsets:
+    """(line, col in UTF-8 bytes) of the AST -> offset into the source bytes."""
+
+    def __init__(self, source: bytes) -> None:
+        self.starts = [0]
+        for k, byte in enumerate(source):
+            if byte == 0x0A:
+                self.starts.append(k + 1)
+
+    def __call__(self, line: int, col: int) -> int:
+        return self.starts[line - 1] + col
+
+    def start(self, node: ast.AST) -> int:
+        return self(node.lineno, node.col_offset)
+
+    def end(self, node: ast.AST) -> int:
+        return self(node.end_lineno, node.end_col_offset)
+
+
+def _docstring_nodes(tree: ast.AST) -> set[int]:
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+                out.add(id(body[0].value))
+    return out
+
+
+def _token_between(source: bytes, lo: int, hi: int, token: bytes) -> int | None:
+    """Offset of ``token`` in source[lo:hi] (comments blanked), as a whole operator."""
+    region = _COMMENT.sub(lambda m: b" " * len(m.group()), source[lo:hi])
+    pattern = re.escape(token)
+    if token.isalpha():
+        pattern = rb"\b" + pattern + rb"\b"
+    else:  # '<' is not the start of '<=' and '*' not part of '**'
+        pattern = rb"(?<![<>=!*/])" + pattern + rb"(?![<>=*/])"
+    found = [m.start() for m in re.finditer(pattern, region)]
+    return lo + found[0] if len(found) == 1 else None
+
+
+def _number_mutations(value) -> list[tuple[str, object]]:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return []
+    if isinstance(value, int):
+        if value == 0:
+            return [("1", 1)]
+        if value == 1:
+            return [("0", 0), ("2", 2)]
+        return [(repr(value + 1), value + 1)]
+    if value == 0.0:
+        return [("1.0", 1.0)]
+    if value == 1.0:
+        return [("0.0", 0.0), ("2.0", 2.0)]
+    return [(repr(value * 1.01), value * 1.01)]
+
+
+def mutants(source: bytes) -> list[Mutant]:
+    """Every mutant of ``source``, in source order."""
+    tree = ast.parse(source)
+    at = _Offsets(source)
+    docstrings = _docstring_nodes(tree)
+    # before 3.12 the positions of nodes inside f-strings are not reliable: leave them
+    in_fstring = {id(n) for f in ast.walk(tree) if isinstance(f, ast.JoinedStr)
+                  for n in ast.walk(f)}
+    out: list[Mutant] = []
+
+    def add(node, mutation, start, end, replacement: bytes):
+        out.append(Mutant(node.lineno, node.end_lineno, mutation, start, end, replacement))
+
+    def swap_token(node, lo, hi, old: str, new: str):
+        k = _token_between(source, lo, hi, old.encode())
+        if k is not None:
+            add(node, f"`{old}` -> `{new}`", k, k + len(old.encode()), new.encode())
+
+    for node in ast.walk(tree):
+        if id(node) in in_fstring:
+            continue
+        if isinstance(node, ast.BinOp) and type(node.op) in OPERATORS:
+            old, new_cls = OPERATORS[type(node.op)]
+            swap_token(node, at.end(node.left), at.start(node.right), old, OPERATOR_TEXT[new_cls])
+        elif isinstance(node, ast.AugAssign) and type(node.op) in OPERATORS:
+            old, new_cls = OPERATORS[type(node.op)]
+            swap_token(node, at.end(node.target), at.start(node.value), old + "=",
+                       OPERATOR_TEXT[new_cls] + "=")
+        elif isinstance(node, ast.Compare):
+            left = node.left
+            for op, right in zip(node.ops, node.comparators, strict=True):
+                if type(op) in COMPARISONS:
+                    old, new = COMPARISONS[type(op)]
+                    swap_token(node, at.end(left), at.start(right), old, new)
+                left = right
+        elif isinstance(node, ast.BoolOp):
+            old, new = ("and", "or") if isinstance(node.op, ast.And) else ("or", "and")
+            for left, right in zip(node.values, node.values[1:], strict=False):
+                swap_token(node, at.end(left), at.start(right), old, new)
+        elif isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+            value = node.operand.value if isinstance(node.operand, ast.Constant) else None
+            if isinstance(value, int | float) and not isinstance(value, bool):
+                # -1.5 is one number to a reader: nudge it, and drop its sign
+                for text, _ in _number_mutations(-value):
+                    add(node, f"`{ast.unparse(node)}` -> `{text}`", at.start(node), at.end(node),
+                        text.encode())
+            k = _token_between(source, at.start(node), at.start(node.operand), b"-")
+            if k is not None:
+                add(node, "unary `-` removed", k, k + 1, b"")
+        elif isinstance(node, ast.Constant) and id(node) not in docstrings:
+            if _is_negated(tree, node):
+                continue
+            for text, _ in _number_mutations(node.value):
+                add(node, f"`{ast.get_source_segment(source.decode(), node)}` -> `{text}`",
+                    at.start(node), at.end(node), text.encode())
+        elif isinstance(node, ast.Return) and node.value is not None:
+            if not (isinstance(node.value, ast.Constant) and node.value.value is None):
+                add(node, "return value -> None", at.start(node.value), at.end(node.value), b"None")
+    out.sort(key=lambda m: (m.start, m.mutation))
+    # the same mutation twice on a line: number them, so that each has its own name
+    seen: dict[tuple[int, str], int] = {}
+    named = []
+    for m in out:
+        k = seen[(m.line, m.mutation)] = seen.get((m.line, m.mutation), 0) + 1
+        named.append(m if k == 1 else replace(m, mutation=f"{m.mutation} #{k}"))
+    return named
+
+
+_NEGATED_CACHE: dict[int, set[int]] = {}
+
+
+def _is_negated(tree: ast.AST, node: ast.Constant) -> bool:
+    """Is ``node`` the operand of a unary minus (mutated there as one number)?"""
+    key = id(tree)
+    if key not in _NEGATED_CACHE:
+        _NEGATED_CACHE[key] = {id(n.operand) for n in ast.walk(tree)
+                               if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub)
+                               and isinstance(n.operand, ast.Constant)}
+    return id(node) in _NEGATED_CACHE[key]
+
+
+def unified_diff(path: str, source: bytes, mutant: Mutant) -> str:
+    old = source.decode().splitlines(keepends=True)
+    new = mutant.apply(source).decode().splitlines(keepends=True)
+    return "".join(difflib.unified_diff(old, new, f"a/{path}", f"b/{path}", n=1))
+
+
+# --- running the tests against a mutant -------------------------------------------------
+
+SITECUSTOMIZE = '''\
+"""Written by tools/mutate.py: serve a mutant in place of one module on import."""
+import importlib.abc
+import importlib.util
+import os
+import sys
+
+_NAME = os.environ["MUTATE_MODULE"]
+_ORIGIN = os.environ["MUTATE_ORIGIN"]
+_SOURCE = os.environ["MUTATE_SOURCE"]
+
+
+class _MutantLoader(importlib.abc.Loader):
+    def create_module(self, spec):
+        return None
+
+    def exec_module(self, module):
+        with open(_SOURCE, "rb") as f:
+            code = compile(f.read(), _ORIGIN, "exec")  # tracebacks name the real file
+        exec(code, module.__dict__)
+
+
+class _MutantFinder(importlib.abc.MetaPathFinder):
+    def find_spec(self, fullname, path=None, target=None):
+        if fullname != _NAME:
+            return None
+        return importlib.util.spec_from_file_location(fullname, _ORIGIN, loader=_MutantLoader())
+
+
+sys.meta_path.insert(0, _MutantFinder())
+'''
+
+
+def _digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+PYTEST_ARGS = ["-x", "-q", "-p", "no:cacheprovider", "--no-header", "-o", "addopts="]
+# imported once by the fork server, so that each mutant's run starts without their import
+# time (about half of a small test file's run); never a sumo_platoon module
+PRELOAD = ("numpy", "pandas", "pytest", "pyarrow.parquet", "lxml.etree")
+
+
+def _trace_plugin(target: str, out_path: str):
+    """A pytest plugin recording, per test, the lines of ``target`` it runs (settrace, only
+    in ``target``'s frames); lines run outside any test (the import) go under ""."""
+    import threading
+
+    import pytest
+
+    lines: dict[str, set[int]] = {}
+    current = [""]
+
+    def local(frame, event, arg):
+        if event == "line":
+            lines.setdefault(current[0], set()).add(frame.f_lineno)
+        return local
+
+    def calls(frame, event, arg):
+        if frame.f_code.co_filename != target:
+            return None
+        lines.setdefault(current[0], set()).add(frame.f_lineno)
+        return local
+
+    sys.settrace(calls)
+    threading.settrace(calls)
+
+    class Trace:
+        @pytest.hookimpl(hookwrapper=True)
+        def pytest_runtest_protocol(self, item, nextitem):
+            current[0] = item.nodeid
+            yield
+            current[0] = ""
+
+        def pytest_sessionfinish(self, session):
+            sys.settrace(None)
+            with open(out_path, "w") as f:
+                json.dump({k: sorted(v) for k, v in lines.items()}, f)
+
+    return Trace()
+
+
+def _zygote() -> None:
+    """The fork server: preload, then per JSON line {"timeout", "args", "trace"} on stdin
+    fork a fresh pytest run (in its own session, so a timeout takes SUMO down too) and
+    answer "status seconds"."""
+    import importlib
+
+    for name in PRELOAD:
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            pass
+    out = sys.stdout
+    for line in sys.stdin:
+        request = json.loads(line)
+        t0 = time.perf_counter()
+        pid = os.fork()
+        if pid == 0:  # the child: one pytest run, its output thrown away
+            os.setsid()
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, 1)
+            os.dup2(devnull, 2)
+            import pytest
+
+            try:
+                plugins = []
+                if request.get("trace"):
+                    plugins.append(_trace_plugin(os.environ["MUTATE_ORIGIN"], request["trace"]))
+                code = pytest.main(request["args"], plugins=plugins)
+            except BaseException:
+                code = 3
+            os._exit(int(code))
+        status = "timeout"
+        while time.perf_counter() - t0 < request["timeout"]:
+            done, code = os.waitpid(pid, os.WNOHANG)
+            if done:
+                status = "passed" if os.waitstatus_to_exitcode(code) == 0 else "failed"
+                break
+            time.sleep(0.02)
+        else:
+            os.killpg(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+        out.write(f"{status} {time.perf_counter() - t0}\n")
+        out.flush()
+
+
+class Runner:
+    """Runs the tests against whatever ``MUTATE_SOURCE`` holds: through the fork server
+    (default), or one ``python -m pytest`` per run (``fork=False``, or where fork is missing).
+
+    With the fork server the unmutated run also records which tests run which lines of
+    the module; a mutant then runs only the tests that run its lines (all of them for a
+    line run at import, or run by no test), and a survivor is confirmed on all the tests."""
+
+    def __init__(self, tests: list[str], extra: list[str], env: dict[str, str], fork: bool,
+                 trace_path: Path) -> None:
+        self.args = [*PYTEST_ARGS, *tests, *extra]
+        self.env = env
+        self.server = None
+        self.trace_path = trace_path
+        self.by_line: dict[int, list[str]] | None = None
+        if fork and hasattr(os, "fork"):
+            self.server = subprocess.Popen([sys.executable, __file__, "--_zygote"], cwd=REPO,
+                                           env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                           text=True, start_new_session=True)
+
+    def baseline(self) -> tuple[str, float]:
+        """The unmutated run (recording the lines each test runs, with the fork server)."""
+        if self.server is None:
+            return self._subprocess(self.args, 3600)
+        status, secs = self._ask(self.args, 3600, trace=str(self.trace_path))
+        if status == "passed" and self.trace_path.exists():
+            doc = json.loads(self.trace_path.read_text())
+            order = {node: k for k, node in enumerate(doc)}
+            by_line: dict[int, list[str]] = {}
+            for node, lines in doc.items():
+                for ln in lines:
+                    by_line.setdefault(ln, []).append(node)
+            self.at_import = set(doc.get("", []))
+            self.by_line = {ln: sorted(set(nodes) - {""}, key=order.get)
+                            for ln, nodes in by_line.items()}
+        return status, secs
+
+    def selection(self, first: int, last: int) -> list[str] | None:
+        """Node ids that run lines first..last, or None (run everything)."""
+        if self.by_line is None:
+            return None
+        lines = range(first, last + 1)
+        if any(ln in self.at_import for ln in lines):
+            return None
+        nodes: list[str] = []
+        for ln in lines:
+            nodes += [n for n in self.by_line.get(ln, []) if n not in nodes]
+        return nodes or None
+
+    def run(self, timeout_s: float, nodes: list[str] | None = None) -> tuple[str, float]:
+        args = self.args if nodes is None else [*PYTEST_ARGS, *nodes]
+        if self.server is not None:
+            status, secs = self._ask(args, timeout_s)
+            if status == "passed" and nodes is not None:  # a survivor: confirm on every test
+                status, more = self._ask(self.args, timeout_s)
+                secs += more
+            return status, secs
+        return self._subprocess(args, timeout_s)
+
+    def _ask(self, args: list[str], timeout_s: float, trace: str | None = None) -> tuple[str, float]:
+        self.server.stdin.write(json.dumps({"timeout": timeout_s, "args": args, "trace": trace}) + "\n")
+        self.server.stdin.flush()
+        answer = self.server.stdout.readline().split()
+        if not answer:
+            raise SystemExit("mutate: the fork server died")
+        return answer[0], float(answer[1])
+
+    def _subprocess(self, args: list[str], timeout_s: float) -> tuple[str, float]:
+        t0 = time.perf_counter()
+        proc = subprocess.Popen([sys.executable, "-m", "pytest", *args], cwd=REPO,
+                                env=self.env, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+        try:
+            code = proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+            return "timeout", time.perf_counter() - t0
+        except BaseException:  # Ctrl-C: take the test run (and SUMO under it) down too
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+            raise
+        return ("passed" if code == 0 else "failed"), time.perf_counter() - t0
+
+    def close(self) -> None:
+        if self.server is not None:
+            # its whole session: the server and any pytest run it forked
+            try:
+                os.killpg(self.server.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            self.server.wait()
+
+
+def _tail(tests: list[str], extra: list[str], env: dict[str, str]) -> str:
+    """The failing output of the unmutated run, to show why it failed."""
+    proc = subprocess.run([sys.executable, "-m", "pytest", *PYTEST_ARGS, *tests, *extra], cwd=REPO,
+                          env=env, capture_output=True, text=True)
+    return (proc.stdout + proc.stderr)[-3000:]
+
+
+def _module_path(name: str) -> Path:
+    """sumo_platoon/core/laws.py, core/laws.py, core.laws or sumo_platoon.core.laws."""
+    candidates = [Path(name)]
+    if not name.endswith(".py"):
+        candidates.append(Path(name.replace(".", "/") + ".py"))
+    for c in list(candidates):
+        candidates.append(Path("sumo_platoon") / c)
+    for c in candidates:
+        p = c if c.is_absolute() else REPO / c
+        if p.is_file():
+            return p.resolve()
+    raise SystemExit(f"mutate: module {name!r}: no such file (tried {', '.join(map(str, candidates))})")
+
+
+def _equivalents(rel: str) -> tuple[dict[tuple[int, str], str], list[dict]]:
+    if not EQUIVALENT_FILE.exists():
+        return {}, []
+    try:
+        doc = tomllib.loads(EQUIVALENT_FILE.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise SystemExit(f"mutate: {EQUIVALENT_FILE}: not valid TOML ({exc})") from None
+    entries = [e for e in doc.get("equivalent", []) if e.get("module") == rel]
+    out = {}
+    for k, e in enumerate(entries):
+        missing = {"module", "line", "mutation", "reason"} - set(e)
+        if missing:
+            raise SystemExit(f"mutate: {EQUIVALENT_FILE}: equivalent entry {k} for {rel} "
+                             f"lacks {', '.join(sorted(missing))}")
+        out[(int(e["line"]), str(e["mutation"]))] = str(e["reason"])
+    return out, entries
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    extra: list[str] = []
+    if "--" in argv:
+        k = argv.index("--")
+        argv, extra = argv[:k], argv[k + 1:]
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("module", help="path or dotted name, e.g. core/laws.py or core.laws")
+    ap.add_argument("--tests", nargs="+", help="test files or node ids (default: the mapping in TESTS)")
+    ap.add_argument("--timeout", type=float, help="per-mutant timeout in s "
+                    "(default: 3 x the unmutated run + 10 s)")
+    ap.add_argument("--line", type=int, nargs="+", help="only the mutants on these lines")
+    ap.add_argument("--list", action="store_true", help="list the mutants and stop")
+    ap.add_argument("-v", "--verbose", action="store_true", help="the diff of every mutant, killed too")
+    ap.add_argument("--no-fork", action="store_true",
+                    help="one python -m pytest per mutant instead of the fork server")
+    args = ap.parse_args(argv)
+
+    path = _module_path(args.module)
+    rel = path.relative_to(REPO).as_posix()
+    dotted = rel[:-3].replace("/", ".")
+    tests = args.tests or TESTS.get(rel)
+    if not tests:
+        print(f"mutate: no tests mapped to {rel}; pass --tests", file=sys.stderr)
+        return 2
+    tests = [t for t in tests if (REPO / t.split("::")[0]).exists()] if not args.tests else tests
+    source = path.read_bytes()
+    every = mutants(source)
+    if args.line:
+        every = [m for m in every if m.line in set(args.line)]
+    equivalent, entries = _equivalents(rel)
+    if args.list:
+        for m in every:
+            tag = "  [equivalent]" if (m.line, m.mutation) in equivalent else ""
+            print(f"{rel}:{m.line}: {m.mutation}{tag}")
+        print(f"{len(every)} mutants")
+        return 0
+
+    digest = _digest(path)
+
+    def _stop(signum, frame):  # kill PID stops a run as Ctrl-C does (and cleans up the same)
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, _stop)
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:  # started with & from a script
+        signal.signal(signal.SIGINT, _stop)
+    tmp = Path(tempfile.mkdtemp(prefix="mutate-"))
+    results: list[tuple[Mutant, str, float]] = []
+    runner = None
+    try:
+        (tmp / "sitecustomize.py").write_text(SITECUSTOMIZE)
+        mutant_file = tmp / "mutant.py"
+        env = dict(os.environ, MUTATE_MODULE=dotted, MUTATE_ORIGIN=str(path),
+                   MUTATE_SOURCE=str(mutant_file), PYTHONDONTWRITEBYTECODE="1",
+                   PYTHONPATH=os.pathsep.join([str(tmp), str(REPO), os.environ.get("PYTHONPATH", "")]))
+        mutant_file.write_bytes(source)  # the unmutated run goes through the same loader
+        runner = Runner(tests, extra, env, fork=not args.no_fork, trace_path=tmp / "lines.json")
+        status, base_s = runner.baseline()
+        if status != "passed":
+            print(f"mutate: the tests fail on the unmutated {rel}:\n{_tail(tests, extra, env)}",
+                  file=sys.stderr)
+            return 2
+        timeout_s = args.timeout or 3 * base_s + 10
+        print(f"{rel}: {len(every)} mutants; tests {' '.join(tests)} {' '.join(extra)}: "
+              f"{base_s:.1f} s unmutated, timeout {timeout_s:.0f} s", flush=True)
+        for k, m in enumerate(every, 1):
+            if (m.line, m.mutation) in equivalent:
+                results.append((m, "equivalent", 0.0))
+                continue
+            mutated = m.apply(source)
+            try:
+                compile(mutated, str(path), "exec")
+            except SyntaxError:
+                results.append((m, "invalid", 0.0))
+                continue
+            mutant_file.write_bytes(mutated)
+            nodes = runner.selection(m.line, m.end_line)
+            status, secs = runner.run(timeout_s, nodes)
+            if _digest(path) != digest:
+                raise SystemExit(f"mutate: {rel} changed on disk during the run; stopping")
+            verdict = {"failed": "killed", "passed": "survived", "timeout": "timeout"}[status]
+            results.append((m, verdict, secs))
+            ran = "all tests" if nodes is None else f"{len(nodes)} tests"
+            print(f"[{k}/{len(every)}] {verdict:8s} {rel}:{m.line}: {m.mutation} ({ran}, {secs:.1f} s)",
+                  flush=True)
+            if args.verbose or verdict == "survived":
+                print(unified_diff(rel, source, m), flush=True)
+    except KeyboardInterrupt:
+        print("\nmutate: interrupted; the score below covers the mutants run so far", file=sys.stderr)
+    finally:
+        if runner is not None:
+            runner.close()
+        shutil.rmtree(tmp, ignore_errors=True)
+        assert _digest(path) == digest, f"{rel} changed on disk"
+
+    _report(rel, source, results, equivalent, entries, every)
+    return 0
+
+
+def _report(rel, source, results, equivalent, entries, every) -> None:
+    count = {v: sum(1 for _, r, _ in results if r == v)
+             for v in ("killed", "survived", "timeout", "equivalent", "invalid")}
+    survivors = [m for m, r, _ in results if r == "survived"]
+    if survivors:
+        print(f"\n=== {len(survivors)} survivors ===")
+        for m in survivors:
+            print(f"--- {rel}:{m.line}: {m.mutation}")
+            print(unified_diff(rel, source, m))
+    used = {(m.line, m.mutation) for m in every}
+    for e in entries:
+        if (int(e["line"]), str(e["mutation"])) not in used:
+            print(f"stale equivalent entry (no such mutant): line {e['line']}: {e['mutation']}")
+    scored = count["killed"] + count["timeout"] + count["survived"]
+    score = 100.0 * (count["killed"] + count["timeout"]) / scored if scored else float("nan")
+    print(f"\n{rel}: killed {count['killed']}, timeout {count['timeout']}, "
+          f"survived {count['survived']}, equivalent {count['equivalent']} (not scored), "
+          f"invalid {count['invalid']}; score {score:.1f} % of {scored} non-equivalent mutants")
+
+
+if __name__ == "__main__":
+    if sys.argv[1:] == ["--_zygote"]:
+        _zygote()
+    else:
+        sys.exit(main())
