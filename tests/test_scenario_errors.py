@@ -143,6 +143,12 @@ CASES = [
     ("wrong unit suffix", _set("background", {"speed_kmh": 90}), "background.speed_kmh",
      ["did you mean 'speed_mps'"]),
     ("absurdly long run", _set("duration_s", 3.2e9), "duration_s", ["steps", "at most"]),
+    ("misspelt [comm] key", _set("comm", {"loss_probabilty": 0.1}), "comm.loss_probabilty",
+     ["did you mean 'loss_probability'"]),
+    ("loss that never delivers", _set("comm", {"loss_probability": 1.0}), "comm.loss_probability",
+     ["1.0", "must be in [0, 1)"]),
+    ("timeout shorter than a beacon", _set("comm", {"beacon_period_s": 0.5, "timeout_s": 0.3}),
+     "comm.timeout_s", ["0.3", "shorter than one beacon period"]),
 ]
 
 

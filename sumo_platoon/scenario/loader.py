@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from sumo_platoon import limits
+from sumo_platoon.comm.params import COMM_KEYS, CommParams, comm_params_from_dict
 from sumo_platoon.conventions import CONVENTION_SETS
 from sumo_platoon.conventions import expand as expand_conventions
 from sumo_platoon.core.vehicle import lag_factor
@@ -377,6 +378,35 @@ def _outputs(ck: Checker, table: Any) -> OutputSpec:
     )
 
 
+_COMM_ERROR_RE = re.compile(r"CommParams\.(\w+) = ")
+
+
+def comm_from_table(ck: Checker, table: Any, step_s: float) -> CommParams | None:
+    """The ``[comm]`` table as ``CommParams`` (None without one), checked against the step.
+
+    A table that gives ``loss_probability`` but no ``loss_model`` means independent loss
+    (so ``--set comm.loss_probability=0.1`` alone turns it on). The link model's own errors
+    (``comm_params_from_dict``, ``CommParams.steps``) come back as ScenarioErrors naming
+    ``comm.<key>``."""
+    if table is None:
+        return None
+    ck.keys("comm", table, SCHEMA["comm"])
+    table = dict(table)
+    if "loss_model" not in table and table.get("loss_probability", 0) not in (0, 0.0, "none"):
+        table["loss_model"] = "bernoulli"
+    if "seed" in table:
+        ck.integer("comm.seed", table["seed"], minimum=0)
+    try:
+        params = comm_params_from_dict(table)
+        params.steps(step_s)
+    except ParameterError as exc:
+        match = _COMM_ERROR_RE.search(str(exc))
+        key = f"comm.{match.group(1)}" if match and match.group(1) in COMM_KEYS else "comm"
+        message = str(exc).removeprefix("[comm]: ")
+        raise ck.fail(key, message) from exc
+    return params
+
+
 def _sumo_args(ck: Checker, value: Any) -> tuple[str, ...]:
     args = ck.array("sumo_args", value)
     for k, a in enumerate(args):
@@ -495,6 +525,7 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
         interpolate_delays=interpolate,
         description=description,
         conventions=conventions,
+        comm=comm_from_table(ck, raw.get("comm"), step_s),
     )
 
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
+from sumo_platoon.comm.params import CommParams
 from sumo_platoon.params import PlatoonParams
 
 
@@ -113,3 +114,5 @@ class Scenario:
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
     free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range
     conventions: str = "default"  # the convention set it was built with (sumo_platoon.conventions)
+    # the V2V link model and fall-back ([comm]); None: perfect links, no fall-back
+    comm: CommParams | None = None

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from sumo_platoon import limits
+from sumo_platoon.comm.params import LOSS_MODELS, CommParams
 from sumo_platoon.conventions import CONVENTION_SETS
 from sumo_platoon.params import (
     SYSTEMS,
@@ -171,7 +172,23 @@ SCHEMA: dict[str, Any] = {
     "sumo_args": _scenario("sumo_args", "list[str]"),
     "conventions": Key("str", "default", choices=tuple(CONVENTION_SETS),
                        doc="a convention set of sumo_platoon/conventions.py"),
+    # the V2V link model (docs/communication.md); no [comm] table: every message arrives
+    # after its planned delay and no vehicle ever degrades (the paper's assumption)
+    "comm": {},  # filled below from CommParams
 }
+
+
+def _comm_key(f: dataclasses.Field) -> Key:
+    if f.name == "loss_model":
+        return Key("str", f.default, choices=LOSS_MODELS,
+                   doc="a [comm] table without it: bernoulli if loss_probability > 0")
+    if f.name == "seed":
+        return Key("int", f.default, minimum=0, doc="the link model's random stream")
+    doc = 'unset or "none": see docs/communication.md' if f.default is None else ""
+    return Key("float", f.default, unit_of(f.name), doc=doc)
+
+
+SCHEMA["comm"] = {f.name: _comm_key(f) for f in dataclasses.fields(CommParams)}
 # TOML key -> PlatoonParams field, where they differ
 PLATOON_FIELD_OF_KEY = {"n": "size", "r": "predecessors"}
 KEY_OF_PLATOON_FIELD = {v: k for k, v in PLATOON_FIELD_OF_KEY.items()}

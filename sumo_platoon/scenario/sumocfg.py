@@ -35,7 +35,7 @@ from sumo_platoon.errors import ScenarioError
 from sumo_platoon.limits import MAX_PLATOON_SIZE
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.loader import Checker, _platoon
+from sumo_platoon.scenario.loader import Checker, _platoon, comm_from_table
 from sumo_platoon.scenario.model import DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
 from sumo_platoon.scenario.schema import PLATOON_SCHEMA, did_you_mean
@@ -340,6 +340,7 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                             choices=("cruise", "sumo")),
         lane_change_mode=(None if raw.get("lane_change_mode") is None else
                           ck.integer("lane_change_mode", raw["lane_change_mode"], minimum=0)),
+        comm=comm_from_table(ck, raw.get("comm"), step_s),
     )
     if end is None:
         scenario = replace(scenario, description=f"the configuration has no end: the run "
