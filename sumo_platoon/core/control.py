@@ -21,6 +21,7 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from sumo_platoon.comm.surface import AgedLookups
 from sumo_platoon.core.history import (
     ACCEL,
     POSITION,
@@ -301,6 +302,7 @@ class SlotController:
         target = np.broadcast_to(np.arange(capacity, dtype=np.intp)[None, :], shape).copy()
         quantity = np.full(shape, POSITION, dtype=np.intp)
         delay = np.zeros(shape, dtype=np.intp)
+        link = np.full(shape, -1, dtype=np.intp)
         weights = np.zeros((2, *shape))
         constant = np.full((2, capacity), np.nan)
         if old[0]:
@@ -310,10 +312,13 @@ class SlotController:
                 target[new_rows, :c] = self._target[old_rows]
                 quantity[new_rows, :c] = self._quantity[old_rows]
                 delay[new_rows, :c] = self._delay[old_rows]
+                link[new_rows, :c] = self._link[old_rows]
                 weights[:, new_rows, :c] = self._weights[:, old_rows]
             constant[:, :c] = self._constant
         self._target, self._quantity, self._delay = target, quantity, delay
         self._weights, self._constant = weights, constant
+        self._link = link  # per term: the link slot it is received on, -1 where sensed
+        self._aged = None
         self._capacity, self._n_positions, self._n_others = capacity, n_positions, n_others
         self._offsets = self._history.plan(target, quantity, delay)
         self._samples = np.empty(shape)
@@ -324,10 +329,13 @@ class SlotController:
         """Follow the history after it was resized to more vehicles."""
         self._resize(self._history.n_vehicles, self._n_positions, self._n_others)
 
-    def assign(self, slot: int, layout, targets: np.ndarray, anchors_m: np.ndarray) -> None:
+    def assign(self, slot: int, layout, targets: np.ndarray, anchors_m: np.ndarray,
+               term_links: np.ndarray | None = None) -> None:
         """Slot ``slot`` runs ``layout``; ``targets[t]`` is the slot of the role's target t
         (``targets[0]`` = ``slot`` itself) and ``anchors_m[t]`` what to add to the target's
-        position relative to the slot's own (positions are each vehicle's odometer)."""
+        position relative to the slot's own (positions are each vehicle's odometer).
+        ``term_links`` (per term of ``layout``): the link slot each term is received on
+        (-1: sensed), whose extra age the gather adds to the planned delay."""
         n_pos = layout.n_positions
         n_other = layout.target.size - n_pos
         if n_pos > self._n_positions or n_other > self._n_others:
@@ -338,6 +346,8 @@ class SlotController:
         self._target[rows, slot] = np.asarray(targets, dtype=np.intp)[layout.target]
         self._quantity[rows, slot] = layout.quantity
         self._delay[rows, slot] = layout.delay_steps
+        if term_links is not None:
+            self._link[rows, slot] = term_links
         self._weights[0, rows, slot] = layout.command_weight
         self._weights[1, rows, slot] = layout.error_weight
         is_position = layout.quantity == POSITION
@@ -351,14 +361,26 @@ class SlotController:
         self._target[:, slot] = slot
         self._quantity[:, slot] = POSITION
         self._delay[:, slot] = 0
+        self._link[:, slot] = -1
+        self._aged = None
         self._weights[:, :, slot] = 0.0
         self._constant[:, slot] = np.nan
         self._offsets[:, slot] = self._history.plan(slot, POSITION, 0)
 
-    def __call__(self) -> tuple[np.ndarray, np.ndarray]:
-        """(command, spacing error) of every slot, NaN where no law drives it; reused arrays."""
+    def __call__(self, extra_age_steps: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(command, spacing error) of every slot, NaN where no law drives it; reused arrays.
+
+        ``extra_age_steps`` (per link slot, ``LinkTable.advance``): each communicated term
+        reads its sample that much older than planned (``comm.surface.AgedLookups``, planned
+        again only after a column changed); None: every look-up at its planned delay."""
         history = self._history
-        samples = history.take(self._offsets, out=self._samples, scratch=self._scratch)
+        offsets = self._offsets
+        if extra_age_steps is not None:
+            if self._aged is None:
+                self._aged = AgedLookups(self._offsets, self._delay, self._link,
+                                         3 * history.n_vehicles, history.capacity)
+            offsets = self._aged(extra_age_steps)
+        samples = history.take(offsets, out=self._samples, scratch=self._scratch)
         relative = samples[: self._n_positions]
         np.subtract(relative, history.newest(POSITION), out=relative)
         np.einsum("qtn,tn->qn", self._weights, samples, out=self._out)

@@ -21,10 +21,14 @@ The fleet imports nothing of SUMO; the engine feeds it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from sumo_platoon.comm.degrade import braking_bound_mps2
+from sumo_platoon.comm.fleet_links import CommEvent, FleetLinks, degraded_time_gap_s
+from sumo_platoon.comm.params import CommParams
+from sumo_platoon.comm.surface import communicated_terms
 from sumo_platoon.core.control import SlotController
 from sumo_platoon.core.formation import NO_VEHICLE, Event, Formation, Place, role_of
 from sumo_platoon.core.history import StateHistory
@@ -79,13 +83,21 @@ class FleetStep:
 class Fleet:
     def __init__(self, step_s: float, lag_method: LagMethod = "zoh", interpolate: bool = False,
                  max_delay_s: float = 1.0, transition: TransitionParams | None = None,
-                 capacity: int = 64, free_road: str = "sumo"):
+                 capacity: int = 64, free_road: str = "sumo", comm: CommParams | None = None):
         if free_road not in FREE_ROAD:
             raise ValueError(f"free_road {free_road!r}: must be one of {', '.join(FREE_ROAD)}")
         self.free_road = free_road
         self.step_s = float(step_s)
         self.lag_method = lag_method
         self.interpolate = bool(interpolate)
+        # the link model (None: every message arrives at its planned delay, nobody degrades)
+        self.comm = FleetLinks(comm, step_s, capacity) if comm is not None else None
+        if self.comm is not None:
+            max_delay_s += self.comm.history_steps * self.step_s
+        self.comm_events: list[CommEvent] = []  # degraded / recovered since the engine looked
+        self.degraded_steps = 0  # vehicle-steps in the sensor-only law
+        self.controlled_steps = 0  # vehicle-steps under any law (with a link model)
+        self.floored_steps = 0  # vehicle-steps the braking floor lowered the command
         self.history = StateHistory(capacity, max_delay_s, step_s, interpolate)
         self.history.fill_steady(np.zeros(capacity), np.zeros(capacity))
         self.controller = SlotController(self.history)
@@ -132,6 +144,7 @@ class Fleet:
         self._accel_to_speed = grown(g(self, "_accel_to_speed", None), 0.0)
         self._command_to_speed = grown(g(self, "_command_to_speed", None), 0.0)
         self._prev_speed = grown(g(self, "_prev_speed", None), 0.0)
+        self.lag_s = grown(g(self, "lag_s", None), 0.0)
         self._accel = np.zeros(capacity)
         self._next = np.full(capacity, np.nan)
         self._part = np.zeros(capacity)
@@ -142,6 +155,8 @@ class Fleet:
             self.history.resize(capacity)
             self.controller.grow()
             self.transitions.resize(capacity)
+            if self.comm is not None:
+                self.comm.resize(capacity)
         self.capacity = capacity
 
     def _take_slot(self, vehicle_id: str, info: VehicleInfo, speed_mps: float,
@@ -166,6 +181,8 @@ class Fleet:
         self.history.fill_steady_columns(s, np.array([odometer_m]), np.array([speed_mps]))
         self.controller.clear(slot)
         self.transitions.end(s)
+        if self.comm is not None:
+            self.comm.drop(slot)
         decel = info.max_decel_mps2 if np.isfinite(info.max_decel_mps2) else None
         if decel is not None:
             self.transitions.max_decel_mps2[slot] = decel
@@ -178,6 +195,7 @@ class Fleet:
         self.params[slot] = params
         self._unplaced.add(slot)
         alpha = float(lag_factor(params.vehicle.actuation_lag_s, self.step_s, self.lag_method))
+        self.lag_s[slot] = params.vehicle.actuation_lag_s
         self._accel_to_speed[slot] = self.step_s * alpha
         self._command_to_speed[slot] = self.step_s * (1.0 - alpha)
         return slot
@@ -206,6 +224,8 @@ class Fleet:
         self._roles.pop(slot, None)
         self.controller.clear(slot)
         self.transitions.end(np.array([slot]))
+        if self.comm is not None:
+            self.comm.drop(slot)
         self.ids[slot] = None
         self._free.append(slot)
         return events
@@ -285,7 +305,31 @@ class Fleet:
         return 1.0 if (known and (self.communicates[target] or self.is_cav[target])) else 0.0
 
     def role(self, slot: int) -> tuple[RowSpec, tuple[int, ...], tuple[float, ...]] | None:
-        """(spec, target slots, anchors in m) of a CAV's law now, or None (SUMO drives it)."""
+        """(spec, target slots, anchors in m) of a CAV's law now, or None (SUMO drives it):
+        its nominal role, or the sensor-only CTG law while it (or a vehicle ahead of it in
+        its platoon) is degraded."""
+        nominal = self.nominal_role(slot)
+        if nominal is None or self.comm is None or not self.comm.effective[slot]:
+            return nominal
+        return self._sensor_only_role(slot, nominal)
+
+    def _sensor_only_role(self, slot: int, nominal):
+        """The degraded law: Eq. 6 on the predecessor's sensed position and speed (no
+        communicated acceleration: accel weight 0), the CTG gains of the vehicle's own
+        vType, and the smallest string-stable time gap of that law plus the margin."""
+        spec, targets, anchors = nominal
+        if spec.law == "cruise":
+            return nominal
+        params, comm = self.params[slot], self.comm.params
+        h = degraded_time_gap_s(params.ctg, params.vehicle.actuation_lag_s,
+                                comm.degraded_gap_margin_s, comm.degraded_time_gap_s)
+        degraded = params.with_(ctg=replace(params.ctg, time_gap_s=h))
+        pred = targets[1]
+        return (ctg_spec(degraded, 1, (float(self.length_m[pred]),), (0.0,)), (slot, pred),
+                (0.0, anchors[1]))
+
+    def nominal_role(self, slot: int) -> tuple[RowSpec, tuple[int, ...], tuple[float, ...]] | None:
+        """The role the platoon's laws give a CAV with perfect communication."""
         place = self.formation.place.get(slot)
         if place is None:
             return None
@@ -331,9 +375,12 @@ class Fleet:
 
     def _replan(self, slots: list[int]) -> None:
         started = []
+        if self.comm is not None:
+            self._propagate(slots)
         for slot in slots:
             if slot not in self.params:
                 continue
+            links = self._update_links(slot) if self.comm is not None else None
             role = self.role(slot)
             if role == self._roles.get(slot):
                 continue
@@ -348,7 +395,11 @@ class Fleet:
                 continue
             spec, targets, anchors = role
             layout = row_layout(spec, self.step_s, self.interpolate)
-            self.controller.assign(slot, layout, np.array(targets), np.array(anchors))
+            term_links = None
+            if links is not None:
+                term_links = self._term_links(spec, targets, layout, links)
+            self.controller.assign(slot, layout, np.array(targets), np.array(anchors),
+                                   term_links)
             self._roles[slot] = role
             self.is_controlled[slot] = True
             if not was_controlled:
@@ -357,7 +408,111 @@ class Fleet:
         self._controlled_slots = np.flatnonzero(self.is_controlled)
         self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
         self.controlled_changed = True
-        self._new_roles = np.array(started, dtype=np.intp)
+        # a degradation re-plans inside step(), after observe() re-planned: keep both
+        self._new_roles = np.union1d(self._new_roles, np.array(started, dtype=np.intp))
+
+    # -- communication ----------------------------------------------------------------
+    def _update_links(self, slot: int) -> dict[int, int]:
+        """The slot's links as receiver: one per sender its nominal role reads a message
+        from (``communicated_terms``), opened and closed as that role changes."""
+        nominal = self.nominal_role(slot)
+        senders = []
+        if nominal is not None:
+            spec, targets, _ = nominal
+            layout = row_layout(spec, self.step_s, self.interpolate)
+            comm = communicated_terms(layout.target, layout.quantity, spec.law,
+                                      leader_is_predecessor=len(targets) > 2
+                                      and targets[2] == targets[1])
+            senders = sorted({int(targets[t]) for t in layout.target[comm]})
+        return self.comm.set_links(slot, senders)
+
+    @staticmethod
+    def _term_links(spec: RowSpec, targets, layout, links: dict[int, int]) -> np.ndarray:
+        comm = communicated_terms(layout.target, layout.quantity, spec.law,
+                                  leader_is_predecessor=len(targets) > 2
+                                  and targets[2] == targets[1])
+        by_target = np.array([links.get(int(t), -1) for t in targets], dtype=np.intp)
+        return np.where(comm, by_target[layout.target], -1)
+
+    def _members_in_order(self, platoons: set[int]) -> dict[int, list[int]]:
+        out: dict[int, list[tuple[int, int]]] = {}
+        for s, p in self.formation.place.items():
+            if p.platoon in platoons:
+                out.setdefault(p.platoon, []).append((p.member, s))
+        return {pid: [s for _, s in sorted(m)] for pid, m in out.items()}
+
+    def _propagate(self, slots) -> list[int]:
+        """The sensor-only law is in effect for a CAV whose own links are stale and for
+        every CAV behind it in its platoon (``comm.degrade.propagate_down``: followed
+        nominally, a degraded vehicle's wider gap drives the CS leader term into it);
+        returns the slots whose mode in effect changed."""
+        comm, place = self.comm, self.formation.place
+        platoons = {place[s].platoon for s in slots if s in place}
+        changed = []
+        for members in self._members_in_order(platoons).values():
+            ahead = False
+            for s in members:
+                ahead = ahead or bool(comm.own[s])
+                if ahead != bool(comm.effective[s]):
+                    comm.effective[s] = ahead
+                    changed.append(s)
+        outside = [s for s in slots if s not in place and comm.effective[s]]
+        comm.effective[outside] = False
+        return changed + outside
+
+    def _comm_step(self) -> None:
+        """Every link one step on; a receiver whose own links turned stale, or were fresh
+        for ``recovery_s``, re-plans its platoon (its mode and those of the CAVs behind)."""
+        comm = self.comm
+        entered, recovered = comm.advance()
+        if entered.any() or recovered.any():
+            own_changed = np.flatnonzero(entered | recovered).tolist()
+            place = self.formation.place
+            platoons = {place[s].platoon for s in own_changed if s in place}
+            members = [s for m in self._members_in_order(platoons).values() for s in m]
+            before = comm.effective.copy()
+            self._replan(members)
+            self._log_modes(np.flatnonzero(before != comm.effective), set(own_changed))
+        self.degraded_steps += int(np.count_nonzero(comm.effective[self._controlled_slots]))
+        self.controlled_steps += self._controlled_slots.size
+
+    def _braking_ceiling(self, command: np.ndarray) -> np.ndarray:
+        """Krauss's safe speed as a ceiling on the command of every CAV in the sensor-only
+        law (``comm.degrade.braking_bound_mps2``, on the radar gap and the present speeds;
+        +inf elsewhere). Needed: the sensor-only law reacts to a braking predecessor only
+        through speed and spacing, and while the transition still hides most of the wider
+        gap it brakes too late (measured: collisions, bumper gaps down to -14 m, in Scenario
+        2's braking with a 20 s outage of vehicle 1, without it). In a transition the
+        limiter reaches it at bounded jerk unless a collision is close (urgent)."""
+        ceiling = np.full(self.capacity, np.inf)
+        slots = np.flatnonzero(self.comm.effective & self.is_controlled)
+        slots = slots[self.ahead[slots] >= 0]
+        if slots.size == 0:
+            return ceiling
+        ahead = self.ahead[slots]
+        p = self.comm.params
+        gap = (self.odometer_m[ahead] - self.odometer_m[slots] + self.link_m[slots]
+               - self.length_m[ahead])
+        bound = braking_bound_mps2(gap, self.speed_mps[slots], self.speed_mps[ahead],
+                                   p.safety_gap_m, p.safety_decel_mps2,
+                                   np.maximum(self.lag_s[slots], self.step_s), p.max_decel_mps2)
+        ceiling[slots] = bound
+        self.floored_steps += int(np.count_nonzero(bound < command[slots]))
+        return ceiling
+
+    def _log_modes(self, slots: np.ndarray, own: set[int]) -> None:
+        comm = self.comm
+        for s in slots.tolist():
+            p = self.formation.place.get(s)
+            if p is None:
+                continue
+            cause = "own links" if s in own or comm.own[s] else "behind a degraded vehicle"
+            detail = f"{cause}: {comm.describe_links(s, self.ids)}"
+            if comm.effective[s]:
+                spec = self._roles[s][0]
+                detail += f"; sensor-only CTG, time gap {spec.time_gap_s[0]:.4g} s"
+            self.comm_events.append(CommEvent(s, "degraded" if comm.effective[s] else "recovered",
+                                              p.platoon, p.member, role_of(p), detail))
 
     # -- decide -----------------------------------------------------------------------
     def step(self, known_accel_mps2: np.ndarray | None = None,
@@ -374,12 +529,24 @@ class Fleet:
             told = self._accel.copy()
             told[known] = known_accel_mps2
         self.history.push(self.odometer_m, speed, told)
-        command, error = self.controller()
+        if self.comm is not None:
+            self._comm_step()
+            command, error = self.controller(self.comm.extra_age)
+        else:
+            command, error = self.controller()
         if self._new_roles.size:
             self._begin_transitions(self._new_roles)
             self._new_roles = self._new_roles[:0]
+        ceiling = None
+        if self.comm is not None and self.comm.effective.any():
+            ceiling = self._braking_ceiling(command)
         if self.transitions.any_active:
-            self.transitions.apply(command, error, self._closing_fast)
+            self.transitions.apply(command, error, self._closing_fast, ceiling)
+        if ceiling is not None:
+            # in a transition the ceiling went through the limiter; elsewhere it binds now
+            free = np.ones(self.capacity, dtype=bool)
+            free[self.transitions.active_slots] = False
+            np.minimum(command, np.where(free, ceiling, np.inf), out=command)
         np.clip(command, -self.max_decel, self.max_accel, out=command)
         if self._capped.size:
             # the top speed as a bound on the command, so the lag relation still holds

@@ -124,11 +124,14 @@ class Transitions:
         self._previous = self._previous[keep]
 
     def apply(self, command_mps2: np.ndarray, spacing_error_m: np.ndarray,
-              urgent: Callable[[np.ndarray], np.ndarray] | None = None) -> None:
+              urgent: Callable[[np.ndarray], np.ndarray] | None = None,
+              ceiling_mps2: np.ndarray | None = None) -> None:
         """Shape this step's raw command and error in place, then advance the offsets.
 
         ``urgent(rows)`` says which of the transitioning slots have a collision close ahead:
-        those may brake at once (the limiter keeps only the acceleration bound for them)."""
+        those may brake at once (the limiter keeps only the acceleration bound for them).
+        ``ceiling_mps2`` (per slot of the fleet): a bound on the wanted command (a braking
+        floor), applied before the limiter so that it too is reached at bounded jerk."""
         rows = self._rows
         if rows.size == 0:
             return
@@ -136,6 +139,8 @@ class Transitions:
         offset, rate = self._offset, self._rate
         # a hidden gap o_j is o_j metres more desired spacing to target j
         wanted = command_mps2[rows] + np.einsum("jm,jm->m", self._sensitivity, offset)
+        if ceiling_mps2 is not None:
+            np.minimum(wanted, ceiling_mps2[rows], out=wanted)
         spacing_error_m[rows] -= offset[0]
         step = p.max_jerk_mps3 * dt
         limited = np.minimum(np.maximum(wanted, self._previous - step), self._previous + step)

@@ -72,6 +72,9 @@ class RunOptions:
     compute_moe: bool = True
     io_only: bool = False  # benchmarks: sense and set speeds, no control law (issue 6, c)
     warnings: tuple[str, ...] = ()  # e.g. the stability pre-check's, kept in the manifest
+    # scripted V2V outages (needs a [comm] table): (vehicle id, start_s, end_s) during which
+    # that vehicle sends nothing, SUMO time
+    comm_outages: tuple[tuple[str, float, float], ...] = ()
 
 
 class EngineLog:
@@ -153,7 +156,7 @@ class PlatoonEventLog:
             if names and e.slot in names:
                 vid = names[e.slot]
             self._csv.writerow((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member,
-                                e.event, ""))
+                                e.event, getattr(e, "detail", "")))
             self.counts[e.event] = self.counts.get(e.event, 0) + 1
 
     def add_check(self, time_s: float, vehicle: str, platoon: int, size: int, finding) -> None:
@@ -291,8 +294,11 @@ class Engine:
         else:
             plan, net, detectors = compile_corridor(sc, self.files, gui=self.options.gui)
             self.profile_description = plan.profile_description
+        if self.options.comm_outages and sc.comm is None:
+            raise ScenarioError("comm outages need a link model: add a [comm] table "
+                                "(e.g. --set comm.loss_model=none)", key="comm")
         fleet = Fleet(sc.step_s, sc.lag_method, sc.interpolate_delays, plan.max_delay_s,
-                      plan.transition, free_road=plan.free_road)
+                      plan.transition, free_road=plan.free_road, comm=sc.comm)
         state = _State(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
                        detectors=detectors, command=plan.command)
         state.warnings.extend(plan.warnings)
@@ -319,6 +325,7 @@ class Engine:
         odometer, speed = np.zeros(0), np.zeros(0)
         speeds_of_actors = state.plan.actor_speeds_mps
         observers = self.observers
+        outages = self.options.comm_outages
         for k in range(state.n_steps + 1):
             t = t0 + k * sc.step_s
             a = clock()
@@ -334,12 +341,17 @@ class Engine:
             if io_only:  # benchmark of the coupling alone: hold every speed, no law
                 target = fleet.speed_mps[state.controlled_slots]
             else:
+                if outages:
+                    self._mute(state, outages, t)
                 told = state.plan.actor_accels_mps2  # a profile leader's own, broadcast
                 if told and state.actor_ids:
                     result = fleet.step(np.array([told[v][k] for v in state.actor_ids]),
                                         np.array([fleet.slot_of[v] for v in state.actor_ids]))
                 else:
                     result = fleet.step()
+                if fleet.comm_events:
+                    events.add(t, fleet, fleet.comm_events)
+                    fleet.comm_events.clear()
                 ctrl = state.controlled_slots
                 log.add(t, fleet.id_array[ctrl], result.command_mps2[ctrl],
                         result.spacing_error_m[ctrl])
@@ -371,6 +383,14 @@ class Engine:
                 state.warnings.append(f"SUMO's demand ended at t = {t + sc.step_s:g} s, "
                                       f"before the planned {state.n_steps} steps")
                 break
+
+    def _mute(self, state: _State, outages, t: float) -> None:
+        """The senders of the scripted outages that are silent at ``t`` (a few per run)."""
+        comm, slot_of = state.fleet.comm, state.fleet.slot_of
+        comm.muted[:] = False
+        for vid, start_s, end_s in outages:
+            if start_s <= t < end_s and vid in slot_of:
+                comm.muted[slot_of[vid]] = True
 
     # -- membership: who is in the fleet ------------------------------------------------
     def _membership(self, state: _State, events: PlatoonEventLog, t: float) -> None:
@@ -543,7 +563,18 @@ class Engine:
             "collisions": [c.__dict__ for c in state.collisions],
             "n_collisions": len(state.collisions),
             "warnings": state.warnings,
+            **({"comm": self._comm_summary(state)} if state.fleet.comm is not None else {}),
         }
+
+    def _comm_summary(self, state: _State) -> dict:
+        fleet = state.fleet
+        driven = max(fleet.controlled_steps, 1)
+        return {"params": {k: v for k, v in fleet.comm.params.__dict__.items()},
+                "degraded_vehicle_steps": fleet.degraded_steps,
+                "floored_vehicle_steps": fleet.floored_steps,
+                "controlled_vehicle_steps": driven,
+                "share_degraded": fleet.degraded_steps / driven,
+                "outages": [list(o) for o in self.options.comm_outages]}
 
 
 def _sumo_errors(log_path: Path) -> list[str]:
