@@ -37,9 +37,29 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    "(sumo_platoon.precheck lists which, per system)")
     p.add_argument("--no-moe", action="store_true",
                    help="skip the measures of effectiveness (moe.csv, moe.json) at the end")
+    p.add_argument("--comm-outage", dest="comm_outages", action="append", default=[],
+                   metavar="VEHICLE:START_S:END_S",
+                   help="the vehicle sends no V2V message from START_S to END_S (SUMO time; "
+                        "needs a [comm] table, e.g. --set comm.loss_model=none); repeatable")
     p.add_argument("--sense", choices=("getters", "subscriptions"), default="getters",
                    help=argparse.SUPPRESS)
     p.set_defaults(func=main)
+
+
+def parse_outage(text: str) -> tuple[str, float, float]:
+    """``VEHICLE:START_S:END_S`` -> (vehicle, start_s, end_s), refused with a reason."""
+    from sumo_platoon.errors import ScenarioError
+
+    parts = text.rsplit(":", 2)
+    try:
+        vid, start, end = parts[0], float(parts[1]), float(parts[2])
+    except (IndexError, ValueError):
+        raise ScenarioError(f"--comm-outage {text!r}: expected VEHICLE:START_S:END_S, e.g. "
+                            f"p0.v1:20:40", key="comm-outage") from None
+    if not vid or not (0 <= start < end) or end == float("inf"):
+        raise ScenarioError(f"--comm-outage {text!r}: need a vehicle id and 0 <= START_S < "
+                            f"END_S (finite)", key="comm-outage")
+    return vid, start, end
 
 
 def main(args: argparse.Namespace) -> int:
@@ -66,6 +86,7 @@ def main(args: argparse.Namespace) -> int:
         gui=args.gui, fail_on_collision=args.fail_on_collision,
         progress=(lambda k, n: bar.update(k)) if bar else None, sense_method=args.sense,
         compute_moe=not args.no_moe, warnings=tuple(warnings),
+        comm_outages=tuple(parse_outage(text) for text in args.comm_outages),
     )
     try:
         result = run_any(scenario, run_dir, options)

@@ -297,6 +297,11 @@ class Engine:
         if self.options.comm_outages and sc.comm is None:
             raise ScenarioError("comm outages need a link model: add a [comm] table "
                                 "(e.g. --set comm.loss_model=none)", key="comm")
+        declared = {r["id"] for r in plan.declared_records}
+        for vid, _, _ in self.options.comm_outages:
+            if declared and vid not in declared:
+                raise ScenarioError(f"comm outage of {vid!r}: no such vehicle; the scenario's "
+                                    f"are {', '.join(sorted(declared))}", key="comm")
         fleet = Fleet(sc.step_s, sc.lag_method, sc.interpolate_delays, plan.max_delay_s,
                       plan.transition, free_road=plan.free_road, comm=sc.comm)
         state = _State(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
