@@ -55,6 +55,11 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
         raise ScenarioError("the reference backend needs a profile leader (leader.kind = "
                             "\"profile\"); use backend = \"sumo\" for a SUMO-driven leader",
                             key="leader.kind")
+    if getattr(scenario, "comm", None) is not None:
+        # the core integrator has no link model: a [comm] table here would be ignored
+        raise ScenarioError("the reference backend has no link model; use backend = \"sumo\" "
+                            "for a [comm] table (or sumo-platoon comm-sweep, which runs the "
+                            "reference loop with links)", key="comm")
     params = [p.params for p in scenario.platoons]
     base_dir = base_dir or (scenario.source.parent if scenario.source else None)
     profile = profile_from_dict(dict(scenario.leader.profile), base_dir=base_dir)
