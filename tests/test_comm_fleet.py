@@ -23,29 +23,31 @@ from sumo_platoon.stability.comm import sensor_only_gap_closed_form_s
 STEP_S = 0.1
 
 
-def _drive(params, duration_s, comm=None, outage=None):
-    """One platoon behind the Scenario 2 profile; ``outage`` (vehicle id, start_s, end_s)."""
+def _drive(params, duration_s, comm=None, outage=None, odometer_offsets_m=None):
+    """One platoon behind the Scenario 2 profile; ``outage`` (vehicle id, start_s, end_s);
+    odometers as SUMO reports them: true position + an arbitrary offset per vehicle."""
     topo = build_topology([params], chained=True)
     profile = LargeDecelAccel()
     n_steps = int(round(duration_s / STEP_S))
     v_lead = profile.speed_mps(np.arange(n_steps + 1) * STEP_S)
     pos = topo.equilibrium_positions_m(1000.0, float(v_lead[0]))
     speed = np.full(topo.n_vehicles, float(v_lead[0]))
+    offsets = np.zeros(topo.n_vehicles) if odometer_offsets_m is None else odometer_offsets_m
     fleet = Fleet(STEP_S, max_delay_s=topo.max_delay_s, comm=comm)
     slots = []
     for k, vid in enumerate(topo.vehicle_ids):
         info = VehicleInfo(length_m=float(topo.length_m[k]), communicates=True)
         if topo.member[k] == 0:
-            slots.append(fleet.admit_other(vid, info, speed[k], pos[k]))
+            slots.append(fleet.admit_other(vid, info, speed[k], pos[k] + offsets[k]))
         else:
-            slots.append(fleet.admit_cav(vid, params, info, speed[k], pos[k]))
+            slots.append(fleet.admit_cav(vid, params, info, speed[k], pos[k] + offsets[k]))
     slots = np.array(slots)
     cav = np.flatnonzero(topo.member > 0)
     positions = np.empty((n_steps + 1, topo.n_vehicles))
     events, transitions = [], []
     for k in range(n_steps + 1):
         positions[k] = pos
-        fleet.odometer_m[slots] = pos
+        fleet.odometer_m[slots] = pos + offsets
         fleet.speed_mps[slots] = speed
         fleet.observe(slots[cav], slots[topo.predecessor[cav]],
                       pos[topo.predecessor[cav]] - pos[cav])
@@ -115,3 +117,25 @@ def test_silent_leader_degrades_followers_through_transitions_and_they_recover()
     # the gaps opened while degraded: vehicle 5's bumper gap at 30 s beyond the nominal run's
     _, nominal, _, _, _ = _drive(params, 30.0)
     assert positions[300, 4] - positions[300, 5] > nominal[300, 4] - nominal[300, 5] + 3.0
+
+
+def test_range_loss_reads_the_distance_along_the_platoon():
+    # front-to-front at 30 m/s (hybrid-5.2): vehicle 0 is 55 m ahead of vehicle 1 (CTG
+    # gap), vehicle 1 is 13, 26, 39, 52 m ahead of vehicles 2..5 (CS gaps); every message
+    # over 35 m is lost, none under 30 m. Odometers carry offsets of hundreds of metres,
+    # so only the links' anchors give the distances
+    params = preset("hybrid-5.2", size=5)
+    comm = CommParams(loss_model="bernoulli", loss_probability=0.0, range_loss_start_m=30.0,
+                      range_loss_end_m=35.0)
+    offsets = np.random.default_rng(5).uniform(-800.0, 800.0, 6)
+    _, _, fleet, events, _ = _drive(params, 5.0, comm, odometer_offsets_m=offsets)
+    own = {fleet.ids[s] for s in np.flatnonzero(fleet.comm.own)}
+    assert own == {"p0.v1", "p0.v4", "p0.v5"}
+    # links open fresh at t = 0; 6 steps without a message exceed the 5-step timeout; 2
+    # and 3 hear everyone but are behind vehicle 1: sensor-only too
+    assert [(t, v) for t, v, e, _ in events] == [(pytest.approx(0.6), f"p0.v{i}")
+                                                 for i in range(1, 6)]
+    causes = {v: d.split(":")[0] for _, v, _, d in events}
+    assert causes == {"p0.v1": "own links", "p0.v2": "behind a degraded vehicle",
+                      "p0.v3": "behind a degraded vehicle", "p0.v4": "own links",
+                      "p0.v5": "own links"}

@@ -67,6 +67,9 @@ class FleetLinks:
         self.effective = np.zeros(0, dtype=bool)  # in the sensor-only law (own or ahead)
         self.muted = np.zeros(0, dtype=bool)  # per sender slot: a scripted outage
         self.extra_age = self.links.extra_age
+        # per link: front-to-front distance minus the odometer difference (the role's
+        # anchor to the sender), for the range loss
+        self.anchor_m = np.zeros(self.links.capacity)
         self.resize(capacity)
 
     @property
@@ -88,9 +91,11 @@ class FleetLinks:
         self.muted = grown(self.muted, False, bool)
         self.capacity = capacity
 
-    def set_links(self, receiver: int, senders: list[int]) -> dict[int, int]:
+    def set_links(self, receiver: int, senders: list[int],
+                  anchors_m: dict[int, float] | None = None) -> dict[int, int]:
         """Open the links ``receiver`` needs from ``senders``, close the others; returns
-        {sender: link slot}. A pair already open keeps its link and its age."""
+        {sender: link slot}. A pair already open keeps its link and its age. ``anchors_m``:
+        per sender, front-to-front distance minus odometer difference (range loss)."""
         have = self.link_of.get(receiver, {})
         wanted = set(senders)
         gone = [link for s, link in have.items() if s not in wanted]
@@ -102,6 +107,12 @@ class FleetLinks:
             slots = self.links.add(np.array(new), np.full(len(new), receiver))
             self.extra_age = self.links.extra_age  # the table may have grown
             keep.update(zip(new, slots.tolist(), strict=True))
+        if self.anchor_m.size < self.links.capacity:
+            grown = np.zeros(self.links.capacity)
+            grown[: self.anchor_m.size] = self.anchor_m
+            self.anchor_m = grown
+        for s, link in keep.items():
+            self.anchor_m[link] = (anchors_m or {}).get(s, 0.0)
         if keep:
             self.link_of[receiver] = keep
         else:
@@ -116,12 +127,18 @@ class FleetLinks:
         self.effective[slot] = False
         self.muted[slot] = False
 
-    def advance(self) -> tuple[np.ndarray, np.ndarray]:
+    def advance(self, odometer_m: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """One step of every link and of the hysteresis; returns (entered, recovered): the
-        receivers whose own links turned stale, and those released after ``recovery_s``."""
+        receivers whose own links turned stale, and those released after ``recovery_s``.
+        ``odometer_m`` (per fleet slot) gives the links' distances for the range loss."""
         links = self.links
         muted = self.muted[links.sender] if self.muted.any() else None  # inactive: ignored
-        x = links.advance(muted=muted)
+        distance = None
+        if self.params.range_loss_start_m is not None and odometer_m is not None:
+            # inactive links read slot -1 of the odometers: their distance is never used
+            distance = np.abs(odometer_m[links.sender] - odometer_m[links.receiver]
+                              + self.anchor_m)
+        x = links.advance(distance_m=distance, muted=muted)
         self.extra_age = x
         stale, fresh = stale_and_fresh(x, links.active, links.receiver, self.capacity,
                                        self.steps.timeout, self.fresh_steps)

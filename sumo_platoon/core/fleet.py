@@ -423,7 +423,10 @@ class Fleet:
             comm = communicated_terms(layout.target, layout.quantity, spec.law,
                                       leader_is_predecessor=len(targets) > 2
                                       and targets[2] == targets[1])
-            senders = sorted({int(targets[t]) for t in layout.target[comm]})
+            wanted = sorted({int(t) for t in layout.target[comm]})
+            senders = sorted(int(targets[t]) for t in wanted)
+            anchors = {int(targets[t]): float(nominal[2][t]) for t in wanted}
+            return self.comm.set_links(slot, senders, anchors)
         return self.comm.set_links(slot, senders)
 
     @staticmethod
@@ -464,7 +467,7 @@ class Fleet:
         """Every link one step on; a receiver whose own links turned stale, or were fresh
         for ``recovery_s``, re-plans its platoon (its mode and those of the CAVs behind)."""
         comm = self.comm
-        entered, recovered = comm.advance()
+        entered, recovered = comm.advance(self.odometer_m)
         if entered.any() or recovered.any():
             own_changed = np.flatnonzero(entered | recovered).tolist()
             place = self.formation.place
