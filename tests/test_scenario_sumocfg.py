@@ -112,3 +112,15 @@ def test_no_declaration_at_all(example):
     (example / "example.rou.xml").write_text(text.replace('key="platoon.', 'key="other.'))
     err = _error(example)
     assert "no vType or vehicle declares a CAV" in str(err)
+
+
+def test_the_comm_table_on_the_sumocfg_path():
+    from sumo_platoon.scenario.sumocfg import load_sumocfg
+
+    cfg = Path(__file__).resolve().parents[1] / "scenarios" / "user_sumocfg_example" / "example.sumocfg"
+    assert load_sumocfg(cfg, [], check_with_sumo=False).comm is None
+    sc = load_sumocfg(cfg, ["comm.loss_probability=0.1", "comm.seed=4"], check_with_sumo=False)
+    assert (sc.comm.loss_model, sc.comm.loss_probability, sc.comm.seed) == ("bernoulli", 0.1, 4)
+    with pytest.raises(ScenarioError) as info:
+        load_sumocfg(cfg, ["comm.beacon_period_s=0.15"], check_with_sumo=False)
+    assert info.value.key == "comm.beacon_period_s" and "whole number" in str(info.value)
