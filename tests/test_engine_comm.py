@@ -93,3 +93,25 @@ def test_bursty_loss_degrades_and_recovers_without_collision(runs):
     # (the reference loop's sweep: 0.85 of the vehicle-time at 10 % bursts of 5)
     assert 0.3 < run.manifest["comm"]["share_degraded"] < 0.99
     assert _bumper_gaps(run)[FOLLOWERS].min().min() > 4.0
+
+
+def test_links_follow_platoons_formed_on_real_demand(tmp_path):
+    # the flow corridor (scenarios/flow_corridor): CAVs depart, join, split and arrive; with
+    # 10 % bursty loss every mode change is logged in order and nothing collides
+    from conftest import REPO
+
+    run = run_engine(REPO / "scenarios" / "flow_corridor" / "flow.sumocfg", tmp_path / "run",
+                     ["duration_s=150", "comm.loss_model=gilbert_elliott",
+                      "comm.loss_probability=0.1", "comm.mean_burst_length=5"])
+    assert run.manifest["status"] == "ok" and run.manifest["n_collisions"] == 0
+    events = pd.read_csv(run.run_dir / "platoons.csv", keep_default_na=False)
+    assert (events.event == "degraded").sum() > 20 and (events.event == "recovered").sum() > 20
+    for vehicle, own in events.groupby("vehicle"):
+        degraded = False  # degraded and recovered alternate, a leave ends the episode
+        for event in own.event:
+            if event in ("degraded", "recovered"):
+                assert degraded == (event == "recovered"), (vehicle, list(own.event))
+                degraded = event == "degraded"
+            elif event == "leave":
+                degraded = False
+    assert 0.1 < run.manifest["comm"]["share_degraded"] < 0.95

@@ -375,8 +375,9 @@ class Fleet:
 
     def _replan(self, slots: list[int]) -> None:
         started = []
+        modes_changed: list[int] = []
         if self.comm is not None:
-            self._propagate(slots)
+            modes_changed = self._propagate(slots)
         for slot in slots:
             if slot not in self.params:
                 continue
@@ -410,6 +411,8 @@ class Fleet:
         self.controlled_changed = True
         # a degradation re-plans inside step(), after observe() re-planned: keep both
         self._new_roles = np.union1d(self._new_roles, np.array(started, dtype=np.intp))
+        if modes_changed:
+            self._log_modes(modes_changed)
 
     # -- communication ----------------------------------------------------------------
     def _update_links(self, slot: int) -> dict[int, int]:
@@ -473,9 +476,7 @@ class Fleet:
             place = self.formation.place
             platoons = {place[s].platoon for s in own_changed if s in place}
             members = [s for m in self._members_in_order(platoons).values() for s in m]
-            before = comm.effective.copy()
-            self._replan(members)
-            self._log_modes(np.flatnonzero(before != comm.effective), set(own_changed))
+            self._replan(members)  # logs the modes that changed
         self.degraded_steps += int(np.count_nonzero(comm.effective[self._controlled_slots]))
         self.controlled_steps += self._controlled_slots.size
 
@@ -503,17 +504,22 @@ class Fleet:
         self.floored_steps += int(np.count_nonzero(bound < command[slots]))
         return ceiling
 
-    def _log_modes(self, slots: np.ndarray, own: set[int]) -> None:
+    def _log_modes(self, slots: list[int]) -> None:
+        """A ``degraded`` / ``recovered`` event per slot whose mode in effect changed
+        (a receiver's own links, or a change of who is ahead of it in its platoon)."""
         comm = self.comm
-        for s in slots.tolist():
+        for s in slots:
             p = self.formation.place.get(s)
-            if p is None:
+            if p is None or s not in self._roles:
                 continue
-            cause = "own links" if s in own or comm.own[s] else "behind a degraded vehicle"
-            detail = f"{cause}: {comm.describe_links(s, self.ids)}"
             if comm.effective[s]:
+                cause = "own links" if comm.own[s] else "behind a degraded vehicle"
                 spec = self._roles[s][0]
-                detail += f"; sensor-only CTG, time gap {spec.time_gap_s[0]:.4g} s"
+                detail = f"{cause}: {comm.describe_links(s, self.ids)}"
+                if spec.law == "ctg" and spec.time_gap_s:
+                    detail += f"; sensor-only CTG, time gap {spec.time_gap_s[0]:.4g} s"
+            else:
+                detail = f"fresh: {comm.describe_links(s, self.ids)}"
             self.comm_events.append(CommEvent(s, "degraded" if comm.effective[s] else "recovered",
                                               p.platoon, p.member, role_of(p), detail))
 
