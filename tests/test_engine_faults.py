@@ -12,6 +12,8 @@ import pandas as pd
 import pytest
 from conftest import REPO, SCENARIOS, _env, engine_command, run_engine, run_python, write_scenario
 
+from sumo_platoon.rundir import build_folders
+
 SHORT = """
 network = "{networks}/short.net.xml"
 duration_s = %(duration)s
@@ -93,14 +95,25 @@ raise SystemExit(main(["run", {str(path)!r}, "--out", {str(out)!r}, "--quiet", "
     assert fcd["vehicle_speed"].notna().all()
 
 
-def test_sumo_rejecting_an_option_passes_its_message_on(tmp_path):
+def test_an_unknown_sumo_option_is_refused_before_the_run_folder_exists(tmp_path):
     path = write_scenario(tmp_path, "bad_option", '\nsumo_args = ["--no-such-option", "1"]\n'
+                          + SHORT % {"duration": 5.0})
+    run = run_engine(path, tmp_path / "run", check=False)
+    assert run.returncode == 2, run.stderr
+    assert "sumo_args[0]: '--no-such-option' is not a SUMO option" in run.stderr
+    assert "Traceback" not in run.stderr and not (tmp_path / "run").exists()
+
+
+def test_sumo_rejecting_an_option_passes_its_message_on(tmp_path):
+    # a well-formed value SUMO's option list cannot judge: SUMO refuses it at start
+    path = write_scenario(tmp_path, "bad_option",
+                          '\nsumo_args = ["--default.carfollowmodel", "Nonsense"]\n'
                           + SHORT % {"duration": 5.0})
     run = run_engine(path, tmp_path / "run", check=False)
     assert run.returncode == 1
     m = run.manifest
     assert m["status"] == "failed"
-    assert "No option with the name 'no-such-option' exists" in m["reason"]
+    assert "Unknown model 'Nonsense'" in m["reason"]
 
 
 def test_scenario_refused_before_sumo_starts_exits_2(tmp_path):
@@ -137,7 +150,11 @@ def test_ctrl_c_stops_cleanly(tmp_path):
                             stderr=subprocess.PIPE, text=True, env=_env(), cwd=str(REPO))
     manifest = out / "manifest.json"
     deadline = time.monotonic() + 60
-    while not manifest.exists() and proc.poll() is None and time.monotonic() < deadline:
+
+    def started() -> bool:  # the run is built beside its folder (sumo_platoon/rundir.py)
+        return any((b / "manifest.json").exists() for b in build_folders(out))
+
+    while not started() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(1.0)  # well into the loop
     assert proc.poll() is None, proc.communicate()[1]

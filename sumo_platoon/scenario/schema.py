@@ -158,6 +158,8 @@ SCHEMA: dict[str, Any] = {
                            doc="a head with nothing ahead in range: cruise, or SUMO's model"),
     "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0,
                                   doc="of controlled CAVs; unset: 513 (strategic only)"),
+    "speed_mode": _scenario("speed_mode", "int", minimum=0,
+                            doc="of controlled CAVs; unset: 32; 25 keeps right of way"),
     "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]",
                                      maximum="MAX_DETECTORS"),
                   "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,
@@ -170,6 +172,8 @@ SCHEMA: dict[str, Any] = {
         "engine_log": _of(OutputSpec, "engine_log", "bool"),
     },
     "sumo_args": _scenario("sumo_args", "list[str]"),
+    "seed": _scenario("seed", "int", minimum=0,
+                      doc="SUMO's --seed; unset: the sumocfg's or sumo_args' seed, else 42"),
     "conventions": Key("str", "default", choices=tuple(CONVENTION_SETS),
                        doc="a convention set of sumo_platoon/conventions.py"),
     # the V2V link model (docs/communication.md); no [comm] table: every message arrives
