@@ -62,3 +62,19 @@ def test_a_sweep_on_a_dask_local_cluster(tmp_path):
     # the same points run locally give the same numbers (the point folder is the protocol)
     local = run_points(points, tmp_path / "local", jobs=2)
     np.testing.assert_allclose(table["DR"], local.results["DR"].astype(float), rtol=1e-12)
+
+
+def test_the_reference_backend_refuses_a_comm_table():
+    # the core integrator has no link model: a [comm] key must not be silently ignored
+    from sumo_platoon.errors import ScenarioError
+    from sumo_platoon.scenario import load_scenario
+    from sumo_platoon.studies.backends import reference_moe
+
+    root = Path(__file__).resolve().parents[1]
+    scenario = load_scenario(root / "scenarios" / "scenario2-hybrid.toml",
+                             ["duration_s=5", "comm.loss_probability=0.1"])
+    with pytest.raises(ScenarioError) as info:
+        reference_moe(scenario)
+    assert info.value.key == "comm" and 'backend = "sumo"' in str(info.value)
+    plain = load_scenario(root / "scenarios" / "scenario2-hybrid.toml", ["duration_s=5"])
+    assert reference_moe(plain)["moe"] is not None
