@@ -33,6 +33,7 @@ import numpy as np
 from sumo_platoon import rundir, signals
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
+from sumo_platoon.results import RunFrames
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
 from sumo_platoon.sumo import manifest as mf
@@ -52,7 +53,7 @@ LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
 
 
 @dataclass(frozen=True)
-class RunResult:
+class RunResult(RunFrames):  # .fcd(), .engine_log(), .moe(), .detectors(), .platoons()
     run_dir: Path
     manifest: dict
 
@@ -207,6 +208,9 @@ class StepObserver:
     def stepped(self, engine: Engine, state: _State, step: int) -> None:  # after each step
         pass
 
+    def stopped(self, engine: Engine, state: _State) -> None:  # the loop ended, SUMO open
+        pass
+
     def finished(self, engine: Engine, state: _State) -> None:  # SUMO closed
         pass
 
@@ -297,6 +301,8 @@ class Engine:
         except Exception as exc:  # a bug: record it, keep the outputs, then let it surface
             status, reason, reraise = "failed", self._where(state, f"internal error {exc!r}"), exc
         finally:
+            for observer in self.observers:
+                observer.stopped(self, state)
             log.close()
             events.close()
             self.adapter.close()  # SUMO flushes its outputs here
