@@ -496,7 +496,7 @@ class Fleet:
         law (``comm.degrade.braking_bound_mps2``, on the radar gap and the present speeds;
         +inf elsewhere). Needed: the sensor-only law reacts to a braking predecessor only
         through speed and spacing, and while the transition still hides most of the wider
-        gap it brakes too late (measured: collisions, bumper gaps down to -14 m, in Scenario
+        gap it brakes too late (measured: collisions, bumper gaps down to -15 m, in Scenario
         2's braking with a 20 s outage of vehicle 1, without it). In a transition the
         limiter reaches it at bounded jerk unless a collision is close (urgent)."""
         ceiling = np.full(self.capacity, np.inf)
