@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
+from sumo_platoon.comm.params import CommParams
 from sumo_platoon.params import PlatoonParams
 
 
@@ -117,3 +118,5 @@ class Scenario:
     speed_mode: int | None = None  # of controlled CAVs; None: 32 (every SUMO check off);
     # 25 keeps SUMO's safe speed, right of way and red lights (junctions where CAVs yield)
     conventions: str = "default"  # the convention set it was built with (sumo_platoon.conventions)
+    # the V2V link model and fall-back ([comm]); None: perfect links, no fall-back
+    comm: CommParams | None = None
