@@ -134,21 +134,31 @@ def corridor_measures(samples: pd.DataFrame, duration_s: float) -> dict:
 PLATOON_MEASURES_JSON = "platoon_measures.json"
 
 
+def run_events_and_fcd(run_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame] | None:
+    """A run's formation events and FCD, or None when it has no event (a run without
+    formation, or one from before the dynamic engine)."""
+    from sumo_platoon.outputs.fcd import find_fcd, read_fcd
+
+    if not (run_dir / EVENTS_CSV).is_file():
+        return None
+    events = read_events(run_dir / EVENTS_CSV)
+    if events.empty:
+        return None
+    return events, read_fcd(find_fcd(run_dir))
+
+
 def platoon_measures_for_run(run_dir: str | Path) -> dict | None:
     """platoon_episodes.csv and platoon_measures.json of a run with formation events
     (None when the run has no platoons.csv or no event in it)."""
     import json
 
     from sumo_platoon.atomic import write_text_atomic
-    from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 
     d = Path(run_dir)
-    if not (d / EVENTS_CSV).is_file():
+    read = run_events_and_fcd(d)
+    if read is None:
         return None
-    events = read_events(d / EVENTS_CSV)
-    if events.empty:
-        return None
-    fcd = read_fcd(find_fcd(d))
+    events, fcd = read
     samples = membership(events, fcd)
     episodes = episode_table(events, samples)
     times = fcd["time_s"].to_numpy()

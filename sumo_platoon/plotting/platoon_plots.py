@@ -13,8 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from sumo_platoon.atomic import ensure_dir
-from sumo_platoon.measures.platoons import EVENTS_CSV, membership, read_events
-from sumo_platoon.outputs.fcd import find_fcd, read_fcd
+from sumo_platoon.measures.platoons import membership, run_events_and_fcd
 from sumo_platoon.plotting.figures import save_png
 
 
@@ -33,12 +32,10 @@ def plot_platoons(run_dir: str | Path, out_dir: str | Path | None = None) -> Pat
     import matplotlib.pyplot as plt
 
     d = Path(run_dir)
-    if not (d / EVENTS_CSV).is_file():
+    read = run_events_and_fcd(d)
+    if read is None:
         return None
-    events = read_events(d / EVENTS_CSV)
-    if events.empty:
-        return None
-    fcd = read_fcd(find_fcd(d))
+    events, fcd = read
     column, label = _road_position(fcd)
     samples = membership(events, fcd).merge(
         fcd[["time_s", "vehicle", column]].astype({"vehicle": str}), on=["time_s", "vehicle"])
