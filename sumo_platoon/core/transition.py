@@ -114,6 +114,8 @@ class Transitions:
         return True
 
     def end(self, slots: np.ndarray) -> None:
+        if self._rows.size == 0:
+            return
         keep = ~np.isin(self._rows, slots)
         if not keep.all():
             self._keep(keep)

@@ -527,6 +527,9 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
         seed=ck.integer("seed", raw["seed"], minimum=0, maximum=2**31 - 1) if "seed" in raw else None,
         interpolate_delays=interpolate,
         description=description,
+        formation_interval_s=(None if raw.get("formation_interval_s") is None else
+                              ck.number("formation_interval_s", raw["formation_interval_s"],
+                                        minimum=0)),
         conventions=conventions,
         comm=comm_from_table(ck, raw.get("comm"), step_s),
     )

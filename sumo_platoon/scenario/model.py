@@ -113,6 +113,10 @@ class Scenario:
     cav_types: tuple[tuple[str, PlatoonParams], ...] = ()
     cav_vehicles: tuple[tuple[str, PlatoonParams], ...] = ()
     formation_range_m: float = 150.0  # how far a CAV looks for the vehicle ahead
+    # how often SUMO is asked for every CAV's leader (0: every step; None: every step on a
+    # user's files, every 1 s on the corridor, whose CAV lane nobody else enters);
+    # departures and arrivals are taken every step whatever it is
+    formation_interval_s: float | None = None
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
     free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range
     speed_mode: int | None = None  # of controlled CAVs; None: 32 (every SUMO check off);

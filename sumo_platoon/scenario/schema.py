@@ -152,6 +152,8 @@ SCHEMA: dict[str, Any] = {
     "step_method": _scenario("step_method", "str", choices=("ballistic", "euler")),
     "interpolate_delays": _scenario("interpolate_delays", "bool"),
     # platoons formed on the road (a user's .sumocfg; the corridor inserts them in formation)
+    "formation_interval_s": _scenario("formation_interval_s", "float", minimum=0,
+                                      doc="leaders asked this often; unset: every step (1 s on the corridor)"),
     "formation_range_m": _scenario("formation_range_m", "float", minimum=0, strict=True,
                                    doc="how far a CAV looks for the vehicle ahead"),
     "free_road": _scenario("free_road", "str", choices=("cruise", "sumo"),

@@ -91,7 +91,9 @@ class EngineLog:
     def __init__(self, path: Path, enabled: bool):
         self.enabled = enabled
         self.path = path
-        self._parts: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
+        self._parts: list[tuple] = []  # (time, Arrow ids, commands, errors) per step
+        self._ids_of: list[str] | None = None
+        self._ids_arrow = None
         self._values = 0
         self._writer = None
         self.error: OSError | None = None
@@ -108,11 +110,15 @@ class EngineLog:
             options = pacsv.WriteOptions(include_header=False, quoting_style="none")
             self._writer = pacsv.CSVWriter(self._fh, self._schema, write_options=options)
 
-    def add(self, time_s: float, vehicles: np.ndarray, command: np.ndarray,
+    def add(self, time_s: float, vehicles: list[str], command: np.ndarray,
             spacing_error: np.ndarray) -> None:
+        """One step; ``vehicles`` is the engine's list of controlled ids, a new list object
+        whenever that set changes, so its Arrow copy is made once per change, not per step."""
         if not self.enabled:
             return
-        self._parts.append((time_s, vehicles, command.copy(), spacing_error.copy()))
+        if vehicles is not self._ids_of:
+            self._ids_of, self._ids_arrow = vehicles, self._pa.array(vehicles, self._pa.string())
+        self._parts.append((time_s, self._ids_arrow, command.copy(), spacing_error.copy()))
         self._values += command.size
         if self._values >= LOG_CHUNK_VALUES:
             self.flush()
@@ -130,10 +136,10 @@ class EngineLog:
 
     def _write_parts(self) -> None:
         pa = self._pa
-        times = np.concatenate([np.full(p[1].size, p[0]) for p in self._parts])
-        vehicles = np.concatenate([p[1] for p in self._parts])
+        times = np.concatenate([np.full(len(p[1]), p[0]) for p in self._parts])
+        vehicles = pa.concat_arrays([p[1] for p in self._parts])
         table = pa.Table.from_arrays(
-            [pa.array(times), pa.array(vehicles.tolist(), pa.string()),
+            [pa.array(times), vehicles,
              pa.array(np.concatenate([p[2] for p in self._parts])),
              pa.array(np.concatenate([p[3] for p in self._parts]))],
             schema=self._schema,
@@ -366,19 +372,23 @@ class Engine:
         spent = state.timing_s
         odometer, speed = np.zeros(0), np.zeros(0)
         speeds_of_actors = state.plan.actor_speeds_mps
+        every = state.plan.formation_every_steps
         observers = self.observers
         outages = self.options.comm_outages
         for k in range(state.n_steps + 1):
             t = t0 + k * sc.step_s
             a = clock()
-            self._membership(state, events, t)
+            fleet_changed = self._membership(state, events, t)
             if odometer.size != len(state.sense_ids):
                 odometer, speed = np.zeros(len(state.sense_ids)), np.zeros(len(state.sense_ids))
             ad.sense(state.sense_ids, odometer, speed)
             fleet.odometer_m[state.sense_slots] = odometer
             fleet.speed_mps[state.sense_slots] = speed
             b = clock()
-            self._form(state, events, t)
+            if k % every == 0 or fleet_changed:
+                self._form(state, events, t)
+            else:
+                self._refresh_controlled(state)
             c = clock()
             if io_only:  # benchmark of the coupling alone: hold every speed, no law
                 target = fleet.speed_mps[state.controlled_slots]
@@ -395,7 +405,7 @@ class Engine:
                     events.add(t, fleet, fleet.comm_events)
                     fleet.comm_events.clear()
                 ctrl = state.controlled_slots
-                log.add(t, fleet.id_array[ctrl], result.command_mps2[ctrl],
+                log.add(t, state.controlled_ids, result.command_mps2[ctrl],
                         result.spacing_error_m[ctrl])
                 target = result.next_speed_mps[ctrl]
             d = clock()
@@ -435,7 +445,8 @@ class Engine:
                 comm.muted[slot_of[vid]] = True
 
     # -- membership: who is in the fleet ------------------------------------------------
-    def _membership(self, state: _State, events: PlatoonEventLog, t: float) -> None:
+    def _membership(self, state: _State, events: PlatoonEventLog, t: float) -> bool:
+        """Departures and arrivals of the last step; True if the fleet changed."""
         ad, plan, fleet = self.adapter, state.plan, state.fleet
         gone = ad.arrived_ids() + ad.starting_teleport_ids() + ad.parking_starting_ids()
         for vid in gone:
@@ -452,8 +463,10 @@ class Engine:
                 self._admit(state, vid, None, communicates=True)
                 state.actor_ids.append(vid)
                 ad.take_control([vid], LANE_CHANGE_MODE_NONE)
-        if state.membership_changed:
+        changed = state.membership_changed
+        if changed:
             self._refresh_views(state)
+        return changed
 
     def _admit(self, state: _State, vid: str, params, communicates: bool = False) -> int:
         ad, fleet = self.adapter, state.fleet

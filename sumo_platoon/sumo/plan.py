@@ -31,6 +31,10 @@ from sumo_platoon.sumo import outputs_setup as setup
 from sumo_platoon.sumo.options import write_run_files
 
 DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and V2V range)
+# On the corridor the CAV lane is the CAVs' own and nobody changes lanes: only departures and
+# arrivals (taken every step) change who is ahead, so asking SUMO for 1,000 leaders every step
+# would buy nothing; once a second still catches anything unforeseen
+CORRIDOR_FORMATION_INTERVAL_S = 1.0
 USER_LANE_CHANGE_MODE = 0b10_0000_0001  # strategic changes only, respecting others' gaps
 # Speed mode of controlled CAVs on a user's network: 32 (every SUMO check off, as on the
 # corridor) by default, so SUMO applies the laws' speeds exactly. Junctions where CAVs must
@@ -55,6 +59,7 @@ class Plan:
     expected_at_start: tuple[str, ...] = ()
     declared_records: tuple[dict, ...] = ()
     range_m: float = DEFAULT_RANGE_M
+    formation_every_steps: int = 1  # SUMO's leaders asked every this many steps
     lane_change_mode: int = 0
     speed_mode: int = 32  # of controlled CAVs: SUMO's checks off (25 keeps right of way)
     control_tau_s: float | None = None  # the reaction time SUMO's safe speed assumes for them
@@ -96,7 +101,8 @@ class Plan:
         return free_road_speed_mps if self.saturate else np.inf
 
     def describe(self) -> dict:
-        return {"range_m": self.range_m, "free_road": self.free_road,
+        return {"range_m": self.range_m, "every_steps": self.formation_every_steps,
+                "free_road": self.free_road,
                 "speed_mode": self.speed_mode, "control_tau_s": self.control_tau_s, "lane_change_mode": self.lane_change_mode,
                 "saturate": self.saturate, "check_stability": self.check_stability,
                 "transition": self.transition.__dict__,
@@ -189,6 +195,7 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         expected_at_start=tuple(topo.vehicle_ids),
         declared_records=tuple(records),
         range_m=max(DEFAULT_RANGE_M, 2.0 * widest),
+        formation_every_steps=_every_steps(sc, default_s=CORRIDOR_FORMATION_INTERVAL_S),
         lane_change_mode=0,
         saturate=False,  # the paper's model has no actuator saturation
         check_stability=False,  # the pre-check judged the declared platoons before the run
@@ -218,6 +225,7 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         cav_types=dict(sc.cav_types),
         cav_vehicles=dict(sc.cav_vehicles),
         range_m=sc.formation_range_m,
+        formation_every_steps=_every_steps(sc, default_s=0.0),
         lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
         else sc.lane_change_mode,
         stop_when_empty=True,
@@ -230,6 +238,11 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         warnings=(*sumo.warnings, *sumo.notes),
     )
     return plan, net, detectors
+
+
+def _every_steps(sc: Scenario, default_s: float) -> int:
+    interval = default_s if sc.formation_interval_s is None else sc.formation_interval_s
+    return max(1, int(round(interval / sc.step_s)))
 
 
 @functools.lru_cache(maxsize=1024)
