@@ -115,7 +115,6 @@ class Fleet:
         self.freed: list[int] = []
         self.controlled_changed = False
         self._capped = np.zeros(0, dtype=np.intp)
-        self.id_array = np.array([], dtype=object)  # ids by slot, for logs (the engine's)
         self._resize(capacity)
         self.steps = 0
 

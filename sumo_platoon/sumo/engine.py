@@ -1,22 +1,24 @@
-"""The engine: platoons driven inside SUMO, one step at a time.
+"""The engine: CAVs driven inside SUMO, one step at a time, whatever the demand.
 
-    prepare  : topology, equilibrium start, routes + detector files, SUMO command line
-    start    : SUMO up (libsumo), the first step inserts every vehicle at t = 0,
-               speed mode 32 / lane change mode 0 on the driven ones, the loop starts
-               from the steady past
-    each step k (state at t_k = k dt, read from SUMO; no shadow simulation):
-        sense    position = start position + SUMO's odometer, speed        (adapter)
-        decide   ControlLoop.step: remember, laws, actuation lag -> v[k+1]  (core)
-        log      command and spacing error of every controlled vehicle
-        actuate  setSpeed(v[k+1]) on members; a profile leader gets profile(t_{k+1})
-        advance  simulationStep; read collisions and arrivals
-    finish   : close SUMO (it flushes), publish its files, write the manifest
+    prepare  : the scenario compiled into a Plan (sumo/plan.py): SUMO's command and files,
+               which vTypes / vehicles are CAVs, the profile leaders, formation settings
+    start    : SUMO up (libsumo); its first step inserts what departs at the start
+    each step k (state at t_k, read from SUMO; no shadow simulation):
+        membership  SUMO's departed / arrived / teleported / parking lists: CAVs admitted
+                    into the fleet (core/fleet.py) or released ("leave", never a failure)
+        sense       odometer and speed of every vehicle the fleet holds
+        form        SUMO's leader of each CAV -> formation -> the roles that changed are
+                    re-laid (core/formation.py, core/roles.py); events -> platoons.csv
+        decide      Fleet.step: history, slot controller, transitions, lag -> v[k+1]
+        actuate     setSpeed on the controlled CAVs; a profile leader gets profile(t_{k+1})
+        advance     simulationStep; collisions; step observers
+    finish   : close SUMO (it flushes), publish its files, write the manifest and measures
 
-SUMO moves a vehicle whose speed was set to v[k+1] by its step method, which is the rule
-the core's vehicle model uses, so a SUMO run and ``core.integrator`` give the same
-trajectories. Any fault (a SUMO error, a vehicle that vanished, a collision under
-``fail_on_collision``, a NaN in the loop, Ctrl-C) still closes SUMO and publishes what was
-written, and the manifest says "failed" and why.
+On the paper's corridor SUMO moves a vehicle whose speed was set to v[k+1] by its step
+method, which is the rule the core's vehicle model uses, so a SUMO run and
+``core.integrator`` give the same trajectories. Any fault (a SUMO error, a collision under
+``fail_on_collision``, a NaN in the loop, Ctrl-C, SIGTERM) still closes SUMO and publishes
+what was written, and the manifest says "failed" and why.
 """
 
 from __future__ import annotations
@@ -219,11 +221,6 @@ class StepObserver:
 
     def finished(self, engine: Engine, state: _State) -> None:  # SUMO closed
         pass
-
-
-def _grown_ids(fleet: Fleet) -> np.ndarray:
-    ids = np.array(fleet.ids, dtype=object)
-    return ids
 
 
 def _first_places(fleet: Fleet, events):
@@ -490,7 +487,6 @@ class Engine:
             slot = fleet.admit_other(vid, info, float(spd[0]), float(odo[0]))
             state.records.setdefault(vid, {"id": vid, "kind": "profile" if communicates
                                            else "other", "length_m": length})
-        fleet.id_array = _grown_ids(fleet)
         state.membership_changed = True
         return slot
 
