@@ -70,3 +70,20 @@ def test_the_run_reports_its_platoon_episodes_and_corridor_measures(flow_run):
     assert (episodes["max_size"] <= 10).all() and (episodes["mean_size"] <= episodes["max_size"]).all()
     assert corridor["events"]["join"] == int((pd.read_csv(out / "platoons.csv")["event"]
                                               == "join").sum())
+
+
+def test_cavs_a_calibrator_inserts_are_taken_over_until_the_configuration_s_end(tmp_path):
+    """SUMO does not count a calibrator's vehicles as expected: a run that stopped when
+    SUMO's demand looked exhausted ended at t = 0.1 s (measured before the fix)."""
+    cfg = ROOT / "tests" / "data" / "calibrator" / "calib.sumocfg"
+    proc = subprocess.run([sys.executable, "-m", "sumo_platoon", "run", str(cfg), "--out",
+                           str(tmp_path / "run"), "--no-moe"],
+                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr
+    manifest = json.loads((tmp_path / "run" / "manifest.json").read_text())
+    assert manifest["steps"] == 1500 and manifest["n_collisions"] == 0
+    # 1,200 veh/h for 100 s: about 33 CAVs, every one a calibrator's (cal.0.N)
+    cavs = [r["id"] for r in manifest["vehicles"] if r["kind"] == "cav"]
+    assert 25 <= len(cavs) <= 40 and all(v.startswith("cal.0.") for v in cavs)
+    events = pd.read_csv(tmp_path / "run" / "platoons.csv")
+    assert set(events.loc[events["event"] == "form", "vehicle"]) == set(cavs)

@@ -71,7 +71,7 @@ class Plan:
     check_stability: bool = True  # Props 1-5 of every platoon formed on the road
     warnings: tuple[str, ...] = ()
     free_road: str = "sumo"  # "cruise": the head holds its free-road speed under our law
-    stop_when_empty: bool = False  # a user's demand may end before the configuration's end
+    stop_when_empty: bool = False  # a configuration without an end: stop with SUMO's demand
     profile_description: dict | None = None
     # sumo.options.SumoRunPlan: SUMO's options, their warnings and notes, the redirected
     # outputs and run.sumocfg (written into the staging area by compile_*)
@@ -228,7 +228,10 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         formation_every_steps=_every_steps(sc, default_s=0.0),
         lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
         else sc.lane_change_mode,
-        stop_when_empty=True,
+        # SUMO without an end runs until its demand is exhausted; with one, to that end
+        # (calibrators insert vehicles SUMO does not count as expected: measured, a
+        # calibrator-only demand looked exhausted at t = 0)
+        stop_when_empty=sc.description.startswith("the configuration has no end"),
         free_road=sc.free_road,
         speed_mode=speed_mode,
         control_tau_s=USER_CONTROL_TAU_S if speed_mode & 1 else None,
