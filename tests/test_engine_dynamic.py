@@ -87,3 +87,32 @@ def test_cavs_a_calibrator_inserts_are_taken_over_until_the_configuration_s_end(
     assert 25 <= len(cavs) <= 40 and all(v.startswith("cal.0.") for v in cavs)
     events = pd.read_csv(tmp_path / "run" / "platoons.csv")
     assert set(events.loc[events["event"] == "form", "vehicle"]) == set(cavs)
+
+
+def test_control_lanes_keep_the_engine_to_its_lanes(tmp_path):
+    """control_lanes = lane 0: a CAV is the engine's only there. CAVs of the lane-1 flow are
+    SUMO's until their own lane changes bring them to lane 0, then they are taken over; a
+    lane-1 CAV that moved in ahead of a platoon head became its head, and the follower its
+    leader term pulled forward braked before the platoon ahead (not a collision)."""
+    cfg = ROOT / "tests" / "data" / "lanes" / "lanes.sumocfg"
+    out = tmp_path / "run"
+    proc = subprocess.run([sys.executable, "-m", "sumo_platoon", "run", str(cfg), "--out",
+                           str(out), "--no-moe", "--set", 'control_lanes=["hw_a_0", "hw_b_0"]'],
+                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["n_collisions"] == 0
+    fcd = pd.read_parquet(out / "fcd.parquet")
+    log = pd.read_csv(out / "engine_log.csv")
+    # the state a command is computed from is the FCD row of the same time label
+    lanes = log.merge(fcd[["timestep_time", "vehicle_id", "vehicle_lane"]],
+                      left_on=["time_s", "vehicle"], right_on=["timestep_time", "vehicle_id"])
+    assert len(lanes) > 0.5 * len(log)
+    on_edges = lanes[~lanes["vehicle_lane"].str.startswith(":")]
+    assert on_edges["vehicle_lane"].isin(["hw_a_0", "hw_b_0"]).all()
+    # lane-1 CAVs that never reach lane 0 are never commanded; those that do, are
+    mid_lanes = fcd[fcd["vehicle_id"].str.startswith("mid.")].groupby("vehicle_id")["vehicle_lane"]
+    reached = {v for v, s in mid_lanes if s.str.endswith("_0").any()}
+    commanded = {v for v in log["vehicle"] if v.startswith("mid.")}
+    assert commanded and commanded <= reached
+    assert manifest["collision_braking_vehicle_steps"] > 0

@@ -83,7 +83,10 @@ class FleetStep:
 class Fleet:
     def __init__(self, step_s: float, lag_method: LagMethod = "zoh", interpolate: bool = False,
                  max_delay_s: float = 1.0, transition: TransitionParams | None = None,
-                 capacity: int = 64, free_road: str = "sumo", comm: CommParams | None = None):
+                 capacity: int = 64, free_road: str = "sumo", comm: CommParams | None = None,
+                 collision_braking: bool = False):
+        self.collision_braking = bool(collision_braking)
+        self.collision_brakings = 0  # vehicle-steps on which that braking acted
         if free_road not in FREE_ROAD:
             raise ValueError(f"free_road {free_road!r}: must be one of {', '.join(FREE_ROAD)}")
         self.free_road = free_road
@@ -566,6 +569,8 @@ class Fleet:
             free = np.ones(self.capacity, dtype=bool)
             free[self.transitions.active_slots] = False
             np.minimum(command, np.where(free, ceiling, np.inf), out=command)
+        if self.collision_braking and self._controlled_slots.size:
+            self._brake_before_collision(command)
         np.clip(command, -self.max_decel, self.max_accel, out=command)
         if self._capped.size:
             # the top speed as a bound on the command, so the lag relation still holds
@@ -616,6 +621,26 @@ class Fleet:
                       - np.array(spec.spacing_m) - np.array(spec.time_gap_s) * self.speed_mps[slot])
             layout = row_layout(spec, self.step_s, self.interpolate)
             self.transitions.begin(slot, errors, layout.gap_sensitivity, float(self._accel[slot]))
+
+    def _brake_before_collision(self, command: np.ndarray) -> None:
+        """A CAV closing on the vehicle ahead within EMERGENCY_TTC_S brakes at least at the
+        constant deceleration that matches its speed before the gap falls to EMERGENCY_GAP_M
+        (v_rel^2 / (2 (gap - EMERGENCY_GAP_M))), whatever its law says: a platoon whose
+        leader term pulls a follower forward (the platoon ahead stretched by a slower
+        member) must not run it into its predecessor. User scenarios only: the paper's
+        corridor keeps its laws untouched, unsafe platoons included."""
+        slots = self._controlled_slots
+        urgent = self._closing_fast(slots)
+        if not urgent.any():
+            return
+        rows = slots[urgent]
+        ahead = self.ahead[rows]
+        gap = (self.odometer_m[ahead] - self.odometer_m[rows] + self.link_m[rows]
+               - self.length_m[ahead])
+        closing = np.maximum(self.speed_mps[rows] - self.speed_mps[ahead], 0.0)
+        needed = closing ** 2 / (2.0 * np.maximum(gap - EMERGENCY_GAP_M, 0.1))
+        command[rows] = np.minimum(command[rows], -needed)
+        self.collision_brakings += int(rows.size)
 
     def _closing_fast(self, slots: np.ndarray) -> np.ndarray:
         """Which of ``slots`` would close their bumper gap to the vehicle ahead within

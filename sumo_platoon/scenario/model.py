@@ -117,6 +117,9 @@ class Scenario:
     # user's files, every 1 s on the corridor, whose CAV lane nobody else enters);
     # departures and arrivals are taken every step whatever it is
     formation_interval_s: float | None = None
+    # lanes or edges (ids) on which CAVs are the engine's; off them SUMO drives them (a
+    # dedicated lane as an option); empty: everywhere
+    control_lanes: tuple[str, ...] = ()
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
     free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range
     speed_mode: int | None = None  # of controlled CAVs; None: 32 (every SUMO check off);

@@ -154,6 +154,8 @@ SCHEMA: dict[str, Any] = {
     # platoons formed on the road (a user's .sumocfg; the corridor inserts them in formation)
     "formation_interval_s": _scenario("formation_interval_s", "float", minimum=0,
                                       doc="leaders asked this often; unset: every step (1 s on the corridor)"),
+    "control_lanes": _scenario("control_lanes", "list[str]",
+                               doc="lane or edge ids where CAVs are controlled; unset: all"),
     "formation_range_m": _scenario("formation_range_m", "float", minimum=0, strict=True,
                                    doc="how far a CAV looks for the vehicle ahead"),
     "free_road": _scenario("free_road", "str", choices=("cruise", "sumo"),

@@ -318,6 +318,8 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         formation_interval_s=(None if raw.get("formation_interval_s") is None else
                               ck.number("formation_interval_s", raw["formation_interval_s"],
                                         minimum=0)),
+        control_lanes=tuple(ck.string(f"control_lanes[{k}]", lane) for k, lane in
+                            enumerate(ck.array("control_lanes", raw.get("control_lanes", [])))),
         formation_range_m=ck.number("formation_range_m", raw.get("formation_range_m", 150.0),
                                     minimum=0, strict=True),
         free_road=ck.string("free_road", raw.get("free_road", "cruise"),

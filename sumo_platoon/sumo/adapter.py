@@ -274,6 +274,13 @@ class SumoAdapter:
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
 
+    def lane_ids(self, vehicle_ids: Sequence[str]) -> list[str]:
+        """The lane each vehicle is on (one call each)."""
+        try:
+            return list(map(self._t.vehicle.getLaneID, vehicle_ids))
+        except self._errors as exc:
+            raise SimulationError(f"getLaneID failed at t = {self.time_s():g} s: {exc}") from exc
+
     def vehicle_type(self, vehicle_id: str) -> str:
         return self._t.vehicle.getTypeID(vehicle_id)
 

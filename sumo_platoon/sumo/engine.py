@@ -255,6 +255,7 @@ class _State:
     controlled_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
     actor_ids: list[str] = field(default_factory=list)  # profile-driven vehicles present
     membership_changed: bool = True
+    outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
     checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
 
 
@@ -343,7 +344,8 @@ class Engine:
                 raise ScenarioError(f"comm outage of {vid!r}: no such vehicle; the scenario's "
                                     f"are {', '.join(sorted(declared))}", key="comm")
         fleet = Fleet(sc.step_s, sc.lag_method, sc.interpolate_delays, plan.max_delay_s,
-                      plan.transition, free_road=plan.free_road, comm=sc.comm)
+                      plan.transition, free_road=plan.free_road, comm=sc.comm,
+                      collision_braking=plan.saturate)
         state = _State(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
                        detectors=detectors, command=plan.command)
         state.warnings.extend(plan.warnings)
@@ -446,6 +448,7 @@ class Engine:
         """Departures and arrivals of the last step; True if the fleet changed."""
         ad, plan, fleet = self.adapter, state.plan, state.fleet
         gone = ad.arrived_ids() + ad.starting_teleport_ids() + ad.parking_starting_ids()
+        state.outside.difference_update(gone)
         for vid in gone:
             if vid in fleet.slot_of:
                 self._release(state, vid, events, t)
@@ -514,8 +517,36 @@ class Engine:
         state.membership_changed = False
 
     # -- formation: who follows whom ----------------------------------------------------
+    def _keep_to_controlled_lanes(self, state: _State, events: PlatoonEventLog, t: float) -> None:
+        """``control_lanes``: a CAV is the engine's only on those lanes (or edges); off them
+        it is released to SUMO ("leave") and taken over again when it comes back. On a
+        junction's internal lane it keeps what it was."""
+        ad, fleet, plan = self.adapter, state.fleet, state.plan
+        allowed = plan.control_lanes
+
+        def inside(lane: str) -> bool | None:
+            if lane.startswith(":"):
+                return None
+            return lane in allowed or lane.rsplit("_", 1)[0] in allowed
+
+        for vid, lane in zip(state.cav_ids, ad.lane_ids(state.cav_ids), strict=True):
+            if inside(lane) is False:
+                if fleet.is_controlled[fleet.slot_of[vid]]:
+                    ad.release_control([vid])
+                self._release(state, vid, events, t)
+                state.outside.add(vid)
+        back = [v for v, lane in zip(sorted(state.outside), ad.lane_ids(sorted(state.outside)),
+                                     strict=True) if inside(lane)]
+        for vid in back:
+            state.outside.discard(vid)
+            self._admit(state, vid, plan.cav_params(vid, ad.vehicle_type(vid)))
+        if state.membership_changed:
+            self._refresh_views(state)
+
     def _form(self, state: _State, events: PlatoonEventLog, t: float) -> None:
         ad, fleet, plan = self.adapter, state.fleet, state.plan
+        if plan.control_lanes:
+            self._keep_to_controlled_lanes(state, events, t)
         if not state.cav_ids:
             self._refresh_controlled(state)  # the last CAV may just have left
             return
@@ -614,6 +645,7 @@ class Engine:
             "simulated_s": steps * self.scenario.step_s,
             "control_start_s": state.start_time_s,
             "vehicles_driven": sum(1 for r in state.records.values() if r["kind"] == "cav"),
+            "collision_braking_vehicle_steps": state.fleet.collision_brakings,
             "us_per_vehicle_step": 1e6 * wall_s / max(steps * n, 1),
             "sense_method": self.options.sense_method,
             "io_only": self.options.io_only,

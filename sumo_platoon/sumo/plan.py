@@ -60,6 +60,7 @@ class Plan:
     declared_records: tuple[dict, ...] = ()
     range_m: float = DEFAULT_RANGE_M
     formation_every_steps: int = 1  # SUMO's leaders asked every this many steps
+    control_lanes: frozenset[str] = frozenset()  # lane or edge ids; empty: everywhere
     lane_change_mode: int = 0
     speed_mode: int = 32  # of controlled CAVs: SUMO's checks off (25 keeps right of way)
     control_tau_s: float | None = None  # the reaction time SUMO's safe speed assumes for them
@@ -102,6 +103,7 @@ class Plan:
 
     def describe(self) -> dict:
         return {"range_m": self.range_m, "every_steps": self.formation_every_steps,
+                "control_lanes": sorted(self.control_lanes),
                 "free_road": self.free_road,
                 "speed_mode": self.speed_mode, "control_tau_s": self.control_tau_s, "lane_change_mode": self.lane_change_mode,
                 "saturate": self.saturate, "check_stability": self.check_stability,
@@ -226,6 +228,7 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         cav_vehicles=dict(sc.cav_vehicles),
         range_m=sc.formation_range_m,
         formation_every_steps=_every_steps(sc, default_s=0.0),
+        control_lanes=frozenset(sc.control_lanes),
         lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
         else sc.lane_change_mode,
         # SUMO without an end runs until its demand is exhausted; with one, to that end
