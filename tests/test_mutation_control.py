@@ -1,0 +1,283 @@
+"""core/control.py against independent answers: the slot controller's columns against a
+direct evaluation of the pure laws on the history, the affine read-off of a law against
+its hand coefficients, and the layout helpers on hand cases (issue 17)."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from sumo_platoon.core.control import (
+    AffineTerms,
+    SlotController,
+    _interpolated,
+    _rank_within_row,
+    _require_translation_invariance,
+    affine_coefficients,
+)
+from sumo_platoon.core.history import ACCEL, POSITION, SPEED, StateHistory
+from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
+from sumo_platoon.core.roles import cruise_spec, cs_spec, ctg_spec, row_layout
+from sumo_platoon.errors import ParameterError
+from sumo_platoon.presets import preset
+
+STEP = 0.1
+
+
+def _history(n, interpolate=False, steps=30, seed=0):
+    history = StateHistory(n, 2.0, STEP, interpolate)
+    rng = np.random.default_rng(seed)
+    base = rng.uniform(500.0, 3000.0, n)  # odometers of several km: relative positions matter
+    for _ in range(steps):
+        history.push(base + rng.normal(scale=3.0, size=n), 20 + rng.normal(size=n),
+                     rng.normal(size=n))
+    return history
+
+
+def _state(history, vehicle, delay_steps):
+    p, v, a = history.lookup(np.array([vehicle]), np.array([float(delay_steps)]))
+    return p[0], v[0], a[0]
+
+
+def _direct(history, spec, slot, targets, anchors_m):
+    """The law of ``spec`` evaluated directly on the history (command, spacing error)."""
+    own_p, own_v, own_a = _state(history, slot, 0)
+    own_p += anchors_m[0]
+    if spec.law == "cruise":
+        return spec.params.ctg.k_v * (spec.desired_speed_mps - own_v), 0.0
+    looked = []
+    for j, delay_s in enumerate(spec.delay_s, start=1):
+        p, v, a = _state(history, targets[j], delay_s / STEP)
+        looked.append((p + anchors_m[j], v, a))
+    if spec.law == "ctg":
+        g = spec.params.ctg
+        pred = np.array(looked).T[:, None, :]  # (3, 1, R)
+        u, e = ctg_command_mps2(pred[0], pred[1], pred[2], np.array([own_p]), np.array([own_v]),
+                                np.array([own_a]), np.array([spec.spacing_m]),
+                                np.array([spec.time_gap_s]), np.array([spec.accel_weight]),
+                                np.ones((1, len(spec.delay_s)), bool), np.array([g.k_s]),
+                                np.array([g.k_v]), np.array([g.k_a]))
+        return u[0], e[0]
+    cs = spec.params.cs
+    c = cs_coefficients(cs.q1, cs.q3, cs.q4, cs.lam, spec.accel_weight[0], spec.accel_weight[1])
+    (pp, pv, pa), (lp, lv, la) = looked
+    u, e = cs_command_mps2(pp, pv, pa, lp, lv, la, own_p, own_v, spec.spacing_m[0],
+                           spec.spacing_m[1], c)
+    return u, e
+
+
+def _specs():
+    ctg = preset("ctg-r2-5.2")
+    hybrid = preset("hybrid-5.2")
+    return {
+        "ctg": ctg_spec(ctg, 3, (5.0, 4.5), (1.0, 0.0)),
+        "cs": cs_spec(hybrid, 4.5, (4.5, 5.0), 1.0, 1.0),
+        "cruise": cruise_spec(ctg, 27.0),
+    }
+
+
+def _assign_and_check(controller, history, spec, slot, targets, anchors, interpolate=False):
+    controller.assign(slot, row_layout(spec, STEP, interpolate), np.array(targets),
+                      np.array(anchors))
+    u, e = controller()
+    want_u, want_e = _direct(history, spec, slot, targets, anchors)
+    assert u[slot] == pytest.approx(want_u, rel=1e-9, abs=1e-9)
+    assert e[slot] == pytest.approx(want_e, rel=1e-9, abs=1e-9)
+    return u.copy(), e.copy()
+
+
+def test_slot_columns_equal_the_laws_evaluated_directly_with_anchors():
+    history = _history(7)
+    controller = SlotController(history)
+    specs = _specs()
+    anchors = np.array([0.0, -1800.0, 650.0])  # the targets' odometers relative to the slot's
+    _assign_and_check(controller, history, specs["ctg"], 5, [5, 2, 6], anchors)
+    _assign_and_check(controller, history, specs["cs"], 3, [3, 0, 1], anchors)
+    u, e = _assign_and_check(controller, history, specs["cruise"], 1, [1], anchors[:1])
+    # every column still its own law after the others were laid out
+    for spec, slot, targets in ((specs["ctg"], 5, [5, 2, 6]), (specs["cs"], 3, [3, 0, 1])):
+        want = _direct(history, spec, slot, targets, anchors)
+        assert (u[slot], e[slot]) == pytest.approx(want, rel=1e-9, abs=1e-9)
+    # the anchors enter as the position weights times the anchor: a nonzero own anchor counts
+    shifted = np.array([40.0, -1800.0, 650.0])
+    _assign_and_check(controller, history, specs["ctg"], 5, [5, 2, 6], shifted)
+    # columns no law drives are NaN in both outputs
+    for slot in (0, 2, 4, 6):
+        assert np.isnan(u[slot]) and np.isnan(e[slot])
+    # and a new push is read: the result follows the history, not a copy of it
+    history.push(np.arange(7.0) * 30, np.full(7, 10.0), np.linspace(-1, 1, 7))
+    _assign_and_check(controller, history, specs["cs"], 3, [3, 0, 1], anchors)
+    want = _direct(history, specs["ctg"], 5, [5, 2, 6], shifted)
+    assert controller()[0][5] == pytest.approx(want[0], rel=1e-9, abs=1e-9)
+
+
+def test_fractional_delays_are_interpolated_in_the_slots():
+    history = _history(5, interpolate=True)
+    controller = SlotController(history)
+    spec = replace(_specs()["ctg"], delay_s=(0.25, 0.47))  # 2.5 and 4.7 steps
+    layout = row_layout(spec, STEP, True)
+    assert layout.target.size > row_layout(_specs()["ctg"], STEP, False).target.size
+    _assign_and_check(controller, history, spec, 4, [4, 0, 2], np.array([0.0, 7.0, -3.0]),
+                      interpolate=True)
+
+
+def test_clear_gives_nan_and_leaves_the_other_columns():
+    history = _history(5)
+    controller = SlotController(history)
+    specs = _specs()
+    before_u, before_e = _assign_and_check(controller, history, specs["ctg"], 2, [2, 1, 0],
+                                           np.zeros(3))
+    _assign_and_check(controller, history, specs["cs"], 4, [4, 2, 0], np.zeros(3))
+    controller.clear(4)
+    u, e = controller()
+    assert np.isnan(u[4]) and np.isnan(e[4])
+    assert u[2] == before_u[2] and e[2] == before_e[2]
+    # a cleared column reassigned reads its law again
+    _assign_and_check(controller, history, specs["cruise"], 4, [4], np.zeros(1))
+
+
+def test_growth_keeps_earlier_columns_bit_identical():
+    history = _history(4)
+    # room for one position and one other term: every law below makes it grow
+    controller = SlotController(history, n_positions=1, n_others=1)
+    specs = _specs()
+    u0, e0 = _assign_and_check(controller, history, specs["cruise"], 0, [0], np.zeros(1))
+    assert controller.n_slots == 2
+    u1, e1 = _assign_and_check(controller, history, specs["ctg"], 3, [3, 2, 1],
+                               np.array([0.0, 12.0, 25.0]))
+    layout = row_layout(specs["ctg"], STEP, False)
+    assert controller.n_slots == layout.target.size  # 3 positions + 6 others
+    assert u1[0] == u0[0] and e1[0] == e0[0]
+    _assign_and_check(controller, history, specs["cs"], 2, [2, 1, 0], np.array([0.0, 3.0, 9.0]))
+    u2, e2 = controller()
+    u2, e2 = u2.copy(), e2.copy()
+    history.resize(9)
+    controller.grow()
+    u3, e3 = controller()
+    assert u3.shape == (9,)
+    for slot in (0, 2, 3):
+        assert u3[slot] == u2[slot] and e3[slot] == e2[slot]
+    assert np.isnan(u3[[1, 4, 5, 6, 7, 8]]).all() and np.isnan(e3[4:]).all()
+    # a new column after growth reads its own law, on a vehicle the history just got
+    history.push(np.arange(9.0) * 25, np.full(9, 15.0), np.linspace(-2, 2, 9))
+    _assign_and_check(controller, history, specs["ctg"], 8, [8, 3, 0], np.array([0.0, 4.0, 8.0]))
+    _assign_and_check(controller, history, specs["cs"], 2, [2, 1, 0], np.array([0.0, 3.0, 9.0]))
+
+
+def test_links_age_only_the_communicated_terms():
+    history = _history(5)
+    controller = SlotController(history)
+    spec = _specs()["ctg"]
+    layout = row_layout(spec, STEP, False)
+    targets, anchors = np.array([4, 3, 1]), np.zeros(3)
+    links = np.where(layout.target == 2, 0, -1)  # predecessor 2's terms come on link slot 0
+    controller.assign(4, layout, targets, anchors, term_links=links)
+    perfect = controller()[0][4]
+    assert perfect == pytest.approx(_direct(history, spec, 4, targets, anchors)[0], rel=1e-9)
+    assert controller(np.array([0]))[0][4] == perfect
+    aged = controller(np.array([3]))[0][4]
+    aged_spec = replace(spec, delay_s=(spec.delay_s[0], spec.delay_s[1] + 3 * STEP))
+    assert aged == pytest.approx(_direct(history, aged_spec, 4, targets, anchors)[0], rel=1e-9)
+    assert aged != perfect
+
+
+def test_affine_coefficients_of_an_affine_law_are_exact():
+    def law(x, y, offset):
+        return 2.0 * x + 3.0 * y[:, 0] - 0.5 * y[:, 1] + offset, x - y[:, 1] - 7.0
+
+    constant, coefficients = affine_coefficients(law, {"x": (2,), "y": (2, 2)},
+                                                 {"offset": np.array([5.0, -1.0])})
+    assert constant.tolist() == [[5.0, -1.0], [-7.0, -7.0]]
+    assert coefficients["x"].tolist() == [[2.0, 2.0], [1.0, 1.0]]
+    assert coefficients["y"].tolist() == [[[3.0, -0.5], [3.0, -0.5]], [[0.0, -1.0], [0.0, -1.0]]]
+
+
+def _sample_of_check(shape):
+    # the check's random states, drawn as it documents: uniform in +-1e3 from seed 0
+    return np.random.default_rng(0).uniform(-1e3, 1e3, shape)
+
+
+@pytest.mark.parametrize("gain", [0.25, 10.0])
+def test_affine_check_refuses_a_curve_just_above_its_tolerance(gain):
+    # u = gain x + eps x^2: read off as gain + eps; at the sample x the rebuilt value is
+    # off by eps (x^2 - x). The tolerance is 1e-9 * 1e3 * max(1, largest coefficient).
+    x = _sample_of_check((3,))
+    tolerance = 1e-9 * 1e3 * max(1.0, gain)
+    worst = float(np.max(np.abs(x**2 - x)))
+
+    def curved(eps):
+        def law(x):
+            return gain * x + eps * x**2, 0.0 * x
+        law.__name__ = "curved"
+        return law
+
+    affine_coefficients(curved(0.9 * tolerance / worst), {"x": (3,)}, {})
+    with pytest.raises(ValueError, match="curved is not affine in its states x"):
+        affine_coefficients(curved(1.1 * tolerance / worst), {"x": (3,)}, {})
+    # the spacing error is checked too
+    def in_error(x):
+        return gain * x, gain * x + 1.1 * tolerance / worst * x**2
+    with pytest.raises(ValueError, match="not affine"):
+        affine_coefficients(in_error, {"x": (3,)}, {})
+
+
+def test_affine_check_refuses_a_product_of_states():
+    def law(a, b):
+        return a * b, a - b
+    with pytest.raises(ValueError, match="law is not affine in its states a, b"):
+        affine_coefficients(law, {"a": (2,), "b": (2,)}, {})
+
+
+def test_interpolated_weights_are_one_minus_f_and_f():
+    terms = AffineTerms(row=np.array([0, 1]), vehicle=np.array([3, 4]),
+                        quantity=np.array([POSITION, SPEED]), delay_steps=np.array([2.25, 3.0]),
+                        command_weight=np.array([2.0, 5.0]), error_weight=np.array([-1.0, 0.5]))
+    out = _interpolated(terms)
+    # the whole delay keeps one term; the fractional one becomes 2 and 3 steps at 0.75, 0.25
+    assert out.delay_steps.tolist() == [2.0, 3.0, 3.0]
+    assert out.row.tolist() == [0, 1, 0] and out.vehicle.tolist() == [3, 4, 3]
+    assert out.command_weight.tolist() == [1.5, 5.0, 0.5]
+    assert out.error_weight.tolist() == [-0.75, 0.5, -0.25]
+
+
+def test_rank_within_row_by_hand():
+    row = np.array([2, 0, 2, 1, 0, 2])
+    selected = np.array([True, True, False, True, True, True])
+    assert _rank_within_row(row, selected, 3).tolist() == [0, 0, -1, 0, 1, 1]
+    assert _rank_within_row(row, ~selected, 3).tolist() == [-1, -1, 0, -1, -1, -1]
+    assert _rank_within_row(row, np.zeros(6, bool), 4).tolist() == [-1] * 6
+
+
+def _terms(command, error, quantity=None):
+    k = len(command)
+    return AffineTerms(row=np.zeros(k, np.intp), vehicle=np.arange(k),
+                       quantity=np.full(k, POSITION) if quantity is None else np.array(quantity),
+                       delay_steps=np.zeros(k), command_weight=np.array(command, float),
+                       error_weight=np.array(error, float))
+
+
+def test_translation_invariance_both_sides():
+    _require_translation_invariance(_terms([0.1, 0.1, -0.2], [1.0, 0.0, -1.0]), 1)
+    # rounding: 1e-12 of the weights passes, 1e-8 does not (the bound is 1e-9 of them)
+    _require_translation_invariance(_terms([1.0, -1.0 + 2e-12], [1.0, -1.0]), 1)
+    with pytest.raises(ValueError, match="absolute positions"):
+        _require_translation_invariance(_terms([1.0, -1.0 + 2e-8], [1.0, -1.0]), 1)
+    # the spacing error is held to it too, and only position terms count
+    with pytest.raises(ValueError, match="absolute positions"):
+        _require_translation_invariance(_terms([1.0, -1.0], [1.0, -0.5]), 1)
+    _require_translation_invariance(_terms([1.0, -1.0, 3.0], [1.0, -1.0, 2.0],
+                                           [POSITION, POSITION, ACCEL]), 1)
+    with pytest.raises(ValueError, match="absolute positions"):
+        _require_translation_invariance(_terms([1.0, 3.0], [1.0, -1.0], [POSITION, ACCEL]), 1)
+    # a row with no position terms at all is invariant
+    _require_translation_invariance(_terms([], []), 2)
+
+
+def test_slot_controller_refuses_a_history_too_short_for_the_controller():
+    history = StateHistory(3, 0.2, STEP)  # capacity 4: delays up to 3 steps
+    controller = SlotController(history)
+    spec = _specs()["ctg"]
+    with pytest.raises(ParameterError, match="exceeds the history"):
+        controller.assign(2, row_layout(replace(spec, delay_s=(0.1, 0.4)), STEP, False),
+                          np.array([2, 1, 0]), np.zeros(3))
+
