@@ -78,6 +78,8 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/measures/moe.py": ["tests/test_measures_moe.py", "tests/test_mutation_moe.py",
                                      "tests/test_measures_fast.py"],
     "sumo_platoon/measures/run.py": ["tests/test_mutation_run.py", "tests/test_measures_moe.py"],
+    "sumo_platoon/core/transition.py": ["tests/test_mutation_transition.py", "tests/test_core_fleet.py"],
+    "sumo_platoon/core/formation.py": ["tests/test_mutation_formation.py"],
 }
 
 # (AST operator class, its text, the class it becomes)
