@@ -281,3 +281,67 @@ def test_slot_controller_refuses_a_history_too_short_for_the_controller():
         controller.assign(2, row_layout(replace(spec, delay_s=(0.1, 0.4)), STEP, False),
                           np.array([2, 1, 0]), np.zeros(3))
 
+
+
+# -- the static corridor's Controller: the delay layout ----------------------------------
+def _topology(name, size, **delays):
+    from sumo_platoon.core.topology import build_topology
+    from sumo_platoon.params import DelayParams
+
+    params = preset(name, size=size)
+    if delays:
+        params = params.with_(delays=DelayParams(**delays))
+    return build_topology([params])
+
+
+def test_zero_delays_need_one_sample_only():
+    from sumo_platoon.core.control import Controller
+
+    topology = _topology("cs-5.2", 3, sensor_delay_s=0.0, communication_delay_s=0.0,
+                         leader_comm_delay_per_hop_s=0.0)
+    history = StateHistory(topology.n_vehicles, 0.0, STEP)
+    controller = Controller(topology, history, STEP)
+    history.push(np.array([100.0, 80.0, 55.0, 33.0]), np.array([20.0, 21.0, 19.5, 18.0]),
+                 np.array([0.5, -0.2, 0.1, 0.3]))
+    command, error = controller()
+    cs = topology.cs
+    p, v, a = history.lookup(np.arange(4), np.zeros(4))
+    c = cs_coefficients(cs.q1, cs.q3, cs.q4, cs.lam, cs.pred_accel_weight, cs.leader_accel_weight)
+    u, e = cs_command_mps2(p[cs.pred], v[cs.pred], a[cs.pred], p[cs.leader], v[cs.leader],
+                           a[cs.leader], p[cs.vehicle], v[cs.vehicle], cs.pred_spacing_m,
+                           cs.leader_spacing_m, c)
+    np.testing.assert_allclose(command[cs.vehicle], u, rtol=1e-12)
+    np.testing.assert_allclose(error[cs.vehicle], e, rtol=1e-12)
+    assert np.isnan(command[0]) and np.isnan(error[0])
+
+
+def test_deepest_delay_against_the_history_both_sides():
+    from sumo_platoon.core.control import Controller
+
+    topology = _topology("ctg-r2-5.2", 4)  # delays g = 0.1 s and 2 g: 2 steps deep
+    deep = Controller(topology, StateHistory(topology.n_vehicles, 0.1, STEP), STEP)  # capacity 3
+    with pytest.raises(ParameterError, match="a delay of 2 steps exceeds the history of 1"):
+        Controller(topology, StateHistory(topology.n_vehicles, 0.0, STEP), STEP)
+    history = deep._history
+    n = topology.n_vehicles
+    for k in range(2):
+        history.push(np.arange(n) * -20.0 + k, np.full(n, 10.0), np.zeros(n))
+        with pytest.raises(ParameterError, match="reaches past the start"):
+            deep()
+    history.push(np.arange(n) * -20.0 + 2, np.full(n, 10.0), np.zeros(n))
+    assert np.isfinite(deep()[0][1:]).all()
+
+
+def test_terms_of_zero_weight_take_no_slot():
+    from sumo_platoon.core.control import Controller, topology_terms
+
+    # r = 2 with members that have one predecessor only: their second terms weigh nothing
+    topology = _topology("ctg-r2-5.2", 4)
+    families, _ = topology_terms(topology, STEP, False)
+    every = AffineTerms.concatenate(families)
+    zero = (every.command_weight == 0) & (every.error_weight == 0)
+    assert zero.sum() == 3
+    controller = Controller(topology, StateHistory(topology.n_vehicles, 0.2, STEP), STEP)
+    assert controller.terms.row.size == every.row.size - 3
+    kept = controller.terms
+    assert np.all((kept.command_weight != 0) | (kept.error_weight != 0))
