@@ -211,9 +211,9 @@ def test_affine_check_refuses_a_curve_just_above_its_tolerance(gain):
         law.__name__ = "curved"
         return law
 
-    affine_coefficients(curved(0.9 * tolerance / worst), {"x": (3,)}, {})
+    affine_coefficients(curved(0.995 * tolerance / worst), {"x": (3,)}, {})
     with pytest.raises(ValueError, match="curved is not affine in its states x"):
-        affine_coefficients(curved(1.1 * tolerance / worst), {"x": (3,)}, {})
+        affine_coefficients(curved(1.005 * tolerance / worst), {"x": (3,)}, {})
     # the spacing error is checked too
     def in_error(x):
         return gain * x, gain * x + 1.1 * tolerance / worst * x**2
@@ -262,6 +262,12 @@ def test_translation_invariance_both_sides():
     _require_translation_invariance(_terms([1.0, -1.0 + 2e-12], [1.0, -1.0]), 1)
     with pytest.raises(ValueError, match="absolute positions"):
         _require_translation_invariance(_terms([1.0, -1.0 + 2e-8], [1.0, -1.0]), 1)
+    # the bound is relative to the weights' size: 1e-10 of weights of 1e4 passes
+    _require_translation_invariance(_terms([1e4, -1e4 + 2e-6], [1.0, -1.0]), 1)
+    # and it is 1e-9 of them, not 1 % more: 1.005e-9 of them is refused, 0.995e-9 passes
+    with pytest.raises(ValueError, match="absolute positions"):
+        _require_translation_invariance(_terms([1.0, -(1.0 - 2.01e-9)], [1.0, -1.0]), 1)
+    _require_translation_invariance(_terms([1.0, -(1.0 - 1.99e-9)], [1.0, -1.0]), 1)
     # the spacing error is held to it too, and only position terms count
     with pytest.raises(ValueError, match="absolute positions"):
         _require_translation_invariance(_terms([1.0, -1.0], [1.0, -0.5]), 1)
