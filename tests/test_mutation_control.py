@@ -138,11 +138,11 @@ def test_clear_gives_nan_and_leaves_the_other_columns():
 
 def test_growth_keeps_earlier_columns_bit_identical():
     history = _history(4)
-    # room for one position and one other term: every law below makes it grow
-    controller = SlotController(history, n_positions=1, n_others=1)
+    # room for no position and one other term: every law below makes it grow
+    controller = SlotController(history, n_positions=0, n_others=1)
     specs = _specs()
     u0, e0 = _assign_and_check(controller, history, specs["cruise"], 0, [0], np.zeros(1))
-    assert controller.n_slots == 2
+    assert controller.n_slots == 1
     u1, e1 = _assign_and_check(controller, history, specs["ctg"], 3, [3, 2, 1],
                                np.array([0.0, 12.0, 25.0]))
     layout = row_layout(specs["ctg"], STEP, False)
@@ -179,6 +179,49 @@ def test_links_age_only_the_communicated_terms():
     aged_spec = replace(spec, delay_s=(spec.delay_s[0], spec.delay_s[1] + 3 * STEP))
     assert aged == pytest.approx(_direct(history, aged_spec, 4, targets, anchors)[0], rel=1e-9)
     assert aged != perfect
+    # a column laid out without links (sensed) is not aged, nor is one reassigned so
+    cruise = _specs()["cruise"]
+    controller.assign(1, row_layout(cruise, STEP, False), np.array([1]), np.zeros(1))
+    controller.assign(4, layout, targets, anchors)
+    for extra in (np.array([0]), np.array([3])):
+        u = controller(extra)[0]
+        assert u[4] == perfect
+        assert u[1] == pytest.approx(_direct(history, cruise, 1, [1], np.zeros(1))[0], rel=1e-12)
+
+
+def test_padding_reads_the_newest_own_position_only():
+    # a slot's unused terms weigh 0 on its own current position: a vehicle whose past
+    # position is unknown (NaN) still gets a finite command from a law that does not read it
+    history = _history(4)
+    n = 4
+    position = np.array([300.0, 270.0, 240.0, 210.0])
+    history.push(np.array([300.0, 270.0, np.nan, np.nan]), np.full(n, 20.0), np.zeros(n))
+    history.push(position, np.full(n, 20.0), np.zeros(n))
+    controller = SlotController(history)
+    specs = _specs()
+    controller.assign(0, row_layout(specs["ctg"], STEP, False), np.array([0, 1, 1]), np.zeros(3))
+    controller.assign(2, row_layout(specs["cruise"], STEP, False), np.array([2]), np.zeros(1))
+    u = controller()[0]
+    assert u[2] == pytest.approx(specs["cruise"].params.ctg.k_v * (27.0 - 20.0), rel=1e-12)
+    controller.clear(3)
+    controller.assign(3, row_layout(specs["cruise"], STEP, False), np.array([3]), np.zeros(1))
+    assert controller()[0][3] == u[2]
+
+
+def test_static_padding_reads_the_newest_own_position_only():
+    from sumo_platoon.core.control import Controller
+
+    topology = _topology("ctg-r2-5.2", 4)  # member 1 has one predecessor: padded slots
+    history = StateHistory(topology.n_vehicles, 0.2, STEP)
+    controller = Controller(topology, history, STEP)
+    n = topology.n_vehicles
+    for k in range(history.capacity):
+        p = 1000.0 - 20.0 * np.arange(n) + 2.0 * k
+        if k == history.capacity - 2:
+            p[1] = np.nan  # member 1's position one step ago: read by no term of its law
+        history.push(p, np.full(n, 20.0), np.zeros(n))
+    command, _ = controller()
+    assert np.isfinite(command[1])
 
 
 def test_affine_coefficients_of_an_affine_law_are_exact():
