@@ -32,7 +32,11 @@ def test_hidden_gap_walks_a_trapezoid_to_zero(sign):
     assert offsets[1] == pytest.approx(sign * (10.0 - 0.005), abs=1e-12)
     rate = np.diff(offsets) / DT
     assert np.all(sign * rate <= 1e-12)  # always towards zero, never past it
-    assert np.max(np.abs(rate)) == pytest.approx(p.gap_rate_mps, abs=1e-9)  # cruises at 2 m/s
+    assert np.max(np.abs(rate)) == pytest.approx(2.0, abs=1e-9)  # cruises at 2 m/s
+    # braking starts on the curve sqrt(2 a |o|): the first slower step, from o = 3.9 m
+    k = int(np.argmax(np.diff(np.abs(rate)) < -1e-12)) + 1
+    assert abs(offsets[k]) == pytest.approx(3.9, abs=1e-9)
+    assert abs(rate[k]) == pytest.approx(np.sqrt(2 * 0.5 * 3.9), abs=1e-9)
     # the rate changes by at most a dt per step, except the last step that lands on zero
     assert np.max(np.abs(np.diff(rate[:-1]))) <= p.gap_accel_mps2 * DT + 1e-9
     # trapezoid of 10 m at 2 m/s and 0.5 m/s^2: 4 s up, 1 s at 2 m/s, 4 s down = 9 s; the
@@ -60,12 +64,13 @@ def test_gap_bounds_are_read_from_the_params():
 
 def test_begin_needs_an_error_above_the_tolerance():
     t = Transitions(4, DT)
-    assert not t.begin(0, np.array([0.05, -0.05]), np.zeros(2), 0.0)
-    assert not t.begin(0, np.array([np.nan, np.inf]), np.zeros(2), 0.0)  # unknown: none
+    assert t.offset_of(0).tolist() == []  # no target known yet
+    assert t.begin(0, np.array([0.05, -0.05]), np.zeros(2), 0.0) is False
+    assert t.begin(0, np.array([np.nan, np.inf]), np.zeros(2), 0.0) is False  # unknown: none
     assert not t.any_active
-    assert t.begin(0, np.array([0.0, -0.051]), np.zeros(2), 0.0)
+    assert t.begin(0, np.array([0.0, -0.0501]), np.zeros(2), 0.0) is True
     assert t.active_slots.tolist() == [0]
-    assert t.offset_of(0).tolist() == [0.0, -0.051]
+    assert t.offset_of(0).tolist() == [0.0, -0.0501]
     assert t.offset_of(3).tolist() == [0.0, 0.0]  # not in transition: zeros, one per target
     # a slot with fewer targets is padded; a second begin on a slot replaces the first
     assert t.begin(2, np.array([4.0]), np.zeros(1), 0.0)
@@ -177,3 +182,22 @@ def test_params_refuse_bad_values(field, value):
     with pytest.raises(ParameterError, match=f"TransitionParams.{field} = .*must be finite and > 0"):
         TransitionParams(**{field: value})
     TransitionParams(**{field: 1e-3})
+
+
+def test_more_targets_than_slots_in_transition_widen_the_columns():
+    t = Transitions(6, DT)
+    for slot in (0, 1, 2):
+        t.begin(slot, np.array([1.0 + slot]), np.array([-0.1]), 0.0)
+    t.begin(3, np.array([5.0, 6.0]), np.array([-0.1, -0.2]), 0.0)
+    assert [t.offset_of(s).tolist() for s in (0, 3)] == [[1.0, 0.0], [5.0, 6.0]]
+    c = np.zeros(6)
+    t.apply(c, np.zeros(6))
+    # wanted -0.1 o for the three; -0.1 * 5 - 0.2 * 6 = -1.7 for slot 3, held at one jerk step
+    assert c[:4] == pytest.approx([-0.1, -0.2, -0.3, -0.5])
+
+
+def test_defaults_are_the_documented_comfort_and_gap_figures():
+    p = TransitionParams()
+    assert (p.max_accel_mps2, p.max_decel_mps2, p.max_jerk_mps3) == (2.5, 4.5, 5.0)
+    assert (p.gap_rate_mps, p.gap_accel_mps2, p.start_tolerance_m) == (2.0, 0.5, 0.05)
+    assert p.catch_up_speed_factor == 1.1  # simpla's follower speedFactor
