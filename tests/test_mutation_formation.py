@@ -165,3 +165,22 @@ def test_a_ring_is_cut_at_its_lowest_slot():
     f = _formation(5)
     f.update({2: 1, 0: 2, 1: 0})
     assert f.place[0].member == 1
+
+
+def test_a_cut_in_behind_the_head_starts_a_new_platoon():
+    # the head is still there: member 2 must not carry the head's platoon id away
+    f = _formation(5)
+    f.update({0: HUMAN, 1: 0, 2: 1})
+    a = f.place[0].platoon
+    events = f.update({1: OTHER_HUMAN})
+    assert _kinds(events) == [(1, "cut-in"), (1, "form"), (2, "join")]
+    assert f.place[1].platoon != a and f.place[0].platoon == a
+    assert f.members[a] == {0} and f.size_of(f.place[1].platoon) == 2
+
+
+def test_a_ring_with_room_for_all_does_not_close_on_itself():
+    ahead = {0: 2, 1: 0, 2: 1}
+    f = _formation(10)  # 3 + 3 would fit: only the ring guard keeps the head a head
+    f.update(ahead)
+    assert sorted(f.place[s].member for s in ahead) == [1, 2, 3]
+    assert len({f.place[s].platoon for s in ahead}) == 1
