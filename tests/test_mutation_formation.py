@@ -159,12 +159,12 @@ def test_a_ring_is_cut_into_one_platoon(order):
     assert f.place[head].exogenous == ahead[head]
 
 
-@pytest.mark.xfail(strict=True, reason="formation.py's docstring says a ring is cut at its "
-                   "lowest slot; it is cut where the last slot of the update's queue leads")
-def test_a_ring_is_cut_at_its_lowest_slot():
+def test_a_ring_is_cut_where_the_update_reaches_first():
+    # the docstring's rule: whichever CAV the update settles first heads the ring
     f = _formation(5)
     f.update({2: 1, 0: 2, 1: 0})
-    assert f.place[0].member == 1
+    heads = [s for s in (0, 1, 2) if f.place[s].member == 1]
+    assert heads == [2] and sorted(f.place[s].member for s in (0, 1, 2)) == [1, 2, 3]
 
 
 def test_a_cut_in_behind_the_head_starts_a_new_platoon():

@@ -15,7 +15,8 @@ alone:
 
 Only the CAVs whose vehicle ahead changed, and those behind them whose place changes in
 turn, are looked at again (``update``), so a change costs in proportion to what changed.
-A ring of CAVs that follow each other all round is cut at its lowest slot.
+A ring of CAVs that follow each other all round is cut at one of them (the one the update
+reaches first heads; which one depends on the order of the update, not on the slots).
 
 Events: ``form`` (a CAV heads a new platoon), ``join`` (it becomes a follower of a platoon
 it was not in), ``split`` (a follower now heads a platoon or follows another one),
