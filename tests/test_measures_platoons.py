@@ -61,3 +61,77 @@ def test_episodes_by_hand():
     assert 1e-4 < rate < 1e-3  # L/s: between idle (4.4e-4) and motorway rates
     assert ep.loc[1, "fuel_L"] == pytest.approx(10 * rate, rel=1e-12)
     assert ep.loc[0, "fuel_L"] > 15 * rate  # A's one accelerating second costs more
+
+
+def test_the_last_event_of_a_vehicle_at_one_time_is_its_place_and_a_leave_ends_it():
+    events = pd.DataFrame(
+        [(2.0, "A", 0, "leader", 1, "form"), (0.0, "A", 5, "follower", 2, "join"),
+         (0.0, "A", 7, "follower", 3, "reindex"), (4.0, "A", 0, "free", 1, "leave")],
+        columns=["time_s", "vehicle", "platoon", "role", "member", "event"])
+    m = membership(events, _fcd(["A"], np.arange(0.0, 6.0, 0.5)))
+    by_t = m.set_index("time_s")
+    # unsorted events are ordered; at t = 0 the later row (reindex, platoon 7) wins
+    assert list(by_t.loc[[0.0, 1.5], "platoon"]) == [7, 7]
+    assert list(by_t.loc[[2.0, 3.5], "platoon"]) == [0, 0] and by_t.loc[2.0, "member"] == 1
+    assert by_t.index.max() == 3.5  # from the leave at 4 s on, no place
+    assert m["step_km"].iloc[0] == pytest.approx(10.0 * 0.5 / 1000.0)  # the FCD's own step
+
+
+def test_membership_of_a_run_without_cav_samples_is_empty_with_its_columns():
+    m = membership(EVENTS, _fcd(["H"], np.arange(3.0)))
+    assert m.empty and list(m.columns) == ["time_s", "vehicle", "platoon", "member", "role",
+                                           "size", "speed_mps", "accel_mps2", "step_km"]
+    one = membership(EVENTS, _fcd(["A"], np.array([0.0])))  # one time: a step of 1 s
+    assert one["step_km"].tolist() == [pytest.approx(0.01)]
+
+
+def test_corridor_measures_of_nothing_and_of_a_standstill():
+    empty = corridor_measures(membership(EVENTS, _fcd(["H"], np.arange(3.0))), 10.0)
+    assert empty["cav_km"] == 0.0 and empty["platooned_km"] == 0.0
+    assert np.isnan(empty["platooned_share"]) and np.isnan(empty["mean_platoon_size"])
+    assert empty["size_distribution"] == {} and empty["episodes_per_hour"] == 0.0
+    still = corridor_measures(membership(EVENTS, _fcd(["A", "B"], np.arange(3.0), speed=0.0)),
+                              0.0)
+    assert still["cav_km"] == 0.0 and np.isnan(still["platooned_share"])
+    assert still["episodes_per_hour"] == pytest.approx(3600 * 1 / 1e-9)  # no division by 0
+
+
+def test_splits_count_cut_ins_and_a_lone_sample_has_no_jerk():
+    events = pd.DataFrame(
+        [(0.0, "A", 0, "leader", 1, "form"), (0.0, "B", 0, "follower", 2, "join"),
+         (2.0, "B", 1, "leader", 1, "cut-in"), (3.0, "C", 1, "follower", 2, "split"),
+         (3.0, "C", 1, "follower", 2, "join")],
+        columns=["time_s", "vehicle", "platoon", "role", "member", "event"])
+    fcd = pd.concat([_fcd(["A", "B"], np.arange(5.0)), _fcd(["C"], np.array([3.0]))])
+    ep = episode_table(events, membership(events, fcd)).set_index("platoon")
+    assert ep.loc[1, "splits"] == 2 and ep.loc[1, "joins"] == 1 and ep.loc[0, "splits"] == 0
+    assert ep.loc[1, "vehicles"] == 2 and ep.loc[1, "max_size"] == 2
+    assert ep.loc[0, "start_s"] == 0.0 and ep.loc[0, "end_s"] == 4.0
+    assert ep.loc[1, "start_s"] == 2.0 and ep.loc[1, "duration_s"] == pytest.approx(3.0)
+
+
+def test_a_run_folder_gets_its_episodes_and_measures(tmp_path):
+    import json
+
+    from sumo_platoon.measures.platoons import platoon_measures_for_run, read_events
+
+    assert platoon_measures_for_run(tmp_path) is None  # no platoons.csv
+    (tmp_path / "platoons.csv").write_text("time_s,vehicle,platoon,role,member,event,detail\n")
+    assert platoon_measures_for_run(tmp_path) is None  # no event
+    EVENTS.assign(detail="").to_csv(tmp_path / "platoons.csv", index=False)
+    rows = "".join(f'<timestep time="{t:.1f}">'
+                   + "".join(f'<vehicle id="{v}" x="{10 * t:.1f}" y="0" speed="10" pos="0" '
+                             f'lane="e_0" acceleration="0"/>' for v in "ABC") + "</timestep>"
+                   for t in range(10))
+    (tmp_path / "fcd.xml").write_text(f"<fcd-export>{rows}</fcd-export>\n")
+    corridor = platoon_measures_for_run(tmp_path)
+    assert corridor["episodes"] == 2 and corridor["events"] == {"form": 2, "join": 1,
+                                                                "leave": 1, "exogenous": 1}
+    assert corridor["platooned_share"] == pytest.approx(0.4)
+    text = (tmp_path / "platoon_measures.json").read_text()
+    assert text.endswith("}\n") and json.loads(text)["cav_km"] == pytest.approx(0.25)
+    episodes = pd.read_csv(tmp_path / "platoon_episodes.csv")
+    assert list(episodes["platoon"]) == [0, 1] and list(episodes["max_size"]) == [2, 1]
+    with pytest.raises(Exception, match="no column"):
+        (tmp_path / "bad.csv").write_text("time_s,vehicle\n0,A\n")
+        read_events(tmp_path / "bad.csv")
