@@ -31,7 +31,7 @@ from sumo_platoon.comm.params import CommParams
 from sumo_platoon.comm.surface import communicated_terms
 from sumo_platoon.core.control import SlotController
 from sumo_platoon.core.formation import NO_VEHICLE, Event, Formation, Place, role_of
-from sumo_platoon.core.history import StateHistory
+from sumo_platoon.core.history import StateHistory, delay_in_steps
 from sumo_platoon.core.roles import (
     RowSpec,
     cruise_spec,
@@ -508,8 +508,7 @@ class Fleet:
             return ceiling
         ahead = self.ahead[slots]
         p = self.comm.params
-        gap = (self.odometer_m[ahead] - self.odometer_m[slots] + self.link_m[slots]
-               - self.length_m[ahead])
+        gap = self._bumper_gap_m(slots, ahead)
         bound = braking_bound_mps2(gap, self.speed_mps[slots], self.speed_mps[ahead],
                                    p.safety_gap_m, p.safety_decel_mps2,
                                    np.maximum(self.lag_s[slots], self.step_s), p.max_decel_mps2)
@@ -612,9 +611,7 @@ class Fleet:
             if spec.law == "cruise":
                 self.transitions.end(np.array([slot]))
                 continue
-            delays = np.round(np.array(spec.delay_s) / self.step_s)
-            if self.interpolate:
-                delays = np.array(spec.delay_s) / self.step_s
+            delays = delay_in_steps(spec.delay_s, self.step_s, self.interpolate)
             pos = self.history.positions_at(np.array(targets[1:]), delays)
             # CTG: the same own-speed time gap the law uses; CS: none
             errors = (pos + np.array(anchors[1:]) - self.odometer_m[slot]
@@ -635,12 +632,17 @@ class Fleet:
             return
         rows = slots[urgent]
         ahead = self.ahead[rows]
-        gap = (self.odometer_m[ahead] - self.odometer_m[rows] + self.link_m[rows]
-               - self.length_m[ahead])
+        gap = self._bumper_gap_m(rows, ahead)
         closing = np.maximum(self.speed_mps[rows] - self.speed_mps[ahead], 0.0)
         needed = closing ** 2 / (2.0 * np.maximum(gap - EMERGENCY_GAP_M, 0.1))
         command[rows] = np.minimum(command[rows], -needed)
         self.collision_brakings += int(rows.size)
+
+    def _bumper_gap_m(self, slots: np.ndarray, ahead: np.ndarray) -> np.ndarray:
+        """Bumper gap of ``slots`` to the vehicles ``ahead`` of them: their link plus the
+        odometer difference (the front-to-front distance) minus the length ahead."""
+        return (self.odometer_m[ahead] - self.odometer_m[slots] + self.link_m[slots]
+                - self.length_m[ahead])
 
     def _closing_fast(self, slots: np.ndarray) -> np.ndarray:
         """Which of ``slots`` would close their bumper gap to the vehicle ahead within
@@ -648,8 +650,7 @@ class Fleet:
         ahead = self.ahead[slots]
         has = ahead >= 0
         safe = np.where(has, ahead, 0)
-        gap = (self.odometer_m[safe] - self.odometer_m[slots] + self.link_m[slots]
-               - self.length_m[safe])
+        gap = self._bumper_gap_m(slots, safe)
         closing = self.speed_mps[slots] - self.speed_mps[safe]
         with np.errstate(invalid="ignore"):
             return has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))
