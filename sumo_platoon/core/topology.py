@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sumo_platoon.core.roles import law_of_member, time_gap_of_member
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import PlatoonParams
 
@@ -125,14 +126,6 @@ class Topology:
         ]
 
 
-def _law_of(params: PlatoonParams, member: int) -> str:
-    if params.system == "cs":
-        return "cs"
-    if params.system == "hybrid":
-        return "ctg" if member == 1 else "cs"
-    return "ctg"
-
-
 def build_topology(
     platoons: Sequence[PlatoonParams],
     chained: bool = True,
@@ -180,16 +173,14 @@ def build_topology(
             lag[index_of[(p, 0)]] = veh.actuation_lag_s
 
         def time_gap(i: int, params: PlatoonParams = params) -> float:
-            if params.system == "ctg" and i >= 2:
-                return params.follower_h_s
-            return params.ctg.time_gap_s
+            return time_gap_of_member(params, i)
 
         for i in range(1, params.size + 1):
             k = index_of[(p, i)]
             length[k] = veh.length_m
             lag[k] = veh.actuation_lag_s
             gap_const[k] = hop
-            if _law_of(params, i) == "ctg":
+            if law_of_member(params, i) == "ctg":
                 gap_per_speed[k] = time_gap(i) + g
                 r_i = min(params.predecessors if params.system == "ctg" else 1, i)
                 js = np.arange(1, r_i + 1)
