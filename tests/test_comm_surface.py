@@ -49,7 +49,7 @@ def test_aged_look_ups_read_the_sample_of_the_message(role):
     link = np.where(comm, layout.target - 1, -1)
     extra = np.array([3, 7])
     offsets = aged_offsets(planned, layout.delay_steps, link, extra, 3 * history.n_vehicles, history.capacity)
-    samples = history.take(offsets, out=np.empty(offsets.shape), scratch=np.empty(offsets.shape, np.intp))
+    samples = history.take(offsets, out=np.empty(offsets.shape))
     for k in range(layout.target.size):
         age = layout.delay_steps[k] + (extra[link[k]] if link[k] >= 0 else 0)
         direct = history.lookup(np.array([targets[layout.target[k]]]), np.array([float(age)]))

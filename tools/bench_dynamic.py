@@ -9,6 +9,8 @@ way in every mode (one ``vehicle.getIDCount`` per step):
 - ``native``: the CAV vType is SUMO's own CACC model; plain ``simulationStep`` loop;
 - ``engine``: sumo-platoon, hybrid-5.2 laws on every CAV every step, platoons formed from
   SUMO's leader every step (outputs off);
+- ``engine-1hz``: the same, with platoons formed once a second (``formation_interval_s = 1``,
+  simpla's control rate) and the laws still on every CAV every step;
 - ``simpla-1hz`` / ``simpla-step``: SUMO's simpla at controlRate 1 s / every step, with a
   catch-up vType tight enough to close simpla's 15 m platoon gap at 30 m/s;
 - ``bare``: getSpeed + getDistance + setSpeed per CAV (the floor of any Python control);
@@ -34,7 +36,7 @@ import textwrap
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-MODES = ("native", "engine", "simpla-1hz", "simpla-step", "bare", "bare-leader")
+MODES = ("native", "engine", "engine-1hz", "simpla-1hz", "simpla-step", "bare", "bare-leader")
 STEP_S = 0.1
 
 NODES = """<nodes>
@@ -55,7 +57,7 @@ CATCHUP_ATTRS = CAV_ATTRS.replace('maxSpeed="33"', 'maxSpeed="40"')
 def routes(mode: str, cav_vph: float, human_vph_per_lane: float, duration_s: float) -> str:
     if mode == "native":
         cav = f'<vType id="cav" {CAV_ATTRS} carFollowModel="CACC"/>'
-    elif mode == "engine":
+    elif mode.startswith("engine"):
         cav = (f'<vType id="cav" {CAV_ATTRS}><param key="platoon.preset" value="hybrid-5.2"/>'
                f'<param key="platoon.n" value="10"/></vType>')
     elif mode.startswith("simpla"):
@@ -98,12 +100,13 @@ mode, cfg, duration, extra = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.a
 steps = int(round(duration / 0.1))
 present = 0
 sizes = []
-if mode == "engine":
+if mode.startswith("engine"):
     from dataclasses import replace
     from pathlib import Path
     from sumo_platoon.scenario import load_scenario
     from sumo_platoon.sumo.engine import Engine, RunOptions, StepObserver
-    sc = load_scenario(cfg, [f"duration_s={duration}"])
+    sets = [f"duration_s={duration}"] + (["formation_interval_s=1.0"] if mode == "engine-1hz" else [])
+    sc = load_scenario(cfg, sets)
     sc = replace(sc, outputs=replace(sc.outputs, fcd=False, engine_log=False))
     class Probe(StepObserver):
         def started(self, engine, state):
@@ -223,7 +226,7 @@ def main(argv: list[str] | None = None) -> int:
         for r in range(args.rounds):
             for m in modes:
                 cfg, extra = prepared[m]
-                if m == "engine":  # a fresh run folder each round
+                if m.startswith("engine"):  # a fresh run folder each round
                     extra = f"{extra}-{r}"
                 res = run_mode(m, cfg, extra, args.duration)
                 res["us_per_vehicle_step"] = 1e6 * res["cpu_s"] / max(res["vehicle_steps"], 1)

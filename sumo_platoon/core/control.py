@@ -224,7 +224,6 @@ class Controller:
         self._weights[1, slot, t.row] = t.error_weight
         self._n_position_slots = n_positions
         self._samples = np.empty((n_slots, n))
-        self._scratch = np.empty((n_slots, n), dtype=np.intp)
         self._out = np.empty((2, n))
         self._history = history
 
@@ -241,7 +240,7 @@ class Controller:
         history = self._history
         if history.count <= self._deepest:
             raise ParameterError("a delayed look-up reaches past the start of the history")
-        samples = history.take(self._offsets, out=self._samples, scratch=self._scratch)
+        samples = history.take(self._offsets, out=self._samples)
         # positions relative to the vehicle's own: the laws depend on position differences
         # only, and differences of nearby positions are exact where the products of gains
         # and absolute positions of several km would cancel only to 1e-12 of them
@@ -322,7 +321,6 @@ class SlotController:
         self._capacity, self._n_positions, self._n_others = capacity, n_positions, n_others
         self._offsets = self._history.plan(target, quantity, delay)
         self._samples = np.empty(shape)
-        self._scratch = np.empty(shape, dtype=np.intp)
         self._out = np.empty((2, capacity))
 
     def grow(self) -> None:
@@ -380,7 +378,7 @@ class SlotController:
                 self._aged = AgedLookups(self._offsets, self._delay, self._link,
                                          3 * history.n_vehicles, history.capacity)
             offsets = self._aged(extra_age_steps)
-        samples = history.take(offsets, out=self._samples, scratch=self._scratch)
+        samples = history.take(offsets, out=self._samples)
         relative = samples[: self._n_positions]
         np.subtract(relative, history.newest(POSITION), out=relative)
         np.einsum("qtn,tn->qn", self._weights, samples, out=self._out)

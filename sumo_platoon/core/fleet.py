@@ -21,7 +21,9 @@ The fleet imports nothing of SUMO; the engine feeds it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+import math
+from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 
@@ -68,8 +70,7 @@ class VehicleInfo:
     communicates: bool = False  # non-members: broadcasts its acceleration (a profile leader)
 
 
-@dataclass
-class FleetStep:
+class FleetStep(NamedTuple):  # a tuple: built every step, cheaper than a dataclass
     """This step's decisions, over the fleet's slots (arrays reused by the next step)."""
 
     accel_mps2: np.ndarray
@@ -77,7 +78,6 @@ class FleetStep:
     spacing_error_m: np.ndarray
     next_speed_mps: np.ndarray
     controlled: np.ndarray  # slots whose next speed the engine sets
-    events: list[Event] = field(default_factory=list)
 
 
 class Fleet:
@@ -139,6 +139,7 @@ class Fleet:
         self.min_gap_m = grown(g(self, "min_gap_m", None), 0.0)
         self.max_accel = grown(g(self, "max_accel", None), np.inf)
         self.max_decel = grown(g(self, "max_decel", None), np.inf)
+        self._neg_max_decel = -self.max_decel
         self.max_speed = grown(g(self, "max_speed", None), np.inf)
         self._top_speed_factor = grown(g(self, "_top_speed_factor", None), 1.0)
         self.communicates = grown(g(self, "communicates", None), False, bool)
@@ -173,6 +174,7 @@ class Fleet:
         self.min_gap_m[slot] = info.min_gap_m
         self.max_accel[slot] = info.max_accel_mps2
         self.max_decel[slot] = info.max_decel_mps2
+        self._neg_max_decel[slot] = -info.max_decel_mps2
         self.max_speed[slot] = info.max_speed_mps
         self.communicates[slot] = info.communicates
         self.odometer_m[slot] = odometer_m
@@ -260,13 +262,14 @@ class Fleet:
         the front-to-front distance to it; re-forms and re-plans what changed. Returns the
         events and the non-members no CAV has ahead any more (the engine may let them go)."""
         events: list[Event] = []
-        with np.errstate(invalid="ignore"):
-            link = front_to_front_m - (self.odometer_m[ahead] - self.odometer_m[cav_slots])
-            link[ahead == NO_VEHICLE] = np.nan
-            moved = ~(np.abs(link - self.link_m[cav_slots]) <= LINK_DRIFT_TOLERANCE_M)
-        moved &= ahead != NO_VEHICLE
-        other = ahead != self.ahead[cav_slots]
-        changed = np.flatnonzero(other | moved)
+        # finite odometers: the NaNs below (no vehicle ahead) raise no floating-point warning
+        nothing = ahead == NO_VEHICLE
+        link = front_to_front_m - (self.odometer_m[ahead] - self.odometer_m[cav_slots])
+        link[nothing] = np.nan
+        moved = ~(np.abs(link - self.link_m[cav_slots]) <= LINK_DRIFT_TOLERANCE_M)  # NaN: moved
+        moved &= ~nothing
+        moved |= ahead != self.ahead[cav_slots]
+        changed = np.flatnonzero(moved)
         if changed.size == 0 and not self._unplaced:
             return events, []
         slots = cav_slots[changed]
@@ -561,16 +564,23 @@ class Fleet:
         ceiling = None
         if self.comm is not None and self.comm.effective.any():
             ceiling = self._braking_ceiling(command)
+        urgent = None  # one evaluation a step, for the limiter and the collision braking
+        if self._controlled_slots.size and (self.collision_braking
+                                            or self.transitions.any_active):
+            urgent = self._closing_fast(self._controlled_slots)
         if self.transitions.any_active:
-            self.transitions.apply(command, error, self._closing_fast, ceiling)
+            by_slot = np.zeros(self.capacity, dtype=bool)
+            by_slot[self._controlled_slots] = urgent
+            self.transitions.apply(command, error, by_slot.__getitem__, ceiling)
         if ceiling is not None:
             # in a transition the ceiling went through the limiter; elsewhere it binds now
             free = np.ones(self.capacity, dtype=bool)
             free[self.transitions.active_slots] = False
             np.minimum(command, np.where(free, ceiling, np.inf), out=command)
-        if self.collision_braking and self._controlled_slots.size:
-            self._brake_before_collision(command)
-        np.clip(command, -self.max_decel, self.max_accel, out=command)
+        if self.collision_braking and urgent is not None and urgent.any():
+            self._brake_before_collision(command, self._controlled_slots[urgent])
+        np.maximum(command, self._neg_max_decel, out=command)  # two ufuncs: np.clip's
+        np.minimum(command, self.max_accel, out=command)  # wrapper costs more than both
         if self._capped.size:
             # the top speed as a bound on the command, so the lag relation still holds
             c = self._capped
@@ -587,7 +597,7 @@ class Fleet:
         nxt += speed
         np.maximum(nxt, 0.0, out=nxt)
         ctrl = self._controlled_slots
-        if not np.all(np.isfinite(nxt[ctrl])):
+        if not math.isfinite(nxt[ctrl].sum()):  # one reduction; NaN and inf propagate
             self._raise_non_finite(ctrl, command)
         self._prev_speed[:] = speed
         self.steps += 1
@@ -619,18 +629,13 @@ class Fleet:
             layout = row_layout(spec, self.step_s, self.interpolate)
             self.transitions.begin(slot, errors, layout.gap_sensitivity, float(self._accel[slot]))
 
-    def _brake_before_collision(self, command: np.ndarray) -> None:
+    def _brake_before_collision(self, command: np.ndarray, rows: np.ndarray) -> None:
         """A CAV closing on the vehicle ahead within EMERGENCY_TTC_S brakes at least at the
         constant deceleration that matches its speed before the gap falls to EMERGENCY_GAP_M
         (v_rel^2 / (2 (gap - EMERGENCY_GAP_M))), whatever its law says: a platoon whose
         leader term pulls a follower forward (the platoon ahead stretched by a slower
         member) must not run it into its predecessor. User scenarios only: the paper's
         corridor keeps its laws untouched, unsafe platoons included."""
-        slots = self._controlled_slots
-        urgent = self._closing_fast(slots)
-        if not urgent.any():
-            return
-        rows = slots[urgent]
         ahead = self.ahead[rows]
         gap = self._bumper_gap_m(rows, ahead)
         closing = np.maximum(self.speed_mps[rows] - self.speed_mps[ahead], 0.0)
@@ -652,8 +657,9 @@ class Fleet:
         safe = np.where(has, ahead, 0)
         gap = self._bumper_gap_m(slots, safe)
         closing = self.speed_mps[slots] - self.speed_mps[safe]
-        with np.errstate(invalid="ignore"):
-            return has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))
+        # no errstate needed: comparisons with the NaN link of a slot with nothing ahead
+        # are silently False
+        return has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))
 
     @property
     def controlled_slots(self) -> np.ndarray:

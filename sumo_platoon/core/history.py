@@ -114,10 +114,12 @@ class StateHistory:
             )
         return (self.capacity - whole_steps) * self._row_size + quantity * self.n_vehicles + indices
 
-    def take(self, offsets: np.ndarray, out: np.ndarray, scratch: np.ndarray) -> np.ndarray:
-        """The samples at planned ``offsets`` into ``out`` (``scratch``: intp, same shape)."""
-        np.add(offsets, self._newest * self._row_size, out=scratch)
-        return np.take(self._flat, scratch, out=out)
+    def take(self, offsets: np.ndarray, out: np.ndarray) -> np.ndarray:
+        """The samples at planned ``offsets`` into ``out``."""
+        # a view that starts at the newest row: the planned offsets index it directly, and
+        # they are in range by construction (plan checks the delays), so mode="clip" skips
+        # the bounds check (3-4 times faster than an add and a checked take, small fleets)
+        return self._flat[self._newest * self._row_size:].take(offsets, out=out, mode="clip")
 
     def lookup(self, indices: np.ndarray, delay_steps: np.ndarray):
         """(position, speed, accel) of vehicles ``indices`` ``delay_steps`` steps ago, each

@@ -106,7 +106,7 @@ def _law_of(spec: RowSpec, spacing_extra_m: np.ndarray):
 def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
     from sumo_platoon.core.control import AffineTerms, _interpolated, law_terms
 
-    def terms_and_constant(extra_m: np.ndarray):
+    def law_inputs_parameters(extra_m: np.ndarray):
         law, targets, parameters, states_of = _law_of(spec, extra_m)
         rows = np.zeros(1, dtype=np.intp)
         if spec.law == "cruise":
@@ -123,11 +123,17 @@ def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
             lead_delay = delay_in_steps(delays[1:], step_s, interpolate)
             inputs = [*states_of("pred", pred, pred_delay), *states_of("lead", lead, lead_delay),
                       *states_of("own", own, np.zeros(own.shape), (POSITION, SPEED))]
-        return law_terms(law, rows, inputs, parameters)
+        return law, rows, inputs, parameters
+
+    def command_at_zero_states(extra_m: np.ndarray) -> float:
+        law, _, inputs, parameters = law_inputs_parameters(extra_m)
+        return float(law(**{s.name: np.zeros(s.vehicle.shape) for s in inputs},
+                         **parameters)[0][0])
 
     n = len(spec.spacing_m)
-    terms, constant = terms_and_constant(np.zeros(n))
-    sensitivity = np.array([terms_and_constant(np.eye(n)[j])[1][0, 0] - constant[0, 0]
+    terms, constant = law_terms(*law_inputs_parameters(np.zeros(n)))
+    # the law is affine: a metre more desired spacing to target j moves only its constant
+    sensitivity = np.array([command_at_zero_states(np.eye(n)[j]) - constant[0, 0]
                             for j in range(n)])
     terms = _interpolated(terms)
     terms = terms.select((terms.command_weight != 0) | (terms.error_weight != 0))

@@ -122,6 +122,12 @@ class SumoAdapter:
         self._get_speed = getattr(raw, "vehicle_getSpeed", v.getSpeed)
         self._set_speed = getattr(raw, "vehicle_setSpeed", v.setSpeed)
         self._get_leader = getattr(raw, "vehicle_getLeader", v.getLeader)
+        sim = sumo_module.simulation
+        self._gone_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
+            "getArrivedIDList", "getStartingTeleportIDList", "getParkingStartingVehiclesIDList"))
+        self._came_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
+            "getDepartedIDList", "getEndingTeleportIDList", "getParkingEndingVehiclesIDList"))
+        self._get_collisions = getattr(raw, "simulation_getCollisions", sim.getCollisions)
         self._lane_change_mode_before: dict[str, int] = {}
         self._tau_before: dict[str, float] = {}
         self._speed_factor_before: dict[str, float] = {}
@@ -167,23 +173,13 @@ class SumoAdapter:
         """Vehicles in the network or still to depart (0: SUMO's demand is exhausted)."""
         return int(self._t.simulation.getMinExpectedNumber())
 
-    def departed_ids(self) -> tuple[str, ...]:
-        return tuple(self._t.simulation.getDepartedIDList())
-
-    def arrived_ids(self) -> tuple[str, ...]:
-        return tuple(self._t.simulation.getArrivedIDList())
-
-    def starting_teleport_ids(self) -> tuple[str, ...]:
-        return tuple(self._t.simulation.getStartingTeleportIDList())
-
-    def ending_teleport_ids(self) -> tuple[str, ...]:
-        return tuple(self._t.simulation.getEndingTeleportIDList())
-
-    def parking_starting_ids(self) -> tuple[str, ...]:
-        return tuple(self._t.simulation.getParkingStartingVehiclesIDList())
-
-    def parking_ending_ids(self) -> tuple[str, ...]:
-        return tuple(self._t.simulation.getParkingEndingVehiclesIDList())
+    def left_and_entered(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """The vehicles that left the network's driving in the last step (arrived, started
+        a teleport, parked) and those that entered it (departed, ended a teleport, left a
+        parking place): six ID lists, read through the SWIG built-ins (one per step)."""
+        arrived, teleported, parked = self._gone_lists
+        departed, reappeared, unparked = self._came_lists
+        return arrived() + teleported() + parked(), departed() + reappeared() + unparked()
 
     def take_control(self, vehicle_ids: Sequence[str],
                      lane_change_mode: int = LANE_CHANGE_MODE_NONE,
@@ -332,9 +328,12 @@ class SumoAdapter:
         after them (SUMO 1.28, ``--collision.action warn``), so each is reported once,
         at the first step it shows up.
         """
+        collisions = self._get_collisions()
+        if not collisions:  # the usual step: one call, no clock read
+            return []
         found = []
         t = self.time_s()
-        for c in self._t.simulation.getCollisions():
+        for c in collisions:
             col = Collision(t, c.collider, c.victim, c.type, c.lane, float(c.pos),
                             float(c.colliderSpeed), float(c.victimSpeed))
             if col.key() not in self._seen_collisions:

@@ -249,11 +249,15 @@ class _State:
     # cached views of the fleet, rebuilt when its membership changes
     sense_ids: list[str] = field(default_factory=list)
     sense_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
+    sense_slots_contiguous: bool = True  # sorted distinct slots ending at n - 1: 0..n-1
     cav_ids: list[str] = field(default_factory=list)
     cav_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
     controlled_ids: list[str] = field(default_factory=list)
     controlled_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
     actor_ids: list[str] = field(default_factory=list)  # profile-driven vehicles present
+    actor_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
+    actor_speeds_mps: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    actor_accels_mps2: np.ndarray | None = None
     membership_changed: bool = True
     outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
     checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
@@ -370,7 +374,6 @@ class Engine:
         clock = time.perf_counter
         spent = state.timing_s
         odometer, speed = np.zeros(0), np.zeros(0)
-        speeds_of_actors = state.plan.actor_speeds_mps
         every = state.plan.formation_every_steps
         observers = self.observers
         outages = self.options.comm_outages
@@ -378,11 +381,15 @@ class Engine:
             t = t0 + k * sc.step_s
             a = clock()
             fleet_changed = self._membership(state, events, t)
-            if odometer.size != len(state.sense_ids):
-                odometer, speed = np.zeros(len(state.sense_ids)), np.zeros(len(state.sense_ids))
-            ad.sense(state.sense_ids, odometer, speed)
-            fleet.odometer_m[state.sense_slots] = odometer
-            fleet.speed_mps[state.sense_slots] = speed
+            n = len(state.sense_ids)
+            if state.sense_slots_contiguous:  # slots 0..n-1: read straight into the fleet
+                ad.sense(state.sense_ids, fleet.odometer_m[:n], fleet.speed_mps[:n])
+            else:
+                if odometer.size != n:
+                    odometer, speed = np.zeros(n), np.zeros(n)
+                ad.sense(state.sense_ids, odometer, speed)
+                fleet.odometer_m[state.sense_slots] = odometer
+                fleet.speed_mps[state.sense_slots] = speed
             b = clock()
             if k % every == 0 or fleet_changed:
                 self._form(state, events, t)
@@ -394,18 +401,17 @@ class Engine:
             else:
                 if outages:
                     self._mute(state, outages, t)
-                told = state.plan.actor_accels_mps2  # a profile leader's own, broadcast
-                if told and state.actor_ids:
-                    result = fleet.step(np.array([told[v][k] for v in state.actor_ids]),
-                                        np.array([fleet.slot_of[v] for v in state.actor_ids]))
+                if state.actor_accels_mps2 is not None:  # a profile leader's own, broadcast
+                    result = fleet.step(state.actor_accels_mps2[:, k], state.actor_slots)
                 else:
                     result = fleet.step()
                 if fleet.comm_events:
                     events.add(t, fleet, fleet.comm_events)
                     fleet.comm_events.clear()
                 ctrl = state.controlled_slots
-                log.add(t, state.controlled_ids, result.command_mps2[ctrl],
-                        result.spacing_error_m[ctrl])
+                if log.enabled:
+                    log.add(t, state.controlled_ids, result.command_mps2[ctrl],
+                            result.spacing_error_m[ctrl])
                 target = result.next_speed_mps[ctrl]
             d = clock()
             state.steps_done = k
@@ -418,8 +424,7 @@ class Engine:
                 break
             ad.set_speeds(state.controlled_ids, target)
             if state.actor_ids:
-                ad.set_speeds(state.actor_ids, np.array(
-                    [speeds_of_actors[v][k + 1] for v in state.actor_ids]))
+                ad.set_speeds(state.actor_ids, state.actor_speeds_mps[:, k + 1])
             e = clock()
             ad.step()
             f = clock()
@@ -447,12 +452,12 @@ class Engine:
     def _membership(self, state: _State, events: PlatoonEventLog, t: float) -> bool:
         """Departures and arrivals of the last step; True if the fleet changed."""
         ad, plan, fleet = self.adapter, state.plan, state.fleet
-        gone = ad.arrived_ids() + ad.starting_teleport_ids() + ad.parking_starting_ids()
-        state.outside.difference_update(gone)
+        gone, came = ad.left_and_entered()
+        if gone:
+            state.outside.difference_update(gone)
         for vid in gone:
             if vid in fleet.slot_of:
                 self._release(state, vid, events, t)
-        came = ad.departed_ids() + ad.ending_teleport_ids() + ad.parking_ending_ids()
         for vid in came:
             if vid in fleet.slot_of:
                 continue
@@ -512,8 +517,17 @@ class Engine:
     def _refresh_views(self, state: _State) -> None:
         fleet = state.fleet
         state.sense_ids, state.sense_slots = fleet.tracked()
+        n = state.sense_slots.size
+        state.sense_slots_contiguous = bool(n == 0 or state.sense_slots[-1] == n - 1)
         cav = np.array(sorted(s for s in fleet.params), dtype=np.intp)
         state.cav_slots, state.cav_ids = cav, [fleet.ids[s] for s in cav]
+        # the profile leaders' speeds (and broadcast accelerations) as (actor, step) tables
+        plan, actors = state.plan, state.actor_ids
+        state.actor_slots = np.array([fleet.slot_of[v] for v in actors], dtype=np.intp)
+        state.actor_speeds_mps = np.array([plan.actor_speeds_mps[v] for v in actors])
+        told = plan.actor_accels_mps2
+        state.actor_accels_mps2 = (np.array([told[v] for v in actors])
+                                   if told and actors else None)
         state.membership_changed = False
 
     # -- formation: who follows whom ----------------------------------------------------
@@ -601,7 +615,7 @@ class Engine:
             return
         fleet = state.fleet
         for pid in {e.platoon for e in new_events if e.platoon >= 0}:
-            members = [s for s, p in fleet.formation.place.items() if p.platoon == pid]
+            members = fleet.formation.members.get(pid, ())
             size = len(members)
             if size < 2 or (pid, size) in state.checked:
                 continue
