@@ -37,7 +37,7 @@ from typing import Literal
 
 import numpy as np
 
-from sumo_platoon.core.topology import build_topology
+from sumo_platoon.core.topology import Topology, build_topology
 from sumo_platoon.errors import SumoPlatoonError
 from sumo_platoon.params import PlatoonParams
 from sumo_platoon.scenario.model import Scenario
@@ -131,10 +131,11 @@ def _stability_findings(index: int, params: PlatoonParams,
 
 
 def _gap_findings(platoons: Sequence[PlatoonParams], chained: bool,
-                  speed_mps: float | None) -> list[PrecheckFinding]:
+                  speed_mps: float | None, topo: Topology | None = None) -> list[PrecheckFinding]:
     at = "at standstill" if speed_mps is None else f"at the initial speed {speed_mps:g} m/s"
     speed_mps = speed_mps or 0.0
-    topo = build_topology(list(platoons), chained=chained)
+    if topo is None:
+        topo = build_topology(list(platoons), chained=chained)
     has_pred = topo.predecessor >= 0
     ahead = np.where(has_pred, topo.predecessor, 0)
     # the topology's equilibrium distance is front to front; the vehicle ahead's length
@@ -180,17 +181,17 @@ def _lag_findings(platoons: Sequence[PlatoonParams], step_s: float | None,
 def precheck_platoons(platoons: Sequence[PlatoonParams], initial_speed_mps: float | None = None,
                       chained: bool = True, grid: FrequencyGrid = DEFAULT_GRID,
                       step_s: float | None = None, lag_method: str = "zoh",
-                      ) -> list[PrecheckFinding]:
+                      topology: Topology | None = None) -> list[PrecheckFinding]:
     """The findings for bare parameters (a sweep point, the Python API).
 
     ``initial_speed_mps`` None checks the gaps at 0 m/s, where they are smallest (every
     equilibrium gap grows with speed: h >= 0, g >= 0). ``step_s`` None skips the check of
-    the lag discretisation.
+    the lag discretisation. ``topology``: the one already compiled for these platoons.
     """
     findings: list[PrecheckFinding] = []
     for p, params in enumerate(platoons):
         findings.extend(_stability_findings(p, params, grid))
-    findings.extend(_gap_findings(platoons, chained, initial_speed_mps))
+    findings.extend(_gap_findings(platoons, chained, initial_speed_mps, topology))
     findings.extend(_lag_findings(platoons, step_s, lag_method))
     return findings
 
@@ -200,10 +201,9 @@ def initial_speed_mps(scenario: Scenario) -> float | None:
     if scenario.sumocfg is not None:
         return scenario.leader.initial_speed_mps
     if scenario.leader.kind == "profile":
-        from sumo_platoon.core.profiles import profile_from_dict
+        from sumo_platoon.scenario.corridor import corridor_of
 
-        base = scenario.source.parent if scenario.source else None
-        return profile_from_dict(dict(scenario.leader.profile), base).initial_speed_mps
+        return corridor_of(scenario).profile.initial_speed_mps
     if scenario.leader.initial_speed_mps is not None:
         return scenario.leader.initial_speed_mps
     from sumo_platoon.scenario.network_info import read_network
@@ -251,8 +251,11 @@ def precheck(scenario: Scenario, grid: FrequencyGrid = DEFAULT_GRID) -> list[Pre
     the leader's acceleration: ``stability/discrete.py``)."""
     if not scenario.platoons:
         return []
+    from sumo_platoon.scenario.corridor import corridor_of
+
     found = precheck_platoons([s.params for s in scenario.platoons], initial_speed_mps(scenario),
-                              scenario.chained, grid, scenario.step_s, scenario.lag_method)
+                              scenario.chained, grid, scenario.step_s, scenario.lag_method,
+                              corridor_of(scenario).topology)
     accel = getattr(scenario.leader, "acceleration", "sensed")
     for p, spec in enumerate(scenario.platoons):
         found.extend(_discrete_findings(p, spec.params, scenario.step_s, scenario.lag_method,

@@ -44,14 +44,17 @@ def simulate(
     start_position_m: float = 0.0,
     interpolate_delays: bool = False,
     leader_acceleration: str = "sensed",
+    topology: Topology | None = None,
 ) -> pd.DataFrame:
     """Simulate and return one row per vehicle and step (columns ``COLUMNS``).
 
     ``leader_acceleration``: "sensed" (the backward difference of vehicle 0's speeds, what
-    SUMO reports) or "profile" (the profile's own right-continuous acceleration, broadcast)."""
+    SUMO reports) or "profile" (the profile's own right-continuous acceleration, broadcast).
+    ``topology``: the one already compiled for these platoons (``scenario.corridor``)."""
     if isinstance(platoons, PlatoonParams):
         platoons = [platoons]
-    topology = build_topology(platoons, chained=chained)
+    if topology is None:
+        topology = build_topology(platoons, chained=chained)
     arrays = integrate(
         topology, profile, duration_s, step_s, lag_method, step_method,
         start_position_m, interpolate_delays, leader_acceleration,

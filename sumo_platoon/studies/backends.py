@@ -46,9 +46,8 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
     {"moe", "moe_paper", "trace", "vehicles", "profile", "simulate_wall_s"}."""
     from sumo_platoon.conventions import measure_conventions
     from sumo_platoon.core.integrator import simulate
-    from sumo_platoon.core.profiles import profile_from_dict
-    from sumo_platoon.core.topology import build_topology
     from sumo_platoon.measures.moe import compute_moe
+    from sumo_platoon.scenario.corridor import corridor_of
 
     measures = {**measure_conventions(getattr(scenario, "conventions", "default")), **(measures or {})}
     if scenario.leader.kind != "profile":
@@ -61,16 +60,15 @@ def reference_moe(scenario: Any, measures: dict[str, Any] | None = None,
                             "for a [comm] table (or sumo-platoon comm-sweep, which runs the "
                             "reference loop with links)", key="comm")
     params = [p.params for p in scenario.platoons]
-    base_dir = base_dir or (scenario.source.parent if scenario.source else None)
-    profile = profile_from_dict(dict(scenario.leader.profile), base_dir=base_dir)
+    corridor = corridor_of(scenario, base_dir)
+    topology, profile = corridor.topology, corridor.profile
     t0 = time.perf_counter()
     frame = simulate(params, profile, scenario.duration_s, step_s=scenario.step_s,
                      lag_method=scenario.lag_method, step_method=scenario.step_method,
                      chained=scenario.chained, start_position_m=scenario.start_position_m,
                      interpolate_delays=scenario.interpolate_delays,
-                     leader_acceleration=scenario.leader.acceleration)
+                     leader_acceleration=scenario.leader.acceleration, topology=topology)
     sim_s = time.perf_counter() - t0
-    topology = build_topology(params, chained=scenario.chained)
     vehicles = topology.roles()
     lengths = dict(zip(topology.vehicle_ids, topology.length_m.tolist(), strict=True))
     fcd = pd.DataFrame({"time_s": frame["time_s"], "vehicle": frame["vehicle"],

@@ -20,11 +20,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sumo_platoon.core.profiles import profile_from_dict
-from sumo_platoon.core.topology import build_topology
 from sumo_platoon.core.transition import TransitionParams
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.params import PlatoonParams
+from sumo_platoon.scenario.corridor import corridor_of
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.sumo import outputs_setup as setup
@@ -120,15 +119,15 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         raise ScenarioError(
             f"lane {sc.cav_lane_index} does not admit vClass custom1 on every corridor edge",
             key="cav_lane_index")
-    topo = build_topology([p.params for p in sc.platoons], chained=sc.chained)
+    corridor = corridor_of(sc)
+    topo = corridor.topology
     n_steps = int(round(sc.duration_s / sc.step_s))
     exo = set(topo.exogenous.tolist())
     description = None
     actors: dict[str, np.ndarray] = {}
     actor_accels: dict[str, np.ndarray] = {}
     if sc.leader.kind == "profile":
-        base = sc.source.parent if sc.source else None
-        profile = profile_from_dict(dict(sc.leader.profile), base)
+        profile = corridor.profile
         profile.check(sc.duration_s, sc.step_s)
         speeds = profile.speed_mps(np.arange(n_steps + 1) * sc.step_s)
         v0 = float(speeds[0])
