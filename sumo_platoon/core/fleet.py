@@ -562,7 +562,7 @@ class Fleet:
             self._begin_transitions(self._new_roles)
             self._new_roles = self._new_roles[:0]
         ceiling = None
-        if self.comm is not None and self.comm.effective.any():
+        if self.comm is not None and np.count_nonzero(self.comm.effective):
             ceiling = self._braking_ceiling(command)
         urgent = None  # one evaluation a step, for the limiter and the collision braking
         if self._controlled_slots.size and (self.collision_braking
@@ -577,7 +577,7 @@ class Fleet:
             free = np.ones(self.capacity, dtype=bool)
             free[self.transitions.active_slots] = False
             np.minimum(command, np.where(free, ceiling, np.inf), out=command)
-        if self.collision_braking and urgent is not None and urgent.any():
+        if self.collision_braking and urgent is not None and np.count_nonzero(urgent):
             self._brake_before_collision(command, self._controlled_slots[urgent])
         np.maximum(command, self._neg_max_decel, out=command)  # two ufuncs: np.clip's
         np.minimum(command, self.max_accel, out=command)  # wrapper costs more than both

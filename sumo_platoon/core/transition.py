@@ -165,5 +165,5 @@ class Transitions:
         rate[crossed] = 0.0
         self._offset = moved
         done = ~moved.any(axis=0) & (np.abs(limited - wanted) < 1e-9)
-        if done.any():
+        if np.count_nonzero(done):  # count_nonzero: a third of .any() on small arrays
             self._keep(~done)
