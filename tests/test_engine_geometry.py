@@ -7,7 +7,7 @@ ring's four junction corners, to the CS equilibrium L + d + v g = 5 + 5 + 13.89 
 
 Junction: a platoon of four CAVs turns left from a minor road at a priority junction while
 humans cross on the main road; with speed_mode = 25 SUMO keeps its right of way for the
-controlled CAVs, a human that merges in splits the platoon, every CAV arrives, nobody
+controlled CAVs (the default there: the network has yielding links), a human that merges in splits the platoon, every CAV arrives, nobody
 collides.
 """
 
@@ -49,7 +49,8 @@ def ring(tmp_path_factory):
 @pytest.fixture(scope="module")
 def junction(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("junction")
-    run = run_engine(_built(tmp, "junction"), tmp / "run", overrides=["speed_mode=25"])
+    # no speed_mode given: the network's yielding links make the default 25
+    run = run_engine(_built(tmp, "junction"), tmp / "run")
     assert run.manifest["status"] == "ok"
     return run
 
@@ -61,6 +62,7 @@ def test_a_ring_of_cavs_is_one_platoon_that_closes_up_to_the_cs_gap(ring):
         (f"c{i}", i + 1) for i in range(8)]
     assert not events["event"].isin(["split", "cut-in", "leave", "dissolve"]).any()
     assert ring.manifest["n_collisions"] == 0
+    assert ring.manifest["formation"]["speed_mode"] == 32  # nothing yields on the ring
     fcd = pd.read_parquet(ring.run_dir / "fcd.parquet")
     # the last step at which no CAV is on a corner's internal lane
     on_edges = fcd.groupby("timestep_time")["vehicle_lane"].apply(
@@ -93,6 +95,8 @@ def test_a_platoon_turning_at_a_priority_junction_yields_and_arrives(junction):
     # the platoon crossed the junction's internal lane together: c2 followed c1 through it
     c2 = fcd[fcd["vehicle_id"] == "c2"]
     assert c2["vehicle_lane"].str.startswith(":c").any()
-    assert json.loads((junction.run_dir / "manifest.json").read_text())["formation"][
-        "speed_mode"] == 25
+    manifest = json.loads((junction.run_dir / "manifest.json").read_text())
+    assert manifest["formation"]["speed_mode"] == 25
+    assert any("speed_mode 25 for the CAVs: the network has 8 junction link(s) that yield "
+               "(e.g. junction c)" in w for w in manifest["warnings"])
     assert np.isfinite(speed.to_numpy()).all()

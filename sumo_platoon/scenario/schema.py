@@ -163,7 +163,9 @@ SCHEMA: dict[str, Any] = {
     "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0,
                                   doc="of controlled CAVs; unset: 513 (strategic only)"),
     "speed_mode": _scenario("speed_mode", "int", minimum=0,
-                            doc="of controlled CAVs; unset: 32; 25 keeps right of way"),
+                            doc="of controlled CAVs; unset: 32 where nothing yields, 25 "
+                                "(right of way, red lights) on networks with traffic lights "
+                                "or yielding links"),
     "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]",
                                      maximum="MAX_DETECTORS"),
                   "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,

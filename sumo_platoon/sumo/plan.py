@@ -24,6 +24,7 @@ from sumo_platoon.core.transition import TransitionParams
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.params import PlatoonParams
 from sumo_platoon.scenario.corridor import corridor_of
+from sumo_platoon.scenario.junctions import yielding_of
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.sumo import outputs_setup as setup
@@ -36,13 +37,15 @@ DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and 
 CORRIDOR_FORMATION_INTERVAL_S = 1.0
 USER_LANE_CHANGE_MODE = 0b10_0000_0001  # strategic changes only, respecting others' gaps
 # Speed mode of controlled CAVs on a user's network: 32 (every SUMO check off, as on the
-# corridor) by default, so SUMO applies the laws' speeds exactly. Junctions where CAVs must
-# yield need speed_mode = 25 (SUMO keeps its safe speed, right of way and red lights; bit 3
+# corridor) where nothing yields, so SUMO applies the laws' speeds exactly. Where links
+# yield or lights turn red (scenario/junctions.py) the default is 25 (SUMO keeps its safe
+# speed, right of way and red lights, as for every other vehicle; bit 3
 # alone does nothing without the safe speed, measured: a priority vehicle had to brake at
 # 9 m/s^2). SUMO's safe speed then also caps a CAV whenever its Krauss rule asks, with a
 # reaction time of 0.05 s assumed for them (so a 7.5 m gap behind a leader at 30 m/s still
 # allows 30.9 m/s), and its speed limit with the followers' speedFactor scaled by 1.1.
 USER_SPEED_MODE = 32
+YIELDING_SPEED_MODE = 25  # the default where the network has traffic lights or yielding links
 USER_CONTROL_TAU_S = 0.05
 
 
@@ -216,7 +219,7 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         detectors = setup.plan_detectors(sc, net)
         add = files.staged("detectors.add.xml")
         setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
-    speed_mode = USER_SPEED_MODE if sc.speed_mode is None else sc.speed_mode
+    speed_mode, why = _user_speed_mode(sc)
     sumo = setup.sumo_plan(sc, files, None, add, gui=gui)
     write_run_files(sumo)
     plan = Plan(
@@ -240,9 +243,25 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         control_speed_factor_scale=TransitionParams().catch_up_speed_factor if speed_mode & 1
         else 1.0,
         # the sumocfg's missing end, the step method, the seed... (sumo/options.py)
-        warnings=(*sumo.warnings, *sumo.notes),
+        warnings=(*sumo.warnings, *sumo.notes, *why),
     )
     return plan, net, detectors
+
+
+def _user_speed_mode(sc: Scenario) -> tuple[int, tuple[str, ...]]:
+    """The scenario's ``speed_mode``, else 32 on a network where nothing yields and 25
+    (right of way, red lights, safe speed) where something does; with the note saying why."""
+    if sc.speed_mode is not None:
+        return sc.speed_mode, ()
+    if sc.network is None:
+        return USER_SPEED_MODE, ()
+    found = yielding_of(sc.network)
+    if not found.any:
+        return USER_SPEED_MODE, ()
+    return YIELDING_SPEED_MODE, (
+        f"speed_mode {YIELDING_SPEED_MODE} for the CAVs: the network has {found.describe()}, "
+        f"so SUMO keeps their right of way, red lights and safe speed (set speed_mode = "
+        f"{USER_SPEED_MODE} for the laws' speeds unchecked)",)
 
 
 def _every_steps(sc: Scenario, default_s: float) -> int:

@@ -1,0 +1,59 @@
+"""Which networks make vehicles yield, and the user-file speed mode that follows from it."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+import sumolib
+
+from sumo_platoon.scenario.junctions import yielding_of
+from sumo_platoon.scenario.sumocfg import load_sumocfg
+from sumo_platoon.sumo.plan import USER_SPEED_MODE, YIELDING_SPEED_MODE, _user_speed_mode
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "tests" / "data"
+
+
+def _net(tmp_path: Path, name: str, *extra: str) -> Path:
+    folder = tmp_path / name
+    shutil.copytree(DATA / name, folder)
+    out = folder / f"{name}.net.xml"
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", f"{name}.nod.xml", "-e",
+                    f"{name}.edg.xml", "-o", out.name, "--no-turnarounds", *extra],
+                   cwd=folder, check=True, capture_output=True)
+    return out
+
+
+def test_a_ring_and_a_straight_road_never_yield(tmp_path):
+    ring = yielding_of(_net(tmp_path, "ring"))
+    assert (ring.traffic_lights, ring.yielding_links, ring.any) == (0, 0, False)
+    highway = yielding_of(ROOT / "networks" / "highway.net.xml")
+    assert (highway.traffic_lights, highway.yielding_links) == (0, 0)
+
+
+def test_a_priority_junction_yields_and_a_signalised_one_has_a_light(tmp_path):
+    priority = yielding_of(_net(tmp_path, "junction"))
+    # 4 arms x 3 movements (no turnarounds) = 12 links at "c": the 6 of the two minor arms
+    # wait for the main road, and so do the main road's 2 left turns (for the opposite
+    # straight): 8 that yield, 4 that never do
+    assert (priority.traffic_lights, priority.yielding_links, priority.junctions) == (0, 8, ("c",))
+    assert priority.describe() == "8 junction link(s) that yield (e.g. junction c)"
+    lights = yielding_of(_net(tmp_path / "tls", "junction", "--tls.set", "c"))
+    assert lights.traffic_lights == 1 and lights.any
+    assert lights.describe().startswith("1 traffic light program(s)")
+
+
+def test_the_user_speed_mode_follows_the_network_unless_the_scenario_sets_one(tmp_path):
+    net = _net(tmp_path, "junction")
+    sc = load_sumocfg(net.parent / "junction.sumocfg")
+    mode, why = _user_speed_mode(sc)
+    assert mode == YIELDING_SPEED_MODE == 25 and "8 junction link(s) that yield" in why[0]
+    assert _user_speed_mode(replace(sc, speed_mode=USER_SPEED_MODE)) == (32, ())
+    ring = load_sumocfg(_net(tmp_path, "ring").parent / "ring.sumocfg")
+    assert _user_speed_mode(ring) == (32, ())
+    with pytest.raises(FileNotFoundError):
+        yielding_of(tmp_path / "missing.net.xml")
