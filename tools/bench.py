@@ -232,17 +232,29 @@ def scenario_for(size: Size, system: str, fcd: bool = False, engine_log: bool = 
 # -- the modes ---------------------------------------------------------------------------
 class LoopTimer(StepObserver):
     """Times the engine's step loop through its public hooks (start-up, SUMO's close,
-    outputs and manifest excluded): from ``started`` to ``stopped``."""
+    outputs and manifest excluded): from ``started`` to ``stopped``. The first loop step,
+    which takes over every vehicle present at the start (admission, formation, the role
+    layouts), is timed on its own as the take-over: f9a961b did that work before its
+    loop, and it is a one-off, not a cost per step."""
 
     loop_s = math.nan
     loop_cpu_s = math.nan
+    takeover_s = math.nan
+    takeover_cpu_s = math.nan
 
     def started(self, engine, state):
         self._t0, self._c0 = time.perf_counter(), time.process_time()
 
+    def stepped(self, engine, state, step):
+        if step == 0:
+            self.takeover_s = time.perf_counter() - self._t0
+            self.takeover_cpu_s = time.process_time() - self._c0
+            self._t0, self._c0 = time.perf_counter(), time.process_time()
+
     def stopped(self, engine, state):
         self.loop_s = time.perf_counter() - self._t0
         self.loop_cpu_s = time.process_time() - self._c0
+        self.steps_timed = max(state.steps_done - 1, 1)  # the steps after the take-over
 
 
 class LineTracer(StepObserver):
@@ -277,7 +289,11 @@ def run_engine(size: Size, system: str, work: Path, io_only=False) -> dict:
     shutil.rmtree(run_dir, ignore_errors=True)
     # the engine's own wall-clock split of its loop, when it reports one
     stages = result.manifest.get("timing_us_per_vehicle_step") or {}
-    return {"loop_s": timer.loop_s, "loop_cpu_s": timer.loop_cpu_s, "total_s": total,
+    # the steady loop, scaled to the size's steps so every mode shares one denominator
+    scale = size.steps / timer.steps_timed
+    return {"loop_s": timer.loop_s * scale, "loop_cpu_s": timer.loop_cpu_s * scale,
+            "total_s": total, "takeover_s": timer.takeover_s,
+            "takeover_cpu_s": timer.takeover_cpu_s,
             "stages_us": {k: float(v) for k, v in stages.items()}}
 
 
@@ -382,7 +398,9 @@ def bench_size(size: Size, modes: list[str], repeats: int, work: Path) -> dict:
             log(f"{size.n_cavs:>5} CAVs round {r + 1}/{repeats} {mode:9s} "
                 f"{rec['us_per_vehicle_step']:7.3f} us/veh-step wall, "
                 f"{rec['cpu_us_per_vehicle_step']:7.3f} cpu, peak {rec['peak_rss_mb']:.0f} MB, "
-                f"load {rec['load_1min']:.1f}")
+                f"load {rec['load_1min']:.1f}"
+                + (f", take-over {1e3 * rec['takeover_cpu_s']:.1f} ms cpu"
+                   if "takeover_cpu_s" in rec else ""))
     out = {}
     for mode, recs in runs.items():
         out[mode] = {
@@ -396,6 +414,8 @@ def bench_size(size: Size, modes: list[str], repeats: int, work: Path) -> dict:
             "base_rss_mb": spread([x["base_rss_mb"] for x in recs]),
             "load_1min": [x["load_1min"] for x in recs],
         }
+        if all("takeover_cpu_s" in x for x in recs):  # engine modes: the first loop step
+            out[mode]["takeover_cpu_s"] = spread([x["takeover_cpu_s"] for x in recs])
         stages = [x["stages_us"] for x in recs if x.get("stages_us")]
         if stages:  # the engine's split of its loop (wall clock), median over rounds
             out[mode]["engine_stages_us_per_vehicle_step"] = {
@@ -764,6 +784,16 @@ def markdown(doc: dict) -> str:
     for s in doc["sizes"]:
         cells = [f"{s['modes'][m]['peak_rss_mb']['max']:.0f}" if m in s["modes"] else "–" for m in ALL_MODES]
         lines.append(f"| {s['cavs']} | " + " | ".join(cells) + " |")
+    taken = [(s["cavs"], m, s["modes"][m]["takeover_cpu_s"]) for s in doc["sizes"]
+             for m in ALL_MODES if "takeover_cpu_s" in s["modes"].get(m, {})]
+    if taken:
+        lines += ["", "### The take-over: the engine's first loop step (every vehicle present "
+                  "admitted, platoons formed, roles laid out), process CPU ms, median (min–max); "
+                  "not in the per-step figures above", "",
+                  "| CAVs | mode | take-over (ms) |", "|---:|---|---:|"]
+        for cavs, m, t in taken:
+            lines.append(f"| {cavs} | {m} | {1e3 * t['median']:.1f} "
+                         f"({1e3 * t['min']:.1f}–{1e3 * t['max']:.1f}) |")
     staged = [(s["cavs"], m, s["modes"][m]["engine_stages_us_per_vehicle_step"])
               for s in doc["sizes"] for m in ("b-hybrid", "c")
               if "engine_stages_us_per_vehicle_step" in s["modes"].get(m, {})]
