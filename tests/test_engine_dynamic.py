@@ -52,10 +52,25 @@ def test_each_formed_platoon_is_checked_and_a_violation_is_an_event(flow_run):
     _, out = flow_run
     events = pd.read_csv(out / "platoons.csv")
     unstable = events[events["event"] == "unstable"]
-    # hybrid-5.2 gains: Prop. 4 (Eq. 18) fails for these platoons; the event says by how much
-    if len(unstable):
-        assert unstable["detail"].str.contains("margin").all()
-        assert (unstable["member"] >= 2).all()
+    # the trucks' parameters (hybrid-5.2 with a 0.8 s lag) fail Prop. 4 (Eq. 18) by the same
+    # margin whatever the size (`sumo-platoon stability --preset hybrid-5.2 --set
+    # vehicle.actuation_lag_s=0.8`: -0.4878 at 0.6343 rad/s), and Prop. 5 with it; the cars'
+    # (hybrid-5.2 as published) hold. So every unstable platoon has a truck in it, and the
+    # platoons of cars alone have no unstable row.
+    assert len(unstable) >= 4
+    members = events[events["event"].isin(["form", "join"])].groupby("platoon")["vehicle"]
+    with_truck = {p for p, v in members if v.str.startswith("trucks.").any()}
+    cars_only = set(members.groups) - with_truck
+    assert cars_only and set(unstable["platoon"]) <= with_truck
+    assert unstable["detail"].str.contains("Eq. 18 \\(Prop. 4", regex=True).any()
+    assert unstable["detail"].str.contains("margin -0.488 at w = 0.634 rad/s").all()
+    assert (unstable["member"] >= 2).all()
+    checked = unstable.groupby(["platoon", "member"]).size()
+    assert (checked == 2).all()  # once per platoon and size: Eq. 18 and Eq. 14 + 18
+    # the warnings name each distinct finding once, however many platoons it applies to
+    warnings = json.loads((out / "manifest.json").read_text())["warnings"]
+    found = [w for w in warnings if "the first platoon found so" in w]
+    assert len(found) == len(set(unstable["detail"])) < len(unstable)
 
 
 def test_the_run_reports_its_platoon_episodes_and_corridor_measures(flow_run):

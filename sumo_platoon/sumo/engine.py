@@ -261,6 +261,7 @@ class _State:
     membership_changed: bool = True
     outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
     checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
+    warned: set = field(default_factory=set)  # findings already in the warnings
 
 
 class Engine:
@@ -622,7 +623,12 @@ class Engine:
             state.checked.add((pid, size))
             for finding in platoon_findings(tuple({fleet.params[s] for s in members}), size):
                 events.add_check(t, fleet.ids[min(members)], pid, size, finding)
-                state.warnings.append(f"t = {t:g} s, platoon {pid} (n = {size}): {finding}")
+                if finding in state.warned:  # the data keeps every platoon; the warning, one
+                    continue
+                state.warned.add(finding)
+                state.warnings.append(
+                    f"t = {t:g} s, platoon {pid} (n = {size}): {finding} (the first platoon "
+                    f"found so; platoons.csv has an 'unstable' row for every one)")
 
     def _after_step(self, state: _State) -> None:
         new = self.adapter.new_collisions()
