@@ -116,3 +116,46 @@ def test_bad_names():
         rate_from_model_units("SO2", 10.0, 0.0)
     with pytest.raises(ParameterError):
         totals(np.ones(3), np.zeros(3), 0.1, "metric")
+
+
+def _ln_rate_by_hand(species: str, regime: str, v_kmh: float, a_kmhps: float) -> float:
+    """sum_ij e_ij v^i a^j straight from the shipped CSV (no code of the module)."""
+    import csv
+    from pathlib import Path
+
+    path = Path(vtmicro.__file__).resolve().parents[1] / "data" / "vt_micro_coefficients.csv"
+    total = 0.0
+    with path.open() as fh:
+        for row in csv.DictReader(fh):
+            if row["species"] == species and row["regime"] == regime:
+                total += (float(row["coefficient"]) * v_kmh ** int(row["speed_power"])
+                          * a_kmhps ** int(row["accel_power"]))
+    return total
+
+
+def test_rounding_noise_of_a_steady_speed_is_cruising_and_a_real_deceleration_is_not():
+    v = 25.0  # m/s = 90 km/h
+    cruise_l = np.exp(_ln_rate_by_hand("fuel", "L", 90.0, 0.0)) * 0.1
+    cruise_m = np.exp(_ln_rate_by_hand("fuel", "M", 90.0, 0.0)) * 0.1
+    assert cruise_m / cruise_l - 1 == pytest.approx(0.0211, abs=5e-4)  # the sets' jump at a = 0
+    tol = vtmicro.NUMERICAL_ZERO_ACCEL_MPS2
+    assert tol == 1e-9
+    for noise in (1e-13, -1e-13, -0.99e-9, 0.99e-9):  # rounding noise: L at a = 0 exactly
+        assert totals(np.array([v]), np.array([noise]), 0.1)["fuel"] == pytest.approx(
+            cruise_l, rel=1e-12)
+    # just past the numerical zero it is a deceleration, the M set at that acceleration
+    decel = -1.01e-9
+    got = totals(np.array([v]), np.array([decel]), 0.1)["fuel"]
+    assert got == pytest.approx(np.exp(_ln_rate_by_hand("fuel", "M", 90.0, decel * 3.6)) * 0.1,
+                                rel=1e-12)
+    assert got / cruise_l - 1 == pytest.approx(0.0211, abs=5e-4)
+    # the column pass and the per-sample rates apply the same rule
+    speed = np.full((1, 4), v)
+    accel = np.array([[1e-13, -1e-13, decel, 0.0]])
+    by_column = vtmicro.totals_by_column(speed, accel, 0.1)["fuel"]
+    assert by_column == pytest.approx([cruise_l, cruise_l, got, cruise_l], rel=1e-12)
+    per_sample = rates(speed.ravel(), accel.ravel())["fuel"] * 0.1
+    assert per_sample == pytest.approx(by_column, rel=1e-12)
+    # the paper convention (m/s taken as km/h) uses the same SI threshold
+    paper = totals(np.array([v]), np.array([-1e-13]), 0.1, convention="paper")["fuel"]
+    assert paper == pytest.approx(np.exp(_ln_rate_by_hand("fuel", "L", 25.0, 0.0)), rel=1e-12)

@@ -5,6 +5,13 @@ coefficient set applies for a >= 0 (an acceleration of exactly zero is cruising:
 set for a < 0. Fuel comes out in L/s, HC, CO, NOx and CO2 in mg/s. The coefficients are
 shipped as ``sumo_platoon/data/vt_micro_coefficients.csv``.
 
+The two sets disagree at a = 0 (at 90 km/h the M set's fuel is 2.1 % above the L set's,
+CO 13 %, HC 16 %), so the regime of a cruising vehicle must not hang on rounding: an SI
+acceleration below ``NUMERICAL_ZERO_ACCEL_MPS2`` in magnitude is taken as exactly zero
+(cruising, L set). A platoon at equilibrium reports accelerations of +-1e-13 m/s^2 whose
+sign is rounding noise; without the rule two FCDs equal to 4.5e-13 m (the same run on two
+engine versions) gave fuel and emission totals up to 1.5e-4 apart, with it 4e-15.
+
 Speed and acceleration are clamped to the envelope of the ORNL dynamometer data the model
 was fitted on, in model units (``envelope``):
 
@@ -55,6 +62,8 @@ MAX_SPECIFIC_POWER_W_PER_KG = 50.0
 # a [km/h/s] * v [km/h] = 3.6^2 * a [m/s^2] * v [m/s]
 _POWER_BOUND_KMH2PS = MAX_SPECIFIC_POWER_W_PER_KG * 3.6 * 3.6
 _KMH_PER_MPS = 3.6
+# below this |a| (m/s^2) an SI sample is rounding noise of a steady speed: cruising (L set)
+NUMERICAL_ZERO_ACCEL_MPS2 = 1e-9
 _SPECIES_BY_FILE_NAME = {s.lower(): s for s in SPECIES}
 
 
@@ -144,10 +153,7 @@ def rate_from_model_units(species: str, speed_kmh: np.ndarray, accel_kmhps: np.n
 def rates(speed_mps: np.ndarray, accel_mps2: np.ndarray, convention: str = "physical") -> dict[str, np.ndarray]:
     """Per-sample rates of every species for SI inputs, under ``convention``."""
     check_convention(convention)
-    factor = _KMH_PER_MPS if convention == "physical" else 1.0
-    with np.errstate(over="ignore"):
-        v = np.asarray(speed_mps, dtype=float) * factor
-        a = np.asarray(accel_mps2, dtype=float) * factor
+    v, a = _model_units(speed_mps, accel_mps2, convention)
     return {s: rate_from_model_units(s, v, a) for s in SPECIES}
 
 
@@ -178,9 +184,12 @@ _CHUNK_SAMPLES = 1 << 20  # bounds the temporaries of the column passes to a few
 
 
 def _model_units(speed_mps: np.ndarray, accel_mps2: np.ndarray, convention: str) -> tuple[np.ndarray, np.ndarray]:
+    """SI samples in the convention's model units, rounding-noise accelerations as zero."""
     factor = _KMH_PER_MPS if convention == "physical" else 1.0
+    accel = np.asarray(accel_mps2, dtype=float)
+    accel = np.where(np.abs(accel) < NUMERICAL_ZERO_ACCEL_MPS2, 0.0, accel)  # NaN stays NaN
     with np.errstate(over="ignore", invalid="ignore"):
-        return np.asarray(speed_mps, dtype=float) * factor, np.asarray(accel_mps2, dtype=float) * factor
+        return np.asarray(speed_mps, dtype=float) * factor, accel * factor
 
 
 def _row_chunks(n_rows: int, n_cols: int) -> range:
