@@ -635,7 +635,8 @@ class Fleet:
         (v_rel^2 / (2 (gap - EMERGENCY_GAP_M))), whatever its law says: a platoon whose
         leader term pulls a follower forward (the platoon ahead stretched by a slower
         member) must not run it into its predecessor. User scenarios only: the paper's
-        corridor keeps its laws untouched, unsafe platoons included."""
+        corridor keeps its laws untouched, unsafe platoons included. ``rows``: the
+        controlled slots ``_closing_fast`` found this step."""
         ahead = self.ahead[rows]
         gap = self._bumper_gap_m(rows, ahead)
         closing = np.maximum(self.speed_mps[rows] - self.speed_mps[ahead], 0.0)
