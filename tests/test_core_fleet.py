@@ -95,3 +95,60 @@ def test_free_road_hands_the_head_back_and_a_cut_in_splits():
     assert ("c1", "cut-in") in kinds and ("c1", "form") in kinds and ("c2", "split") not in kinds
     assert [fleet.place_of(s)[1:] for s in cav[1:]] == [(1, "leader"), (2, "follower")]
     assert fleet.place_of(cav[2])[0] == fleet.place_of(cav[1])[0] != fleet.place_of(cav[0])[0]
+
+
+def _cruising_pair(max_speed_mps=30.0):
+    """A head cruising at 25 m/s (free road, cruise law) with one follower 20 m behind."""
+    p = preset("hybrid-5.2", size=5)
+    fleet = Fleet(0.1, max_delay_s=1.0, free_road="cruise")
+    info = VehicleInfo(length_m=5.0, max_speed_mps=max_speed_mps)
+    cav = np.array([fleet.admit_cav(f"c{i}", p, info, 25.0, 100.0 - 20.0 * i) for i in range(2)])
+    fleet.observe(cav, np.array([NO_VEHICLE, cav[0]]), np.array([0.0, 20.0]))
+    return fleet, cav
+
+
+def test_a_cav_brakes_for_its_stop_at_a_constant_deceleration_once_it_needs_1_5():
+    from sumo_platoon.core.fleet import STOP_DECEL_MPS2, STOP_SHORT_M
+
+    fleet, cav = _cruising_pair()
+    head = cav[0]
+    free = fleet.step().command_mps2[head]  # the cruise law alone, below its top speed
+    assert free > 0
+    # 300 m ahead at 25 m/s: stopping there needs 625 / (2 x 299.9) = 1.04 m/s^2 < 1.5
+    fleet.set_stop_distances(np.array([head]), np.array([300.0]))
+    assert fleet.step().command_mps2[head] == pytest.approx(free, abs=0.05)
+    assert fleet.stop_brakings == 0
+    # 200 m: 625 / (2 x 199.9) = 1.563 m/s^2 >= 1.5, so it brakes at exactly that
+    fleet.set_stop_distances(np.array([head]), np.array([200.0]))
+    got = fleet.step().command_mps2[head]
+    assert got == pytest.approx(-25.0 ** 2 / (2 * (200.0 - STOP_SHORT_M)), rel=1e-12)
+    assert STOP_DECEL_MPS2 == 1.5 and fleet.stop_brakings == 1
+    # once engaged it stays engaged, even where the bound falls below 1.5 (a gentle tail)
+    fleet.set_stop_distances(np.array([head]), np.array([400.0]))
+    assert fleet.step().command_mps2[head] == pytest.approx(-625.0 / (2 * 399.9), rel=1e-12)
+    # standing at the stop: the bound is 0, it holds
+    fleet.speed_mps[head] = 0.0
+    fleet.set_stop_distances(np.array([head]), np.array([0.05]))
+    assert fleet.step().command_mps2[head] == 0.0
+    # the follower keeps its own law (the stop is not its)
+    fleet.set_stop_distances(np.zeros(0, dtype=np.intp), np.zeros(0))
+    assert fleet.stop_brakings == 3
+
+
+def test_a_released_slot_reused_by_the_same_vehicle_is_a_change_for_those_behind():
+    fleet, cav = _cruising_pair()
+    head, follower = cav
+    fleet.release("c0")  # e.g. handed to SUMO for its stop
+    assert fleet.ahead[follower] == NO_VEHICLE and np.isnan(fleet.link_m[follower])
+    again = fleet.admit_other("c0", VehicleInfo(length_m=5.0), 25.0, 100.0)
+    assert again == head  # the freed slot is reused at once
+    events, _ = fleet.observe(np.array([follower]), np.array([again]), np.array([20.0]))
+    assert ("c1", "exogenous") in {(fleet.ids[e.slot], e.event) for e in events}
+    assert fleet.place_of(follower) == (fleet.place_of(follower)[0], 1, "leader")
+    assert fleet.nominal_role(follower)[0].law == "ctg"  # behind a vehicle it does not lead
+    # and with nothing ahead after the release, it is re-planned as a free head (cruise)
+    fleet2, (h2, f2) = _cruising_pair()
+    fleet2.release("c0")
+    fleet2.observe(np.array([f2]), np.array([NO_VEHICLE]), np.array([0.0]))
+    assert fleet2.nominal_role(f2)[0].law == "cruise"
+    assert fleet2._roles[f2][0].law == "cruise"  # the laid-out role, not the stale CS one

@@ -52,6 +52,13 @@ from sumo_platoon.params import PlatoonParams
 LINK_DRIFT_TOLERANCE_M = 0.01
 EMERGENCY_TTC_S = 3.0  # a transition never delays braking when a collision is this close
 EMERGENCY_GAP_M = 2.0
+# A CAV with a stop ahead (a <stop> of the user's route) brakes for it at a constant
+# deceleration once stopping there needs STOP_DECEL_MPS2 (1.5 m/s^2, a comfortable service
+# braking), aiming STOP_SHORT_M before the stop's end (inside SUMO's stop window, so SUMO
+# registers the stop when it stands); the laws of the CAVs behind follow
+# it as they follow any braking of theirs.
+STOP_DECEL_MPS2 = 1.5
+STOP_SHORT_M = 0.1
 OVERSPEED_DECEL_MPS2 = 1.0
 # a head with nothing ahead within range: SUMO's own model drives it, or it holds its
 # free-road speed under the cruise law
@@ -87,6 +94,9 @@ class Fleet:
                  collision_braking: bool = False):
         self.collision_braking = bool(collision_braking)
         self.collision_brakings = 0  # vehicle-steps on which that braking acted
+        self.stop_brakings = 0  # vehicle-steps on which a CAV braked for its stop
+        self._stop_slots = np.zeros(0, dtype=np.intp)  # CAVs with a stop ahead (engine's)
+        self._stop_distance_m = np.zeros(0)  # along their routes, this step
         if free_road not in FREE_ROAD:
             raise ValueError(f"free_road {free_road!r}: must be one of {', '.join(FREE_ROAD)}")
         self.free_road = free_road
@@ -148,6 +158,7 @@ class Fleet:
         self._accel_to_speed = grown(g(self, "_accel_to_speed", None), 0.0)
         self._command_to_speed = grown(g(self, "_command_to_speed", None), 0.0)
         self._prev_speed = grown(g(self, "_prev_speed", None), 0.0)
+        self._stop_engaged = grown(g(self, "_stop_engaged", None), False, bool)
         self.lag_s = grown(g(self, "lag_s", None), 0.0)
         self._accel = np.zeros(capacity)
         self._next = np.full(capacity, np.nan)
@@ -220,6 +231,17 @@ class Fleet:
         else:
             events = self.formation.forget_vehicle(slot)
         self._unplaced.discard(slot)
+        self._stop_engaged[slot] = False
+        if self._stop_slots.size:
+            keep = self._stop_slots != slot
+            self._stop_slots, self._stop_distance_m = self._stop_slots[keep], self._stop_distance_m[keep]
+        # whoever had it ahead has nothing known ahead now, and is placed again at the next
+        # observation whatever it sees: a slot is reused at once, and the next vehicle in it
+        # (the same vehicle, no longer a CAV, or another) is not the one they followed
+        behind = self.ahead == slot
+        self.ahead[behind] = NO_VEHICLE
+        self.link_m[behind] = np.nan
+        self._unplaced.update(int(s) for s in np.flatnonzero(behind & self.is_cav) if s != slot)
         self.is_cav[slot] = False
         self.is_controlled[slot] = False
         self._controlled_slots = np.flatnonzero(self.is_controlled)
@@ -579,6 +601,8 @@ class Fleet:
             np.minimum(command, np.where(free, ceiling, np.inf), out=command)
         if self.collision_braking and urgent is not None and np.count_nonzero(urgent):
             self._brake_before_collision(command, self._controlled_slots[urgent])
+        if self._stop_slots.size:
+            self._brake_for_stops(command)
         np.maximum(command, self._neg_max_decel, out=command)  # two ufuncs: np.clip's
         np.minimum(command, self.max_accel, out=command)  # wrapper costs more than both
         if self._capped.size:
@@ -643,6 +667,24 @@ class Fleet:
         needed = closing ** 2 / (2.0 * np.maximum(gap - EMERGENCY_GAP_M, 0.1))
         command[rows] = np.minimum(command[rows], -needed)
         self.collision_brakings += int(rows.size)
+
+    def set_stop_distances(self, slots: np.ndarray, distance_m: np.ndarray) -> None:
+        """The CAVs that have a stop ahead on their route and how far it is (this step)."""
+        self._stop_slots = np.asarray(slots, dtype=np.intp)
+        self._stop_distance_m = np.asarray(distance_m, dtype=float)
+
+    def _brake_for_stops(self, command: np.ndarray) -> None:
+        """Each CAV with a stop ahead brakes at the constant deceleration
+        v^2 / (2 (d - STOP_SHORT_M)) from when that reaches STOP_DECEL_MPS2 until it stands
+        (then it holds: the bound is 0), whatever its law says; the followers' laws see it
+        brake as any braking of theirs."""
+        slots = self._stop_slots
+        v = self.speed_mps[slots]
+        needed = v * v / (2.0 * np.maximum(self._stop_distance_m - STOP_SHORT_M, 0.1))
+        self._stop_engaged[slots] |= needed >= STOP_DECEL_MPS2
+        brake = self.is_controlled[slots] & self._stop_engaged[slots] & (-needed < command[slots])
+        command[slots[brake]] = -needed[brake]
+        self.stop_brakings += int(np.count_nonzero(brake))
 
     def _bumper_gap_m(self, slots: np.ndarray, ahead: np.ndarray) -> np.ndarray:
         """Bumper gap of ``slots`` to the vehicles ``ahead`` of them: their link plus the

@@ -128,6 +128,10 @@ class SumoAdapter:
         self._came_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
             "getDepartedIDList", "getEndingTeleportIDList", "getParkingEndingVehiclesIDList"))
         self._get_collisions = getattr(raw, "simulation_getCollisions", sim.getCollisions)
+        self._get_stop_ending = getattr(raw, "simulation_getStopEndingVehiclesIDList",
+                                        sim.getStopEndingVehiclesIDList)
+        self._get_stop_starting = getattr(raw, "simulation_getStopStartingVehiclesIDList",
+                                          sim.getStopStartingVehiclesIDList)
         self._lane_change_mode_before: dict[str, int] = {}
         self._tau_before: dict[str, float] = {}
         self._speed_factor_before: dict[str, float] = {}
@@ -279,6 +283,34 @@ class SumoAdapter:
 
     def vehicle_type(self, vehicle_id: str) -> str:
         return self._t.vehicle.getTypeID(vehicle_id)
+
+    # -- stops ----------------------------------------------------------------------------
+    def next_stop(self, vehicle_id: str) -> tuple[str, float] | None:
+        """(edge, end position in m) of the vehicle's next stop on its route, or None."""
+        try:
+            stops = self._t.vehicle.getStops(vehicle_id, 1)
+            if not stops:
+                return None
+            return self._t.lane.getEdgeID(stops[0].lane), float(stops[0].endPos)
+        except self._errors as exc:
+            raise SimulationError(f"vehicle {vehicle_id!r}: its stops cannot be read: {exc}") from exc
+
+    def driving_distance_m(self, vehicle_id: str, edge_id: str, position_m: float) -> float | None:
+        """Distance along the vehicle's route to ``position_m`` on ``edge_id``; None if the
+        route does not reach it (SUMO's INVALID_DOUBLE_VALUE)."""
+        try:
+            d = float(self._t.vehicle.getDrivingDistance(vehicle_id, edge_id, position_m))
+        except self._errors as exc:
+            raise SimulationError(f"vehicle {vehicle_id!r}: no driving distance: {exc}") from exc
+        return None if d < -1e9 else d
+
+    def stop_starting_ids(self) -> tuple[str, ...]:
+        """The vehicles that reached a stop in the last step."""
+        return self._get_stop_starting()
+
+    def stop_ending_ids(self) -> tuple[str, ...]:
+        """The vehicles whose stop ended in the last step."""
+        return self._get_stop_ending()
 
     def vehicle_length_m(self, vehicle_id: str) -> float:
         return float(self._t.vehicle.getLength(vehicle_id))

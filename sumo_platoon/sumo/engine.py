@@ -52,6 +52,15 @@ from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, plat
 
 ProgressFn = Callable[[int, int], None]
 LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
+# A CAV with a <stop> brakes for it under the engine (core/fleet.py, STOP_DECEL_MPS2) down
+# to a standstill inside the stop, where SUMO registers the stop (its stop-starting list)
+# and holds it; then the engine lets it go until the stop ends. The laws know nothing of
+# stops, and under speed mode 32 SUMO lets a CAV drive past its stop (measured: it ran on
+# to the end of the edge and its two followers hit it); handed to SUMO 370 m ahead
+# instead, it braked at its full 4.5 m/s^2 (Krauss approaches a stop late) and its
+# followers, 5.7 m behind, hit it.
+STOP_HANDOVER_M = 1.5  # standing this close short of the stop: SUMO crawls the rest
+STOP_STANDING_MPS = 0.1
 
 
 @dataclass(frozen=True)
@@ -186,13 +195,16 @@ class PlatoonEventLog:
         except OSError as exc:  # a full disk or the file-size limit: outputs/verify.py says so
             self.error = exc
 
-    def add(self, time_s: float, fleet: Fleet, events, names: dict | None = None) -> None:
+    def add(self, time_s: float, fleet: Fleet, events, names: dict | None = None,
+            details: dict | None = None) -> None:
+        """``names``/``details``: slot -> vehicle id / detail, for slots already freed."""
         for e in events:
             vid = fleet.ids[e.slot] if 0 <= e.slot < len(fleet.ids) else None
             if names and e.slot in names:
                 vid = names[e.slot]
+            detail = getattr(e, "detail", "") or (details or {}).get(e.slot, "")
             self._row((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member, e.event,
-                       getattr(e, "detail", "")))
+                       detail))
             self.counts[e.event] = self.counts.get(e.event, 0) + 1
 
     def add_check(self, time_s: float, vehicle: str, platoon: int, size: int, finding) -> None:
@@ -262,6 +274,8 @@ class _State:
     outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
     checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
     warned: set = field(default_factory=set)  # findings already in the warnings
+    stops: dict = field(default_factory=dict)  # CAV -> (edge, end position m) of its next stop
+    stopping: set = field(default_factory=set)  # CAVs handed to SUMO until their stop ends
 
 
 class Engine:
@@ -456,9 +470,17 @@ class Engine:
         gone, came = ad.left_and_entered()
         if gone:
             state.outside.difference_update(gone)
+            state.stopping.difference_update(gone)
         for vid in gone:
+            state.stops.pop(vid, None)
             if vid in fleet.slot_of:
                 self._release(state, vid, events, t)
+        if state.stopping:
+            for vid in ad.stop_ending_ids():
+                if vid in state.stopping:
+                    self._resume_after_stop(state, vid, events, t)
+        if state.stops:
+            self._approach_stops(state, events, t)
         for vid in came:
             if vid in fleet.slot_of:
                 continue
@@ -484,6 +506,9 @@ class Engine:
                                state.plan.max_decel(decel), state.plan.max_speed(
                                    ad.max_speed_mps(vid)))
             slot = fleet.admit_cav(vid, params, info, float(spd[0]), float(odo[0]))
+            stop = ad.next_stop(vid)
+            if stop is not None:
+                state.stops[vid] = stop
             if abs(ad.action_step_s(vid) - self.scenario.step_s) > 1e-9:
                 raise ScenarioError(
                     f"vehicle {vid} has an action step of {ad.action_step_s(vid):g} s; a "
@@ -499,14 +524,60 @@ class Engine:
         state.membership_changed = True
         return slot
 
-    def _release(self, state: _State, vid: str, events: PlatoonEventLog, t: float) -> None:
+    def _release(self, state: _State, vid: str, events: PlatoonEventLog, t: float,
+                 detail: str = "") -> None:
         fleet = state.fleet
         slot = fleet.slot_of[vid]
-        events.add(t, fleet, fleet.release(vid), names={slot: vid})
+        events.add(t, fleet, fleet.release(vid), names={slot: vid}, details={slot: detail})
         if vid in state.actor_ids:
             state.actor_ids.remove(vid)
         self.adapter.forget(vid)
         state.membership_changed = True
+
+    def _approach_stops(self, state: _State, events: PlatoonEventLog, t: float) -> None:
+        """Each CAV with a stop ahead on its route: how far it is this step, for the fleet,
+        which brakes it for the stop at a comfortable constant deceleration while the laws
+        of the CAVs behind follow it (``Fleet._brake_for_stops``). At a crawl just short of
+        the stop it goes to SUMO, which makes the stop as the user's file says; the engine
+        takes it back when the stop ends (``_resume_after_stop``)."""
+        ad, fleet = self.adapter, state.fleet
+        slots, distances = [], []
+        started = ad.stop_starting_ids()
+        for vid, (edge, position_m) in list(state.stops.items()):
+            slot = fleet.slot_of.get(vid)
+            if slot is None or not fleet.is_cav[slot]:
+                continue
+            distance = None if vid in started else ad.driving_distance_m(vid, edge, position_m)
+            if distance is None and vid not in started:  # passed, or off its route
+                del state.stops[vid]
+                state.warnings.append(f"t = {t:g} s: {vid} did not stop at {edge} "
+                                      f"{position_m:g} m (its route no longer reaches it)")
+                continue
+            if vid in started or (fleet.speed_mps[slot] <= STOP_STANDING_MPS
+                                  and distance <= STOP_HANDOVER_M):  # at its stop, or just short
+                if fleet.is_controlled[slot]:
+                    ad.release_control([vid])
+                self._release(state, vid, events, t,
+                              detail=f"stop at {edge} {position_m:g} m: SUMO holds it there")
+                del state.stops[vid]
+                state.stopping.add(vid)
+                continue
+            slots.append(slot)
+            distances.append(distance)
+        fleet.set_stop_distances(np.array(slots, dtype=np.intp), np.array(distances))
+
+    def _resume_after_stop(self, state: _State, vid: str, events: PlatoonEventLog,
+                           t: float) -> None:
+        """The stop ended: the vehicle is a CAV again (and its next stop is looked up)."""
+        state.stopping.discard(vid)
+        fleet = state.fleet
+        if vid in fleet.slot_of:
+            if fleet.is_cav[fleet.slot_of[vid]]:
+                return
+            self._release(state, vid, events, t)  # its slot as a vehicle others followed
+        params = state.plan.cav_params(vid, self.adapter.vehicle_type(vid))
+        if params is not None:
+            self._admit(state, vid, params)
 
     def _refresh_controlled(self, state: _State) -> None:
         fleet = state.fleet
