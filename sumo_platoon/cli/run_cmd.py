@@ -106,6 +106,7 @@ def main(args: argparse.Namespace) -> int:
         bar.close()
     m = result.manifest
     notes = set(m.get("sumo_option_notes", []))  # choices made where the user said nothing
+    notes.update((m.get("formation") or {}).get("notes", []))
     for w in m.get("warnings", []):
         if w not in warnings:
             print(f"{'note' if w in notes else 'warning'}: {w}", file=sys.stderr)

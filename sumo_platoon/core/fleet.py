@@ -669,8 +669,12 @@ class Fleet:
         self.collision_brakings += int(rows.size)
 
     def set_stop_distances(self, slots: np.ndarray, distance_m: np.ndarray) -> None:
-        """The CAVs that have a stop ahead on their route and how far it is (this step)."""
-        self._stop_slots = np.asarray(slots, dtype=np.intp)
+        """The CAVs that have a stop ahead on their route (or a red light) and how far it
+        is, this step; a CAV no longer in the set is no longer braking for one."""
+        slots = np.asarray(slots, dtype=np.intp)
+        if self._stop_slots.size:
+            self._stop_engaged[self._stop_slots[~np.isin(self._stop_slots, slots)]] = False
+        self._stop_slots = slots
         self._stop_distance_m = np.asarray(distance_m, dtype=float)
 
     def _brake_for_stops(self, command: np.ndarray) -> None:

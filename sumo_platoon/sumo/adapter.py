@@ -122,6 +122,7 @@ class SumoAdapter:
         self._get_speed = getattr(raw, "vehicle_getSpeed", v.getSpeed)
         self._set_speed = getattr(raw, "vehicle_setSpeed", v.setSpeed)
         self._get_leader = getattr(raw, "vehicle_getLeader", v.getLeader)
+        self._get_next_tls = getattr(raw, "vehicle_getNextTLS", v.getNextTLS)
         sim = sumo_module.simulation
         self._gone_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
             "getArrivedIDList", "getStartingTeleportIDList", "getParkingStartingVehiclesIDList"))
@@ -303,6 +304,13 @@ class SumoAdapter:
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r}: no driving distance: {exc}") from exc
         return None if d < -1e9 else d
+
+    def next_lights(self, vehicle_ids: Sequence[str]) -> list[tuple]:
+        """Each vehicle's traffic lights ahead: ((tls, link, distance m, state), ...)."""
+        try:
+            return list(map(self._get_next_tls, vehicle_ids))
+        except self._errors as exc:
+            raise SimulationError(f"getNextTLS failed at t = {self.time_s():g} s: {exc}") from exc
 
     def stop_starting_ids(self) -> tuple[str, ...]:
         """The vehicles that reached a stop in the last step."""

@@ -59,6 +59,13 @@ LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
 # to the end of the edge and its two followers hit it); handed to SUMO 370 m ahead
 # instead, it braked at its full 4.5 m/s^2 (Krauss approaches a stop late) and its
 # followers, 5.7 m behind, hit it.
+# Lights: red (r, R) and red-yellow (u) are a stop at the stop line; yellow (y, Y) is one
+# only if stopping there needs no more than YELLOW_STOP_DECEL_MPS2.
+RED_OR_YELLOW = frozenset("rRuyY")
+YELLOW_STOP_DECEL_MPS2 = 3.0
+LIGHT_HALT_SHORT_M = 1.0  # SUMO halts a vehicle at a red light 1 m before the lane's end
+# (measured: 241.8 m on a 242.8 m lane); aimed at the lane's end, SUMO's own red-light
+# braking took over for the last metre at 4.5 m/s^2
 STOP_HANDOVER_M = 1.5  # standing this close short of the stop: SUMO crawls the rest
 STOP_STANDING_MPS = 0.1
 
@@ -479,8 +486,11 @@ class Engine:
             for vid in ad.stop_ending_ids():
                 if vid in state.stopping:
                     self._resume_after_stop(state, vid, events, t)
-        if state.stops:
-            self._approach_stops(state, events, t)
+        if state.stops or state.plan.brake_for_lights:
+            slots, distances = self._approach_stops(state, events, t) if state.stops else ([], [])
+            if state.plan.brake_for_lights:
+                slots, distances = self._red_lights(state, slots, distances)
+            fleet.set_stop_distances(np.array(slots, dtype=np.intp), np.array(distances))
         for vid in came:
             if vid in fleet.slot_of:
                 continue
@@ -564,7 +574,27 @@ class Engine:
                 continue
             slots.append(slot)
             distances.append(distance)
-        fleet.set_stop_distances(np.array(slots, dtype=np.intp), np.array(distances))
+        return slots, distances
+
+    def _red_lights(self, state: _State, slots: list, distances: list) -> tuple[list, list]:
+        """Controlled CAVs facing a red light (or a yellow one they can stop for at
+        YELLOW_STOP_DECEL_MPS2) brake for its stop line as for a stop (``_approach_stops``);
+        a green light ends it. SUMO's own red-light braking (speed mode 25) comes late, at
+        the vehicle's full deceleration, and a platoon's followers then brake harder still
+        (measured: 4.5 and 6.0 m/s^2)."""
+        fleet = state.fleet
+        taken = dict(zip(slots, distances, strict=True))
+        self._refresh_controlled(state)  # without the CAVs released this step
+        lights = self.adapter.next_lights(state.controlled_ids)
+        for slot, ahead in zip(state.controlled_slots.tolist(), lights, strict=True):
+            if not ahead or ahead[0][3] not in RED_OR_YELLOW:
+                continue
+            distance = float(ahead[0][2]) - LIGHT_HALT_SHORT_M
+            v = float(fleet.speed_mps[slot])
+            if ahead[0][3] in "yY" and v * v / (2.0 * max(distance, 0.1)) > YELLOW_STOP_DECEL_MPS2:
+                continue  # too close to stop comfortably: it goes through on yellow
+            taken[slot] = min(distance, taken.get(slot, np.inf))
+        return list(taken), list(taken.values())
 
     def _resume_after_stop(self, state: _State, vid: str, events: PlatoonEventLog,
                            t: float) -> None:

@@ -72,7 +72,9 @@ class Plan:
     transition: TransitionParams = field(default_factory=TransitionParams)
     saturate: bool = True  # commands within the vType's accel / decel
     check_stability: bool = True  # Props 1-5 of every platoon formed on the road
+    brake_for_lights: bool = False  # the network has traffic lights (user files)
     warnings: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()  # choices made where the scenario said nothing (also in warnings)
     free_road: str = "sumo"  # "cruise": the head holds its free-road speed under our law
     stop_when_empty: bool = False  # a configuration without an end: stop with SUMO's demand
     profile_description: dict | None = None
@@ -109,6 +111,7 @@ class Plan:
                 "free_road": self.free_road,
                 "speed_mode": self.speed_mode, "control_tau_s": self.control_tau_s, "lane_change_mode": self.lane_change_mode,
                 "saturate": self.saturate, "check_stability": self.check_stability,
+                "notes": list(self.notes), "brake_for_lights": self.brake_for_lights,
                 "transition": self.transition.__dict__,
                 "cav_types": sorted(self.cav_types), "cav_vehicles": sorted(self.cav_vehicles)}
 
@@ -220,6 +223,7 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         add = files.staged("detectors.add.xml")
         setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
     speed_mode, why = _user_speed_mode(sc)
+    lights = sc.network is not None and yielding_of(sc.network).traffic_lights > 0
     sumo = setup.sumo_plan(sc, files, None, add, gui=gui)
     write_run_files(sumo)
     plan = Plan(
@@ -244,6 +248,8 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         else 1.0,
         # the sumocfg's missing end, the step method, the seed... (sumo/options.py)
         warnings=(*sumo.warnings, *sumo.notes, *why),
+        notes=why,
+        brake_for_lights=lights,
     )
     return plan, net, detectors
 
