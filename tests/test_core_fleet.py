@@ -152,3 +152,29 @@ def test_a_released_slot_reused_by_the_same_vehicle_is_a_change_for_those_behind
     fleet2.observe(np.array([f2]), np.array([NO_VEHICLE]), np.array([0.0]))
     assert fleet2.nominal_role(f2)[0].law == "cruise"
     assert fleet2._roles[f2][0].law == "cruise"  # the laid-out role, not the stale CS one
+
+
+def test_a_new_speed_limit_re_plans_a_cruising_head_and_bounds_its_followers():
+    from sumo_platoon.core.fleet import CRUISE_ACCEL_MPS2
+
+    fleet, cav = _cruising_pair(max_speed_mps=25.0)
+    head, follower = cav
+    fleet._speed_factor[cav] = [1.1, 1.0]  # as SUMO's speedFactor would set them
+    assert fleet.nominal_role(head)[0].desired_speed_mps == 25.0
+    # a limit that moves less than 0.01 m/s is not a new one: nothing re-planned
+    assert fleet.update_speed_limits(cav, np.array([25.0 / 1.1 + 0.005, 25.004])) == []
+    # a 20 m/s zone: the head's top speed is 1.1 x 20 = 22, the follower's 20
+    assert fleet.update_speed_limits(cav, np.array([20.0, 20.0])) == [int(head), int(follower)]
+    assert fleet.max_speed[cav].tolist() == pytest.approx([22.0, 20.0])
+    assert fleet._roles[head][0].desired_speed_mps == pytest.approx(22.0)
+    # the cruise law asks k_v (22 - 25) but a free head changes speed at most 1.5 m/s^2
+    params = fleet.params[head]
+    assert params.ctg.k_v * 3.0 > CRUISE_ACCEL_MPS2 == 1.5
+    assert fleet.step().command_mps2[head] == pytest.approx(-1.5)
+    # the vType's own top speed caps whatever the limit
+    fleet._vtype_max_speed[head] = 30.0
+    fleet.update_speed_limits(cav[:1], np.array([40.0]))
+    assert fleet.max_speed[head] == pytest.approx(30.0)
+    # a small speed error is the law's own: k_v (v_des - v) below the bound is untouched
+    fleet.update_speed_limits(cav[:1], np.array([25.2 / 1.1]))
+    assert fleet.step().command_mps2[head] == pytest.approx(params.ctg.k_v * (25.2 - 25.0), rel=1e-9)

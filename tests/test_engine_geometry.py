@@ -88,10 +88,17 @@ def test_a_platoon_turning_at_a_priority_junction_yields_and_arrives(junction):
     assert len(priority) >= 5 and (speed[priority] >= V_LIMIT - 0.01).all()  # never impeded
     assert speed["c1"] < 5.0  # the head yielded to h0 on the main road
     assert sorted(events.loc[events["event"] == "leave", "vehicle"]) == ["c1", "c2", "c3", "c4"]
+    # a human merging in after the turn splits the platoon once: the CAV it cut in ahead
+    # of leads a new platoon, and every CAV behind that one joins it, in order
     cut = events[events["event"] == "cut-in"]
-    assert list(cut["vehicle"]) == ["c3"]
-    behind = events[(events["vehicle"] == "c4") & (events["time_s"] == cut["time_s"].iloc[0])]
-    assert list(behind["event"]) == ["join"] and list(behind["member"]) == [2]
+    assert len(cut) == 1 and cut["vehicle"].iloc[0] != "c1"
+    order = ["c1", "c2", "c3", "c4"]
+    who, t_cut = cut["vehicle"].iloc[0], cut["time_s"].iloc[0]
+    behind = order[order.index(who) + 1:]
+    joined = events[(events["time_s"] == t_cut) & (events["event"] == "join")]
+    assert list(joined["vehicle"]) == behind
+    assert list(joined["member"]) == list(range(2, 2 + len(behind)))
+    assert set(joined["platoon"]) == {cut["platoon"].iloc[0]}
     # the platoon crossed the junction's internal lane together: c2 followed c1 through it
     c2 = fcd[fcd["vehicle_id"] == "c2"]
     assert c2["vehicle_lane"].str.startswith(":c").any()

@@ -59,6 +59,10 @@ EMERGENCY_GAP_M = 2.0
 # it as they follow any braking of theirs.
 STOP_DECEL_MPS2 = 1.5
 STOP_SHORT_M = 0.1
+TOP_SPEED_TOLERANCE_MPS = 0.01  # a free-road speed that moves less is not a new one
+# A head on a free road (the cruise law, k_v (v_des - v)) changes its speed at most this
+# fast: a new, lower speed limit 11 m/s below would otherwise ask k_v x 11 m/s^2 at once.
+CRUISE_ACCEL_MPS2 = 1.5
 OVERSPEED_DECEL_MPS2 = 1.0
 # a head with nothing ahead within range: SUMO's own model drives it, or it holds its
 # free-road speed under the cruise law
@@ -75,6 +79,8 @@ class VehicleInfo:
     max_decel_mps2: float = np.inf
     max_speed_mps: float = np.inf  # the vehicle's own top speed (vType maxSpeed, road limit)
     communicates: bool = False  # non-members: broadcasts its acceleration (a profile leader)
+    speed_factor: float = 1.0  # its share of a speed limit (SUMO's speedFactor)
+    vtype_max_speed_mps: float = np.inf  # its top speed on any road
 
 
 class FleetStep(NamedTuple):  # a tuple: built every step, cheaper than a dataclass
@@ -128,6 +134,7 @@ class Fleet:
         self.freed: list[int] = []
         self.controlled_changed = False
         self._capped = np.zeros(0, dtype=np.intp)
+        self._cruising = np.zeros(0, dtype=np.intp)  # controlled slots under the cruise law
         self._resize(capacity)
         self.steps = 0
 
@@ -159,6 +166,9 @@ class Fleet:
         self._command_to_speed = grown(g(self, "_command_to_speed", None), 0.0)
         self._prev_speed = grown(g(self, "_prev_speed", None), 0.0)
         self._stop_engaged = grown(g(self, "_stop_engaged", None), False, bool)
+        self._is_cruising = grown(g(self, "_is_cruising", None), False, bool)
+        self._speed_factor = grown(g(self, "_speed_factor", None), 1.0)
+        self._vtype_max_speed = grown(g(self, "_vtype_max_speed", None), np.inf)
         self.lag_s = grown(g(self, "lag_s", None), 0.0)
         self._accel = np.zeros(capacity)
         self._next = np.full(capacity, np.nan)
@@ -187,6 +197,8 @@ class Fleet:
         self.max_decel[slot] = info.max_decel_mps2
         self._neg_max_decel[slot] = -info.max_decel_mps2
         self.max_speed[slot] = info.max_speed_mps
+        self._speed_factor[slot] = info.speed_factor
+        self._vtype_max_speed[slot] = info.vtype_max_speed_mps
         self.communicates[slot] = info.communicates
         self.odometer_m[slot] = odometer_m
         self.speed_mps[slot] = speed_mps
@@ -232,6 +244,8 @@ class Fleet:
             events = self.formation.forget_vehicle(slot)
         self._unplaced.discard(slot)
         self._stop_engaged[slot] = False
+        self._is_cruising[slot] = False
+        self._cruising = self._cruising[self._cruising != slot]
         if self._stop_slots.size:
             keep = self._stop_slots != slot
             self._stop_slots, self._stop_distance_m = self._stop_slots[keep], self._stop_distance_m[keep]
@@ -422,6 +436,7 @@ class Fleet:
                 continue
             was_controlled = bool(self.is_controlled[slot])
             if role is None:
+                self._is_cruising[slot] = False
                 self._roles.pop(slot, None)
                 self.controller.clear(slot)
                 self.transitions.end(np.array([slot]))
@@ -442,12 +457,14 @@ class Fleet:
             self.controller.assign(slot, layout, np.array(targets), np.array(anchors),
                                    term_links)
             self._roles[slot] = role
+            self._is_cruising[slot] = spec.law == "cruise"
             self.is_controlled[slot] = True
             if not was_controlled:
                 self.taken.append(slot)
             started.append(slot)  # the transition decides by the new error whether it acts
         self._controlled_slots = np.flatnonzero(self.is_controlled)
         self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
+        self._cruising = np.flatnonzero(self._is_cruising & self.is_controlled)
         self.controlled_changed = True
         # a degradation re-plans inside step(), after observe() re-planned: keep both
         self._new_roles = np.union1d(self._new_roles, np.array(started, dtype=np.intp))
@@ -583,6 +600,9 @@ class Fleet:
         if self._new_roles.size:
             self._begin_transitions(self._new_roles)
             self._new_roles = self._new_roles[:0]
+        if self._cruising.size:  # the law's own pace on a free road; braking below stays free
+            c = self._cruising
+            command[c] = np.minimum(np.maximum(command[c], -CRUISE_ACCEL_MPS2), CRUISE_ACCEL_MPS2)
         ceiling = None
         if self.comm is not None and np.count_nonzero(self.comm.effective):
             ceiling = self._braking_ceiling(command)
@@ -667,6 +687,32 @@ class Fleet:
         needed = closing ** 2 / (2.0 * np.maximum(gap - EMERGENCY_GAP_M, 0.1))
         command[rows] = np.minimum(command[rows], -needed)
         self.collision_brakings += int(rows.size)
+
+    def update_speed_limits(self, slots: np.ndarray, limit_mps: np.ndarray) -> list[int]:
+        """The speed limits where ``slots`` drive now: their free-road speed is the limit
+        times their speed factor, capped by their vType's top speed (``update_top_speeds``)."""
+        slots = np.asarray(slots, dtype=np.intp)
+        top = np.minimum(np.asarray(limit_mps, dtype=float) * self._speed_factor[slots],
+                         self._vtype_max_speed[slots])
+        finite = np.isfinite(self.max_speed[slots])  # the corridor's CAVs have no top speed
+        return self.update_top_speeds(slots[finite], top[finite])
+
+    def update_top_speeds(self, slots: np.ndarray, top_speed_mps: np.ndarray) -> list[int]:
+        """New free-road speeds of CAVs (a new speed limit where they drive now): the top
+        speed bounds their commands, and a head cruising at the old one is re-planned to
+        cruise at the new one. Returns the slots whose speed changed."""
+        slots = np.asarray(slots, dtype=np.intp)
+        top = np.asarray(top_speed_mps, dtype=float)
+        changed = np.abs(top - self.max_speed[slots]) > TOP_SPEED_TOLERANCE_MPS
+        if not np.count_nonzero(changed):
+            return []
+        moved = slots[changed]
+        self.max_speed[moved] = top[changed]
+        self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
+        heads = [int(s) for s in moved if getattr(self.formation.place.get(int(s)), "member", 0) == 1]
+        if heads:  # only a head's role holds its top speed (the cruise law)
+            self._replan(heads)
+        return moved.tolist()
 
     def set_stop_distances(self, slots: np.ndarray, distance_m: np.ndarray) -> None:
         """The CAVs that have a stop ahead on their route (or a red light) and how far it

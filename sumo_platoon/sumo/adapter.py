@@ -123,6 +123,7 @@ class SumoAdapter:
         self._set_speed = getattr(raw, "vehicle_setSpeed", v.setSpeed)
         self._get_leader = getattr(raw, "vehicle_getLeader", v.getLeader)
         self._get_next_tls = getattr(raw, "vehicle_getNextTLS", v.getNextTLS)
+        self._get_allowed_speed = getattr(raw, "vehicle_getAllowedSpeed", v.getAllowedSpeed)
         sim = sumo_module.simulation
         self._gone_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
             "getArrivedIDList", "getStartingTeleportIDList", "getParkingStartingVehiclesIDList"))
@@ -245,15 +246,22 @@ class SumoAdapter:
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
 
-    def max_speed_mps(self, vehicle_id: str) -> float:
-        """The speed the vehicle would drive on a free road where it is now: the lane's
-        limit times its speed factor, capped by its vType's maxSpeed."""
+    def free_road_speed(self, vehicle_id: str) -> tuple[float, float, float]:
+        """(the lane's limit for it where it is now, its speed factor, its vType's
+        maxSpeed): on a free road it drives min(limit x factor, maxSpeed)."""
         v = self._t.vehicle
         try:
-            return float(min(v.getAllowedSpeed(vehicle_id) * v.getSpeedFactor(vehicle_id),
-                             v.getMaxSpeed(vehicle_id)))
+            return (float(v.getAllowedSpeed(vehicle_id)), float(v.getSpeedFactor(vehicle_id)),
+                    float(v.getMaxSpeed(vehicle_id)))
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
+
+    def speed_limits(self, vehicle_ids: Sequence[str]) -> list[float]:
+        """The lane's speed limit for each vehicle where it is now (one call each)."""
+        try:
+            return list(map(self._get_allowed_speed, vehicle_ids))
+        except self._errors as exc:
+            raise SimulationError(f"getAllowedSpeed failed at t = {self.time_s():g} s: {exc}") from exc
 
     def force_lane_change(self, vehicle_id: str, lane_index: int, duration_s: float = 1.0) -> None:
         """Move a vehicle to another lane now, whatever the gaps (a probe's cut-in)."""

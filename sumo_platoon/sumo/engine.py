@@ -59,6 +59,7 @@ LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
 # to the end of the edge and its two followers hit it); handed to SUMO 370 m ahead
 # instead, it braked at its full 4.5 m/s^2 (Krauss approaches a stop late) and its
 # followers, 5.7 m behind, hit it.
+SPEED_LIMIT_REFRESH_S = 1.0  # how often the CAVs' speed limits are read again (user files)
 # Lights: red (r, R) and red-yellow (u) are a stop at the stop line; yellow (y, Y) is one
 # only if stopping there needs no more than YELLOW_STOP_DECEL_MPS2.
 RED_OR_YELLOW = frozenset("rRuyY")
@@ -397,6 +398,9 @@ class Engine:
         spent = state.timing_s
         odometer, speed = np.zeros(0), np.zeros(0)
         every = state.plan.formation_every_steps
+        # a new speed limit where a CAV drives now (user files: their free-road speeds)
+        limits_every = (max(1, int(round(SPEED_LIMIT_REFRESH_S / sc.step_s)))
+                        if state.plan.saturate else 0)
         observers = self.observers
         outages = self.options.comm_outages
         for k in range(state.n_steps + 1):
@@ -417,6 +421,8 @@ class Engine:
                 self._form(state, events, t)
             else:
                 self._refresh_controlled(state)
+            if limits_every and k % limits_every == 0 and state.controlled_ids:
+                self._refresh_speed_limits(state)
             c = clock()
             if io_only:  # benchmark of the coupling alone: hold every speed, no law
                 target = fleet.speed_mps[state.controlled_slots]
@@ -512,9 +518,11 @@ class Engine:
         odo, spd = np.zeros(1), np.zeros(1)
         ad.sense([vid], odo, spd)
         if params is not None:
+            limit, factor, vtype_max = ad.free_road_speed(vid)
             info = VehicleInfo(length, min_gap, state.plan.max_accel(accel),
-                               state.plan.max_decel(decel), state.plan.max_speed(
-                                   ad.max_speed_mps(vid)))
+                               state.plan.max_decel(decel),
+                               state.plan.max_speed(min(limit * factor, vtype_max)),
+                               speed_factor=factor, vtype_max_speed_mps=vtype_max)
             slot = fleet.admit_cav(vid, params, info, float(spd[0]), float(odo[0]))
             stop = ad.next_stop(vid)
             if stop is not None:
@@ -543,6 +551,18 @@ class Engine:
             state.actor_ids.remove(vid)
         self.adapter.forget(vid)
         state.membership_changed = True
+
+    def _refresh_speed_limits(self, state: _State) -> None:
+        """Each controlled CAV's free-road speed from the limit of the edge it is on now
+        (a head cruises at it, every CAV's command is bounded by it). A junction's internal
+        lane is left out: its limit is the corner's (3.9 m/s on a 90-degree corner of the
+        test ring, 2.6 m long), and read once a second it would be caught at random."""
+        ids, slots = state.controlled_ids, state.controlled_slots
+        on_edge = np.array([not lane.startswith(":") for lane in self.adapter.lane_ids(ids)])
+        if not on_edge.any():
+            return
+        keep = [vid for vid, ok in zip(ids, on_edge, strict=True) if ok]
+        state.fleet.update_speed_limits(slots[on_edge], self.adapter.speed_limits(keep))
 
     def _approach_stops(self, state: _State, events: PlatoonEventLog, t: float) -> None:
         """Each CAV with a stop ahead on its route: how far it is this step, for the fleet,
