@@ -178,3 +178,22 @@ def test_a_new_speed_limit_re_plans_a_cruising_head_and_bounds_its_followers():
     # a small speed error is the law's own: k_v (v_des - v) below the bound is untouched
     fleet.update_speed_limits(cav[:1], np.array([25.2 / 1.1]))
     assert fleet.step().command_mps2[head] == pytest.approx(params.ctg.k_v * (25.2 - 25.0), rel=1e-9)
+
+
+@pytest.mark.parametrize("radio", [False, True])
+def test_cs_followers_take_the_exogenous_vehicle_as_leader_only_if_it_broadcasts(radio):
+    p = preset("cs-5.2", size=5)
+    assert p.system == "cs" and p.cs_leader != "first"  # the paper's CS: vehicle 0 leads
+    fleet = Fleet(0.1, max_delay_s=1.0)
+    ahead = fleet.admit_other("x", VehicleInfo(length_m=4.5, communicates=radio), 25.0, 200.0)
+    cav = np.array([fleet.admit_cav(f"c{i}", p, VehicleInfo(length_m=5.0), 25.0,
+                                    190.0 - 10.0 * i) for i in range(3)])
+    fleet.observe(cav, np.array([ahead, cav[0], cav[1]]), np.array([10.0, 10.0, 10.0]))
+    assert [fleet.place_of(s)[1] for s in cav] == [1, 2, 3]
+    _, targets, _ = fleet.nominal_role(cav[2])  # (itself, predecessor, leader)
+    assert targets[1] == cav[1]
+    # with a radio the leader is the exogenous vehicle (the paper's vehicle 0); a human two
+    # vehicles ahead it cannot know, so then the platoon's head leads
+    assert targets[2] == (ahead if radio else cav[0])
+    head_targets = fleet.nominal_role(cav[0])[1]
+    assert head_targets[1] == head_targets[2] == ahead  # member 1 follows it either way

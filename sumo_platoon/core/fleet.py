@@ -340,6 +340,10 @@ class Fleet:
                 break
         return out
 
+    def _broadcasts(self, slot: int) -> bool:
+        """A vehicle whose state others receive by radio: a CAV or a communicating one."""
+        return slot != NO_VEHICLE and bool(self.is_cav[slot] or self.communicates[slot])
+
     def _weight(self, target: int, place: Place, params: PlatoonParams) -> float:
         if self.is_cav[target] and target != place.exogenous:
             return 1.0
@@ -399,7 +403,9 @@ class Fleet:
         if place.member == 1:
             leader_hops = 1
         elif params.system == "hybrid" or params.cs_leader == "first" \
-                or place.exogenous == NO_VEHICLE:
+                or not self._broadcasts(place.exogenous):
+            # a follower knows the exogenous vehicle only by its broadcast: behind a human
+            # (no radio), several vehicles ahead, its leader is the platoon's head
             leader_hops = place.member - 1
         else:
             leader_hops = place.member
