@@ -197,3 +197,21 @@ def test_cs_followers_take_the_exogenous_vehicle_as_leader_only_if_it_broadcasts
     assert targets[2] == (ahead if radio else cav[0])
     head_targets = fleet.nominal_role(cav[0])[1]
     assert head_targets[1] == head_targets[2] == ahead  # member 1 follows it either way
+
+
+@pytest.mark.parametrize("radio", [False, True])
+def test_a_ctg_follower_looks_past_its_head_only_at_a_vehicle_that_broadcasts(radio):
+    p = preset("ctg-r2-5.2", size=5)
+    assert p.system == "ctg" and p.predecessors == 2
+    fleet = Fleet(0.1, max_delay_s=1.0)
+    ahead = fleet.admit_other("x", VehicleInfo(length_m=4.5, communicates=radio), 25.0, 200.0)
+    cav = np.array([fleet.admit_cav(f"c{i}", p, VehicleInfo(length_m=5.0), 25.0,
+                                    170.0 - 30.0 * i) for i in range(3)])
+    fleet.observe(cav, np.array([ahead, cav[0], cav[1]]), np.array([30.0, 30.0, 30.0]))
+    # member 2's r = 2 predecessors: its head, then the exogenous vehicle if it broadcasts
+    spec, targets, _ = fleet.nominal_role(cav[1])
+    assert targets[1:] == ((cav[0], ahead) if radio else (cav[0],))
+    assert len(spec.delay_s) == (2 if radio else 1)
+    # member 3 looks at members 2 and 1 either way; the head at what it senses
+    assert fleet.nominal_role(cav[2])[1][1:] == (cav[1], cav[0])
+    assert fleet.nominal_role(cav[0])[1][1:] == (ahead,)

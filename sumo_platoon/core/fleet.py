@@ -329,11 +329,12 @@ class Fleet:
 
     # -- roles ------------------------------------------------------------------------
     def _chain(self, slot: int, place: Place, count: int) -> list[int]:
-        """Up to ``count`` vehicles ahead of ``slot`` along its platoon, then its exogenous."""
+        """Up to ``count`` vehicles ahead of ``slot`` along its platoon, then its exogenous
+        (beyond the vehicle directly ahead only if it broadcasts: radar sees one vehicle)."""
         out, s = [], slot
         while len(out) < count:
             s = int(self.ahead[s]) if self.is_cav[s] else NO_VEHICLE
-            if s == NO_VEHICLE:
+            if s == NO_VEHICLE or (s == place.exogenous and out and not self._broadcasts(s)):
                 break
             out.append(s)
             if s == place.exogenous or s == place.head and place.exogenous == NO_VEHICLE:
