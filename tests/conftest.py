@@ -33,6 +33,21 @@ class EngineRun:
         return json.loads((self.run_dir / "manifest.json").read_text())
 
 
+def built_network(tmp_path: Path, name: str, *netconvert_args: str) -> Path:
+    """A copy of tests/data/NAME with NAME.net.xml built there by netconvert from its plain
+    XML (NAME.nod.xml, NAME.edg.xml; no turnarounds, plus ``netconvert_args``)."""
+    import shutil
+
+    import sumolib
+
+    folder = tmp_path / name
+    shutil.copytree(REPO / "tests" / "data" / name, folder)
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", f"{name}.nod.xml", "-e",
+                    f"{name}.edg.xml", "-o", f"{name}.net.xml", "--no-turnarounds",
+                    *netconvert_args], cwd=folder, check=True, capture_output=True)
+    return folder
+
+
 def _env() -> dict[str, str]:
     env = dict(os.environ)
     env["PYTHONPATH"] = str(REPO) + os.pathsep + env.get("PYTHONPATH", "")

@@ -14,28 +14,19 @@ collides.
 from __future__ import annotations
 
 import json
-import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
-import sumolib
-from conftest import run_engine
+from conftest import built_network, run_engine
 
-DATA = Path(__file__).resolve().parent / "data"
 V_LIMIT = 13.89
 CS_GAP_M = 5 + 5 + V_LIMIT * 0.1
 
 
 def _built(tmp_path: Path, name: str) -> Path:
-    folder = tmp_path / name
-    shutil.copytree(DATA / name, folder)
-    subprocess.run([sumolib.checkBinary("netconvert"), "-n", f"{name}.nod.xml", "-e",
-                    f"{name}.edg.xml", "-o", f"{name}.net.xml", "--no-turnarounds"],
-                   cwd=folder, check=True, capture_output=True)
-    return folder / f"{name}.sumocfg"
+    return built_network(tmp_path, name) / f"{name}.sumocfg"
 
 
 @pytest.fixture(scope="module")

@@ -10,25 +10,14 @@ follower's at 6.0, measured before this).
 
 from __future__ import annotations
 
-import shutil
-import subprocess
-from pathlib import Path
-
 import pandas as pd
 import pytest
-import sumolib
-from conftest import run_engine
-
-DATA = Path(__file__).resolve().parent / "data"
+from conftest import built_network, run_engine
 
 
 @pytest.fixture(scope="module")
 def lights(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("lights") / "junction"
-    shutil.copytree(DATA / "junction", folder)
-    subprocess.run([sumolib.checkBinary("netconvert"), "-n", "junction.nod.xml", "-e",
-                    "junction.edg.xml", "-o", "junction.net.xml", "--no-turnarounds",
-                    "--tls.set", "c"], cwd=folder, check=True, capture_output=True)
+    folder = built_network(tmp_path_factory.mktemp("lights"), "junction", "--tls.set", "c")
     run = run_engine(folder / "junction.sumocfg", folder / "run")
     assert run.manifest["status"] == "ok"
     return run, pd.read_parquet(run.run_dir / "fcd.parquet")

@@ -5,25 +5,14 @@ law's comfortable 1.5 m/s^2, and its followers follow it down."""
 
 from __future__ import annotations
 
-import shutil
-import subprocess
-from pathlib import Path
-
 import pandas as pd
 import pytest
-import sumolib
-from conftest import run_engine
-
-DATA = Path(__file__).resolve().parent / "data"
+from conftest import built_network, run_engine
 
 
 @pytest.fixture(scope="module")
 def limits(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("limits") / "limits"
-    shutil.copytree(DATA / "limits", folder)
-    subprocess.run([sumolib.checkBinary("netconvert"), "-n", "limits.nod.xml", "-e",
-                    "limits.edg.xml", "-o", "limits.net.xml", "--no-turnarounds"],
-                   cwd=folder, check=True, capture_output=True)
+    folder = built_network(tmp_path_factory.mktemp("limits"), "limits")
     run = run_engine(folder / "limits.sumocfg", folder / "run")
     assert run.manifest["status"] == "ok"
     return run, pd.read_parquet(run.run_dir / "fcd.parquet")

@@ -2,30 +2,21 @@
 
 from __future__ import annotations
 
-import shutil
-import subprocess
 from dataclasses import replace
 from pathlib import Path
 
 import pytest
-import sumolib
+from conftest import built_network
 
 from sumo_platoon.scenario.junctions import yielding_of
 from sumo_platoon.scenario.sumocfg import load_sumocfg
 from sumo_platoon.sumo.plan import USER_SPEED_MODE, YIELDING_SPEED_MODE, _user_speed_mode
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA = ROOT / "tests" / "data"
 
 
 def _net(tmp_path: Path, name: str, *extra: str) -> Path:
-    folder = tmp_path / name
-    shutil.copytree(DATA / name, folder)
-    out = folder / f"{name}.net.xml"
-    subprocess.run([sumolib.checkBinary("netconvert"), "-n", f"{name}.nod.xml", "-e",
-                    f"{name}.edg.xml", "-o", out.name, "--no-turnarounds", *extra],
-                   cwd=folder, check=True, capture_output=True)
-    return out
+    return built_network(tmp_path, name, *extra) / f"{name}.net.xml"
 
 
 def test_a_ring_and_a_straight_road_never_yield(tmp_path):
