@@ -143,6 +143,10 @@ def test_rounding_noise_of_a_steady_speed_is_cruising_and_a_real_deceleration_is
     for noise in (1e-13, -1e-13, -0.99e-9, 0.99e-9):  # rounding noise: L at a = 0 exactly
         assert totals(np.array([v]), np.array([noise]), 0.1)["fuel"] == pytest.approx(
             cruise_l, rel=1e-12)
+    # at the threshold itself it is no longer rounding noise: the M set
+    at_tol = totals(np.array([v]), np.array([-tol]), 0.1)["fuel"]
+    assert at_tol == pytest.approx(np.exp(_ln_rate_by_hand("fuel", "M", 90.0, -tol * 3.6)) * 0.1,
+                                   rel=1e-12)
     # just past the numerical zero it is a deceleration, the M set at that acceleration
     decel = -1.01e-9
     got = totals(np.array([v]), np.array([decel]), 0.1)["fuel"]
