@@ -10,7 +10,8 @@ the signal named) and the sweep go on. The output folder::
     OUT/results.csv           one row per point: swept values, status, error, measures
     OUT/results_long.csv      one row per point and scope (each platoon, the system)
 
-``results*.csv`` are rewritten atomically after every finished point, so an interrupted
+``results*.csv`` are rewritten atomically as points finish (at most every
+``WRITE_EVERY_S``, and always at the end, also of an interrupted sweep), so an interrupted
 sweep leaves a complete table of what finished. Resuming is running the same sweep into
 the same folder: points with ``done.json`` are read, not run.
 """
@@ -37,6 +38,7 @@ from sumo_platoon.studies.backends import (
     atomic_write_json,
     atomic_write_text,
 )
+from sumo_platoon.studies.slots import WorkerSlot, wait_any
 from sumo_platoon.studies.sweep import SweepPoint
 from sumo_platoon.studies.worker import DONE_JSON, FAILED_JSON, POINT_JSON
 
@@ -44,6 +46,7 @@ RESULTS_CSV = "results.csv"
 RESULTS_LONG_CSV = "results_long.csv"
 LOCK_FILE = ".sweep.lock"
 TERMINATE_GRACE_S = 5.0
+WRITE_EVERY_S = 1.0  # results*.csv at most this often while points finish (and at the end)
 
 logger = logging.getLogger(__name__)
 
@@ -108,19 +111,25 @@ def settle(pdir: Path, returncode: int | None) -> dict[str, Any]:
     return doc
 
 
-def _measure_row(pdir: Path) -> dict[str, Any]:
+def _read_moe_tables(pdir: Path) -> tuple[pd.DataFrame | None, pd.DataFrame | None]:
+    """(moe.csv, moe_paper.csv) of a point's run folder, None for one missing or unreadable."""
+    out = []
+    for name in (MOE_CSV, MOE_PAPER_CSV):
+        try:
+            out.append(pd.read_csv(pdir / "run" / name))
+        except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError):
+            out.append(None)
+    return out[0], out[1]
+
+
+def _measure_row(pdir: Path, tables: tuple[pd.DataFrame | None, pd.DataFrame | None] | None = None
+                 ) -> dict[str, Any]:
     """The system row's measures unprefixed, each platoon's as ``p{k}.<column>``, plus the
     paper-convention VT-Micro columns."""
     row: dict[str, Any] = {}
-    try:
-        moe = pd.read_csv(pdir / "run" / MOE_CSV)
-    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError):
+    moe, paper = tables if tables is not None else _read_moe_tables(pdir)
+    if moe is None:
         return row
-    paper = None
-    try:
-        paper = pd.read_csv(pdir / "run" / MOE_PAPER_CSV)
-    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError):
-        pass
     skip = {"scope", "platoon"}
     for table, only_paper in ((moe, False), (paper, True)):
         if table is None:
@@ -135,10 +144,11 @@ def _measure_row(pdir: Path) -> dict[str, Any]:
     return row
 
 
-def _long_rows(pdir: Path, base: dict[str, Any]) -> list[dict[str, Any]]:
-    try:
-        moe = pd.read_csv(pdir / "run" / MOE_CSV)
-    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError):
+def _long_rows(pdir: Path, base: dict[str, Any], moe: pd.DataFrame | None = None
+               ) -> list[dict[str, Any]]:
+    if moe is None:
+        moe = _read_moe_tables(pdir)[0]
+    if moe is None:
         return [dict(base)]
     return [{**base, **rec} for rec in moe.to_dict("records")]
 
@@ -153,6 +163,7 @@ class _Results:
         self.long: dict[str, list[dict[str, Any]]] = {}
         # called for each point finished by this invocation (set once prepare is done)
         self.on_status: Callable[[SweepPoint, dict[str, Any]], None] | None = None
+        self._written_at = -float("inf")
 
     def record(self, point: SweepPoint, status: dict[str, Any]) -> None:
         pdir = point_dir(self.out_dir, point)
@@ -160,8 +171,9 @@ class _Results:
                 "status": status.get("status"), "error": status.get("error", ""),
                 "wall_s": status.get("wall_s"), "run_dir": str(pdir / "run")}
         ok = status.get("status") == "ok"
-        self.rows[point.point_id] = {**base, **(_measure_row(pdir) if ok else {})}
-        self.long[point.point_id] = _long_rows(pdir, base) if ok else [base]
+        tables = _read_moe_tables(pdir) if ok else (None, None)
+        self.rows[point.point_id] = {**base, **(_measure_row(pdir, tables) if ok else {})}
+        self.long[point.point_id] = _long_rows(pdir, base, tables[0]) if ok else [base]
         if ok:
             logger.debug("point %s ok in %s s", point.point_id, status.get("wall_s"))
         else:
@@ -178,7 +190,16 @@ class _Results:
                 "error": "", "wall_s": None, "run_dir": str(point_dir(self.out_dir, p) / "run")})
         return pd.DataFrame(rows)
 
+    def write_soon(self) -> None:
+        """``write`` unless the last write is less than ``WRITE_EVERY_S`` old: rewriting
+        two tables of every point after each point cost the scheduler 0.1 s a point at
+        the reproduction's 114 (13 s of one core); the run's end and an interruption
+        always write, and the points' done.json stay the truth for a resume."""
+        if time.monotonic() - self._written_at >= WRITE_EVERY_S:
+            self.write()
+
     def write(self) -> pd.DataFrame:
+        self._written_at = time.monotonic()
         table = self.frame()
         atomic_write_text(self.out_dir / RESULTS_CSV, table.to_csv(index=False))
         long_rows = [r for p in self.points for r in self.long.get(p.point_id, [])]
@@ -270,21 +291,44 @@ def default_start_method() -> str:
     return "fork" if sys.platform.startswith("linux") else "spawn"
 
 
-# what every worker needs, imported before forking so each point starts warm; libsumo stays
-# out: each worker loads it for its own single simulation
+# What every worker needs, imported before forking so each point starts warm: libsumo is
+# imported (its library loaded) but never started here, so every worker still starts its
+# own SUMO. Measured on the reproduction's points, a forked point paid 0.3-0.4 s of imports
+# (libsumo 0.21 s, the engine and api 0.1 s, the pre-check, pyarrow's dataset reader) when
+# only the first six were preloaded.
 PRELOAD_MODULES = ("sumo_platoon.core.integrator", "sumo_platoon.measures.moe",
                    "sumo_platoon.outputs.detectors", "sumo_platoon.outputs.fcd",
-                   "sumo_platoon.scenario.loader", "sumo_platoon.studies.backends")
+                   "sumo_platoon.scenario.loader", "sumo_platoon.studies.backends",
+                   "sumo_platoon.api", "sumo_platoon.sumo.engine", "sumo_platoon.precheck",
+                   "sumo_platoon.measures.run", "sumo_platoon.outputs.verify",
+                   "sumo_platoon.stability.discrete", "libsumo", "pyarrow.dataset",
+                   "pandas.io.formats.csvs", "numpy.polynomial")
 
 
 def preload() -> None:
+    """Import ``PRELOAD_MODULES`` and fill the caches every SUMO point reads (SUMO's option
+    list: a ``sumo --save-template`` process of ~50 ms per point otherwise; the VT-Micro
+    coefficients). A module or SUMO binary that is missing is left to the point to report."""
     import importlib
 
     for name in PRELOAD_MODULES:
-        importlib.import_module(name)
+        try:
+            importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            logger.debug("preload: %s not imported (%s)", name, exc)
+    from sumo_platoon.errors import SumoPlatoonError
+    from sumo_platoon.measures.vtmicro import coefficients
+
+    coefficients()
+    try:
+        from sumo_platoon.sumo.option_catalog import option_catalog
+
+        option_catalog()
+    except (SumoPlatoonError, ImportError) as exc:  # no SUMO here: the reference backend
+        logger.debug("preload: no SUMO option list (%s)", exc)
 
 
-def _stop(procs: Sequence[_Proc]) -> None:
+def _stop(procs: Sequence[Any]) -> None:
     for proc in procs:
         if proc.poll() is None:
             proc.terminate()
@@ -300,30 +344,37 @@ def _stop(procs: Sequence[_Proc]) -> None:
 def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs: int,
               on_progress: Callable[[int], None],
               start_method: str | None = None) -> tuple[int, int, bool]:
+    """Run ``todo`` with ``jobs`` at once: on Linux in worker slots forked from this warm
+    process, each running points in turn (studies/slots.py); elsewhere one fresh
+    interpreter per point."""
     start_method = start_method or default_start_method()
     if start_method == "fork":
         preload()
     pending = list(todo)
-    running: dict[_Proc, SweepPoint] = {}
+    running: dict[Any, SweepPoint] = {}  # a WorkerSlot or a _Proc -> its point
+    idle: list[Any] = []
     ok = failed = 0
     try:
         while pending or running:
             while pending and len(running) < jobs:
                 p = pending.pop(0)
-                running[_Proc(point_dir(out_dir, p), start_method)] = p
-            finished = [proc for proc in running if proc.poll() is not None]
-            for proc in finished:
-                p = running.pop(proc)
-                status = settle(point_dir(out_dir, p), proc.returncode)
+                running[_start(point_dir(out_dir, p), start_method, idle)] = p
+            ended = _ended(running)
+            for worker, returncode in ended:
+                p = running.pop(worker)
+                status = settle(point_dir(out_dir, p), returncode)
                 ok += status.get("status") == "ok"
                 failed += status.get("status") != "ok"
                 results.record(p, status)
-                results.write()
+                results.write_soon()
                 on_progress(ok + failed)
-            if not finished:
-                time.sleep(0.02)
+                if isinstance(worker, WorkerSlot) and worker.reusable:
+                    idle.append(worker)
+            if not ended:
+                _wait(list(running))
     except KeyboardInterrupt:
-        _stop(list(running))
+        _stop([*running, *idle])
+        idle = []
         # a worker may have finished between the last poll and the interruption, or its
         # point been half-recorded when Ctrl-C came: its done.json is the truth
         for p in todo:
@@ -333,7 +384,46 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
                 ok += 1
                 results.record(p, done)
         return ok, failed, True
+    finally:
+        for slot in idle:
+            slot.close()
     return ok, failed, False
+
+
+def _start(pdir: Path, start_method: str, idle: list[Any]) -> Any:
+    """The point ``pdir`` started: in an idle slot, a new slot (fork), or a new process."""
+    if start_method != "fork":
+        return _Proc(pdir, start_method)
+    while idle:
+        slot = idle.pop()
+        try:
+            slot.submit(pdir)
+            return slot
+        except OSError:  # it ended while idle (its pipe is broken): take another
+            slot.close()
+    slot = WorkerSlot()
+    slot.submit(pdir)
+    return slot
+
+
+def _ended(running: dict[Any, SweepPoint]) -> list[tuple[Any, int | None]]:
+    out = []
+    for worker in running:
+        if isinstance(worker, WorkerSlot):
+            done, code = worker.ended()
+            if done:
+                out.append((worker, code))
+        elif worker.poll() is not None:
+            out.append((worker, worker.returncode))
+    return out
+
+
+def _wait(workers: list[Any]) -> None:
+    slots = [w for w in workers if isinstance(w, WorkerSlot)]
+    if slots and len(slots) == len(workers):
+        wait_any(slots, timeout_s=1.0)  # woken by an answer or a death, no polling delay
+    else:
+        time.sleep(0.02)
 
 
 def run_in_subprocess(pdir: str) -> int | None:
@@ -404,7 +494,7 @@ def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _
             ok += status.get("status") == "ok"
             failed += status.get("status") != "ok"
             results.record(p, status)
-            results.write()
+            results.write_soon()
             on_progress(ok + failed)
     except KeyboardInterrupt:
         client.cancel(list(futures))

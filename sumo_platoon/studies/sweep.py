@@ -32,6 +32,7 @@ so a grid over presets can switch between hybrid, CTG and CS platoons.
 from __future__ import annotations
 
 import copy
+import functools
 import hashlib
 import itertools
 import json
@@ -95,7 +96,7 @@ class SweepPoint:
     sweep_file: Path | None = None
     origins: dict[str, str] = field(default_factory=dict)
 
-    @property
+    @functools.cached_property  # a hash and a path resolve: 0.13 ms, asked per row write
     def point_id(self) -> str:
         """A name that depends only on what the point computes, so a resumed sweep finds
         the folders of the points it already ran even if the grid grew around them."""

@@ -15,10 +15,18 @@ its resolved raw scenario in ``point.json`` and its input files under ``inputs/`
 The worker ignores SIGINT (the scheduler decides what Ctrl-C means and stops its workers
 with SIGTERM) and exits on its own if the scheduler that started it disappears, so a
 killed sweep leaves no orphan still writing into the folders a resumed sweep uses.
+
+A local sweep on Linux keeps one such process per job (``serve_points``, forked from the
+warm scheduler) and sends it one point after another: a point forked afresh paid about
+0.12 s of CPU more than one run by a process that already ran one (SUMO's and Python's
+first-use costs), and a fresh interpreter 1.1 s of imports. Isolation is kept where it
+matters: a point that fails ends its process (the next point gets a fresh one), and a
+process killed mid-point fails that point only (the scheduler names the signal).
 """
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import shutil
@@ -60,10 +68,18 @@ def main(argv: list[str] | None = None) -> int:
     if len(args) != 1:
         print("usage: python -m sumo_platoon.studies.worker POINT_DIR", file=sys.stderr)
         return 2
+    _detach_from_scheduler()
+    return run_one(Path(args[0]))
+
+
+def _detach_from_scheduler() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # a forked worker inherits the scheduler's
     threading.Thread(target=_watch_parent, args=(os.getppid(),), daemon=True).start()
-    point_dir = Path(args[0])
+
+
+def run_one(point_dir: Path) -> int:
+    """One point in this process: 0 done, 1 failed (its failed.json says why)."""
     doc = json.loads((point_dir / POINT_JSON).read_text())
     with open(point_dir / ATTEMPTS_LOG, "a", encoding="utf-8") as fh:
         fh.write(f"{time.time():.3f} pid {os.getpid()}\n")
@@ -108,16 +124,76 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def forked_main(point_dir: str) -> None:
-    """Entry of a worker forked from the scheduler (multiprocessing "fork"): the heavy
-    imports are already done, only the point's own work is paid for."""
-    fd = os.open(Path(point_dir) / "worker.log", os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+def _output_to(log_path: Path) -> None:
+    """Send this process's stdout and stderr (Python's and SUMO's C++ streams alike: file
+    descriptors 1 and 2) to ``log_path``, after flushing what was meant for the last one."""
+    _flush_all()
+    fd = os.open(log_path, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
     os.dup2(fd, 1)
     os.dup2(fd, 2)
     os.close(fd)
-    sys.stdout = open(1, "w", buffering=1, closefd=False)  # noqa: SIM115
-    sys.stderr = open(2, "w", buffering=1, closefd=False)  # noqa: SIM115
+    if not getattr(sys.stdout, "_sumo_platoon_fd", False):
+        sys.stdout = open(1, "w", buffering=1, closefd=False)  # noqa: SIM115
+        sys.stderr = open(2, "w", buffering=1, closefd=False)  # noqa: SIM115
+        sys.stdout._sumo_platoon_fd = sys.stderr._sumo_platoon_fd = True
+
+
+def _flush_all() -> None:
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError, AttributeError):
+            pass
+    try:  # C stdio (which SUMO's std::cout / std::cerr go through, synced with it)
+        _libc().fflush(None)
+    except (OSError, AttributeError):
+        pass
+
+
+@functools.lru_cache(maxsize=1)
+def _libc():
+    import ctypes
+
+    return ctypes.CDLL(None)
+
+
+def forked_main(point_dir: str) -> None:
+    """Entry of a worker forked from the scheduler (multiprocessing "fork"): the heavy
+    imports are already done, only the point's own work is paid for."""
+    _output_to(Path(point_dir) / "worker.log")
     sys.exit(main([point_dir]))
+
+
+def serve_points(conn, parent_pid: int) -> None:
+    """A worker slot of a local sweep (forked from the scheduler): receives point folders
+    on ``conn``, runs each in this process and answers its exit code (0 done, 1 failed).
+
+    After a failed point it exits, so nothing a failure left behind (a SUMO that did not
+    close, half-built state) can touch the next point; the scheduler starts a fresh slot.
+    A None on ``conn`` (the sweep is over), its EOF or the scheduler's pid gone ends the
+    slot."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    threading.Thread(target=_watch_parent, args=(parent_pid,), daemon=True).start()
+    while True:
+        try:
+            point_dir = conn.recv()
+        except (EOFError, OSError):
+            break
+        if point_dir is None:  # the sweep is over
+            break
+        _output_to(Path(point_dir) / "worker.log")
+        try:
+            code = run_one(Path(point_dir))
+        except BaseException:  # interrupted: run_one recorded it; die as the scheduler asked
+            _flush_all()
+            raise
+        _flush_all()
+        conn.send(code)
+        if code != 0:
+            break
+    _flush_all()
+    os._exit(0)
 
 
 if __name__ == "__main__":
