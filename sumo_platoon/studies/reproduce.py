@@ -153,27 +153,59 @@ def deviation_summary(comp: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _figures(outcome: SweepOutcome, out_dir: Path) -> dict[str, Path]:
+def _figure2(out_dir: Path) -> dict[str, Path]:
     from sumo_platoon.plotting.stability_plot import plot_figure2
-    from sumo_platoon.plotting.study_plots import plot_figure3
     from sumo_platoon.presets import PRESETS
 
-    files = {"figure2.png": plot_figure2(
+    return {"figure2.png": plot_figure2(
         [("(a) lambda = 0.1: hybrid string stable", PRESETS["stable-5.1"]),
          ("(b) lambda = 0.3: hybrid string unstable", PRESETS["unstable-5.1"])],
         out_dir / "figure2.png")}
-    res = outcome.results
-    if "instance" in res.columns:
-        runs = {r["instance"]: r["run_dir"] for r in res[res["status"] == "ok"].to_dict("records")
-                if r.get("study") == "figure3"}
-        if {"stable", "unstable"} <= set(runs):
-            stats = {k: figure3_stats(v) for k, v in runs.items()}
-            atomic_write_json(out_dir / "figure3_stats.json", stats)
-            files["figure3.png"] = plot_figure3(
-                [("hybrid string stable (lambda 0.1)", runs["stable"]),
-                 ("hybrid string unstable (lambda 0.3)", runs["unstable"])],
-                out_dir / "figure3.png")
-    return files
+
+
+def _figure3(res: pd.DataFrame, out_dir: Path) -> dict[str, Path]:
+    from sumo_platoon.plotting.study_plots import plot_figure3
+
+    if "instance" not in res.columns:
+        return {}
+    runs = {r["instance"]: r["run_dir"] for r in res[res["status"] == "ok"].to_dict("records")
+            if r.get("study") == "figure3"}
+    if not {"stable", "unstable"} <= set(runs):
+        return {}
+    stats = {k: figure3_stats(v) for k, v in runs.items()}
+    atomic_write_json(out_dir / "figure3_stats.json", stats)
+    return {"figure3.png": plot_figure3(
+        [("hybrid string stable (lambda 0.1)", runs["stable"]),
+         ("hybrid string unstable (lambda 0.3)", runs["unstable"])],
+        out_dir / "figure3.png")}
+
+
+def _study_figure(comp: pd.DataFrame, out_dir: Path) -> dict[str, Path]:
+    from sumo_platoon.plotting.sweep_plots import plot_reproduction
+
+    return plot_reproduction(comp, out_dir)
+
+
+def _figures(outcome: SweepOutcome, comp: pd.DataFrame, out_dir: Path,
+             jobs: int) -> dict[str, Path]:
+    """Figures 2 and 3 and a study figure per table (ours beside the paper's), ``jobs`` at
+    a time: drawing them one after another took about 9 s of one core, as long as a third
+    of the study's runs (matplotlib's text and tick layout, not the PNG encoding)."""
+    from sumo_platoon.studies.parallel import call_all
+
+    calls: list[tuple[Callable[..., dict[str, Path]], tuple]] = []
+    done = comp[np.isfinite(comp["ours"])]
+    if len(done):  # each measure against n, ours beside the paper's; most panels first
+        sizes = done.groupby("table").size().sort_values(ascending=False, kind="stable")
+        calls += [(_study_figure, (done[done["table"] == t], out_dir)) for t in sizes.index]
+    calls += [(_figure2, (out_dir,)), (_figure3, (outcome.results, out_dir))]
+    files: dict[str, Path] = {}
+    warm = ("sumo_platoon.plotting.stability_plot", "sumo_platoon.plotting.study_plots",
+            "sumo_platoon.plotting.sweep_plots")  # Agg chosen and pyplot imported once
+    for part in call_all(calls, jobs, warm=warm):
+        files.update(part)
+    order = ["figure2.png", "figure3.png", *sorted(k for k in files if k.startswith("study_"))]
+    return {k: files[k] for k in order if k in files}
 
 
 def figure3_stats(run_dir: str | Path) -> dict[str, float]:
@@ -216,11 +248,7 @@ def run_reproduction(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo
     rank = ranking_table(comp[np.isfinite(comp["ours"])])
     atomic_write_text(out_dir / "ranking.csv", rank.to_csv(index=False))
     atomic_write_text(out_dir / "ranking.md", ranking_markdown(rank))
-    files.update(_figures(outcome, out_dir))
-    if np.isfinite(comp["ours"]).any():  # each measure against n, ours beside the paper's
-        from sumo_platoon.plotting.sweep_plots import plot_reproduction
-
-        files.update(plot_reproduction(comp[np.isfinite(comp["ours"])], out_dir))
+    files.update(_figures(outcome, comp, out_dir, jobs if scheduler is None else 1))
     wall_s = time.perf_counter() - t0
     cpu_s = _cpu_s() - cpu0
     info = {"cpu_s": cpu_s, "load_average_1min_at_end": os.getloadavg()[0],"finished_utc": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"), "wall_s": wall_s,
