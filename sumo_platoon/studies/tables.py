@@ -9,8 +9,10 @@ the mean over n = 4..10; ours is the same mean of our values.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from importlib import resources
 from io import StringIO
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -130,7 +132,7 @@ def _fmt(value: float, moe: str) -> str:
     return f"{value:,.{d}f}" if d == 0 else f"{value:.{d}f}"
 
 
-def _dev(row: pd.Series) -> str:
+def _dev(row: Mapping[str, Any]) -> str:
     if not np.isfinite(row["ours"]):
         return ""
     if np.isfinite(row["rel_diff"]):
@@ -138,7 +140,7 @@ def _dev(row: pd.Series) -> str:
     return f"{row['diff']:+.2f}"
 
 
-def cell_text(row: pd.Series) -> str:
+def cell_text(row: Mapping[str, Any]) -> str:
     """``ours / paper (deviation)``: relative deviation, absolute where the paper has 0."""
     ours = _fmt(row["ours"], row["moe"])
     paper = _fmt(row["paper"], row["moe"])
@@ -147,15 +149,21 @@ def cell_text(row: pd.Series) -> str:
 
 
 def _table_rows(comp: pd.DataFrame, table: int):
-    """(scenario, MOE, system, r, cells indexed by n) for each row of the paper's layout
-    that has cells, in the paper's order."""
+    """(scenario, MOE, system, r, {n: cell}) for each row of the paper's layout that has
+    cells, in the paper's order; a cell is a dict of the comparison's columns. (One
+    grouping, not a boolean mask and a Series per cell: 1.2 s for the six tables.)"""
     sub = comp[comp["table"] == table]
+    groups: dict[tuple, list[dict[str, Any]]] = {}
+    for rec in sub.to_dict("records"):
+        groups.setdefault((rec["scenario"], rec["moe"], rec["system"], rec["r"]), []).append(rec)
     for scenario in ("S1", "S2"):
         for moe in TABLE_MOES[table]:
             for system, r in SYSTEM_ORDER:
-                cells = sub[(sub["scenario"] == scenario) & (sub["moe"] == moe)
-                            & (sub["system"] == system) & (sub["r"] == r)].set_index("n")
-                if not cells.empty:
+                records = groups.get((scenario, moe, system, r))
+                if records:
+                    cells: dict[Any, dict[str, Any]] = {}
+                    for rec in records:
+                        cells.setdefault(rec["n"], rec)
                     yield scenario, moe, system, r, cells
 
 
@@ -168,7 +176,7 @@ def table_frame(comp: pd.DataFrame, table: int) -> pd.DataFrame:
                "System": SYSTEM_NAMES[system], "r": r}
         for n in N_COLUMNS:
             label = "Average" if n == "average" else f"n={n}"
-            c = cells.loc[n] if n in cells.index else None
+            c = cells.get(n)
             row[f"{label} ours"] = None if c is None else c["ours"]
             row[f"{label} paper"] = None if c is None else c["paper"]
             row[f"{label} dev"] = None if c is None else (
@@ -183,7 +191,7 @@ def table_markdown(comp: pd.DataFrame, table: int) -> str:
     lines = [f"**{TABLE_TITLES[table]}** — each cell: ours / paper (deviation)", "",
              "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for scenario, moe, system, r, cells in _table_rows(comp, table):
-        texts = [cell_text(cells.loc[n]) if n in cells.index else "" for n in N_COLUMNS]
+        texts = [cell_text(cells[n]) if n in cells else "" for n in N_COLUMNS]
         lines.append("| " + " | ".join(
             [SCENARIO_NAMES[scenario], moe, SYSTEM_NAMES[system], str(r)] + texts) + " |")
     return "\n".join(lines) + "\n"
