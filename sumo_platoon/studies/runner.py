@@ -352,13 +352,14 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
         preload()
     pending = list(todo)
     running: dict[Any, SweepPoint] = {}  # a WorkerSlot or a _Proc -> its point
-    idle: list[Any] = []
+    idle: list[WorkerSlot] = []
+    slots: list[WorkerSlot] = []  # every slot started, so none outlives the sweep
     ok = failed = 0
     try:
         while pending or running:
             while pending and len(running) < jobs:
                 p = pending.pop(0)
-                running[_start(point_dir(out_dir, p), start_method, idle)] = p
+                running[_start(point_dir(out_dir, p), start_method, idle, slots)] = p
             ended = _ended(running)
             for worker, returncode in ended:
                 p = running.pop(worker)
@@ -373,8 +374,10 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
             if not ended:
                 _wait(list(running))
     except KeyboardInterrupt:
-        _stop([*running, *idle])
-        idle = []
+        # every slot, also one the interruption caught between two lists (multiprocessing
+        # would wait for it at exit, and an idle slot waits for its next point forever)
+        _stop([*running, *(s for s in slots if s not in running)])
+        slots = []
         # a worker may have finished between the last poll and the interruption, or its
         # point been half-recorded when Ctrl-C came: its done.json is the truth
         for p in todo:
@@ -385,12 +388,13 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
                 results.record(p, done)
         return ok, failed, True
     finally:
-        for slot in idle:
+        for slot in slots:
             slot.close()
     return ok, failed, False
 
 
-def _start(pdir: Path, start_method: str, idle: list[Any]) -> Any:
+def _start(pdir: Path, start_method: str, idle: list[WorkerSlot],
+           slots: list[WorkerSlot]) -> Any:
     """The point ``pdir`` started: in an idle slot, a new slot (fork), or a new process."""
     if start_method != "fork":
         return _Proc(pdir, start_method)
@@ -402,6 +406,7 @@ def _start(pdir: Path, start_method: str, idle: list[Any]) -> Any:
         except OSError:  # it ended while idle (its pipe is broken): take another
             slot.close()
     slot = WorkerSlot()
+    slots.append(slot)
     slot.submit(pdir)
     return slot
 

@@ -89,10 +89,11 @@ class WorkerSlot:
         """Let an idle slot end (asked by a None on its pipe: an EOF would not come while a
         slot forked later still holds a copy of this end); killed if it does not end within
         the grace."""
-        try:
-            self._conn.send(None)
-        except OSError:  # it is gone already
-            pass
+        if self.process.exitcode is None:
+            try:
+                self._conn.send(None)
+            except OSError:  # it is gone already
+                pass
         self._conn.close()
         self.process.join(CLOSE_GRACE_S)
         if self.process.is_alive():
