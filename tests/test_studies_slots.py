@@ -88,26 +88,47 @@ def test_a_failed_point_ends_its_slot_and_the_next_point_gets_a_fresh_process(tm
     assert _pid(out, points[3]) != failed["pid"]  # a new slot after the failure
 
 
-def test_results_are_rewritten_at_most_once_a_second_and_always_at_the_end(tmp_path,
-                                                                           monkeypatch):
+def test_results_are_rewritten_within_their_interval_and_cost_and_always_at_the_end(
+        tmp_path, monkeypatch):
     points = [_reference_point(0), _reference_point(1)]
-    todo, results, _ = runner.prepare(tmp_path, points)
+    _, results, _ = runner.prepare(tmp_path, points)
     clock = [100.0]
-    monkeypatch.setattr(runner.time, "monotonic", lambda: clock[0])
+    cost = [0.0]  # how long a write takes, on the fake clock
+    fake = type("FakeTime", (), {"monotonic": staticmethod(lambda: clock[0]),
+                                 "perf_counter": staticmethod(lambda: clock[0])})
+    monkeypatch.setattr(runner, "time", fake)
+    real_write = results._write
+
+    def slow_write():
+        clock[0] += cost[0]
+        return real_write()
+
+    monkeypatch.setattr(results, "_write", slow_write)
     csv = tmp_path / runner.RESULTS_CSV
-    results.write_soon()  # the first write
-    assert len(pd.read_csv(csv)) == 2 and set(pd.read_csv(csv)["status"]) == {"pending"}
-    csv.unlink()
-    clock[0] += runner.WRITE_EVERY_S - 0.01
-    results.write_soon()
-    assert not csv.exists()  # too soon
-    clock[0] += 0.02
-    results.write_soon()
-    assert csv.exists()
-    # a real sweep's table is complete at its end whatever the clock did
+
+    def written_after(dt_s: float) -> bool:
+        csv.unlink(missing_ok=True)
+        clock[0] += dt_s
+        results.write_soon()
+        return csv.exists()
+
+    assert written_after(0.0)  # the first write
+    assert set(pd.read_csv(csv)["status"]) == {"pending"} and len(pd.read_csv(csv)) == 2
+    # a quick write: the interval binds
+    assert not written_after(runner.WRITE_EVERY_S - 0.01)
+    assert written_after(0.02)
+    # a write of 0.1 s: the next starts 50 x 0.1 = 5 s after it started (2 % of the
+    # scheduler's time), 4.9 s after it ended
+    cost[0] = 0.1
+    assert written_after(runner.WRITE_EVERY_S)
+    cost[0] = 0.0
+    assert not written_after(runner.WRITE_COST_RATIO * 0.1 - 0.1 - 0.01)
+    assert written_after(0.02)
+    monkeypatch.undo()
+    # a real sweep's tables are complete at its end whatever the interval
     outcome = run_points(points, tmp_path / "sweep", jobs=2)
-    assert list(pd.read_csv(tmp_path / "sweep" / runner.RESULTS_CSV)["status"]) == ["ok", "ok"]
     assert outcome.n_ok == 2
+    assert list(pd.read_csv(tmp_path / "sweep" / runner.RESULTS_CSV)["status"]) == ["ok", "ok"]
 
 
 def _square_and_pid(x: int) -> tuple[int, int]:

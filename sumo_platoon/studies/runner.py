@@ -11,8 +11,8 @@ the signal named) and the sweep go on. The output folder::
     OUT/results_long.csv      one row per point and scope (each platoon, the system)
 
 ``results*.csv`` are rewritten atomically as points finish (at most every
-``WRITE_EVERY_S``, and always at the end, also of an interrupted sweep), so an interrupted
-sweep leaves a complete table of what finished. Resuming is running the same sweep into
+``WRITE_EVERY_S`` and within 2 % of the scheduler's time, and always at the end, also of an
+interrupted sweep), so an interrupted sweep leaves a complete table of what finished. Resuming is running the same sweep into
 the same folder: points with ``done.json`` are read, not run.
 """
 
@@ -46,7 +46,10 @@ RESULTS_CSV = "results.csv"
 RESULTS_LONG_CSV = "results_long.csv"
 LOCK_FILE = ".sweep.lock"
 TERMINATE_GRACE_S = 5.0
-WRITE_EVERY_S = 1.0  # results*.csv at most this often while points finish (and at the end)
+# results*.csv while points finish: at most every WRITE_EVERY_S, and never more than
+# 1/WRITE_COST_RATIO of the scheduler's time (always at the end)
+WRITE_EVERY_S = 2.0
+WRITE_COST_RATIO = 50.0
 
 logger = logging.getLogger(__name__)
 
@@ -164,6 +167,7 @@ class _Results:
         # called for each point finished by this invocation (set once prepare is done)
         self.on_status: Callable[[SweepPoint, dict[str, Any]], None] | None = None
         self._written_at = -float("inf")
+        self._write_s = 0.0  # how long the last write took
 
     def record(self, point: SweepPoint, status: dict[str, Any]) -> None:
         pdir = point_dir(self.out_dir, point)
@@ -191,15 +195,25 @@ class _Results:
         return pd.DataFrame(rows)
 
     def write_soon(self) -> None:
-        """``write`` unless the last write is less than ``WRITE_EVERY_S`` old: rewriting
-        two tables of every point after each point cost the scheduler 0.1 s a point at
-        the reproduction's 114 (13 s of one core); the run's end and an interruption
-        always write, and the points' done.json stay the truth for a resume."""
-        if time.monotonic() - self._written_at >= WRITE_EVERY_S:
+        """``write`` unless the last write is younger than ``WRITE_EVERY_S`` or than
+        ``WRITE_COST_RATIO`` times what it took: rewriting both tables after every point
+        cost the scheduler 0.09 s a point at the reproduction's 114 points (10 s of one
+        core, beside the two workers), and once a second still 6 s of an 87 s sweep. The
+        end of a sweep and an interruption always write; the points' done.json stay the
+        truth for a resume."""
+        wait_s = max(WRITE_EVERY_S, WRITE_COST_RATIO * self._write_s)
+        if time.monotonic() - self._written_at >= wait_s:
             self.write()
 
     def write(self) -> pd.DataFrame:
+        t0 = time.perf_counter()
         self._written_at = time.monotonic()
+        try:
+            return self._write()
+        finally:
+            self._write_s = time.perf_counter() - t0
+
+    def _write(self) -> pd.DataFrame:
         table = self.frame()
         atomic_write_text(self.out_dir / RESULTS_CSV, table.to_csv(index=False))
         long_rows = [r for p in self.points for r in self.long.get(p.point_id, [])]
