@@ -1,9 +1,11 @@
-"""Running a sweep's points, each in its own process, locally or on a Dask cluster.
+"""Running a sweep's points in worker processes, locally or on a Dask cluster.
 
-The local scheduler is a small loop over ``subprocess.Popen`` rather than a process pool:
-a pool treats a worker killed by a signal as a broken pool and fails every pending task
-with it, while one process per point lets a SIGKILLed point be recorded as failed (with
-the signal named) and the sweep go on. The output folder::
+The local scheduler is a small loop over its own workers rather than a process pool: a
+pool treats a worker killed by a signal as a broken pool and fails every pending task with
+it, while here a SIGKILLed worker's point is recorded as failed (with the signal named) and
+the sweep goes on. On Linux each job is a worker slot forked from this warm process that
+runs points in turn (studies/slots.py; a failed point ends its slot); elsewhere each point
+is a fresh interpreter (``subprocess.Popen``). The output folder::
 
     OUT/sweep.json            the points (ids, swept values, overrides)
     OUT/runs/<point_id>/      one folder per point (see studies/worker.py for its files)
@@ -11,9 +13,10 @@ the signal named) and the sweep go on. The output folder::
     OUT/results_long.csv      one row per point and scope (each platoon, the system)
 
 ``results*.csv`` are rewritten atomically as points finish (at most every
-``WRITE_EVERY_S`` and within 2 % of the scheduler's time, and always at the end, also of an
-interrupted sweep), so an interrupted sweep leaves a complete table of what finished. Resuming is running the same sweep into
-the same folder: points with ``done.json`` are read, not run.
+``WRITE_EVERY_S`` and within 2 % of the scheduler's time, and always at the end, also of
+an interrupted sweep), so an interrupted sweep leaves a complete table of what finished.
+Resuming is running the same sweep into the same folder: points with ``done.json`` are
+read, not run.
 """
 
 from __future__ import annotations

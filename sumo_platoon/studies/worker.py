@@ -1,7 +1,8 @@
 """The process that runs one sweep point: ``python -m sumo_platoon.studies.worker POINT_DIR``.
 
-libsumo runs one simulation per process, and a crash (even SIGKILL) must cost only its own
-point, so every point gets a fresh process. The folder protocol:
+libsumo runs one simulation at a time per process, and a crash (even SIGKILL) must cost
+only its own point: a point runs in a process of its own, or in a worker slot that ran
+earlier points and ends after a failure (``serve_points``). The folder protocol:
 
 - ``point.json``: what to run (written by the scheduler);
 - ``attempts.log``: one line per start of this point (tests count them);
