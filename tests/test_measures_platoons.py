@@ -135,3 +135,84 @@ def test_a_run_folder_gets_its_episodes_and_measures(tmp_path):
     with pytest.raises(Exception, match="no column"):
         (tmp_path / "bad.csv").write_text("time_s,vehicle\n0,A\n")
         read_events(tmp_path / "bad.csv")
+
+
+def _events(rows):
+    return pd.DataFrame(rows, columns=["time_s", "vehicle", "platoon", "role", "member", "event"])
+
+
+def test_each_sample_carries_its_role_and_a_two_sample_fcd_its_own_step():
+    m = membership(EVENTS, _fcd(["A", "B", "C"], np.arange(10.0)))
+    roles = m.groupby("vehicle")["role"].unique()
+    assert [list(roles[v]) for v in "ABC"] == [["leader"], ["follower"], ["leader"]]
+    assert list(m.loc[m["vehicle"] == "B", "member"].unique()) == [2]
+    # two FCD times 0.5 s apart: the step is 0.5 s (a single time is taken as 1 s)
+    two = membership(EVENTS, _fcd(["A"], np.array([0.0, 0.5])))
+    assert two["step_km"].tolist() == [pytest.approx(0.005)] * 2
+
+
+def test_episode_step_comes_from_membership_else_one_second():
+    m = membership(EVENTS, _fcd(["A", "B", "C"], np.arange(0.0, 5.0, 0.5)))
+    assert m.attrs["step_s"] == 0.5
+    ep = episode_table(EVENTS, m).set_index("platoon")
+    # C alone at 0.0 .. 4.5 s, each sample 0.5 s long: 5.0 s
+    assert ep.loc[1, "duration_s"] == pytest.approx(4.5 + 0.5)
+    rate = float(rates(np.array([10.0]), np.array([0.0]))["fuel"][0])
+    assert ep.loc[1, "fuel_L"] == pytest.approx(10 * rate * 0.5, rel=1e-12)
+    # a frame without membership's step (built or read back otherwise) is taken at 1 s
+    bare = m.copy()
+    bare.attrs = {}
+    assert episode_table(EVENTS, bare).set_index("platoon").loc[1, "duration_s"] == \
+        pytest.approx(4.5 + 1.0)
+
+
+def test_jerk_of_a_two_sample_member_and_none_of_a_one_sample_member():
+    events = _events([(0.0, "A", 0, "leader", 1, "form"), (0.0, "B", 1, "leader", 1, "form")])
+    fcd = pd.concat([_fcd(["A"], np.array([0.0, 0.5])), _fcd(["B"], np.array([0.0]))])
+    fcd.loc[(fcd["vehicle"] == "A") & (fcd["time_s"] == 0.5), "accel_mps2"] = 1.5
+    ep = episode_table(events, membership(events, fcd)).set_index("platoon")
+    assert ep.loc[0, "max_jerk_mps3"] == pytest.approx(1.5 / 0.5)  # one difference over 0.5 s
+    assert np.isnan(ep.loc[1, "max_jerk_mps3"])  # one sample: no difference
+
+
+def test_no_jerk_across_a_members_absence_from_its_platoon():
+    # B leaves platoon 0 at 3 s (to platoon 1) and comes back at 6 s. Its acceleration steps
+    # 0 -> 3 m/s^2 at 3 s, while it is away: platoon 0 holds B's samples 0, 1, 2 (a = 0) and
+    # 6 .. 9 (a = 3), and no two consecutive ones differ, so its largest jerk is 0; platoon 1
+    # holds 3, 4, 5 (a = 3): 0 as well. Differencing 2 s -> 6 s as one step would give 3.
+    events = _events([(0.0, "A", 0, "leader", 1, "form"), (0.0, "B", 0, "follower", 2, "join"),
+                      (3.0, "B", 1, "leader", 1, "split"), (6.0, "B", 0, "follower", 2, "join")])
+    fcd = _fcd(["A", "B"], np.arange(10.0))
+    fcd.loc[(fcd["vehicle"] == "B") & (fcd["time_s"] >= 3.0), "accel_mps2"] = 3.0
+    ep = episode_table(events, membership(events, fcd)).set_index("platoon")
+    assert ep.loc[0, "max_jerk_mps3"] == 0.0 and ep.loc[1, "max_jerk_mps3"] == 0.0
+    # the same step while B is in platoon 0 (at 7 s) is seen: 3 m/s^3
+    fcd.loc[(fcd["vehicle"] == "B") & (fcd["time_s"] < 7.0), "accel_mps2"] = 0.0
+    ep = episode_table(events, membership(events, fcd)).set_index("platoon")
+    assert ep.loc[0, "max_jerk_mps3"] == pytest.approx(3.0) and ep.loc[1, "max_jerk_mps3"] == 0.0
+
+
+def test_joins_and_splits_are_zero_without_such_events():
+    events = _events([(0.0, "A", 0, "leader", 1, "form"), (0.0, "B", 1, "leader", 1, "form")])
+    ep = episode_table(events, membership(events, _fcd(["A", "B"], np.arange(3.0))))
+    assert ep["joins"].tolist() == [0, 0] and ep["splits"].tolist() == [0, 0]
+    ep = episode_table(EVENTS, membership(EVENTS, _fcd(["A", "B", "C"], np.arange(10.0))))
+    assert ep["splits"].tolist() == [0, 0]  # a join but no split or cut-in in the file
+
+
+def test_a_run_folder_duration_is_its_fcd_span_and_the_json_two_space_indented(tmp_path):
+
+    from sumo_platoon.measures.platoons import platoon_measures_for_run
+
+    # the same run 100 s later: events and FCD at 100 .. 109 s, a span of 9 s
+    EVENTS.assign(time_s=EVENTS["time_s"] + 100.0, detail="").to_csv(tmp_path / "platoons.csv",
+                                                                     index=False)
+    rows = "".join(f'<timestep time="{t:.1f}">'
+                   + "".join(f'<vehicle id="{v}" x="{10 * t:.1f}" y="0" speed="10" pos="0" '
+                             f'lane="e_0" acceleration="0"/>' for v in "ABC") + "</timestep>"
+                   for t in range(100, 110))
+    (tmp_path / "fcd.xml").write_text(f"<fcd-export>{rows}</fcd-export>\n")
+    corridor = platoon_measures_for_run(tmp_path)
+    assert corridor["episodes_per_hour"] == pytest.approx(3600 * 2 / 9.0)
+    text = (tmp_path / "platoon_measures.json").read_text()
+    assert text.splitlines()[1].startswith('  "cav_km": ')  # two spaces, like moe.json

@@ -80,6 +80,8 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/measures/run.py": ["tests/test_mutation_run.py", "tests/test_measures_moe.py"],
     "sumo_platoon/core/transition.py": ["tests/test_mutation_transition.py", "tests/test_core_fleet.py"],
     "sumo_platoon/core/formation.py": ["tests/test_mutation_formation.py"],
+    "sumo_platoon/measures/platoons.py": ["tests/test_measures_platoons.py"],
+    "sumo_platoon/measures/route_position.py": ["tests/test_mutation_route_position.py"],
 }
 
 # (AST operator class, its text, the class it becomes)

@@ -79,7 +79,7 @@ def membership(events: pd.DataFrame, fcd: pd.DataFrame) -> pd.DataFrame:
 
 def episode_table(events: pd.DataFrame, samples: pd.DataFrame) -> pd.DataFrame:
     """One row per platoon episode (columns ``EPISODE_COLUMNS``)."""
-    step_s = samples.attrs.get("step_s", 1.0)
+    step_s = samples.attrs.get("step_s", 1.0)  # membership's; 1 s for a frame built otherwise
     rows = []
     counts = events.groupby(["platoon", "event"]).size().unstack(fill_value=0)
     for pid, group in samples.groupby("platoon"):
@@ -89,8 +89,11 @@ def episode_table(events: pd.DataFrame, samples: pd.DataFrame) -> pd.DataFrame:
         fuel = 0.0
         for _, member in group.groupby("vehicle"):
             member = member.sort_values("time_s")
-            if len(member) > 1:
-                jerks.append(np.nanmax(np.abs(jerk_mps3(member["accel_mps2"].to_numpy(), step_s))))
+            # a member that left and came back has a gap: no difference across it
+            steady = np.isclose(np.diff(member["time_s"].to_numpy()), step_s)
+            if steady.any():
+                jerk = jerk_mps3(member["accel_mps2"].to_numpy(), step_s)[steady]
+                jerks.append(np.nanmax(np.abs(jerk)))
             fuel += float(vtmicro.totals(member["speed_mps"].to_numpy(),
                                          member["accel_mps2"].to_numpy(), step_s)["fuel"])
         c = counts.loc[pid] if pid in counts.index else pd.Series(dtype=int)
