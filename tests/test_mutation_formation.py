@@ -184,3 +184,16 @@ def test_a_ring_with_room_for_all_does_not_close_on_itself():
     f.update(ahead)
     assert sorted(f.place[s].member for s in ahead) == [1, 2, 3]
     assert len({f.place[s].platoon for s in ahead}) == 1
+
+
+def test_platoon_ids_count_from_0_in_the_order_platoons_form_and_are_never_reused():
+    # platoons.csv's ids: never negative (the engine and measures/platoons.py read a platoon
+    # < 0 as "no platoon"), one new id per episode. Chain 0..4 behind a human, size 2: the
+    # update settles 0 first, so (0, 1) is platoon 0, (2, 3) platoon 1, (4) platoon 2
+    f = _formation(max_size=2)
+    events = f.update({0: HUMAN, 1: 0, 2: 1, 3: 2, 4: 3})
+    assert [f.place[s].platoon for s in range(5)] == [0, 0, 1, 1, 2]
+    assert [(e.slot, e.platoon) for e in events if e.event == "form"] == [(0, 0), (2, 1), (4, 2)]
+    assert _kinds(f.remove(4)) == [(4, "dissolve"), (4, "leave")]  # platoon 2 is gone
+    f.update({5: 3})  # a new CAV behind the full platoon 1: a new id, 3, not 2 again
+    assert f.place[5].platoon == 3 and f.members == {0: {0, 1}, 1: {2, 3}, 3: {5}}
