@@ -82,6 +82,14 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/core/formation.py": ["tests/test_mutation_formation.py"],
     "sumo_platoon/measures/platoons.py": ["tests/test_measures_platoons.py"],
     "sumo_platoon/measures/route_position.py": ["tests/test_mutation_route_position.py"],
+    "sumo_platoon/sumo/plan.py": ["tests/test_mutation_plan.py"],
+    "sumo_platoon/comm/links.py": ["tests/test_mutation_links.py", "tests/test_comm_links.py"],
+    "sumo_platoon/comm/surface.py": ["tests/test_mutation_surface.py", "tests/test_comm_surface.py"],
+    "sumo_platoon/comm/fallback.py": ["tests/test_comm_sim.py", "tests/test_comm_fleet.py"],
+    "sumo_platoon/comm/fleet_links.py": ["tests/test_comm_fleet.py", "tests/test_core_fleet.py"],
+    "sumo_platoon/comm/degrade.py": ["tests/test_comm_sim.py", "tests/test_comm_fleet.py"],
+    "sumo_platoon/core/roles.py": ["tests/test_mutation_control.py", "tests/test_comm_surface.py",
+                                   "tests/test_core_fleet.py"],
 }
 
 # (AST operator class, its text, the class it becomes)
