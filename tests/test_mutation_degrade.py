@@ -99,7 +99,7 @@ def test_braking_bound_is_krauss_safe_speed_reached_in_one_response_time():
     vp = np.array([20.0, 0.0, 10.0, 0.0])
     got = degrade.braking_bound_mps2(gap, v, vp, min_gap, b, np.array([tau] * 4), 8.0)
     want = []
-    for g, vi, vpi in zip(gap, v, vp):
+    for g, vi, vpi in zip(gap, v, vp, strict=True):
         root = (b * tau) ** 2 + vpi ** 2 + 2 * b * (g - min_gap)
         v_safe = -b * tau + math.sqrt(max(root, 0.0))
         want.append(max((v_safe - vi) / tau, -8.0))
