@@ -1,0 +1,136 @@
+"""core/roles.py by hand through its public functions: the law and CTG time gap of each
+member, the specs' delays, spacings and time gaps, and a role's layout against the pure laws
+evaluated directly (commands, spacing errors and the sensitivity to the desired spacing)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sumo_platoon.core.history import ACCEL, POSITION, SPEED
+from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
+from sumo_platoon.core.roles import (
+    OWN,
+    cruise_spec,
+    cs_spec,
+    ctg_spec,
+    law_of_member,
+    row_layout,
+    time_gap_of_member,
+)
+from sumo_platoon.presets import preset
+
+STEP = 0.1
+CTG3 = preset("ctg-r3-5.2")  # h_leader 0.594 s, h_follower 0.198 s, L = d = 5 m, g = 0.1 s
+HYBRID = preset("hybrid-5.2")
+
+
+def test_law_and_time_gap_of_each_member():
+    assert [law_of_member(HYBRID, m) for m in (1, 2, 5)] == ["ctg", "cs", "cs"]
+    assert [law_of_member(preset("cs-5.2"), m) for m in (1, 2)] == ["cs", "cs"]
+    assert [law_of_member(CTG3, m) for m in (1, 2)] == ["ctg", "ctg"]
+    # CTG: the head keeps h_leader, members 2.. h_follower; a hybrid's CTG head h_leader
+    assert [time_gap_of_member(CTG3, m) for m in (1, 2, 3)] == [0.594, 0.198, 0.198]
+    assert [time_gap_of_member(HYBRID, m) for m in (1, 2)] == [HYBRID.ctg.time_gap_s] * 2
+
+
+def test_ctg_spec_sums_lengths_gaps_and_time_gaps_over_the_gaps_in_between():
+    spec = ctg_spec(CTG3, 3, (4.0, 6.0, 7.0), (1.0, 0.0, 1.0))
+    assert spec.law == "ctg" and spec.n_targets == 4
+    assert spec.delay_s == pytest.approx((0.1, 0.2, 0.3))
+    # to predecessor j: lengths of the j vehicles ahead + j standstill gaps of 5 m
+    assert spec.spacing_m == pytest.approx((4 + 5, 10 + 10, 17 + 15))
+    # member 3: its own h_follower, + member 2's, + the head's h_leader
+    assert spec.time_gap_s == pytest.approx((0.198, 0.396, 0.396 + 0.594))
+    assert spec.accel_weight == (1.0, 0.0, 1.0)
+    head = ctg_spec(CTG3, 1, (4.0,), (1.0,))
+    assert head.time_gap_s == pytest.approx((0.594,)) and head.n_targets == 2
+
+
+def test_cs_and_cruise_specs():
+    spec = cs_spec(HYBRID, 4.0, (4.0, 6.0, 8.0), 1.0, 0.0)
+    # predecessor 1 step of g away, the leader 3 hops: 3 g; lengths 4 + 6 + 8 and 3 gaps
+    assert spec.delay_s == pytest.approx((0.1, 0.3))
+    d = HYBRID.vehicle.standstill_gap_m
+    assert spec.spacing_m == pytest.approx((4.0 + d, 18.0 + 3 * d))
+    assert spec.time_gap_s == (0.0, 0.0) and spec.accel_weight == (1.0, 0.0)
+    cruise = cruise_spec(HYBRID, 27)
+    assert cruise.desired_speed_mps == 27.0 and isinstance(cruise.desired_speed_mps, float)
+    assert cruise.n_targets == 1 and cruise.law == "cruise"
+
+
+def _evaluate(layout, states):
+    """The layout's command and spacing error on states[target][quantity] (delays ignored)."""
+    values = np.array([states[t][q] for t, q in zip(layout.target, layout.quantity, strict=True)])
+    return (layout.command_weight @ values + layout.constant[0],
+            layout.error_weight @ values + layout.constant[1])
+
+
+def _states(rng, n_targets):
+    return [{POSITION: rng.uniform(-50, 50), SPEED: rng.uniform(0, 30), ACCEL: rng.uniform(-2, 2)}
+            for _ in range(n_targets)]
+
+
+def test_ctg_layout_against_eq_6_evaluated_directly():
+    spec = ctg_spec(CTG3, 3, (4.0, 6.0, 7.0), (1.0, 0.0, 1.0))
+    layout = row_layout(spec, STEP, False)
+    # own position, own speed, own accel; each predecessor's position, speed (and accel if
+    # received): positions first, as the controller's slots expect
+    assert layout.n_positions == 4
+    assert (layout.quantity[:4] == POSITION).all() and (layout.quantity[4:] != POSITION).all()
+    assert set(layout.target[layout.quantity == POSITION]) == {OWN, 1, 2, 3}
+    assert sorted(layout.delay_steps[layout.target == 3].tolist()) == [3, 3, 3]
+    rng = np.random.default_rng(1)
+    for _ in range(3):
+        s = _states(rng, 4)
+        g = CTG3.ctg
+        col = np.array
+        u, e = ctg_command_mps2(
+            col([[s[j][POSITION] for j in (1, 2, 3)]]), col([[s[j][SPEED] for j in (1, 2, 3)]]),
+            col([[s[j][ACCEL] for j in (1, 2, 3)]]), col([s[0][POSITION]]), col([s[0][SPEED]]),
+            col([s[0][ACCEL]]), col([spec.spacing_m]), col([spec.time_gap_s]), col([spec.accel_weight]),
+            np.ones((1, 3), bool), col([g.k_s]), col([g.k_v]), col([g.k_a]))
+        cmd, err = _evaluate(layout, s)
+        assert cmd == pytest.approx(u[0], abs=1e-9) and err == pytest.approx(e[0], abs=1e-9)
+    # a metre more desired spacing to any predecessor lowers the command by k_s
+    assert layout.gap_sensitivity == pytest.approx([-CTG3.ctg.k_s] * 3)
+
+
+def test_cs_layout_against_eq_10_evaluated_directly():
+    spec = cs_spec(HYBRID, 4.0, (4.0, 6.0), 1.0, 1.0)
+    layout = row_layout(spec, STEP, False)
+    c = HYBRID.cs
+    coef = cs_coefficients(np.array([c.q1]), np.array([c.q3]), np.array([c.q4]), np.array([c.lam]),
+                           np.array([1.0]), np.array([1.0]))
+    rng = np.random.default_rng(2)
+
+    def direct(s, extra=(0.0, 0.0)):
+        u, e = cs_command_mps2(*(np.array([s[1][q]]) for q in (POSITION, SPEED, ACCEL)),
+                               *(np.array([s[2][q]]) for q in (POSITION, SPEED, ACCEL)),
+                               np.array([s[0][POSITION]]), np.array([s[0][SPEED]]),
+                               np.array([spec.spacing_m[0] + extra[0]]),
+                               np.array([spec.spacing_m[1] + extra[1]]), coef)
+        return u[0], e[0]
+
+    for _ in range(3):
+        s = _states(rng, 3)
+        u, e = direct(s)
+        cmd, err = _evaluate(layout, s)
+        assert cmd == pytest.approx(u, abs=1e-9) and err == pytest.approx(e, abs=1e-9)
+    # the sensitivity to each desired spacing, by differences of the law itself
+    s = _states(rng, 3)
+    base = direct(s)[0]
+    want = [direct(s, (1.0, 0.0))[0] - base, direct(s, (0.0, 1.0))[0] - base]
+    assert layout.gap_sensitivity == pytest.approx(want, abs=1e-9)
+    assert all(abs(w) > 1e-3 for w in want)
+    assert layout.n_positions == 3 and sorted(layout.delay_steps[layout.target == 2]) == [2] * \
+        int(np.sum(layout.target == 2))
+
+
+def test_cruise_layout_holds_the_desired_speed():
+    layout = row_layout(cruise_spec(HYBRID, 27.0), STEP, False)
+    # k_v (v_d - v): at 25 m/s, 2 m/s short
+    s = [{POSITION: 0.0, SPEED: 25.0, ACCEL: 0.0}]
+    cmd, _ = _evaluate(layout, s)
+    assert cmd == pytest.approx(HYBRID.ctg.k_v * 2.0) and layout.n_positions == 0
+    assert layout.gap_sensitivity.size == 0
