@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -187,3 +188,45 @@ def test_platoon_findings_name_the_violated_conditions():
                          f"{f.margin:.3g}" + ("" if f.worst_frequency_rad_s is None else
                                               f" at w = {f.worst_frequency_rad_s:.3g} rad/s")
                          for f in _stability_findings(0, unstable.with_(size=1), DEFAULT_GRID)]
+
+
+def _vehicle_types(files):
+    root = ET.parse(files.staged("routes.rou.xml")).getroot()
+    return {v.get("id"): v.get("type") for v in root.iter("vehicle")}
+
+
+def test_the_leaders_depart_in_their_own_vtype_at_the_profile_s_first_speed(tmp_path):
+    # scenario 1 from t = 0: its speed moves from the first step, so speeds[0] is not speeds[1]
+    sc = load_scenario(SCENARIOS / "two-platoon-hybrid.toml",
+                       {"leader.profile.name": "scenario1", "leader.profile.start_s": 0.0})
+    plan, files = _compile(tmp_path, sc)
+    speeds = plan.actor_speeds_mps["p0.v0"]
+    assert speeds[0] == 30.0 and speeds[1] != speeds[0]
+    assert {r["start_speed_mps"] for r in plan.declared_records} == {30.0}
+    types = _vehicle_types(files)
+    assert types["p0.v0"] == "profile_p0" and types["p0.v1"] == "cav_p0" and types["p1.v1"] == "cav_p1"
+    sc = load_scenario(SCENARIOS / "sumo-leader.toml")
+    _, files = _compile(tmp_path, sc, "sumo")
+    assert _vehicle_types(files)["p0.v0"] == "leader_p0"
+
+
+def test_the_range_covers_twice_the_widest_gap_at_40_mps_at_least(tmp_path):
+    # h = 1.8 s: at 40 m/s (the floor speed; the platoons depart at 30) the widest gap is
+    # over 75 m, so the range is twice the gap at 40 m/s, not at 30
+    sc = load_scenario(SCENARIOS / "two-platoon-hybrid.toml",
+                       {"platoon[0].ctg.time_gap_s": 1.8, "platoon[1].ctg.time_gap_s": 1.8})
+    plan, _ = _compile(tmp_path, sc)
+    topo = build_topology([p.params for p in sc.platoons], chained=True)
+    widest = float(np.nanmax(topo.equilibrium_gaps_m(40.0)))
+    assert widest > 75.0 and plan.range_m == pytest.approx(2.0 * widest, rel=1e-12)
+
+
+def test_sumocfg_steps_run_from_its_begin_to_its_end_and_no_network_means_no_yielding(tmp_path):
+    folder = tmp_path / "cfg"
+    shutil.copytree(SUMOCFG.parent, folder)
+    cfg = folder / SUMOCFG.name
+    cfg.write_text(cfg.read_text().replace('<begin value="0"/>', '<begin value="10"/>'))
+    plan, _ = _compile(tmp_path, load_scenario(cfg))
+    assert plan.n_steps == 300  # (40 - 10) s / 0.1 s
+    plan, _ = _compile(tmp_path, dataclasses.replace(load_scenario(SUMOCFG), network=None), "none")
+    assert plan.speed_mode == 32 and not any("speed_mode" in w for w in plan.warnings)
