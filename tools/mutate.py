@@ -90,8 +90,8 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/comm/fleet_links.py": ["tests/test_comm_fleet.py", "tests/test_core_fleet.py"],
     "sumo_platoon/comm/degrade.py": ["tests/test_mutation_degrade.py", "tests/test_comm_sim.py",
                                      "tests/test_comm_fleet.py"],
-    "sumo_platoon/core/roles.py": ["tests/test_mutation_control.py", "tests/test_comm_surface.py",
-                                   "tests/test_core_fleet.py"],
+    "sumo_platoon/core/roles.py": ["tests/test_mutation_roles.py", "tests/test_mutation_control.py",
+                                   "tests/test_comm_surface.py", "tests/test_core_fleet.py"],
 }
 
 # (AST operator class, its text, the class it becomes)
