@@ -80,6 +80,10 @@ def test_ctg_layout_against_eq_6_evaluated_directly():
     assert (layout.quantity[:4] == POSITION).all() and (layout.quantity[4:] != POSITION).all()
     assert set(layout.target[layout.quantity == POSITION]) == {OWN, 1, 2, 3}
     assert sorted(layout.delay_steps[layout.target == 3].tolist()) == [3, 3, 3]
+    # 11 terms: own position, speed, acceleration; each predecessor's position and speed, and
+    # the accelerations of the two that are received (predecessor 2's weighs 0: dropped)
+    assert layout.target.size == 11 and (layout.command_weight != 0).all()
+    assert sorted(layout.target[layout.quantity == ACCEL].tolist()) == [0, 1, 3]
     rng = np.random.default_rng(1)
     for _ in range(3):
         s = _states(rng, 4)
