@@ -103,3 +103,20 @@ def test_the_braking_floor_reads_the_radar_gap_and_sets_floored():
     assert law > bound  # so the floor binds on row 0
     assert cmd[0] == pytest.approx(bound) and fb.floored.tolist() == [True, False]
     assert cmd[1] == pytest.approx(K_S * (160.0 - 120.0 - 10.0 - 1.5 * 20.0))
+
+
+@pytest.mark.parametrize("nominal, floored", [(-3.0, True), ("tie", False), (-3.6, False)])
+def test_floored_means_the_bound_is_below_the_blended_command(nominal, floored):
+    # radar gap 6.625 m: v_safe = -2 + sqrt(4 + 400 + 8 x 4.625) = -2 + 21 = 19 m/s, so the
+    # bound is (19 - 20) / 0.5 = -2 m/s^2 exactly; half blended after one step (blend 0.2 s)
+    # with the sensor-only law's -0.84 x 0.5 = -0.42 (zero spacing error at 1.5 s)
+    assert _krauss_bound(6.625, 20.0, 20.0) == -2.0
+    acc = -K_A * 0.5
+    if nominal == "tie":  # the blend lands on the bound itself: not below it, not floored
+        nominal = (-2.0 - 0.5 * acc) / 0.5
+        assert (1.0 - 0.5) * nominal + 0.5 * acc == -2.0
+    fb = _fallback(blend_s=0.2, transition_jerk_mps3=1e6)
+    cmd = _step(fb, 0, [9, 9], nominal=(nominal, 0.0), sensed=_sensed(pred_now_m=(171.625, 300.0)))
+    assert fb.weight[0] == 0.5
+    blended = 0.5 * nominal + 0.5 * acc
+    assert cmd[0] == pytest.approx(min(blended, -2.0)) and bool(fb.floored[0]) is floored
