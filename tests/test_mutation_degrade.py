@@ -149,3 +149,12 @@ def test_step_fallback_opens_from_the_present_gap_and_closes_to_the_nominal():
         np.array([T, T, F, F]), np.array([1.0, 1.0, np.nan, np.nan]), np.array([F, F, F, F]), first,
         np.full(4, 1.7), degraded_gap, nominal, 0.1, 0.05)
     assert left.tolist() == [T, T, F, F] and not mode.any() and np.isnan(gap).all()
+
+
+def test_a_row_out_of_transition_gets_its_law_exactly_even_if_the_other_is_nan():
+    # weight 1: the degraded command, whatever the nominal law says (a NaN nominal command,
+    # e.g. of a cleared column, must not leak in as 0 x NaN); weight 0: the nominal one
+    cmd, lim = degrade.transition_command_mps2(
+        np.array([0.0, 0.0]), np.array([np.nan, 0.7]), np.array([-1.5, np.nan]),
+        np.array([1.0, 0.0]), np.array([1.0, 0.0]), np.array([F, F]), 0.3, np.array([5.0, 5.0]))
+    assert cmd.tolist() == [-1.5, 0.7] and lim.tolist() == [F, F]
