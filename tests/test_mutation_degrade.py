@@ -158,3 +158,16 @@ def test_a_row_out_of_transition_gets_its_law_exactly_even_if_the_other_is_nan()
         np.array([0.0, 0.0]), np.array([np.nan, 0.7]), np.array([-1.5, np.nan]),
         np.array([1.0, 0.0]), np.array([1.0, 0.0]), np.array([F, F]), 0.3, np.array([5.0, 5.0]))
     assert cmd.tolist() == [-1.5, 0.7] and lim.tolist() == [F, F]
+
+
+def test_a_steady_blend_is_the_weighted_sum_and_the_bound_at_a_standstill_near_contact():
+    # weight 0.25 that did not move, not limiting: 0.75 x 2 + 0.25 x (-1) = 1.25 exactly
+    cmd, lim = degrade.transition_command_mps2(np.array([0.0]), np.array([2.0]), np.array([-1.0]),
+                                               np.array([0.25]), np.array([0.25]), np.array([F]), 0.3)
+    assert cmd.tolist() == [1.25] and lim.tolist() == [F]
+    # at rest, both stopped, 1.5625 m and 1 m apart (min gap 2 m, b = 4, tau = 0.5):
+    # root 4 + 8 x (-0.4375) = 0.5: v_safe = -2 + sqrt(0.5), bound 2 v_safe = -2.586;
+    # root 4 - 8 < 0, clipped at 0: v_safe = -2, bound -4 (both above the -8 floor)
+    got = degrade.braking_bound_mps2(np.array([1.5625, 1.0]), np.zeros(2), np.zeros(2), 2.0, 4.0,
+                                     np.array([0.5, 0.5]), 8.0)
+    assert got.tolist() == pytest.approx([2 * (-2 + math.sqrt(0.5)), -4.0])
