@@ -108,3 +108,51 @@ def test_degraded_time_gap_is_fixed_or_the_smallest_stable_one_plus_the_margin()
     h = smallest_string_stable_gap_s(p.ctg, 0.5)
     assert 0.5 < h < 5.0
     assert degraded_time_gap_s(p.ctg, 0.5, 0.25, None) == pytest.approx(h + 0.25)
+
+
+def test_an_empty_fleet_then_grown_and_the_link_table_twice_the_fleet():
+    fl = FleetLinks(CommParams(), STEP_S, capacity=0)  # a fleet that starts with no slot
+    assert fl.capacity == 0 and fl.own.size == fl.fresh_run.size == fl.muted.size == 0
+    fl.resize(3)
+    assert fl.own.tolist() == [False] * 3 and fl.fresh_run.tolist() == [0] * 3
+    assert FleetLinks(CommParams(), STEP_S, capacity=10).links.capacity == 20  # 2 x 10 > 16
+
+
+def test_recovery_counts_ages_up_to_one_beacon_less_a_step_plus_the_latency_as_fresh():
+    # one beacon a step and a constant latency of one step: a perfect link's age is 1, so
+    # the fresh window is 1 step; an age of 2 (one message not sent) breaks the fresh run
+    params = CommParams(latency_min_s=0.1, latency_max_s=0.1, timeout_s=0.5, recovery_s=0.3)
+    fl = FleetLinks(params, STEP_S, capacity=2)
+    assert fl.fresh_steps == 1
+    fl.set_links(1, [0])
+    recovered_at = []
+    for t in range(16):
+        fl.muted[0] = t < 6 or t == 8  # silent at 0 .. 5 (stale at t = 6, age 6) and at 8
+        entered, recovered = fl.advance()
+        if entered[1]:
+            assert t == 6
+        if recovered[1]:
+            recovered_at.append(t)
+    # ages 1 at 7 and 8 (fresh run 1, 2), 2 at 9 (not fresh: run 0), 1 from 10: run 3 at 12
+    assert recovered_at == [12]
+
+
+def test_a_link_without_an_anchor_measures_the_odometer_difference_alone():
+    # loss 0 at 100 m, 1 at 101 m: exactly 100 m apart always delivers (an anchor of 1 m
+    # would make it 101 m: never)
+    params = CommParams(range_loss_start_m=100.0, range_loss_end_m=101.0, timeout_s=1.0)
+    fl = FleetLinks(params, STEP_S, capacity=2)
+    link = fl.set_links(1, [0])[0]
+    assert fl.anchor_m[link] == 0.0
+    for _ in range(5):
+        fl.advance(np.array([300.0, 200.0]))
+        assert fl.extra_age[link] == 0
+
+
+def test_drop_resets_the_fresh_run():
+    fl = FleetLinks(CommParams(), STEP_S, capacity=3)
+    for _ in range(4):
+        fl.advance()
+    assert fl.fresh_run.tolist() == [4, 4, 4]  # no links: fresh
+    fl.drop(2)
+    assert fl.fresh_run.tolist() == [4, 4, 0]
