@@ -100,12 +100,14 @@ def test_ctg_layout_against_eq_6_evaluated_directly():
     assert layout.gap_sensitivity == pytest.approx([-CTG3.ctg.k_s] * 3)
 
 
-def test_cs_layout_against_eq_10_evaluated_directly():
-    spec = cs_spec(HYBRID, 4.0, (4.0, 6.0), 1.0, 1.0)
+@pytest.mark.parametrize("pred_w, lead_w", [(1.0, 1.0), (1.0, 0.0), (0.0, 1.0)])
+def test_cs_layout_against_eq_10_evaluated_directly(pred_w, lead_w):
+    # the predecessor's and the leader's accelerations received or not, independently
+    spec = cs_spec(HYBRID, 4.0, (4.0, 6.0), pred_w, lead_w)
     layout = row_layout(spec, STEP, False)
     c = HYBRID.cs
     coef = cs_coefficients(np.array([c.q1]), np.array([c.q3]), np.array([c.q4]), np.array([c.lam]),
-                           np.array([1.0]), np.array([1.0]))
+                           np.array([pred_w]), np.array([lead_w]))
     rng = np.random.default_rng(2)
 
     def direct(s, extra=(0.0, 0.0)):
@@ -129,6 +131,9 @@ def test_cs_layout_against_eq_10_evaluated_directly():
     assert all(abs(w) > 1e-3 for w in want)
     assert layout.n_positions == 3 and sorted(layout.delay_steps[layout.target == 2]) == [2] * \
         int(np.sum(layout.target == 2))
+    # an acceleration not received has no term
+    assert {int(t) for t in layout.target[layout.quantity == ACCEL]} == \
+        {t for t, w in ((1, pred_w), (2, lead_w)) if w}
 
 
 def test_cruise_layout_holds_the_desired_speed():
