@@ -128,6 +128,7 @@ def test_sumocfg_plan_defaults(tmp_path):
     assert plan.speed_mode == 32 and plan.control_tau_s is None
     assert plan.control_speed_factor_scale == 1.0
     assert plan.saturate and plan.check_stability and not plan.stop_when_empty
+    assert plan.brake_for_lights is False and plan.notes == ()  # no light, nothing yields
     assert plan.cav_types == dict(sc.cav_types) and plan.cav_vehicles == dict(sc.cav_vehicles)
     assert plan.range_m == sc.formation_range_m == 150.0
 
@@ -168,6 +169,7 @@ def test_plan_queries(tmp_path):
     assert d["cav_types"] == ["t"] and d["cav_vehicles"] == ["a1", "f", "f.3", "g.x"]
     assert d["range_m"] == 150.0 and d["every_steps"] == 1 and d["speed_mode"] == 32
     assert d["transition"] == TransitionParams().__dict__ and d["saturate"] is True
+    assert d["notes"] == [] and d["brake_for_lights"] is False
 
 
 def test_platoon_findings_name_the_violated_conditions():
@@ -230,3 +232,4 @@ def test_sumocfg_steps_run_from_its_begin_to_its_end_and_no_network_means_no_yie
     assert plan.n_steps == 300  # (40 - 10) s / 0.1 s
     plan, _ = _compile(tmp_path, dataclasses.replace(load_scenario(SUMOCFG), network=None), "none")
     assert plan.speed_mode == 32 and not any("speed_mode" in w for w in plan.warnings)
+    assert plan.brake_for_lights is False and plan.notes == ()
