@@ -233,3 +233,21 @@ def test_sumocfg_steps_run_from_its_begin_to_its_end_and_no_network_means_no_yie
     plan, _ = _compile(tmp_path, dataclasses.replace(load_scenario(SUMOCFG), network=None), "none")
     assert plan.speed_mode == 32 and not any("speed_mode" in w for w in plan.warnings)
     assert plan.brake_for_lights is False and plan.notes == ()
+
+
+def test_sumocfg_plan_on_a_network_with_one_traffic_light(tmp_path):
+    import subprocess
+
+    import sumolib
+
+    # the repository's test junction with a light at its centre (netconvert, about a second)
+    folder = tmp_path / "junction"
+    shutil.copytree(ROOT / "tests" / "data" / "junction", folder)
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", "junction.nod.xml", "-e",
+                    "junction.edg.xml", "-o", "junction.net.xml", "--no-turnarounds",
+                    "--tls.set", "c"], cwd=folder, check=True, capture_output=True)
+    plan, _ = _compile(tmp_path, load_scenario(folder / "junction.sumocfg"))
+    assert plan.brake_for_lights is True  # one light is a light
+    assert plan.speed_mode == 25 and plan.control_tau_s == 0.05
+    assert len(plan.notes) == 1 and plan.notes[0].startswith("speed_mode 25 for the CAVs")
+    assert plan.notes[0] in plan.warnings and plan.describe()["notes"] == list(plan.notes)
