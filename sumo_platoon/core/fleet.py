@@ -119,7 +119,9 @@ class Fleet:
         self.floored_steps = 0  # vehicle-steps the braking floor lowered the command
         self.history = StateHistory(capacity, max_delay_s, step_s, interpolate)
         self.history.fill_steady(np.zeros(capacity), np.zeros(capacity))
-        self.controller = SlotController(self.history)
+        # rows grow to what the roles laid out need (8 for a hybrid platoon, 12 for CTG
+        # r = 3): each row is gathered and weighed for every slot, every step
+        self.controller = SlotController(self.history, n_positions=1, n_others=0)
         self.transitions = Transitions(capacity, step_s, transition)
         self.formation = Formation(self._compatible, self._max_size, self._is_cav)
         self.capacity = 0
