@@ -49,26 +49,10 @@ from sumo_platoon.sumo.adapter import (
     sumo_version,
 )
 from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
+from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
 
 ProgressFn = Callable[[int, int], None]
 LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
-# A CAV with a <stop> brakes for it under the engine (core/fleet.py, STOP_DECEL_MPS2) down
-# to a standstill inside the stop, where SUMO registers the stop (its stop-starting list)
-# and holds it; then the engine lets it go until the stop ends. The laws know nothing of
-# stops, and under speed mode 32 SUMO lets a CAV drive past its stop (measured: it ran on
-# to the end of the edge and its two followers hit it); handed to SUMO 370 m ahead
-# instead, it braked at its full 4.5 m/s^2 (Krauss approaches a stop late) and its
-# followers, 5.7 m behind, hit it.
-SPEED_LIMIT_REFRESH_S = 1.0  # how often the CAVs' speed limits are read again (user files)
-# Lights: red (r, R) and red-yellow (u) are a stop at the stop line; yellow (y, Y) is one
-# only if stopping there needs no more than YELLOW_STOP_DECEL_MPS2.
-RED_OR_YELLOW = frozenset("rRuyY")
-YELLOW_STOP_DECEL_MPS2 = 3.0
-LIGHT_HALT_SHORT_M = 1.0  # SUMO halts a vehicle at a red light 1 m before the lane's end
-# (measured: 241.8 m on a 242.8 m lane); aimed at the lane's end, SUMO's own red-light
-# braking took over for the last metre at 4.5 m/s^2
-STOP_HANDOVER_M = 1.5  # standing this close short of the stop: SUMO crawls the rest
-STOP_STANDING_MPS = 0.1
 
 
 @dataclass(frozen=True)
@@ -286,7 +270,7 @@ class _State:
     stopping: set = field(default_factory=set)  # CAVs handed to SUMO until their stop ends
 
 
-class Engine:
+class Engine(RoadRules):
     def __init__(self, scenario: Scenario, run_dir: Path, options: RunOptions | None = None,
                  observers: Sequence[StepObserver] = ()):
         self.scenario = scenario
@@ -488,15 +472,8 @@ class Engine:
             state.stops.pop(vid, None)
             if vid in fleet.slot_of:
                 self._release(state, vid, events, t)
-        if state.stopping:
-            for vid in ad.stop_ending_ids():
-                if vid in state.stopping:
-                    self._resume_after_stop(state, vid, events, t)
-        if state.stops or state.plan.brake_for_lights:
-            slots, distances = self._approach_stops(state, events, t) if state.stops else ([], [])
-            if state.plan.brake_for_lights:
-                slots, distances = self._red_lights(state, slots, distances)
-            fleet.set_stop_distances(np.array(slots, dtype=np.intp), np.array(distances))
+        if state.stopping or state.stops or state.plan.brake_for_lights:
+            self._keep_road_rules(state, events, t)
         for vid in came:
             if vid in fleet.slot_of:
                 continue
@@ -551,83 +528,6 @@ class Engine:
             state.actor_ids.remove(vid)
         self.adapter.forget(vid)
         state.membership_changed = True
-
-    def _refresh_speed_limits(self, state: _State) -> None:
-        """Each controlled CAV's free-road speed from the limit of the edge it is on now
-        (a head cruises at it, every CAV's command is bounded by it). A junction's internal
-        lane is left out: its limit is the corner's (3.9 m/s on a 90-degree corner of the
-        test ring, 2.6 m long), and read once a second it would be caught at random."""
-        ids, slots = state.controlled_ids, state.controlled_slots
-        on_edge = np.array([not lane.startswith(":") for lane in self.adapter.lane_ids(ids)])
-        if not on_edge.any():
-            return
-        keep = [vid for vid, ok in zip(ids, on_edge, strict=True) if ok]
-        state.fleet.update_speed_limits(slots[on_edge], self.adapter.speed_limits(keep))
-
-    def _approach_stops(self, state: _State, events: PlatoonEventLog, t: float) -> None:
-        """Each CAV with a stop ahead on its route: how far it is this step, for the fleet,
-        which brakes it for the stop at a comfortable constant deceleration while the laws
-        of the CAVs behind follow it (``Fleet._brake_for_stops``). At a crawl just short of
-        the stop it goes to SUMO, which makes the stop as the user's file says; the engine
-        takes it back when the stop ends (``_resume_after_stop``)."""
-        ad, fleet = self.adapter, state.fleet
-        slots, distances = [], []
-        started = ad.stop_starting_ids()
-        for vid, (edge, position_m) in list(state.stops.items()):
-            slot = fleet.slot_of.get(vid)
-            if slot is None or not fleet.is_cav[slot]:
-                continue
-            distance = None if vid in started else ad.driving_distance_m(vid, edge, position_m)
-            if distance is None and vid not in started:  # passed, or off its route
-                del state.stops[vid]
-                state.warnings.append(f"t = {t:g} s: {vid} did not stop at {edge} "
-                                      f"{position_m:g} m (its route no longer reaches it)")
-                continue
-            if vid in started or (fleet.speed_mps[slot] <= STOP_STANDING_MPS
-                                  and distance <= STOP_HANDOVER_M):  # at its stop, or just short
-                if fleet.is_controlled[slot]:
-                    ad.release_control([vid])
-                self._release(state, vid, events, t,
-                              detail=f"stop at {edge} {position_m:g} m: SUMO holds it there")
-                del state.stops[vid]
-                state.stopping.add(vid)
-                continue
-            slots.append(slot)
-            distances.append(distance)
-        return slots, distances
-
-    def _red_lights(self, state: _State, slots: list, distances: list) -> tuple[list, list]:
-        """Controlled CAVs facing a red light (or a yellow one they can stop for at
-        YELLOW_STOP_DECEL_MPS2) brake for its stop line as for a stop (``_approach_stops``);
-        a green light ends it. SUMO's own red-light braking (speed mode 25) comes late, at
-        the vehicle's full deceleration, and a platoon's followers then brake harder still
-        (measured: 4.5 and 6.0 m/s^2)."""
-        fleet = state.fleet
-        taken = dict(zip(slots, distances, strict=True))
-        self._refresh_controlled(state)  # without the CAVs released this step
-        lights = self.adapter.next_lights(state.controlled_ids)
-        for slot, ahead in zip(state.controlled_slots.tolist(), lights, strict=True):
-            if not ahead or ahead[0][3] not in RED_OR_YELLOW:
-                continue
-            distance = float(ahead[0][2]) - LIGHT_HALT_SHORT_M
-            v = float(fleet.speed_mps[slot])
-            if ahead[0][3] in "yY" and v * v / (2.0 * max(distance, 0.1)) > YELLOW_STOP_DECEL_MPS2:
-                continue  # too close to stop comfortably: it goes through on yellow
-            taken[slot] = min(distance, taken.get(slot, np.inf))
-        return list(taken), list(taken.values())
-
-    def _resume_after_stop(self, state: _State, vid: str, events: PlatoonEventLog,
-                           t: float) -> None:
-        """The stop ended: the vehicle is a CAV again (and its next stop is looked up)."""
-        state.stopping.discard(vid)
-        fleet = state.fleet
-        if vid in fleet.slot_of:
-            if fleet.is_cav[fleet.slot_of[vid]]:
-                return
-            self._release(state, vid, events, t)  # its slot as a vehicle others followed
-        params = state.plan.cav_params(vid, self.adapter.vehicle_type(vid))
-        if params is not None:
-            self._admit(state, vid, params)
 
     def _refresh_controlled(self, state: _State) -> None:
         fleet = state.fleet
