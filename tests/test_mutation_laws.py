@@ -2,6 +2,7 @@
 where ``lead_accel_weight`` is not 1, so ``q3 * weight`` and ``q3 / weight`` differ."""
 
 import numpy as np
+import pytest
 
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2
 
@@ -25,3 +26,13 @@ def test_cs_law_without_the_leaders_acceleration():
     c = cs_coefficients(a(0.3, 0.3), a(0.5, 0.5), a(0.4, 0.4), a(0.2, 0.2), a(0.0, 1.0), a(0.0, 1.0))
     np.testing.assert_allclose(c.pred_accel, [0.0, 1 / 1.5], rtol=1e-15)
     np.testing.assert_allclose(c.lead_accel, [0.0, 0.5 / 1.5], rtol=1e-15)
+
+
+def test_the_cruise_law_by_hand():
+    from sumo_platoon.core.laws import cruise_command_mps2
+
+    speed = np.array([20.0, 25.0, 31.0])
+    command, error = cruise_command_mps2(speed, np.array([25.0, 25.0, 25.0]), np.array([0.5, 0.5, 0.2]))
+    # u = k_v (v_desired - v): below, at and above the desired speed
+    assert command.tolist() == pytest.approx([2.5, 0.0, -1.2])
+    assert error.tolist() == [0.0, 0.0, 0.0] and error.shape == command.shape
