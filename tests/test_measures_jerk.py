@@ -30,3 +30,17 @@ def test_constant_and_short():
 def test_bad_step():
     with pytest.raises(ParameterError):
         max_jerk_mps3(np.zeros(3), 0.0)
+
+
+def test_the_lag_reading_factor_by_hand():
+    import math
+
+    from sumo_platoon.measures.jerk import lag_jerk_factor
+
+    # ZOH: a[k+1] - a[k] = (1 - e^(-dt/phi)) (u - a), so dt / (phi (1 - e^(-dt/phi)))
+    zoh = lag_jerk_factor(0.5, 0.1, "zoh")
+    assert zoh == pytest.approx(0.2 / (1.0 - math.exp(-0.2)), rel=1e-12)
+    assert zoh == pytest.approx(1.1033, abs=5e-5)
+    assert lag_jerk_factor(0.2, 0.1, "zoh") == pytest.approx(0.5 / (1.0 - math.exp(-0.5)), rel=1e-12)
+    # Euler: alpha = 1 - dt/phi, the difference is (dt/phi)(u - a): factor 1 exactly
+    assert lag_jerk_factor(0.5, 0.1, "euler") == pytest.approx(1.0, rel=1e-12)
