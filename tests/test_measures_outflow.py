@@ -103,3 +103,23 @@ def test_hybrid_rise_and_cs_flat_at_equilibrium():
 def test_other_readings_do_not_reproduce_table2(reading):
     for speed in (30.0, 10.0):
         assert np.sqrt(np.mean(_errors("S1", reading, speed) ** 2)) > 0.25
+
+
+def test_the_quantised_rigid_outflow_of_table2_s2_cs_by_hand():
+    from sumo_platoon.measures.outflow import quantised_rigid_outflow_vehps
+
+    # n / (floor(n s / (v dt)) dt) with s = 10 m, v = 30 m/s, dt = 0.1 s: n s / (v dt) = n 10/3
+    # floors to 13, 16, 20, 23, 26, 30, 33 for n = 4..10 (20 and 30 exactly: the guard)
+    expected = [4 / 1.3, 5 / 1.6, 6 / 2.0, 7 / 2.3, 8 / 2.6, 9 / 3.0, 10 / 3.3]
+    got = [quantised_rigid_outflow_vehps(n, 10.0, 30.0, 0.1) for n in range(4, 11)]
+    assert got == pytest.approx(expected, rel=1e-12)
+    assert [round(q, 2) for q in got] == [3.08, 3.12, 3.0, 3.04, 3.08, 3.0, 3.03]  # Table 2
+
+
+def test_the_step_reading_takes_the_first_sample_beyond_even_between_samples():
+    from sumo_platoon.measures.outflow import crossing_times_s
+
+    t = np.array([0.0, 0.1, 0.2, 0.3])
+    x = np.array([0.0, 1.0, 2.0, 3.0])
+    assert crossing_times_s(t, x, 1.5, "step") == pytest.approx(0.2)
+    assert crossing_times_s(t, x, 1.5, "interpolated") == pytest.approx(0.15)
