@@ -155,3 +155,24 @@ def test_a_platoon_with_no_vehicle_ahead_and_one_that_stands_still():
     still.loc[still["vehicle"] != "p0.v0", ["speed_mps", "accel_mps2"]] = 0.0
     row = compute_moe(still, VEHICLES).iloc[0]
     assert row["distance_km"] == 0.0 and math.isnan(row["fuel_L_per_km"]) and row["fuel_L"] > 0
+
+
+def test_which_column_is_the_position_along_the_road():
+    from sumo_platoon.measures.moe import ROUTE_POSITION, along_road_column
+
+    def frame(**cols):
+        return pd.DataFrame({k: np.asarray(v, dtype=object if k == "lane" else float)
+                             for k, v in cols.items()})
+
+    assert along_road_column(frame(odometer_m=[0, 1], pos_m=[0, 1], lane=["a", "b"])) == ROUTE_POSITION
+    assert along_road_column(frame(pos_m=[0, 1], lane=["a_0", "a_0"], x_m=[5, 6])) == "pos_m"
+    # two lanes: pos_m restarts on each; x along a straight road is used instead
+    assert along_road_column(frame(pos_m=[0, 1], lane=["a_0", "b_0"], x_m=[5, 6])) == "x_m"
+    assert along_road_column(frame(x_m=[5, 6])) == "x_m"  # no y at all
+    assert along_road_column(frame(x_m=[5, 6], y_m=[np.nan, np.nan])) == "x_m"  # no finite y
+    assert along_road_column(frame(x_m=[5, 6], y_m=[0.0, 1e-6])) == "x_m"  # straight: ptp 1e-6
+    for bent in (1.005e-6, 2e-6):  # just past the 1e-6 m of a straight road
+        with pytest.raises(OutputReadError, match="not straight along x"):
+            along_road_column(frame(x_m=[5, 6], y_m=[0.0, bent]))
+    with pytest.raises(OutputReadError, match="neither odometer_m"):
+        along_road_column(frame(y_m=[0.0, 1.0]))
