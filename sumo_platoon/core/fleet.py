@@ -247,7 +247,6 @@ class Fleet:
         self._unplaced.discard(slot)
         self._stop_engaged[slot] = False
         self._is_cruising[slot] = False
-        self._cruising = self._cruising[self._cruising != slot]
         if self._stop_slots.size:
             keep = self._stop_slots != slot
             self._stop_slots, self._stop_distance_m = self._stop_slots[keep], self._stop_distance_m[keep]
@@ -260,8 +259,7 @@ class Fleet:
         self._unplaced.update(int(s) for s in np.flatnonzero(behind & self.is_cav) if s != slot)
         self.is_cav[slot] = False
         self.is_controlled[slot] = False
-        self._controlled_slots = np.flatnonzero(self.is_controlled)
-        self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
+        self._derive_controlled()
         self.controlled_changed = True
         self.params.pop(slot, None)
         self._roles.pop(slot, None)
@@ -471,9 +469,7 @@ class Fleet:
             if not was_controlled:
                 self.taken.append(slot)
             started.append(slot)  # the transition decides by the new error whether it acts
-        self._controlled_slots = np.flatnonzero(self.is_controlled)
-        self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
-        self._cruising = np.flatnonzero(self._is_cruising & self.is_controlled)
+        self._derive_controlled()
         self.controlled_changed = True
         # a degradation re-plans inside step(), after observe() re-planned: keep both
         self._new_roles = np.union1d(self._new_roles, np.array(started, dtype=np.intp))
@@ -697,6 +693,13 @@ class Fleet:
         command[rows] = np.minimum(command[rows], -needed)
         self.collision_brakings += int(rows.size)
 
+    def _derive_controlled(self) -> None:
+        """The slot lists the step works on, from the per-slot flags: every controlled
+        slot, those with a top speed, those under the cruise law."""
+        ctrl = self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._capped = ctrl[np.isfinite(self.max_speed[ctrl])]
+        self._cruising = ctrl[self._is_cruising[ctrl]]
+
     def update_speed_limits(self, slots: np.ndarray, limit_mps: np.ndarray) -> list[int]:
         """The speed limits where ``slots`` drive now: their free-road speed is the limit
         times their speed factor, capped by their vType's top speed (``update_top_speeds``)."""
@@ -717,7 +720,7 @@ class Fleet:
             return []
         moved = slots[changed]
         self.max_speed[moved] = top[changed]
-        self._capped = self._controlled_slots[np.isfinite(self.max_speed[self._controlled_slots])]
+        self._derive_controlled()
         heads = [int(s) for s in moved if getattr(self.formation.place.get(int(s)), "member", 0) == 1]
         if heads:  # only a head's role holds its top speed (the cruise law)
             self._replan(heads)

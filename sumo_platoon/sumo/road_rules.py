@@ -20,6 +20,8 @@ import numpy as np
 # to the end of the edge and its two followers hit it); handed to SUMO 370 m ahead
 # instead, it braked at its full 4.5 m/s^2 (Krauss approaches a stop late) and its
 # followers, 5.7 m behind, hit it.
+STOP_HANDOVER_M = 1.5  # standing this close short of the stop: SUMO crawls the rest
+STOP_STANDING_MPS = 0.1
 SPEED_LIMIT_REFRESH_S = 1.0  # how often the CAVs' speed limits are read again (user files)
 # Lights: red (r, R) and red-yellow (u) are a stop at the stop line; yellow (y, Y) is one
 # only if stopping there needs no more than YELLOW_STOP_DECEL_MPS2.
@@ -28,8 +30,6 @@ YELLOW_STOP_DECEL_MPS2 = 3.0
 LIGHT_HALT_SHORT_M = 1.0  # SUMO halts a vehicle at a red light 1 m before the lane's end
 # (measured: 241.8 m on a 242.8 m lane); aimed at the lane's end, SUMO's own red-light
 # braking took over for the last metre at 4.5 m/s^2
-STOP_HANDOVER_M = 1.5  # standing this close short of the stop: SUMO crawls the rest
-STOP_STANDING_MPS = 0.1
 
 
 class RoadRules:
