@@ -1,0 +1,217 @@
+"""core/fleet.py by hand, without SUMO: a human ahead of CAVs standing on a straight road,
+with zero delays, so every command is Eq. 6 (or Eq. 10) on the present state and every
+bound a hand number: the slots and their growth, the braking floor after a growth, the
+counters the engine reports, the collision braking's TTC and gap thresholds, the link's
+drift tolerance, the top speed's tolerance and the overspeed easing, the history depth a
+link model needs. Written to kill the mutants of core/fleet.py the platoon-level tests let
+through (docs/testing.md)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from sumo_platoon.comm.params import CommParams
+from sumo_platoon.core.fleet import (
+    EMERGENCY_GAP_M,
+    EMERGENCY_TTC_S,
+    LINK_DRIFT_TOLERANCE_M,
+    OVERSPEED_DECEL_MPS2,
+    TOP_SPEED_TOLERANCE_MPS,
+    Fleet,
+    VehicleInfo,
+)
+from sumo_platoon.core.formation import NO_VEHICLE
+from sumo_platoon.core.transition import TransitionParams
+from sumo_platoon.errors import NumericsError
+from sumo_platoon.params import DelayParams
+from sumo_platoon.presets import preset
+
+STEP_S = 0.1
+NO_DELAYS = DelayParams(0.0, 0.0, 0.0)
+# hybrid-5.2: member 1 runs CTG (k_s 0.1, k_v 0.7, k_a 0.84, h 1.4 s), L = s0 = 5 m
+HYBRID = preset("hybrid-5.2", size=5).with_(delays=NO_DELAYS)
+NO_TRANSITION = TransitionParams(start_tolerance_m=1e9)  # every switch of law at once
+ZOH = math.exp(-STEP_S / 0.5)  # alpha of the 0.5 s lag
+
+
+def _ctg_member1_mps2(ftf_m, v_mps, v_pred_mps, pred_length_m=5.0):
+    """Eq. 6 of member 1 with no delay and no acceleration anywhere (the first step)."""
+    return 0.1 * (ftf_m - pred_length_m - 5.0 - 1.4 * v_mps) + 0.7 * (v_pred_mps - v_mps)
+
+
+def _line(fleet, human_speed_mps, cavs, info=None, human_odometer_m=500.0):
+    """A human at ``human_odometer_m`` and CAVs behind it: ``cavs`` = [(front-to-front
+    distance to the vehicle ahead, speed)]; returns (human slot, CAV slots)."""
+    human = fleet.admit_other("h", VehicleInfo(length_m=5.0), human_speed_mps, human_odometer_m)
+    slots, odo = [], human_odometer_m
+    for i, (ftf, v) in enumerate(cavs):
+        odo -= ftf
+        slots.append(fleet.admit_cav(f"c{i}", HYBRID, info or VehicleInfo(length_m=5.0), v, odo))
+    slots = np.array(slots, dtype=np.intp)
+    fleet.observe(slots, np.r_[human, slots[:-1]], np.array([ftf for ftf, _ in cavs], dtype=float))
+    return human, slots
+
+
+def test_slots_count_from_0_and_double_when_they_run_out():
+    fleet = Fleet(STEP_S, capacity=2)
+    info = VehicleInfo(length_m=5.0)
+    assert [fleet.admit_other(v, info, 10.0, 0.0) for v in "ab"] == [0, 1]
+    assert fleet.capacity == 2 and fleet.ids == ["a", "b"]
+    assert fleet.admit_other("c", info, 10.0, 0.0) == 2
+    assert fleet.capacity == 4 and fleet.ids == ["a", "b", "c", None]
+    assert fleet.odometer_m.size == fleet.speed_mps.size == fleet.history.n_vehicles == 4
+    fleet.release("b")
+    assert fleet.ids[1] is None and "b" not in fleet.slot_of
+    assert fleet.admit_other("d", info, 10.0, 0.0) == 1  # the freed slot, at once
+    assert fleet.admit_other("e", info, 10.0, 0.0) == 3
+    assert fleet.release("nobody") == []
+
+
+def test_the_braking_floor_holds_after_the_slots_doubled():
+    # c0 30 m/s, 20 m front to front behind a human at 30 m/s: Eq. 6 asks
+    # 0.1 (20 - 10 - 42) = -3.2 m/s^2, floored at its 3 m/s^2 braking; the third vehicle
+    # doubled the two slots before the step
+    fleet = Fleet(STEP_S, capacity=2, transition=NO_TRANSITION)
+    info = VehicleInfo(length_m=5.0, max_decel_mps2=3.0, max_accel_mps2=2.0)
+    human, cav = _line(fleet, 30.0, [(20.0, 30.0), (40.0, 30.0)], info)
+    assert fleet.capacity == 4
+    assert _ctg_member1_mps2(20.0, 30.0, 30.0) == pytest.approx(-3.2)
+    got = fleet.step()
+    assert got.command_mps2[cav[0]] == -3.0
+    assert got.next_speed_mps[cav[0]] == pytest.approx(30.0 - 3.0 * STEP_S * (1 - ZOH), rel=1e-12)
+    # and the acceleration bound: 200 m ahead, Eq. 6 asks 0.1 (200 - 10 - 42) = 14.8
+    fleet2 = Fleet(STEP_S, capacity=2, transition=NO_TRANSITION)
+    _, cav2 = _line(fleet2, 30.0, [(200.0, 30.0)], info)
+    assert fleet2.step().command_mps2[cav2[0]] == 2.0
+
+
+def test_the_step_counter_names_the_step_in_a_numerics_error():
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    _, cav = _line(fleet, 20.0, [(40.0, 20.0)])
+    fleet.step()
+    fleet.step()
+    assert fleet.steps == 2
+    fleet.speed_mps[cav[0]] = math.nan
+    with pytest.raises(NumericsError, match=r"non-finite speed_mps = \S*nan\S* for vehicle c0 at step 2 "
+                                            r"\(t = 0.2 s after control began\)"):
+        fleet.step()
+
+
+def _closing(ftf_m, v_mps, v_pred_mps):
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION, collision_braking=True)
+    human, cav = _line(fleet, v_pred_mps, [(ftf_m, v_mps)])
+    return fleet, cav
+
+
+def test_closing_fast_below_the_ttc_or_the_gap_by_hand():
+    assert (EMERGENCY_TTC_S, EMERGENCY_GAP_M) == (3.0, 2.0)  # docs/engine's values
+    # closing at 10 m/s: a bumper gap of 29.8 m is 2.98 s away, 30.2 m 3.02 s
+    for gap, urgent in ((29.8, True), (30.2, False)):
+        fleet, cav = _closing(gap + 5.0, 20.0, 10.0)
+        assert fleet._bumper_gap_m(cav, fleet.ahead[cav])[0] == pytest.approx(gap)
+        assert fleet._closing_fast(cav).tolist() == [urgent]
+    # not closing (same speed): only the 2 m gap counts; 1.99 m yes, 2.01 m no
+    for gap, urgent in ((1.99, True), (2.01, False)):
+        fleet, cav = _closing(gap + 5.0, 10.0, 10.0)
+        assert fleet._closing_fast(cav).tolist() == [urgent]
+    # nothing ahead: never
+    fleet, cav = _closing(30.0, 20.0, 10.0)
+    fleet.observe(cav, np.array([NO_VEHICLE]), np.array([0.0]))
+    assert fleet._closing_fast(cav).tolist() == [False]
+
+
+def test_collision_braking_by_hand():
+    # bumper gap 12 m, closing at 4 m/s (3 s TTC boundary: 12 < 12.0? no -> 11.9 m)
+    fleet, cav = _closing(11.9 + 5.0, 14.0, 10.0)
+    assert fleet._closing_fast(cav).tolist() == [True]
+    command = np.zeros(fleet.capacity)
+    fleet._brake_before_collision(command, cav)
+    # v_rel^2 / (2 (gap - 2 m)) = 16 / (2 x 9.9)
+    assert command[cav[0]] == pytest.approx(-16.0 / 19.8, rel=1e-12)
+    assert fleet.collision_brakings == 1
+    # already braking harder: kept
+    command[cav[0]] = -5.0
+    fleet._brake_before_collision(command, cav)
+    assert command[cav[0]] == -5.0 and fleet.collision_brakings == 2
+    # within 2.1 m: the divisor floor 0.1 m, v_rel^2 / 0.2
+    fleet, cav = _closing(2.05 + 5.0, 11.0, 10.0)
+    command = np.zeros(fleet.capacity)
+    fleet._brake_before_collision(command, cav)
+    assert command[cav[0]] == pytest.approx(-1.0 / 0.2, rel=1e-12)
+    # opening (slower than the vehicle ahead) but within 2 m: no braking needed
+    fleet, cav = _closing(1.5 + 5.0, 9.0, 10.0)
+    command = np.zeros(fleet.capacity)
+    fleet._brake_before_collision(command, cav)
+    assert command[cav[0]] == 0.0
+
+
+def test_collision_braking_in_the_step_and_its_count():
+    # an Eq. 6 that pulls forward into a slow vehicle ahead: h = 0.1 s, s0 = 0 m; 7 m front
+    # to front (bumper gap 2 m + ... ) closing at 1 m/s: the law asks
+    # 0.1 (7 - 5 - 0 - 0.1 x 11) + 0.7 (10 - 11) = -0.61; the collision braking
+    # 1 / (2 max(2 - 2, 0.1)) = 5 m/s^2
+    from dataclasses import replace
+
+    params = HYBRID.with_(ctg=replace(HYBRID.ctg, time_gap_s=0.1),
+                          vehicle=replace(HYBRID.vehicle, standstill_gap_m=0.0))
+    for braking, expected in ((True, -5.0), (False, 0.1 * (7 - 5 - 1.1) + 0.7 * -1.0)):
+        fleet = Fleet(STEP_S, transition=NO_TRANSITION, collision_braking=braking)
+        human = fleet.admit_other("h", VehicleInfo(length_m=5.0), 10.0, 107.0)
+        cav = np.array([fleet.admit_cav("c", params, VehicleInfo(length_m=5.0), 11.0, 100.0)])
+        fleet.observe(cav, np.array([human]), np.array([7.0]))
+        assert fleet.step().command_mps2[cav[0]] == pytest.approx(expected, rel=1e-12)
+        assert fleet.collision_brakings == (1 if braking else 0)
+        fleet.step()
+        assert fleet.collision_brakings == (2 if braking else 0)
+
+
+def test_a_link_is_measured_again_only_beyond_1_cm_of_drift():
+    assert LINK_DRIFT_TOLERANCE_M == 0.01
+    for drift, again in ((0.00995, False), (0.01005, True), (-0.01005, True)):
+        fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+        human, cav = _line(fleet, 20.0, [(40.0, 20.0)])
+        link = fleet.link_m[cav[0]]
+        assert link == pytest.approx(40.0 - (500.0 - 460.0))  # ftf - odometer difference = 0
+        fleet.taken.clear()
+        fleet.observe(cav, np.array([human]), np.array([40.0 + drift]))
+        assert fleet.link_m[cav[0]] == pytest.approx(link + drift if again else link, abs=1e-12)
+
+
+def test_a_new_top_speed_needs_more_than_1_cm_per_s():
+    assert TOP_SPEED_TOLERANCE_MPS == 0.01
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    _, cav = _line(fleet, 20.0, [(40.0, 20.0)], VehicleInfo(length_m=5.0, max_speed_mps=25.0))
+    assert fleet.update_top_speeds(cav, np.array([25.00995])) == []
+    assert fleet.max_speed[cav[0]] == 25.0
+    assert fleet.update_top_speeds(cav, np.array([25.01005])) == [int(cav[0])]
+    assert fleet.max_speed[cav[0]] == 25.01005
+    # a speed limit times the default speed factor (1): the limit itself
+    assert fleet.update_speed_limits(cav, np.array([22.0])) == [int(cav[0])]
+    assert fleet.max_speed[cav[0]] == 22.0
+
+
+def test_above_its_top_speed_a_cav_eases_down_at_1_mps2():
+    assert OVERSPEED_DECEL_MPS2 == 1.0
+    # 25 m/s with a top speed of 20 m/s; member 1 far behind the human (the law asks
+    # +14.4): the bound (20 - 25) / (0.1 (1 - alpha)) = -275 is eased to -1 m/s^2
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    _, cav = _line(fleet, 25.0, [(200.0, 25.0)], VehicleInfo(length_m=5.0, max_speed_mps=20.0))
+    assert fleet.step().command_mps2[cav[0]] == -1.0
+    # just below it, the room is the bound: (20 - 19.99) / (0.1 (1 - alpha))
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    _, cav = _line(fleet, 19.99, [(200.0, 19.99)], VehicleInfo(length_m=5.0, max_speed_mps=20.0))
+    got = fleet.step()
+    assert got.command_mps2[cav[0]] == pytest.approx(0.01 / (STEP_S * (1 - ZOH)), rel=1e-9)
+    assert got.next_speed_mps[cav[0]] == pytest.approx(20.0, rel=1e-12)
+
+
+def test_a_link_model_deepens_the_history_by_the_timeout_and_two_steps():
+    # timeout 0.5 s = 5 steps: 5 + 2 = 7 steps beyond the 1 s of planned delay; the history
+    # holds ceil(17 steps) + 2 samples
+    fleet = Fleet(STEP_S, max_delay_s=1.0, comm=CommParams())
+    assert fleet.comm.history_steps == 7
+    assert fleet.history.capacity == 17 + 2
+    assert Fleet(STEP_S, max_delay_s=1.0).history.capacity == 10 + 2
