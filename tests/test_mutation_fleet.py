@@ -215,3 +215,158 @@ def test_a_link_model_deepens_the_history_by_the_timeout_and_two_steps():
     assert fleet.comm.history_steps == 7
     assert fleet.history.capacity == 17 + 2
     assert Fleet(STEP_S, max_delay_s=1.0).history.capacity == 10 + 2
+
+
+def _radio_platoon(comm, gap_m=30.0):
+    """A profile leader (broadcasts) and two CAVs behind it, 20 m/s, ``gap_m`` front to
+    front each; nobody moves (the fleet only reads what it is told)."""
+    fleet = Fleet(STEP_S, max_delay_s=1.0, transition=NO_TRANSITION, comm=comm)
+    lead = fleet.admit_other("p", VehicleInfo(length_m=5.0, communicates=True), 20.0, 500.0)
+    cav = np.array([fleet.admit_cav(f"c{i}", HYBRID, VehicleInfo(length_m=5.0), 20.0,
+                                    500.0 - gap_m * (i + 1)) for i in range(2)])
+    ahead, ftf = np.r_[lead, cav[:-1]], np.full(2, gap_m)
+    fleet.observe(cav, ahead, ftf)
+    return fleet, lead, cav, ahead, ftf
+
+
+def test_the_comm_counters_by_hand():
+    fleet, lead, cav, ahead, ftf = _radio_platoon(CommParams())
+    for _ in range(4):
+        fleet.observe(cav, ahead, ftf)
+        fleet.step()
+    assert fleet.controlled_steps == 2 * 4 and fleet.degraded_steps == 0
+    assert fleet.floored_steps == 0 and fleet.collision_brakings == fleet.stop_brakings == 0
+    # the leader falls silent: its last message was sent at step 3; at step k its age is
+    # k - 3, degraded from 6 > the 5-step timeout, i.e. at step 9 (c0 by its own link, c1
+    # behind it): steps 9..11 count twice
+    fleet.comm.muted[lead] = True
+    for _ in range(8):
+        fleet.observe(cav, ahead, ftf)
+        fleet.step()
+    assert fleet.controlled_steps == 2 * 12
+    assert fleet.comm.effective[cav].all()
+    assert fleet.degraded_steps == 2 * 3
+
+
+def test_the_braking_ceiling_of_a_degraded_cav_by_hand():
+    # Krauss's safe speed on the radar gap, b = 4 m/s^2, tau = the 0.5 s lag:
+    # v_safe = -2 + sqrt(4 + 20^2 + 8 (gap - 2)); the bound (v_safe - 20) / 0.5
+    def bound(gap):
+        return (-2.0 + math.sqrt(4.0 + 400.0 + 8.0 * (gap - 2.0)) - 20.0) / 0.5
+
+    fleet, lead, cav, _, _ = _radio_platoon(CommParams(), gap_m=8.0)  # bumper gaps 3 m
+    assert not fleet.comm.effective.any()
+    assert np.all(fleet._braking_ceiling(np.zeros(fleet.capacity)) == np.inf)  # nominal: none
+    fleet.comm.effective[cav[0]] = True
+    ceiling = fleet._braking_ceiling(np.zeros(fleet.capacity))
+    assert ceiling[cav[0]] == pytest.approx(bound(3.0), rel=1e-12)
+    assert bound(3.0) == pytest.approx(-3.4044, abs=1e-4)
+    assert ceiling[cav[1]] == np.inf and ceiling[lead] == np.inf
+    assert fleet.floored_steps == 1  # -3.40 < 0: the command was lowered
+    command = np.full(fleet.capacity, -5.0)  # braking harder already: not floored
+    fleet._braking_ceiling(command)
+    assert fleet.floored_steps == 1
+    # a CAV with nothing ahead has no ceiling
+    fleet.observe(cav[:1], np.array([NO_VEHICLE]), np.array([0.0]))
+    fleet.comm.effective[cav[0]] = True
+    assert fleet._braking_ceiling(np.zeros(fleet.capacity))[cav[0]] == np.inf
+
+
+def test_a_weaker_braker_does_not_close_up_behind_a_stronger_one():
+    # c1 brakes at 3 m/s^2 behind c0's 6: its own platoon (the head of it), a platoon gap
+    # behind a vehicle that can stop shorter is not safe; 6 - 1e-9 is as strong as 6 (a 1e-9 tolerance), 6 - 1.005e-9 is not
+    for decel1, joins in ((3.0, False), (6.0, True), (6.0 - 0.5e-9, True), (6.0 - 1e-9, True),
+                          (6.0 - 1.005e-9, False),
+                          (8.0, True)):
+        fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+        human = fleet.admit_other("h", VehicleInfo(length_m=5.0), 20.0, 500.0)
+        cav = np.array([fleet.admit_cav(f"c{i}", HYBRID, VehicleInfo(length_m=5.0, max_decel_mps2=d),
+                                        20.0, 460.0 - 40.0 * i) for i, d in enumerate((6.0, decel1))])
+        fleet.observe(cav, np.array([human, cav[0]]), np.array([40.0, 40.0]))
+        assert fleet.max_decel[cav].tolist() == [6.0, decel1]
+        assert fleet.max_decel[human] == np.inf
+        (p0, m0, _), (p1, m1, _) = fleet.place_of(cav[0]), fleet.place_of(cav[1])
+        assert (p1 == p0, m1) == ((True, 2) if joins else (False, 1)), decel1
+        assert m0 == 1
+
+
+@pytest.mark.parametrize("behind, ahead_params, joins", [
+    ("cs-5.2", "hybrid-5.2", False),  # another system
+    ("ctg-r2-5.2", "ctg-r3-5.2", False),  # CTG over another number of predecessors
+    ("ctg-r2-5.2", "ctg-r2-5.2", True),
+    ("hybrid-5.2", "hybrid-5.2", True),
+])
+def test_only_the_same_system_and_r_close_up(behind, ahead_params, joins):
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human = fleet.admit_other("h", VehicleInfo(length_m=5.0), 20.0, 500.0)
+    cav = np.array([fleet.admit_cav(f"c{i}", preset(name, size=5).with_(delays=NO_DELAYS),
+                                    VehicleInfo(length_m=5.0), 20.0, 460.0 - 40.0 * i)
+                    for i, name in enumerate((ahead_params, behind))])
+    fleet.observe(cav, np.array([human, cav[0]]), np.array([40.0, 40.0]))
+    (p0, _, _), (p1, m1, _) = fleet.place_of(cav[0]), fleet.place_of(cav[1])
+    assert (p1 == p0, m1) == ((True, 2) if joins else (False, 1))
+
+
+def test_release_returns_the_leave_and_drops_only_that_vehicle_s_stop():
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human, cav = _line(fleet, 20.0, [(40.0, 20.0), (40.0, 20.0)])
+    fleet.set_stop_distances(cav, np.array([500.0, 100.0]))
+    events = fleet.release("c0")
+    assert [(e.slot, e.event, e.member) for e in events][:1] == [(int(cav[0]), "leave", 1)]
+    assert fleet._stop_slots.tolist() == [int(cav[1])]
+    assert fleet._stop_distance_m.tolist() == [100.0]
+    assert fleet.release("nobody") == []
+
+
+def test_tracked_lists_every_slot_in_slot_order():
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human, cav = _line(fleet, 20.0, [(40.0, 20.0), (40.0, 20.0)])
+    fleet.release("c0")
+    ids, slots = fleet.tracked()
+    assert ids == ["h", "c1"] and slots.tolist() == [int(human), int(cav[1])]
+
+
+def test_a_drift_of_exactly_1_cm_is_no_drift_and_an_unchanged_road_changes_nothing():
+    # equal odometers and 0 m front to front: link 0 exactly; then 0.01 m: |0.01 - 0| = 0.01
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human = fleet.admit_other("h", VehicleInfo(length_m=5.0), 20.0, 100.0)
+    cav = np.array([fleet.admit_cav("c", HYBRID, VehicleInfo(length_m=5.0), 20.0, 100.0)])
+    fleet.observe(cav, np.array([human]), np.array([0.0]))
+    assert fleet.link_m[cav[0]] == 0.0
+    assert fleet.observe(cav, np.array([human]), np.array([0.01])) == ([], [])
+    assert fleet.link_m[cav[0]] == 0.0
+    assert fleet.observe(cav, np.array([human]), np.array([0.0])) == ([], [])
+
+
+def test_orphans_are_the_non_members_nobody_follows_any_more():
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human, cav = _line(fleet, 20.0, [(40.0, 20.0), (40.0, 20.0)])
+    # c1 loses sight of c0 (a CAV): no orphan; c0 loses the human: the human is one
+    assert fleet.observe(cav[1:], np.array([NO_VEHICLE]), np.array([0.0]))[1] == []
+    assert fleet.observe(cav[:1], np.array([NO_VEHICLE]), np.array([0.0]))[1] == [int(human)]
+    # a human that another CAV still follows is no orphan
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human, cav = _line(fleet, 20.0, [(40.0, 20.0), (40.0, 20.0)])
+    fleet.observe(cav, np.array([human, human]), np.array([40.0, 80.0]))
+    assert fleet.observe(cav[:1], np.array([NO_VEHICLE]), np.array([0.0]))[1] == []
+
+
+@pytest.mark.parametrize("known", [True, False])
+def test_acceleration_weights_of_members_and_of_the_exogenous(known):
+    # two hybrid platoons of maximum size 2, chained: a (h) b | c d. c's exogenous is b, a
+    # CAV; its CTG law receives b's acceleration only if the platoon is told to use the
+    # exogenous vehicle's (exogenous_acceleration_known); inside a platoon always (d's
+    # predecessor c, CS weights 1 for predecessor and leader)
+    params = HYBRID.with_(size=2, exogenous_acceleration_known=known)
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human = fleet.admit_other("h", VehicleInfo(length_m=5.0), 20.0, 500.0)
+    cav = np.array([fleet.admit_cav(v, params, VehicleInfo(length_m=5.0), 20.0, 460.0 - 40.0 * i)
+                    for i, v in enumerate("abcd")])
+    fleet.observe(cav, np.r_[human, cav[:-1]], np.full(4, 40.0))
+    assert [fleet.place_of(s)[1] for s in cav] == [1, 2, 1, 2]
+    a, b, c, d = (fleet.nominal_role(s) for s in cav)
+    assert a[0].law == c[0].law == "ctg" and b[0].law == d[0].law == "cs"
+    assert a[0].accel_weight == (0.0,)  # a human ahead broadcasts nothing
+    assert c[1] == (int(cav[2]), int(cav[1])) and c[0].accel_weight == ((1.0,) if known else (0.0,))
+    assert d[1] == (int(cav[3]), int(cav[2]), int(cav[2]))  # predecessor and leader: c
+    assert d[0].accel_weight == (1.0, 1.0)
