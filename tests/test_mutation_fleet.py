@@ -370,3 +370,79 @@ def test_acceleration_weights_of_members_and_of_the_exogenous(known):
     assert c[1] == (int(cav[2]), int(cav[1])) and c[0].accel_weight == ((1.0,) if known else (0.0,))
     assert d[1] == (int(cav[3]), int(cav[2]), int(cav[2]))  # predecessor and leader: c
     assert d[0].accel_weight == (1.0, 1.0)
+
+
+@pytest.mark.parametrize("name", ["hybrid-5.2", "ctg-r2-5.2"])
+def test_the_sensor_only_role_by_hand(name):
+    # degraded with a fixed 2 s time gap: Eq. 6 over the predecessor alone, its sensed
+    # position and speed (acceleration weight 0), spacing = its length + s0, the
+    # member-1 time gap whatever the member (a CTG platoon's followers otherwise take
+    # h_follower = 0.262 s), the delay one g, the anchor the link to the predecessor
+    params = preset(name, size=5)
+    comm = CommParams(degraded_time_gap_s=2.0, timeout_s=5.0)
+    fleet = Fleet(STEP_S, max_delay_s=1.0, transition=NO_TRANSITION, comm=comm)
+    lead = fleet.admit_other("p", VehicleInfo(length_m=5.0, communicates=True), 20.0, 500.0)
+    lengths = (4.0, 6.0, 5.0)
+    # odometers 3, 12, 27 m off the road positions: links 40 - 37 = 3, 40 - 31 = 9, 40 - 25 = 15 m
+    cav = np.array([fleet.admit_cav(f"c{i}", params, VehicleInfo(length_m=lengths[i]), 20.0,
+                                    460.0 - 40.0 * i + 3.0 * (i + 1) ** 2) for i in range(3)])
+    fleet.observe(cav, np.r_[lead, cav[:-1]], np.full(3, 40.0))
+    assert fleet.link_m[cav].tolist() == pytest.approx([3.0, 9.0, 15.0])
+    for member, slot in ((2, cav[1]), (3, cav[2])):
+        pred = cav[member - 2]
+        nominal = fleet.nominal_role(slot)
+        assert fleet.role(slot) == nominal  # nominal until degraded
+        fleet.comm.effective[slot] = True
+        spec, targets, anchors = fleet.role(slot)
+        assert spec.law == "ctg" and targets == (int(slot), int(pred))
+        assert spec.time_gap_s == (2.0,)
+        assert spec.spacing_m == (lengths[member - 2] + 5.0,)
+        assert spec.accel_weight == (0.0,)
+        assert spec.delay_s == pytest.approx((params.delays.g_s,))
+        assert anchors == (0.0, pytest.approx(3.0 + 6.0 * (member - 1)))
+        assert anchors[1] == pytest.approx(nominal[2][1])
+        fleet.comm.effective[slot] = False
+
+
+def test_a_degraded_head_keeps_cruising():
+    comm = CommParams(timeout_s=5.0)
+    fleet = Fleet(STEP_S, max_delay_s=1.0, transition=NO_TRANSITION, comm=comm, free_road="cruise")
+    cav = np.array([fleet.admit_cav("c0", HYBRID, VehicleInfo(length_m=5.0, max_speed_mps=25.0),
+                                    20.0, 100.0)])
+    fleet.observe(cav, np.array([NO_VEHICLE]), np.array([0.0]))
+    nominal = fleet.nominal_role(cav[0])
+    assert nominal[0].law == "cruise" and nominal[0].desired_speed_mps == 25.0
+    fleet.comm.effective[cav[0]] = True
+    assert fleet.role(cav[0]) == nominal
+
+
+@pytest.mark.parametrize("free_road, max_speed, law", [
+    ("sumo", 25.0, None), ("sumo", math.inf, None), ("cruise", math.inf, None),
+    ("cruise", 25.0, "cruise")])
+def test_a_free_head_is_sumo_s_unless_it_cruises_at_a_finite_speed(free_road, max_speed, law):
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION, free_road=free_road)
+    cav = np.array([fleet.admit_cav("c0", HYBRID, VehicleInfo(length_m=5.0, max_speed_mps=max_speed),
+                                    20.0, 100.0)])
+    fleet.observe(cav, np.array([NO_VEHICLE]), np.array([0.0]))
+    role = fleet.nominal_role(cav[0])
+    assert (None if role is None else role[0].law) == law
+    assert bool(fleet.is_controlled[cav[0]]) == (law is not None)
+
+
+@pytest.mark.parametrize("max_speed, law", [(25.0, "cruise"), (math.inf, None)])
+def test_the_head_of_a_ring_holds_its_speed(max_speed, law):
+    # three CAVs each behind the next (a ring road): the head would follow its own tail
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    info = VehicleInfo(length_m=5.0, max_speed_mps=max_speed)
+    cav = np.array([fleet.admit_cav(f"c{i}", HYBRID, info, 20.0, 100.0 - 40.0 * i) for i in range(3)])
+    fleet.observe(cav, np.array([cav[2], cav[0], cav[1]]), np.full(3, 40.0))
+    places = [fleet.place_of(s) for s in cav]
+    assert len({p for p, _, _ in places}) == 1 and sorted(m for _, m, _ in places) == [1, 2, 3]
+    head = next(s for s, (_, m, _) in zip(cav, places, strict=True) if m == 1)
+    role = fleet.nominal_role(head)
+    assert (None if role is None else role[0].law) == law
+    if role is not None:
+        assert role[0].desired_speed_mps == 25.0 and role[1] == (int(head),)
+    # the members behind the head follow it (member 2: CS on the head, as predecessor and leader)
+    second = next(s for s, (_, m, _) in zip(cav, places, strict=True) if m == 2)
+    assert fleet.nominal_role(second)[1] == (int(second), int(head), int(head))
