@@ -446,3 +446,40 @@ def test_the_head_of_a_ring_holds_its_speed(max_speed, law):
     # the members behind the head follow it (member 2: CS on the head, as predecessor and leader)
     second = next(s for s, (_, m, _) in zip(cav, places, strict=True) if m == 2)
     assert fleet.nominal_role(second)[1] == (int(second), int(head), int(head))
+
+
+def test_a_follower_may_exceed_its_top_speed_by_the_catch_up_factor():
+    # top speed 22 m/s; member 2 (CS) 100 m behind member 1 at 21.99 m/s: its law asks
+    # more than the room allows, so its next speed is its top speed times 1.1 (simpla's
+    # follower speedFactor) = 24.2 m/s when it drives at 24.19; the head (member 1) at
+    # 21.99 behind a human far ahead stops at 22 exactly
+    assert TransitionParams().catch_up_speed_factor == 1.1
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    info = VehicleInfo(length_m=5.0, max_speed_mps=22.0)
+    human, cav = _line(fleet, 25.0, [(300.0, 21.99), (100.0, 24.19)], info)
+    got = fleet.step()
+    assert got.next_speed_mps[cav[0]] == pytest.approx(22.0, rel=1e-12)
+    assert got.next_speed_mps[cav[1]] == pytest.approx(24.2, rel=1e-12)
+
+
+def test_links_open_for_what_each_role_reads_from_a_message():
+    # a CS platoon behind a broadcasting profile leader p whose acceleration the platoon
+    # does not use (exogenous_acceleration_known False): member 1's predecessor and leader
+    # are p, sensed by radar, nothing received: no link. Members 2 and 3 receive their
+    # predecessor's acceleration and p's position and speed (the leader, not the
+    # predecessor, so communicated): links to both
+    params = preset("cs-5.2", size=5).with_(exogenous_acceleration_known=False)
+    fleet = Fleet(STEP_S, max_delay_s=1.0, transition=NO_TRANSITION, comm=CommParams(timeout_s=5.0))
+    lead = fleet.admit_other("p", VehicleInfo(length_m=5.0, communicates=True), 20.0, 500.0)
+    cav = np.array([fleet.admit_cav(f"c{i}", params, VehicleInfo(length_m=5.0), 20.0,
+                                    470.0 - 30.0 * i + 5.0 * (i == 2)) for i in range(3)])
+    fleet.observe(cav, np.r_[lead, cav[:-1]], np.full(3, 30.0))
+    assert [fleet.nominal_role(s)[1] for s in cav] == [
+        (int(cav[0]), int(lead), int(lead)), (int(cav[1]), int(cav[0]), int(lead)),
+        (int(cav[2]), int(cav[1]), int(lead))]
+    senders = [set(fleet.comm.link_of.get(int(s), {})) for s in cav]
+    assert senders == [set(), {int(cav[0]), int(lead)}, {int(cav[1]), int(lead)}]
+    # the leader's link measures the distance along the platoon: c2's odometer is 5 m off
+    # its road position, so its anchor to p (90 m ahead, odometers 500 and 415) is 5 m
+    link = fleet.comm.link_of[int(cav[2])][int(lead)]
+    assert fleet.comm.anchor_m[link] == pytest.approx(90.0 - (500.0 - 415.0))
