@@ -483,3 +483,27 @@ def test_links_open_for_what_each_role_reads_from_a_message():
     # its road position, so its anchor to p (90 m ahead, odometers 500 and 415) is 5 m
     link = fleet.comm.link_of[int(cav[2])][int(lead)]
     assert fleet.comm.anchor_m[link] == pytest.approx(90.0 - (500.0 - 415.0))
+
+
+def test_a_late_message_ages_only_the_communicated_terms():
+    # member 1 at 18 m/s behind a broadcasting profile leader at 20 m/s (both steady, no
+    # acceleration): the radar reads the leader's position and speed now, only its
+    # acceleration comes by message. With the leader silent from step 2 that message ages
+    # (3 steps at step 4), but the command stays Eq. 6 on the present gap,
+    # 0.1 (gap - 10 - 1.4 x 18) + 0.7 (20 - 18): sensed terms are never aged
+    fleet = Fleet(STEP_S, max_delay_s=1.0, transition=NO_TRANSITION, comm=CommParams(timeout_s=5.0))
+    lead = fleet.admit_other("p", VehicleInfo(length_m=5.0, communicates=True), 20.0, 500.0)
+    cav = np.array([fleet.admit_cav("c0", HYBRID, VehicleInfo(length_m=5.0), 18.0, 460.0)])
+    slots = np.r_[lead, cav]
+    ages = []
+    for k in range(5):
+        odo = np.array([500.0 + 2.0 * k, 460.0 + 1.8 * k])
+        fleet.odometer_m[slots] = odo
+        fleet.observe(cav, np.array([lead]), np.array([odo[0] - odo[1]]))
+        fleet.comm.muted[lead] = k >= 2
+        got = fleet.step()
+        ages.append(int(fleet.comm.extra_age[fleet.comm.link_of[int(cav[0])][int(lead)]]))
+        gap = odo[0] - odo[1]
+        assert got.command_mps2[cav[0]] == pytest.approx(0.1 * (gap - 10.0 - 1.4 * 18.0) + 0.7 * 2.0,
+                                                         rel=1e-12, abs=1e-12), k
+    assert ages == [0, 0, 1, 2, 3]
