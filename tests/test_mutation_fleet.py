@@ -507,3 +507,71 @@ def test_a_late_message_ages_only_the_communicated_terms():
         assert got.command_mps2[cav[0]] == pytest.approx(0.1 * (gap - 10.0 - 1.4 * 18.0) + 0.7 * 2.0,
                                                          rel=1e-12, abs=1e-12), k
     assert ages == [0, 0, 1, 2, 3]
+
+
+def test_next_speeds_stop_at_0_and_at_the_top_speed_with_the_lag_s_own_share():
+    # 0.001 m/s, 8 m front to front behind a standing human: Eq. 6 asks
+    # 0.1 (8 - 10 - 1.4 x 0.001) + 0.7 (0 - 0.001) = -0.2008 m/s^2, which would take the
+    # speed below 0 within the step: it stops at 0
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human, cav = _line(fleet, 0.0, [(8.0, 0.001)])
+    got = fleet.step()
+    u = 0.1 * (8.0 - 10.0 - 1.4 * 0.001) + 0.7 * (0.0 - 0.001)
+    assert got.command_mps2[cav[0]] == pytest.approx(u, rel=1e-12)
+    assert 0.001 + u * STEP_S * (1 - ZOH) < 0 and got.next_speed_mps[cav[0]] == 0.0
+    # accelerating at 0.5 m/s^2 (21.9 -> 21.95 m/s in the step) under a 22 m/s top speed:
+    # the lag carries alpha dt a = 0.0409 m/s of it, the command gets only the rest of the
+    # room, and the next speed is 22 exactly
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    _, cav = _line(fleet, 25.0, [(300.0, 21.9)], VehicleInfo(length_m=5.0, max_speed_mps=22.0))
+    fleet.speed_mps[cav[0]] = 21.95
+    got = fleet.step()
+    assert got.accel_mps2[cav[0]] == pytest.approx(0.5, rel=1e-9)
+    room = 22.0 - 21.95 - STEP_S * ZOH * 0.5
+    assert got.command_mps2[cav[0]] == pytest.approx(room / (STEP_S * (1 - ZOH)), rel=1e-9)
+    assert got.next_speed_mps[cav[0]] == pytest.approx(22.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("braking", [False, True])
+def test_the_collision_rule_acts_only_when_enabled_even_in_an_urgent_transition(braking):
+    # 8 m front to front (3 m bumper gap) at 10 m/s behind a human at 6 m/s: a new role
+    # with a spacing error starts a transition, and the slot is urgent (3 m < 4 m/s x 3 s);
+    # the collision rule (16 / (2 x max(3 - 2, 0.1)) = 8 m/s^2) acts only if enabled
+    fleet = Fleet(STEP_S, collision_braking=braking)
+    human, cav = _line(fleet, 6.0, [(8.0, 10.0)])
+    got = fleet.step()
+    assert fleet.transitions.any_active and fleet._closing_fast(cav).tolist() == [True]
+    assert fleet.collision_brakings == (1 if braking else 0)
+    if braking:
+        assert got.command_mps2[cav[0]] <= -8.0
+    else:
+        assert got.command_mps2[cav[0]] > -8.0
+
+
+def test_a_command_equal_to_the_braking_ceiling_is_not_counted_as_floored():
+    fleet, lead, cav, _, _ = _radio_platoon(CommParams(), gap_m=8.0)
+    fleet.comm.effective[cav[0]] = True
+    ceiling = fleet._braking_ceiling(np.full(fleet.capacity, -10.0))
+    assert fleet.floored_steps == 0  # -3.40 is not below -10
+    fleet._braking_ceiling(np.where(np.isfinite(ceiling), ceiling, 0.0))
+    assert fleet.floored_steps == 0  # equal: the ceiling did not lower it
+    fleet._braking_ceiling(np.where(np.isfinite(ceiling), ceiling + 1e-9, 0.0))
+    assert fleet.floored_steps == 1
+
+
+def test_mode_events_only_for_cavs_with_a_role():
+    # a head SUMO drives (free road, no role) logs nothing; a follower logs its mode
+    fleet = Fleet(STEP_S, max_delay_s=1.0, transition=NO_TRANSITION, comm=CommParams())
+    cav = np.array([fleet.admit_cav(f"c{i}", HYBRID, VehicleInfo(length_m=5.0), 20.0,
+                                    500.0 - 40.0 * i) for i in range(2)])
+    fleet.observe(cav, np.array([NO_VEHICLE, cav[0]]), np.array([0.0, 40.0]))
+    assert fleet.nominal_role(cav[0]) is None and int(cav[0]) not in fleet._roles
+    fleet.comm_events.clear()
+    fleet._log_modes([int(cav[0]), int(cav[1])])
+    assert [(e.slot, e.event, e.member) for e in fleet.comm_events] == [(int(cav[1]), "recovered", 2)]
+    assert fleet.comm_events[0].detail.startswith("fresh: ")
+    # a slot without a place (released) logs nothing either
+    fleet.release("c1")
+    fleet.comm_events.clear()
+    fleet._log_modes([int(cav[1])])
+    assert fleet.comm_events == []
