@@ -575,3 +575,31 @@ def test_mode_events_only_for_cavs_with_a_role():
     fleet.comm_events.clear()
     fleet._log_modes([int(cav[1])])
     assert fleet.comm_events == []
+
+
+def test_a_top_speed_change_of_exactly_the_tolerance_is_none():
+    # 0.02 - 0.01 is 0.01 exactly in binary floating point
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    _, cav = _line(fleet, 20.0, [(40.0, 0.0)], VehicleInfo(length_m=5.0, max_speed_mps=0.01))
+    assert 0.02 - 0.01 == TOP_SPEED_TOLERANCE_MPS
+    assert fleet.update_top_speeds(cav, np.array([0.02])) == []
+
+
+def test_stop_braking_engages_at_exactly_1_5_and_floors_the_divisor_at_0_1_m():
+    from sumo_platoon.core.fleet import STOP_DECEL_MPS2, STOP_SHORT_M
+
+    assert (STOP_DECEL_MPS2, STOP_SHORT_M) == (1.5, 0.1)
+    # a standing human 10 m front to front ahead (member 1's equilibrium at v = 0), the CAV
+    # at 3 m/s with its stop 3.1 m ahead: 9 / (2 x (3.1 - 0.1)) = 1.5 exactly engages it
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human, cav = _line(fleet, 0.0, [(10.0, 3.0)])
+    fleet.set_stop_distances(cav, np.array([3.1]))
+    u = 0.1 * (10.0 - 10.0 - 1.4 * 3.0) + 0.7 * (0.0 - 3.0)  # -2.52: brakes harder already
+    assert fleet.step().command_mps2[cav[0]] == pytest.approx(u, rel=1e-12)
+    assert fleet._stop_engaged[cav[0]] and fleet.stop_brakings == 0
+    # 1 m/s and 0.15 m to go: the divisor's floor 0.1 m, 1 / 0.2 = 5 m/s^2 (the law, with
+    # the 20 m/s^2 of deceleration it sees, asks more than -5)
+    fleet.speed_mps[cav[0]] = 1.0
+    fleet.set_stop_distances(cav, np.array([0.15]))
+    assert fleet.step().command_mps2[cav[0]] == pytest.approx(-5.0, rel=1e-12)
+    assert fleet.stop_brakings == 1
