@@ -603,3 +603,29 @@ def test_stop_braking_engages_at_exactly_1_5_and_floors_the_divisor_at_0_1_m():
     fleet.set_stop_distances(cav, np.array([0.15]))
     assert fleet.step().command_mps2[cav[0]] == pytest.approx(-5.0, rel=1e-12)
     assert fleet.stop_brakings == 1
+
+
+def test_bumper_gaps_from_odometers_on_other_origins_and_the_ttc_boundary():
+    # odometers 100 m apart from the road positions: the link (front-to-front distance
+    # minus odometer difference) carries the difference; 35 m front to front, 5 m long
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION, collision_braking=True)
+    human = fleet.admit_other("h", VehicleInfo(length_m=5.0), 10.0, 1000.0)
+    cav = np.array([fleet.admit_cav("c", HYBRID, VehicleInfo(length_m=5.0), 20.0, 1065.0)])
+    fleet.observe(cav, np.array([human]), np.array([35.0]))
+    assert fleet.link_m[cav[0]] == 35.0 - (1000.0 - 1065.0)
+    assert fleet._bumper_gap_m(cav, np.array([human]))[0] == 30.0
+    # 30 m closing at 10 m/s is exactly 3 s: not urgent (strictly below)
+    assert fleet._closing_fast(cav).tolist() == [False]
+    fleet.odometer_m[human] -= 0.5  # 29.5 m: urgent
+    assert fleet._closing_fast(cav).tolist() == [True]
+
+
+def test_a_lone_cruising_cav_in_a_one_slot_fleet():
+    fleet = Fleet(STEP_S, capacity=1, free_road="cruise", collision_braking=True)
+    cav = np.array([fleet.admit_cav("c", HYBRID, VehicleInfo(length_m=5.0, max_speed_mps=25.0),
+                                    20.0, 0.0)])
+    fleet.observe(cav, np.array([NO_VEHICLE]), np.array([0.0]))
+    got = fleet.step()
+    assert got.controlled.tolist() == [0]
+    assert got.command_mps2[0] == 1.5  # k_v (25 - 20) = 3.5, at most 1.5 m/s^2 on a free road
+    assert fleet.collision_brakings == 0
