@@ -629,3 +629,11 @@ def test_a_lone_cruising_cav_in_a_one_slot_fleet():
     assert got.controlled.tolist() == [0]
     assert got.command_mps2[0] == 1.5  # k_v (25 - 20) = 3.5, at most 1.5 m/s^2 on a free road
     assert fleet.collision_brakings == 0
+
+
+def test_controlled_slots_and_the_place_of_a_non_member():
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human, cav = _line(fleet, 20.0, [(40.0, 20.0), (40.0, 20.0)])
+    assert fleet.controlled_slots.tolist() == cav.tolist()  # the human is SUMO's
+    assert fleet.place_of(human) == (-1, 0, "none")
+    assert fleet.place_of(cav[1])[1:] == (2, "follower")
