@@ -93,6 +93,7 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/comm/degrade.py": ["tests/test_mutation_degrade.py", "tests/test_comm_sim.py",
                                      "tests/test_comm_fleet.py"],
     "sumo_platoon/comm/params.py": ["tests/test_mutation_comm_params.py", "tests/test_comm_links.py"],
+    "sumo_platoon/comm/sim.py": ["tests/test_mutation_comm_sim.py", "tests/test_comm_sim.py"],
     "sumo_platoon/core/fleet.py": ["tests/test_mutation_fleet.py", "tests/test_core_fleet.py",
                                    "tests/test_comm_fleet.py"],
     "sumo_platoon/core/roles.py": ["tests/test_mutation_roles.py", "tests/test_mutation_control.py",
