@@ -637,3 +637,23 @@ def test_controlled_slots_and_the_place_of_a_non_member():
     assert fleet.controlled_slots.tolist() == cav.tolist()  # the human is SUMO's
     assert fleet.place_of(human) == (-1, 0, "none")
     assert fleet.place_of(cav[1])[1:] == (2, "follower")
+
+
+def test_a_bumper_gap_of_exactly_2_m_is_not_urgent():
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    human, cav = _line(fleet, 10.0, [(7.0, 10.0)])  # 7 - 5 = 2 m, not closing
+    assert fleet._bumper_gap_m(cav, fleet.ahead[cav])[0] == EMERGENCY_GAP_M
+    assert fleet._closing_fast(cav).tolist() == [False]
+
+
+def test_a_command_already_at_the_stop_braking_is_not_a_stop_braking():
+    # a cruising head at 3 m/s with a free-road speed of 0.5 m/s: the cruise law asks
+    # 0.7 (0.5 - 3) = -1.75, held at -1.5 m/s^2 on a free road; its stop 3.1 m ahead needs
+    # 9 / (2 x 3.0) = 1.5 exactly: engaged, but the command is already -1.5, not counted
+    fleet = Fleet(STEP_S, transition=NO_TRANSITION, free_road="cruise")
+    cav = np.array([fleet.admit_cav("c", HYBRID, VehicleInfo(length_m=5.0, max_speed_mps=0.5),
+                                    3.0, 0.0)])
+    fleet.observe(cav, np.array([NO_VEHICLE]), np.array([0.0]))
+    fleet.set_stop_distances(cav, np.array([3.1]))
+    assert fleet.step().command_mps2[cav[0]] == -1.5
+    assert fleet._stop_engaged[cav[0]] and fleet.stop_brakings == 0
