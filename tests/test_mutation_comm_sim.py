@@ -155,3 +155,12 @@ def test_gaps_at_the_equilibrium_start_by_hand():
     np.testing.assert_allclose(gap[0, 1:], [35.0, 7.0, 7.0], rtol=0, atol=1e-9)
     np.testing.assert_allclose(gap[:, 1:], run.position_m[:, :-1] - run.position_m[:, 1:] - 5.0,
                                rtol=0, atol=1e-12)
+
+
+def test_a_delay_of_exactly_the_tolerance_rounds_to_no_step():
+    # 1 ns delays at a 1 s step: 1e-9 steps, |d - 0| = 1e-9 is within the tolerance:
+    # every look-up reads the present sample (0 steps)
+    tiny = preset("hybrid-5.2", size=2).with_(delays=DelayParams(1e-9, 1e-9, 1e-9, None))
+    look = _Lookups(build_topology([tiny]), 1.0)
+    assert look.ctg_delay.tolist() == [[0]] and look.cs_pred_delay.tolist() == [0]
+    assert look.max_planned == 0
