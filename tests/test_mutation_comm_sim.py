@@ -164,3 +164,16 @@ def test_a_delay_of_exactly_the_tolerance_rounds_to_no_step():
     look = _Lookups(build_topology([tiny]), 1.0)
     assert look.ctg_delay.tolist() == [[0]] and look.cs_pred_delay.tolist() == [0]
     assert look.max_planned == 0
+
+
+def test_a_platoon_that_reads_no_message_runs_with_an_empty_link_table():
+    # one CS vehicle behind an exogenous leader whose acceleration it does not use: every
+    # look-up is sensed, no link; with a link model it is the integrator's run all the same
+    p = preset("cs-5.2", size=1).with_(exogenous_acceleration_known=False)
+    look = _Lookups(build_topology([p]), 0.1)
+    assert look.senders.size == 0
+    assert look.cs_pred_link.tolist() == [-1] and look.cs_lead_link.tolist() == [-1]
+    ref = integrate(build_topology([p]), WAVE, 2.0)
+    run = simulate_comm(p, WAVE, 2.0, comm=CommParams())
+    np.testing.assert_allclose(run.position_m, ref["position_m"], rtol=0, atol=1e-9)
+    assert run.extra_age_steps.max() == 0 and not run.degraded.any()
