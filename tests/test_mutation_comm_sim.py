@@ -177,3 +177,16 @@ def test_a_platoon_that_reads_no_message_runs_with_an_empty_link_table():
     run = simulate_comm(p, WAVE, 2.0, comm=CommParams())
     np.testing.assert_allclose(run.position_m, ref["position_m"], rtol=0, atol=1e-9)
     assert run.extra_age_steps.max() == 0 and not run.degraded.any()
+
+
+def test_look_ups_of_a_cs_platoon_led_by_a_vehicle_whose_acceleration_is_unknown():
+    # cs-5.2: both members take vehicle 0 as leader. Vehicle 1: predecessor = leader = 0,
+    # weight 0: all sensed, no link. Vehicle 2: its predecessor 1's acceleration (link 0)
+    # and the leader's position and speed, sent although its acceleration is not used
+    # (link 1, 2 hops: 2 g)
+    p = preset("cs-5.2", size=2).with_(exogenous_acceleration_known=False)
+    look = _Lookups(build_topology([p]), 0.1)
+    assert look.cs_pred_link.tolist() == [-1, 0] and look.cs_lead_link.tolist() == [-1, 1]
+    assert list(zip(look.senders.tolist(), look.receivers.tolist(), strict=True)) == [(1, 2), (0, 2)]
+    assert look.cs_lead_sensed.tolist() == [True, False]
+    assert look.cs_lead_delay.tolist() == [1, 2]
