@@ -190,3 +190,42 @@ def test_look_ups_of_a_cs_platoon_led_by_a_vehicle_whose_acceleration_is_unknown
     assert list(zip(look.senders.tolist(), look.receivers.tolist(), strict=True)) == [(1, 2), (0, 2)]
     assert look.cs_lead_sensed.tolist() == [True, False]
     assert look.cs_lead_delay.tolist() == [1, 2]
+
+
+def test_an_extra_age_of_exactly_the_tolerance_is_no_extra_age():
+    p = preset("hybrid-5.2", size=1)
+    np.testing.assert_array_equal(simulate_comm(p, WAVE, 1.0, extra_age_s=1e-9).position_m,
+                                  simulate_comm(p, WAVE, 1.0).position_m)
+
+
+def test_the_run_s_link_table_holds_exactly_its_links():
+    # one link (vehicle 0's acceleration to vehicle 1) under 50 % Bernoulli loss: the
+    # random stream is drawn one block as wide as the table a step, so the run's ages are
+    # those of a table of that one link alone, step by step
+    from sumo_platoon.comm.links import LinkTable
+
+    p = preset("hybrid-5.2", size=1)
+    comm = CommParams(loss_model="bernoulli", loss_probability=0.5, seed=11, timeout_s=5.0)
+    run = simulate_comm(p, WAVE, 3.0, comm=comm)
+    table = LinkTable(comm, 0.1, capacity=1)
+    table.add(np.array([0]), np.array([1]))
+    ages = [int(table.advance()[0]) for _ in range(31)]
+    assert run.extra_age_steps[:, 1].tolist() == ages
+    assert max(ages) >= 2  # the loss did act
+
+
+def test_the_extra_age_read_is_capped_where_the_nominal_law_no_longer_counts():
+    # a silent leader for 4 s: the ages read grow to timeout + blend + 1 = 5 + 10 + 1 = 16
+    # steps and stay there; by then the blend has handed the command to the sensor-only
+    # law entirely (its weight 1)
+    p = preset("hybrid-5.2", size=2)
+    run = simulate_comm(p, WAVE, 6.0, comm=CommParams(), outages=[("p0.v1", 1.0, 5.0)])
+    age = run.extra_age_steps[:, 2]
+    assert age.max() == 16
+    assert age[10:26].tolist() == list(range(1, 17))  # 1.0 s ... 2.5 s
+    assert (age[25:50] == 16).all()
+    # the blend: degraded at age 6 (1.5 s), the sensor-only law's weight up 0.1 a step,
+    # 1 from age 15 on: the nominal law reads ages up to 14, below the cap, and at the
+    # cap it has no weight left
+    assert run.weight[14:25, 2].round(12).tolist() == [round(0.1 * i, 12) for i in range(11)]
+    assert (run.weight[age == 16, 2] == 1.0).all()
