@@ -229,3 +229,22 @@ def test_the_extra_age_read_is_capped_where_the_nominal_law_no_longer_counts():
     # cap it has no weight left
     assert run.weight[14:25, 2].round(12).tolist() == [round(0.1 * i, 12) for i in range(11)]
     assert (run.weight[age == 16, 2] == 1.0).all()
+
+
+def test_a_constant_extra_age_on_a_cs_law_by_hand():
+    # cs-5.2, one member: predecessor and leader are vehicle 0, its position and speed
+    # sensed (1 step back, g), its acceleration received (link 0): 1 + 2 steps back
+    from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2
+
+    p = preset("cs-5.2", size=1)
+    topo = build_topology([p])
+    cs = topo.cs
+    aged = simulate_comm(p, WAVE, 3.0, extra_age_s=0.2)
+    assert np.max(np.abs(aged.position_m - simulate_comm(p, WAVE, 3.0).position_m)) > 1e-5
+    x, v, a = aged.position_m, aged.speed_mps, aged.accel_mps2
+    coef = cs_coefficients(cs.q1, cs.q3, cs.q4, cs.lam, cs.pred_accel_weight, cs.leader_accel_weight)
+    for k in (10, 20, 29):
+        u, _ = cs_command_mps2(x[k - 1, :1], v[k - 1, :1], a[k - 3, :1], x[k - 1, :1], v[k - 1, :1],
+                               a[k - 3, :1], x[k, 1:], v[k, 1:], cs.pred_spacing_m, cs.leader_spacing_m,
+                               coef)
+        assert aged.command_mps2[k, 1] == pytest.approx(float(u[0]), rel=1e-9, abs=1e-12)
