@@ -248,3 +248,16 @@ def test_a_constant_extra_age_on_a_cs_law_by_hand():
                                a[k - 3, :1], x[k, 1:], v[k, 1:], cs.pred_spacing_m, cs.leader_spacing_m,
                                coef)
         assert aged.command_mps2[k, 1] == pytest.approx(float(u[0]), rel=1e-9, abs=1e-12)
+
+
+def test_a_standing_platoon_stays_standing():
+    # behind a leader at 0 m/s, at the equilibrium of v = 0 (gaps s0, no v g): every law
+    # asks 0 and no speed goes below 0: nothing moves, as the integrator says
+    from sumo_platoon.core.profiles import ConstantSpeed
+
+    p = preset("hybrid-5.2", size=3)
+    run = simulate_comm(p, ConstantSpeed(speed=0.0), 1.0, comm=CommParams())
+    ref = integrate(build_topology([p]), ConstantSpeed(speed=0.0), 1.0)
+    np.testing.assert_array_equal(run.speed_mps, np.zeros_like(run.speed_mps))
+    np.testing.assert_allclose(run.position_m, ref["position_m"], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(run.gap_m()[:, 1:], 5.0, rtol=0, atol=1e-12)
