@@ -96,7 +96,7 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/comm/sim.py": ["tests/test_mutation_comm_sim.py", "tests/test_comm_sim.py"],
     "sumo_platoon/scenario/junctions.py": ["tests/test_mutation_junctions.py",
                                           "tests/test_scenario_junctions.py"],
-    "sumo_platoon/scenario/corridor.py": ["tests/test_scenario_corridor.py"],
+    "sumo_platoon/scenario/corridor.py": ["tests/test_mutation_corridor.py", "tests/test_scenario_corridor.py"],
     "sumo_platoon/core/history.py": ["tests/test_core_history.py", "tests/test_mutation_control.py"],
     "sumo_platoon/core/fleet.py": ["tests/test_mutation_fleet.py", "tests/test_core_fleet.py",
                                    "tests/test_comm_fleet.py"],
