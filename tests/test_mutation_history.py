@@ -110,3 +110,32 @@ def test_an_interpolated_look_up_down_to_the_oldest_sample():
     with pytest.raises(ParameterError, match="reaches past the start"):
         h.positions_at(np.array([0, 0]), np.array([4.0, 3.5]))
     assert h.positions_at(np.array([0]), np.array([4.0])).tolist() == pytest.approx([96.0])
+
+
+def test_resize_keeps_samples_and_new_columns_get_their_steady_past():
+    h = StateHistory(1, 0.2, 0.1)  # capacity 4
+    h.fill_steady(np.array([10.0]), np.array([1.0]))
+    h.push(np.array([10.0]), np.array([1.0]), np.array([0.25]))
+    with pytest.raises(ValueError, match="does not shrink"):
+        h.resize(0)
+    h.resize(3)
+    assert (h.n_vehicles, h.capacity) == (3, 4)
+    # vehicle 0 kept: 10, 9.9, 9.8, 9.7 m at 0 ... 3 steps back; the new ones are 0
+    x, v, a = h.lookup(np.array([0, 0, 0, 0, 2]), np.array([0, 1, 2, 3, 3]))
+    assert x.tolist() == pytest.approx([10.0, 9.9, 9.8, 9.7, 0.0]) and a.tolist()[0] == 0.25
+    # vehicle 2 taken over: it reaches 50 m at 5 m/s at the coming push
+    h.fill_steady_columns(np.array([2]), np.array([50.0]), np.array([5.0]))
+    h.push(np.array([10.1, 0.0, 50.0]), np.array([1.0, 0.0, 5.0]), np.zeros(3))
+    x, v, a = h.lookup(np.array([2, 2, 2, 2, 0]), np.array([0, 1, 2, 3, 1]))
+    assert x.tolist() == pytest.approx([50.0, 49.5, 49.0, 48.5, 10.0])
+    assert v.tolist() == [5.0, 5.0, 5.0, 5.0, 1.0] and a.tolist()[:4] == [0.0] * 4
+    # both copies of every row hold it: planned offsets (a view from the newest copy) agree
+    out = np.empty(4)
+    h.take(h.plan(np.array([2, 2, 2, 2]), POSITION, np.array([0, 1, 2, 3])), out)
+    assert out.tolist() == pytest.approx([50.0, 49.5, 49.0, 48.5])
+    # a frame re-anchored: every stored position of vehicle 2 moved by -40 m, nobody else's
+    h.shift_positions(2, -40.0)
+    x, _, _ = h.lookup(np.array([2, 2, 0]), np.array([0, 3, 0]))
+    assert x.tolist() == pytest.approx([10.0, 8.5, 10.1])
+    h.push(np.zeros(3), np.zeros(3), np.zeros(3))
+    assert h.lookup(np.array([2]), np.array([3]))[POSITION].tolist() == pytest.approx([9.0])
