@@ -139,3 +139,10 @@ def test_resize_keeps_samples_and_new_columns_get_their_steady_past():
     assert x.tolist() == pytest.approx([10.0, 8.5, 10.1])
     h.push(np.zeros(3), np.zeros(3), np.zeros(3))
     assert h.lookup(np.array([2]), np.array([3]))[POSITION].tolist() == pytest.approx([9.0])
+
+
+def test_resize_to_the_same_size_keeps_everything():
+    h = StateHistory(2, 0.2, 0.1)
+    h.fill_steady(np.array([1.0, 2.0]), np.array([0.0, 0.0]))
+    h.resize(2)
+    assert h.n_vehicles == 2 and h.lookup(np.array([0, 1]), 3)[POSITION].tolist() == [1.0, 2.0]
