@@ -91,6 +91,7 @@ class FleetStep(NamedTuple):  # a tuple: built every step, cheaper than a datacl
     spacing_error_m: np.ndarray
     next_speed_mps: np.ndarray
     controlled: np.ndarray  # slots whose next speed the engine sets
+    controlled_next_speed_mps: np.ndarray  # next_speed_mps[controlled], what SUMO is told
 
 
 class Fleet:
@@ -176,6 +177,7 @@ class Fleet:
         self._next = np.full(capacity, np.nan)
         self._part = np.zeros(capacity)
         self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._closing_plan = None
         self.ids.extend([None] * (capacity - old))
         self._free.extend(range(capacity - 1, old - 1, -1))
         if old:
@@ -207,6 +209,7 @@ class Fleet:
         self._prev_speed[slot] = speed_mps
         self.link_m[slot] = np.nan
         self.ahead[slot] = NO_VEHICLE
+        self._closing_plan = None
         s = np.array([slot])
         self.history.fill_steady_columns(s, np.array([odometer_m]), np.array([speed_mps]))
         self.controller.clear(slot)
@@ -256,6 +259,7 @@ class Fleet:
         behind = self.ahead == slot
         self.ahead[behind] = NO_VEHICLE
         self.link_m[behind] = np.nan
+        self._closing_plan = None
         self._unplaced.update(int(s) for s in np.flatnonzero(behind & self.is_cav) if s != slot)
         self.is_cav[slot] = False
         self.is_controlled[slot] = False
@@ -312,6 +316,7 @@ class Fleet:
         old_ahead = self.ahead[slots].copy()
         self.ahead[slots] = ahead[changed]
         self.link_m[slots] = link[changed]
+        self._closing_plan = None
         new_ahead = {int(s): int(a) for s, a in zip(slots, ahead[changed], strict=True)}
         for s in self._unplaced:
             new_ahead.setdefault(s, int(self.ahead[s]))
@@ -646,11 +651,13 @@ class Fleet:
         nxt += speed
         np.maximum(nxt, 0.0, out=nxt)
         ctrl = self._controlled_slots
-        if not math.isfinite(nxt[ctrl].sum()):  # one reduction; NaN and inf propagate
+        told_sumo = nxt[ctrl]
+        # one reduction (NaN and inf propagate); the ufunc's own, not ndarray.sum's wrapper
+        if not math.isfinite(np.add.reduce(told_sumo)):
             self._raise_non_finite(ctrl, command)
         self._prev_speed[:] = speed
         self.steps += 1
-        return FleetStep(self._accel, command, error, nxt, ctrl)
+        return FleetStep(self._accel, command, error, nxt, ctrl, told_sumo)
 
     def _raise_non_finite(self, ctrl: np.ndarray, command: np.ndarray) -> None:
         for name, values in (("position_m", self.odometer_m), ("speed_mps", self.speed_mps),
@@ -697,6 +704,7 @@ class Fleet:
         """The slot lists the step works on, from the per-slot flags: every controlled
         slot, those with a top speed, those under the cruise law."""
         ctrl = self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._closing_plan = None
         self._capped = ctrl[np.isfinite(self.max_speed[ctrl])]
         self._cruising = ctrl[self._is_cruising[ctrl]]
 
@@ -755,13 +763,19 @@ class Fleet:
                 - self.length_m[ahead])
 
     def _closing_fast(self, slots: np.ndarray) -> np.ndarray:
-        """Which of ``slots`` would close their bumper gap to the vehicle ahead within
-        ``EMERGENCY_TTC_S`` at the present speeds, or are within ``EMERGENCY_GAP_M``."""
-        ahead = self.ahead[slots]
-        has = ahead >= 0
-        safe = np.where(has, ahead, 0)
-        gap = self._bumper_gap_m(slots, safe)
-        closing = self.speed_mps[slots] - self.speed_mps[safe]
+        """Which of the controlled ``slots`` would close their bumper gap to the vehicle
+        ahead within ``EMERGENCY_TTC_S`` at the present speeds, or are within
+        ``EMERGENCY_GAP_M``."""
+        if self._closing_plan is None or self._closing_plan[0] is not slots:
+            # who is ahead, and the link minus its length, change only with the formation
+            ahead = self.ahead[slots]
+            has = ahead >= 0
+            safe = np.where(has, ahead, 0)
+            self._closing_plan = (slots, has, safe, self.link_m[slots] - self.length_m[safe])
+        _, has, safe, link_less_length = self._closing_plan
+        odometer, speed = self.odometer_m, self.speed_mps
+        gap = odometer[safe] - odometer[slots] + link_less_length  # as _bumper_gap_m
+        closing = speed[slots] - speed[safe]
         # no errstate needed: comparisons with the NaN link of a slot with nothing ahead
         # are silently False
         return has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))

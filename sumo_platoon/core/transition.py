@@ -116,8 +116,11 @@ class Transitions:
     def end(self, slots: np.ndarray) -> None:
         if self._rows.size == 0:
             return
-        keep = ~np.isin(self._rows, slots)
-        if not keep.all():
+        # a mask by slot: np.isin sorts both arrays, ~100 us for the one slot usually ended
+        ending = np.zeros(self.max_decel_mps2.size, dtype=bool)
+        ending[slots] = True
+        keep = ~ending[self._rows]
+        if np.count_nonzero(keep) < keep.size:
             self._keep(keep)
 
     def _keep(self, keep: np.ndarray) -> None:
@@ -142,7 +145,9 @@ class Transitions:
         p, dt = self.params, self.step_s
         offset, rate = self._offset, self._rate
         # a hidden gap o_j is o_j metres more desired spacing to target j
-        wanted = command_mps2[rows] + np.einsum("jm,jm->m", self._sensitivity, offset)
+        # the ufunc reductions, not einsum or ndarray.any: their wrappers cost more than the
+        # arithmetic on a few rows
+        wanted = command_mps2[rows] + np.add.reduce(self._sensitivity * offset, axis=0)
         if ceiling_mps2 is not None:
             np.minimum(wanted, ceiling_mps2[rows], out=wanted)
         spacing_error_m[rows] -= offset[0]
@@ -164,6 +169,6 @@ class Transitions:
         moved[crossed] = 0.0
         rate[crossed] = 0.0
         self._offset = moved
-        done = ~moved.any(axis=0) & (np.abs(limited - wanted) < 1e-9)
+        done = ~np.logical_or.reduce(moved, axis=0) & (np.abs(limited - wanted) < 1e-9)
         if np.count_nonzero(done):  # count_nonzero: a third of .any() on small arrays
             self._keep(~done)

@@ -124,12 +124,16 @@ class SumoAdapter:
         self._get_leader = getattr(raw, "vehicle_getLeader", v.getLeader)
         self._get_next_tls = getattr(raw, "vehicle_getNextTLS", v.getNextTLS)
         self._get_allowed_speed = getattr(raw, "vehicle_getAllowedSpeed", v.getAllowedSpeed)
+        self._get_lane_id = getattr(raw, "vehicle_getLaneID", v.getLaneID)
         sim = sumo_module.simulation
         self._gone_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
             "getArrivedIDList", "getStartingTeleportIDList", "getParkingStartingVehiclesIDList"))
         self._came_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
             "getDepartedIDList", "getEndingTeleportIDList", "getParkingEndingVehiclesIDList"))
         self._get_collisions = getattr(raw, "simulation_getCollisions", sim.getCollisions)
+        # libsumo.simulationStep wraps this with TraCI's step listeners, which the engine
+        # does not use (TraCI, for the GUI, keeps its own)
+        self._simulation_step = getattr(raw, "simulation_step", sumo_module.simulationStep)
         self._get_stop_ending = getattr(raw, "simulation_getStopEndingVehiclesIDList",
                                         sim.getStopEndingVehiclesIDList)
         self._get_stop_starting = getattr(raw, "simulation_getStopStartingVehiclesIDList",
@@ -163,7 +167,7 @@ class SumoAdapter:
 
     def step(self) -> None:
         try:
-            self._t.simulationStep()
+            self._simulation_step(0.0)
         except self._errors as exc:
             raise SimulationError(f"SUMO failed in simulationStep at t = {self.time_s():g} s: {exc}") from exc
 
@@ -286,7 +290,7 @@ class SumoAdapter:
     def lane_ids(self, vehicle_ids: Sequence[str]) -> list[str]:
         """The lane each vehicle is on (one call each)."""
         try:
-            return list(map(self._t.vehicle.getLaneID, vehicle_ids))
+            return list(map(self._get_lane_id, vehicle_ids))
         except self._errors as exc:
             raise SimulationError(f"getLaneID failed at t = {self.time_s():g} s: {exc}") from exc
 

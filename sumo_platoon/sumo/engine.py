@@ -420,11 +420,13 @@ class Engine(RoadRules):
                 if fleet.comm_events:
                     events.add(t, fleet, fleet.comm_events)
                     fleet.comm_events.clear()
+                if fleet.controlled_changed:  # a degradation re-planned inside the step
+                    self._refresh_controlled(state)
                 ctrl = state.controlled_slots
                 if log.enabled:
                     log.add(t, state.controlled_ids, result.command_mps2[ctrl],
                             result.spacing_error_m[ctrl])
-                target = result.next_speed_mps[ctrl]
+                target = result.controlled_next_speed_mps
             d = clock()
             state.steps_done = k
             if progress is not None and k % 50 == 0:
