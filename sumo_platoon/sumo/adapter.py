@@ -125,8 +125,6 @@ class SumoAdapter:
         self._get_next_tls = getattr(raw, "vehicle_getNextTLS", v.getNextTLS)
         self._get_allowed_speed = getattr(raw, "vehicle_getAllowedSpeed", v.getAllowedSpeed)
         self._get_lane_id = getattr(raw, "vehicle_getLaneID", v.getLaneID)
-        self._lane_vehicles = getattr(raw, "lane_getLastStepVehicleIDs",
-                                      sumo_module.lane.getLastStepVehicleIDs)
         sim = sumo_module.simulation
         self._gone_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
             "getArrivedIDList", "getStartingTeleportIDList", "getParkingStartingVehiclesIDList"))
@@ -242,13 +240,6 @@ class SumoAdapter:
             return list(map(self._get_leader, vehicle_ids, [range_m] * len(vehicle_ids)))
         except self._errors as exc:
             raise SimulationError(f"getLeader failed at t = {self.time_s():g} s: {exc}") from exc
-
-    def lane_vehicles(self, lane_id: str) -> tuple[str, ...]:
-        """The vehicles whose front is on the lane, upstream first (SUMO's own order)."""
-        try:
-            return self._lane_vehicles(lane_id)
-        except self._errors as exc:
-            raise SimulationError(f"lane {lane_id!r} cannot be read: {exc}") from exc
 
     def vehicle_geometry(self, vehicle_id: str) -> tuple[float, float, float, float]:
         """(length, minGap, accel, decel) of one vehicle, from its vType."""

@@ -48,7 +48,6 @@ from sumo_platoon.sumo.adapter import (
     error_messages,
     sumo_version,
 )
-from sumo_platoon.sumo.leaders import LaneLeaders
 from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
 
@@ -269,7 +268,6 @@ class _State:
     warned: set = field(default_factory=set)  # findings already in the warnings
     stops: dict = field(default_factory=dict)  # CAV -> (edge, end position m) of its next stop
     stopping: set = field(default_factory=set)  # CAVs handed to SUMO until their stop ends
-    lane_leaders: LaneLeaders = field(default_factory=LaneLeaders)  # who is ahead (formation)
 
 
 class Engine(RoadRules):
@@ -590,15 +588,12 @@ class Engine(RoadRules):
         if not state.cav_ids:
             self._refresh_controlled(state)  # the last CAV may just have left
             return
-        if plan.leaders_from_lanes:
-            leader_ids, gaps = state.lane_leaders.find(ad, fleet, state.cav_ids,
-                                                       state.cav_slots, plan.range_m)
-        else:
-            # C-level passes only (map, zip): no Python line runs per CAV here
-            leader_ids, gap_list = zip(*ad.leaders(state.cav_ids, plan.range_m), strict=True)
-            gaps = np.array(gap_list, dtype=float)
+        found = ad.leaders(state.cav_ids, plan.range_m)
         slot_of = fleet.slot_of
-        ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(leader_ids)))), np.intp)
+        # C-level passes only (map, zip): no Python line runs per CAV here
+        leader_ids, gap_list = zip(*found, strict=True)
+        gaps = np.array(gap_list, dtype=float)
+        ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
         ahead[gaps > plan.range_m] = -1
         unknown = np.flatnonzero(ahead == -2)  # no leader (''), or one not tracked yet
         for j in unknown:

@@ -62,10 +62,6 @@ class Plan:
     declared_records: tuple[dict, ...] = ()
     range_m: float = DEFAULT_RANGE_M
     formation_every_steps: int = 1  # SUMO's leaders asked every this many steps
-    # who is ahead from the lanes' vehicle lists, getLeader only where that changed
-    # (sumo/leaders.py); off under the sublane model, whose partial lane occupation only
-    # getLeader sees
-    leaders_from_lanes: bool = True
     control_lanes: frozenset[str] = frozenset()  # lane or edge ids; empty: everywhere
     lane_change_mode: int = 0
     speed_mode: int = 32  # of controlled CAVs: SUMO's checks off (25 keeps right of way)
@@ -111,7 +107,6 @@ class Plan:
 
     def describe(self) -> dict:
         return {"range_m": self.range_m, "every_steps": self.formation_every_steps,
-                "leaders_from_lanes": self.leaders_from_lanes,
                 "control_lanes": sorted(self.control_lanes),
                 "free_road": self.free_road,
                 "speed_mode": self.speed_mode, "control_tau_s": self.control_tau_s, "lane_change_mode": self.lane_change_mode,
@@ -217,17 +212,6 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
     return plan, net, detectors
 
 
-def _sublane(options) -> bool:
-    """SUMO's sublane model is on (a lateral resolution above 0)."""
-    for name, value in options:
-        if name == "lateral-resolution":
-            try:
-                return float(value) > 0
-            except ValueError:
-                return True  # SUMO refuses it anyway; the safe reading meanwhile
-    return False
-
-
 def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
     """A user's configuration: SUMO's demand, the CAVs recognised by their params."""
     net: NetworkInfo | None = None
@@ -250,7 +234,6 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         cav_vehicles=dict(sc.cav_vehicles),
         range_m=sc.formation_range_m,
         formation_every_steps=_every_steps(sc, default_s=0.0),
-        leaders_from_lanes=not _sublane(sumo.options),
         control_lanes=frozenset(sc.control_lanes),
         lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
         else sc.lane_change_mode,
