@@ -309,9 +309,9 @@ class Fleet:
         moved = ~(np.abs(link - self.link_m[cav_slots]) <= LINK_DRIFT_TOLERANCE_M)  # NaN: moved
         moved &= ~nothing
         moved |= ahead != self.ahead[cav_slots]
-        changed = np.flatnonzero(moved)
-        if changed.size == 0 and not self._unplaced:
+        if not np.count_nonzero(moved) and not self._unplaced:  # the usual step
             return events, []
+        changed = moved.nonzero()[0]
         slots = cav_slots[changed]
         old_ahead = self.ahead[slots].copy()
         self.ahead[slots] = ahead[changed]

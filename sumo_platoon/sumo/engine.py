@@ -595,7 +595,9 @@ class Engine(RoadRules):
         gaps = np.array(gap_list, dtype=float)
         ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
         ahead[gaps > plan.range_m] = -1
-        unknown = np.flatnonzero(ahead == -2)  # no leader (''), or one not tracked yet
+        # no leader (''), or one not tracked yet; .nonzero(): np.flatnonzero's wrapper
+        # costs more than the test on ~100 CAVs
+        unknown = (ahead == -2).nonzero()[0].tolist()
         for j in unknown:
             vid = leader_ids[j]
             if not vid:
