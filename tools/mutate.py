@@ -101,6 +101,7 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/scenario/corridor.py": ["tests/test_scenario_corridor.py"],
     "sumo_platoon/core/history.py": ["tests/test_core_history.py", "tests/test_mutation_control.py"],
     "sumo_platoon/core/fleet.py": ["tests/test_mutation_fleet.py", "tests/test_core_fleet.py",
+                                   "tests/test_core_fleet_closing_plan.py",
                                    "tests/test_comm_fleet.py"],
     "sumo_platoon/core/roles.py": ["tests/test_mutation_roles.py", "tests/test_mutation_control.py",
                                    "tests/test_comm_surface.py", "tests/test_core_fleet.py"],
