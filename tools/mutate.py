@@ -104,6 +104,10 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/core/fleet.py": ["tests/test_mutation_fleet.py", "tests/test_core_fleet.py",
                                    "tests/test_core_fleet_closing_plan.py",
                                    "tests/test_comm_fleet.py"],
+    "sumo_platoon/sumo/road_rules.py": ["tests/test_mutation_road_rules.py",
+                                        "tests/test_engine_stops.py",
+                                        "tests/test_engine_lights.py",
+                                        "tests/test_engine_limits.py"],
     "sumo_platoon/core/roles.py": ["tests/test_mutation_roles.py", "tests/test_mutation_control.py",
                                    "tests/test_comm_surface.py", "tests/test_core_fleet.py"],
 }
