@@ -209,7 +209,6 @@ class Fleet:
         self._prev_speed[slot] = speed_mps
         self.link_m[slot] = np.nan
         self.ahead[slot] = NO_VEHICLE
-        self._closing_plan = None
         s = np.array([slot])
         self.history.fill_steady_columns(s, np.array([odometer_m]), np.array([speed_mps]))
         self.controller.clear(slot)
@@ -259,7 +258,6 @@ class Fleet:
         behind = self.ahead == slot
         self.ahead[behind] = NO_VEHICLE
         self.link_m[behind] = np.nan
-        self._closing_plan = None
         self._unplaced.update(int(s) for s in np.flatnonzero(behind & self.is_cav) if s != slot)
         self.is_cav[slot] = False
         self.is_controlled[slot] = False
@@ -316,7 +314,6 @@ class Fleet:
         old_ahead = self.ahead[slots].copy()
         self.ahead[slots] = ahead[changed]
         self.link_m[slots] = link[changed]
-        self._closing_plan = None
         new_ahead = {int(s): int(a) for s, a in zip(slots, ahead[changed], strict=True)}
         for s in self._unplaced:
             new_ahead.setdefault(s, int(self.ahead[s]))
@@ -767,7 +764,8 @@ class Fleet:
         ahead within ``EMERGENCY_TTC_S`` at the present speeds, or are within
         ``EMERGENCY_GAP_M``."""
         if self._closing_plan is None or self._closing_plan[0] is not slots:
-            # who is ahead, and the link minus its length, change only with the formation
+            # who is ahead and the links change only where the controlled slots are derived
+            # again (observe re-plans what it changed, release re-derives)
             ahead = self.ahead[slots]
             has = ahead >= 0
             safe = np.where(has, ahead, 0)

@@ -420,8 +420,7 @@ class Engine(RoadRules):
                 if fleet.comm_events:
                     events.add(t, fleet, fleet.comm_events)
                     fleet.comm_events.clear()
-                if fleet.controlled_changed:  # a degradation re-planned inside the step
-                    self._refresh_controlled(state)
+                self._refresh_controlled(state)  # a degradation may re-plan inside the step
                 ctrl = state.controlled_slots
                 if log.enabled:
                     log.add(t, state.controlled_ids, result.command_mps2[ctrl],
