@@ -27,6 +27,7 @@ process killed mid-point fails that point only (the scheduler names the signal).
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
@@ -117,12 +118,29 @@ def run_one(point_dir: Path) -> int:
         print(traceback.format_exc(), file=sys.stderr)
         return 1
     wall_s = time.perf_counter() - t0
-    with open(point_dir / RUNS_LOG, "a", encoding="utf-8") as fh:
-        fh.write(f"{time.time():.3f} pid {os.getpid()} {wall_s:.3f} s\n")
-    (point_dir / FAILED_JSON).unlink(missing_ok=True)
-    atomic_write_json(point_dir / DONE_JSON, {"status": "ok", "wall_s": wall_s,
-                                              "pid": os.getpid(), "backend": point.backend})
+    # the scheduler's SIGTERM waits until the point is recorded as done: landing between
+    # the runs log and done.json it left a computed point without done.json, which a
+    # resumed sweep computed again (seen once, under load, in the interrupted-sweep test)
+    with _signals_held((signal.SIGTERM,)):
+        with open(point_dir / RUNS_LOG, "a", encoding="utf-8") as fh:
+            fh.write(f"{time.time():.3f} pid {os.getpid()} {wall_s:.3f} s\n")
+        (point_dir / FAILED_JSON).unlink(missing_ok=True)
+        atomic_write_json(point_dir / DONE_JSON, {"status": "ok", "wall_s": wall_s,
+                                                  "pid": os.getpid(), "backend": point.backend})
     return 0
+
+
+@contextlib.contextmanager
+def _signals_held(signals_: tuple[int, ...]):
+    """Delivery of ``signals_`` deferred to the end of the block (where the OS can)."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    before = signal.pthread_sigmask(signal.SIG_BLOCK, signals_)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, before)
 
 
 def _output_to(log_path: Path) -> None:
