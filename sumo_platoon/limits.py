@@ -70,6 +70,8 @@ MAX_TEXT_CHARS = 100_000
 MAX_ARRAY_ITEMS = 100_000
 # Detector positions of one scenario: each is an E1 and an instantInductionLoop in SUMO.
 MAX_DETECTORS = 1_000
+# a follower's catch-up allowance above its own limit x speedFactor (simpla's is 1.1)
+MAX_CATCH_UP_SPEED_FACTOR = 2.0
 
 LIMITS = {name: value for name, value in dict(globals()).items()
           if name.startswith("MAX_") and isinstance(value, int | float)}

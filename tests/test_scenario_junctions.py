@@ -10,7 +10,7 @@ from conftest import built_network
 
 from sumo_platoon.scenario.junctions import yielding_of
 from sumo_platoon.scenario.sumocfg import load_sumocfg
-from sumo_platoon.sumo.plan import USER_SPEED_MODE, YIELDING_SPEED_MODE, _user_speed_mode
+from sumo_platoon.sumo.plan import SAFE_SPEED_MODE, _user_speed_mode
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -38,13 +38,15 @@ def test_a_priority_junction_yields_and_a_signalised_one_has_a_light(tmp_path):
     assert lights.describe().startswith("1 traffic light program(s)")
 
 
-def test_the_user_speed_mode_follows_the_network_unless_the_scenario_sets_one(tmp_path):
+def test_the_user_speed_mode_keeps_sumos_safe_speed_unless_the_scenario_says_otherwise(tmp_path):
     net = _net(tmp_path, "junction")
     sc = load_sumocfg(net.parent / "junction.sumocfg")
-    mode, why = _user_speed_mode(sc)
-    assert mode == YIELDING_SPEED_MODE == 25 and "8 junction link(s) that yield" in why[0]
-    assert _user_speed_mode(replace(sc, speed_mode=USER_SPEED_MODE)) == (32, ())
+    assert _user_speed_mode(sc) == (SAFE_SPEED_MODE, ()) and SAFE_SPEED_MODE == 25
+    mode, why = _user_speed_mode(replace(sc, speed_mode=32))
+    assert mode == 32 and "SUMO's safe speed is off" in why[0] and "(unset: 25)" in why[0]
+    assert _user_speed_mode(replace(sc, speed_mode=31)) == (31, ())  # safe-speed bit on
+    # a ring where nothing yields: still 25 (lanes end, leaders brake there too)
     ring = load_sumocfg(_net(tmp_path, "ring").parent / "ring.sumocfg")
-    assert _user_speed_mode(ring) == (32, ())
+    assert _user_speed_mode(ring) == (25, ())
     with pytest.raises(FileNotFoundError):
         yielding_of(tmp_path / "missing.net.xml")

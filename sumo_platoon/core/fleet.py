@@ -31,6 +31,7 @@ from sumo_platoon.comm.degrade import braking_bound_mps2
 from sumo_platoon.comm.fleet_links import CommEvent, FleetLinks, degraded_time_gap_s
 from sumo_platoon.comm.params import CommParams
 from sumo_platoon.comm.surface import communicated_terms
+from sumo_platoon.core.authority import Authority
 from sumo_platoon.core.control import SlotController
 from sumo_platoon.core.formation import NO_VEHICLE, Event, Formation, Place, role_of
 from sumo_platoon.core.history import StateHistory, delay_in_steps
@@ -92,6 +93,7 @@ class FleetStep(NamedTuple):  # a tuple: built every step, cheaper than a datacl
     next_speed_mps: np.ndarray
     controlled: np.ndarray  # slots whose next speed the engine sets
     controlled_next_speed_mps: np.ndarray  # next_speed_mps[controlled], what SUMO is told
+    overruled: np.ndarray  # slots whose last command SUMO did not apply (core/authority.py)
 
 
 class Fleet:
@@ -104,6 +106,8 @@ class Fleet:
         self.stop_brakings = 0  # vehicle-steps on which a CAV braked for its stop
         self._stop_slots = np.zeros(0, dtype=np.intp)  # CAVs with a stop ahead (engine's)
         self._stop_distance_m = np.zeros(0)  # along their routes, this step
+        self._capped_for_merge = np.zeros(0, dtype=np.intp)  # CAVs opening a gap, this step
+        self._merge_cap_mps2 = np.zeros(0)
         if free_road not in FREE_ROAD:
             raise ValueError(f"free_road {free_road!r}: must be one of {', '.join(FREE_ROAD)}")
         self.free_road = free_road
@@ -119,6 +123,9 @@ class Fleet:
         self.controlled_steps = 0  # vehicle-steps under any law (with a link model)
         self.floored_steps = 0  # vehicle-steps the braking floor lowered the command
         self.history = StateHistory(capacity, max_delay_s, step_s, interpolate)
+        self.authority = Authority(capacity)
+        # vehicle id -> [commanded, overruled, emergencies] of its slots already freed
+        self._authority_before: dict[str, list[int]] = {}
         self.history.fill_steady(np.zeros(capacity), np.zeros(capacity))
         # rows grow to what the roles laid out need (8 for a hybrid platoon, 12 for CTG
         # r = 3): each row is gathered and weighed for every slot, every step
@@ -184,6 +191,7 @@ class Fleet:
             self.history.resize(capacity)
             self.controller.grow()
             self.transitions.resize(capacity)
+            self.authority.resize(capacity)
             if self.comm is not None:
                 self.comm.resize(capacity)
         self.capacity = capacity
@@ -213,6 +221,7 @@ class Fleet:
         self.history.fill_steady_columns(s, np.array([odometer_m]), np.array([speed_mps]))
         self.controller.clear(slot)
         self.transitions.end(s)
+        self.authority.reset(slot)
         if self.comm is not None:
             self.comm.drop(slot)
         decel = info.max_decel_mps2 if np.isfinite(info.max_decel_mps2) else None
@@ -267,11 +276,27 @@ class Fleet:
         self._roles.pop(slot, None)
         self.controller.clear(slot)
         self.transitions.end(np.array([slot]))
+        counts = self.authority.reset(slot)
+        if counts[0]:
+            before = self._authority_before.setdefault(vehicle_id, [0, 0, 0])
+            for k, c in enumerate(counts):
+                before[k] += c
         if self.comm is not None:
             self.comm.drop(slot)
         self.ids[slot] = None
         self._free.append(slot)
         return events
+
+    def authority_of(self, vehicle_id: str) -> tuple[int, int, int]:
+        """(commanded, overruled, emergency) steps of a vehicle over the whole run so far,
+        its present slot included."""
+        out = list(self._authority_before.get(vehicle_id, (0, 0, 0)))
+        slot = self.slot_of.get(vehicle_id)
+        if slot is not None:
+            a = self.authority
+            out = [out[0] + int(a.commanded[slot]), out[1] + int(a.overruled[slot]),
+                   out[2] + int(a.emergencies[slot])]
+        return out[0], out[1], out[2]
 
     # -- formation callbacks ----------------------------------------------------------
     def _is_cav(self, slot: int) -> bool:
@@ -592,6 +617,8 @@ class Fleet:
         ``known`` (slots) with ``known_accel_mps2``: accelerations the laws receive as
         communicated state (a profile leader's own) instead of the sensed ones."""
         speed = self.speed_mps
+        overruled = self.authority.compare(speed, self._prev_speed, self.step_s,
+                                           self.max_decel)
         np.subtract(speed, self._prev_speed, out=self._accel)
         self._accel /= self.step_s
         told = self._accel
@@ -630,6 +657,9 @@ class Fleet:
             self._brake_before_collision(command, self._controlled_slots[urgent])
         if self._stop_slots.size:
             self._brake_for_stops(command)
+        if self._capped_for_merge.size:
+            c = self._capped_for_merge
+            command[c] = np.minimum(command[c], self._merge_cap_mps2)
         np.maximum(command, self._neg_max_decel, out=command)  # two ufuncs: np.clip's
         np.minimum(command, self.max_accel, out=command)  # wrapper costs more than both
         if self._capped.size:
@@ -653,8 +683,9 @@ class Fleet:
         if not math.isfinite(np.add.reduce(told_sumo)):
             self._raise_non_finite(ctrl, command)
         self._prev_speed[:] = speed
+        self.authority.sent(ctrl, told_sumo)
         self.steps += 1
-        return FleetStep(self._accel, command, error, nxt, ctrl, told_sumo)
+        return FleetStep(self._accel, command, error, nxt, ctrl, told_sumo, overruled)
 
     def _raise_non_finite(self, ctrl: np.ndarray, command: np.ndarray) -> None:
         for name, values in (("position_m", self.odometer_m), ("speed_mps", self.speed_mps),
@@ -739,6 +770,12 @@ class Fleet:
             self._stop_engaged[self._stop_slots[~np.isin(self._stop_slots, slots)]] = False
         self._stop_slots = slots
         self._stop_distance_m = np.asarray(distance_m, dtype=float)
+
+    def set_merge_caps(self, slots: np.ndarray, cap_mps2: np.ndarray) -> None:
+        """This step's caps on the commands of CAVs opening a gap for a merger
+        (core/merging.py); a CAV not in ``slots`` has none."""
+        self._capped_for_merge = np.asarray(slots, dtype=np.intp)
+        self._merge_cap_mps2 = np.asarray(cap_mps2, dtype=float)
 
     def _brake_for_stops(self, command: np.ndarray) -> None:
         """Each CAV with a stop ahead brakes at the constant deceleration

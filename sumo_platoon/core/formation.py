@@ -6,7 +6,9 @@ alone:
 
 - a CAV behind a communicating, compatible CAV (same system and, for CTG-based platoons,
   the same r) joins that CAV's platoon as the next member, up to the platoon head's maximum
-  size (``PlatoonParams.size``); past it a new platoon starts. A head with followers joins
+  size (``PlatoonParams.size``), unless another CAV already follows that CAV in it (a
+  platoon is a chain: at a merge the second chain heads a platoon of its own); past the
+  size a new platoon starts. A head with followers joins
   the platoon ahead only if both platoons fit in one (a merge), so platoons keep their
   identity when the one ahead shrinks;
 - any other CAV heads a platoon (member 1): behind whatever is ahead (a human driver, a
@@ -112,6 +114,9 @@ class Formation:
         for slot, new in ahead.items():
             if self.ahead.get(slot, None) == new and slot in self.place:
                 continue
+            old = self.ahead.get(slot, NO_VEHICLE)
+            if old != NO_VEHICLE:  # the place it leaves may be one another CAV waits for
+                changed.extend(f for f in self.followers.get(old, ()) if f != slot)
             self._unlink(slot)
             self.ahead[slot] = new
             if new != NO_VEHICLE:
@@ -163,6 +168,7 @@ class Formation:
             front is not None and self._compatible(slot, ahead)
             and front.member + bringing <= self._max_size(front.head)
             and not self._ahead_of_in_platoon(slot, front)
+            and not self._place_behind_taken(slot, ahead, front)
         )
         if joins:
             new = Place(front.platoon, front.member + 1, front.head, front.exogenous)
@@ -184,6 +190,22 @@ class Formation:
         if new.member == 1:
             self._head_of_platoon[new.platoon] = slot
         return True, events
+
+    def _place_behind_taken(self, slot: int, ahead: int, front: Place) -> bool:
+        """Another CAV that has ``ahead`` ahead of it already follows it in its platoon.
+        Two CAVs can report one vehicle ahead (two lanes merging, a lane change under way,
+        sublanes): a platoon is a chain, so the one already there keeps the place and the
+        other heads a platoon of its own behind that vehicle. Without this, two chains
+        merged at an on-ramp counted as one platoon: 17 members with n = 10, and two of
+        each member number."""
+        for other in self.followers.get(ahead, ()):
+            if other == slot:
+                continue
+            place = self.place.get(other)
+            if place is not None and place.platoon == front.platoon \
+                    and place.member == front.member + 1:
+                return True
+        return False
 
     def _ahead_of_in_platoon(self, slot: int, front: Place) -> bool:
         """Joining would close a ring: ``slot`` is already the head of the platoon ahead."""

@@ -36,8 +36,9 @@ class TransitionParams:
     gap_rate_mps: float = 2.0  # how fast the hidden gap error is handed to the law
     gap_accel_mps2: float = 0.5
     start_tolerance_m: float = 0.05  # smaller spacing errors at a switch need no transition
-    catch_up_speed_factor: float = 1.1  # a follower may exceed its top speed so (simpla's
-    # follower speedFactor): behind a head at the road's limit a gap closes only so
+    # a follower may exceed its top speed so (simpla's follower speedFactor is 1.1): behind
+    # a head at the road's limit a gap closes only so; 1.0: within its own limit
+    catch_up_speed_factor: float = 1.0
 
     def __post_init__(self) -> None:
         for f in fields(self):

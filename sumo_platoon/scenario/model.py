@@ -122,8 +122,11 @@ class Scenario:
     control_lanes: tuple[str, ...] = ()
     lane_change_mode: int | None = None  # of controlled CAVs; None: strategic only (513)
     free_road: Literal["cruise", "sumo"] = "cruise"  # a head with nothing ahead in range
-    speed_mode: int | None = None  # of controlled CAVs; None: 32 (every SUMO check off);
-    # 25 keeps SUMO's safe speed, right of way and red lights (junctions where CAVs yield)
+    speed_mode: int | None = None  # of controlled CAVs; None: 25 (SUMO's safe speed, right
+    # of way and red lights kept; 32 switches every SUMO check off)
+    # a follower may drive this much above its own limit x speedFactor to close up behind a
+    # head at the limit (simpla's catch-up); 1.0: every CAV within its own limit
+    catch_up_speed_factor: float = 1.0
     conventions: str = "default"  # the convention set it was built with (sumo_platoon.conventions)
     # the V2V link model and fall-back ([comm]); None: perfect links, no fall-back
     comm: CommParams | None = None

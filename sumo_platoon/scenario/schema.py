@@ -163,9 +163,12 @@ SCHEMA: dict[str, Any] = {
     "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0,
                                   doc="of controlled CAVs; unset: 513 (strategic only)"),
     "speed_mode": _scenario("speed_mode", "int", minimum=0,
-                            doc="of controlled CAVs; unset: 32 where nothing yields, 25 "
-                                "(right of way, red lights) on networks with traffic lights "
-                                "or yielding links"),
+                            doc="of controlled CAVs; unset: 25 (SUMO's safe speed, right of "
+                                "way, red lights); 32: every SUMO check off"),
+    "catch_up_speed_factor": _scenario("catch_up_speed_factor", "float", minimum=1.0,
+                                       maximum="MAX_CATCH_UP_SPEED_FACTOR",
+                                       doc="a follower may exceed its limit x speedFactor "
+                                           "so much to close up; unset: 1.0 (never)"),
     "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]",
                                      maximum="MAX_DETECTORS"),
                   "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,

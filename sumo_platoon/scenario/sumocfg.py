@@ -31,7 +31,7 @@ from typing import Any
 from lxml import etree
 
 from sumo_platoon.errors import ScenarioError
-from sumo_platoon.limits import MAX_PLATOON_SIZE
+from sumo_platoon.limits import MAX_CATCH_UP_SPEED_FACTOR, MAX_PLATOON_SIZE
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
 from sumo_platoon.scenario.loader import Checker, _platoon, comm_from_table
@@ -106,6 +106,17 @@ def _files(root: etree._Element, name: str, base: Path) -> list[Path]:
     if not value:
         return []
     return [base / p.strip() for p in value.replace(";", ",").split(",") if p.strip()]
+
+
+def sumocfg_additional_files(cfg: str | Path | None) -> tuple[Path, ...]:
+    """The additional files a configuration names (none for None or an unreadable one)."""
+    if cfg is None:
+        return ()
+    try:
+        root = etree.parse(str(cfg)).getroot()
+    except (OSError, etree.XMLSyntaxError):
+        return ()
+    return tuple(_files(root, "additional-files", Path(cfg).parent))
 
 
 def _params_of(element: etree._Element, source: _Source) -> dict[str, tuple[str, _Source]]:
@@ -328,6 +339,9 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                           ck.integer("lane_change_mode", raw["lane_change_mode"], minimum=0)),
         speed_mode=(None if raw.get("speed_mode") is None else
                     ck.integer("speed_mode", raw["speed_mode"], minimum=0)),
+        catch_up_speed_factor=ck.number("catch_up_speed_factor",
+                                        raw.get("catch_up_speed_factor", 1.0), minimum=1.0,
+                                        maximum=MAX_CATCH_UP_SPEED_FACTOR),
         comm=comm_from_table(ck, raw.get("comm"), step_s),
     )
     if end is None:

@@ -31,6 +31,8 @@ SenseMethod = Literal["getters", "subscriptions"]
 SPEED_MODE_NO_CHECKS = 32  # every safety check of SUMO off: the control law owns the speed
 LANE_CHANGE_MODE_NONE = 0  # a CAV never leaves its lane
 SPEED_MODE_SUMO_DEFAULT = 31
+# lane-change state bits (SUMO's LaneChangeAction, traci.constants)
+LCA_LEFT, LCA_RIGHT, LCA_STRATEGIC, LCA_UNKNOWN = 2, 4, 8, 1 << 30
 _ERROR_NAMES = ("TraCIException", "FatalTraCIError")
 
 
@@ -252,18 +254,27 @@ class SumoAdapter:
 
     def free_road_speed(self, vehicle_id: str) -> tuple[float, float, float]:
         """(the lane's limit for it where it is now, its speed factor, its vType's
-        maxSpeed): on a free road it drives min(limit x factor, maxSpeed)."""
+        maxSpeed): on a free road it drives min(limit x factor, maxSpeed).
+
+        SUMO's getAllowedSpeed is already min(limit x factor, maxSpeed) (its vClass's limit,
+        a variable speed sign's); divided by the factor it gives the limit back (or maxSpeed /
+        factor, which the minimum turns into maxSpeed again). Taken as the limit itself, the
+        factor counted twice: a CAV with speedFactor 1.03 cruised at 1.07 x the limit."""
         v = self._t.vehicle
         try:
-            return (float(v.getAllowedSpeed(vehicle_id)), float(v.getSpeedFactor(vehicle_id)),
+            factor = float(v.getSpeedFactor(vehicle_id))
+            return (float(v.getAllowedSpeed(vehicle_id)) / factor, factor,
                     float(v.getMaxSpeed(vehicle_id)))
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
 
     def speed_limits(self, vehicle_ids: Sequence[str]) -> list[float]:
-        """The lane's speed limit for each vehicle where it is now (one call each)."""
+        """The lane's speed limit for each vehicle where it is now (two calls each; the
+        division by the factor as in ``free_road_speed``)."""
         try:
-            return list(map(self._get_allowed_speed, vehicle_ids))
+            return [a / f for a, f in zip(map(self._get_allowed_speed, vehicle_ids),
+                                          map(self._t.vehicle.getSpeedFactor, vehicle_ids),
+                                          strict=True)]
         except self._errors as exc:
             raise SimulationError(f"getAllowedSpeed failed at t = {self.time_s():g} s: {exc}") from exc
 
@@ -286,6 +297,59 @@ class SumoAdapter:
             return v.getLaneID(vehicle_id), v.getLanePosition(vehicle_id)
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
+
+    def overrule_context(self, vehicle_id: str, range_m: float = 100.0) -> str:
+        """What SUMO's safe speed may have answered to, where a vehicle is now: its leader
+        and the gap to it, the distance to its lane's end, its next traffic light."""
+        v, lane = self._t.vehicle, self._t.lane
+        try:
+            lane_id, pos = v.getLaneID(vehicle_id), v.getLanePosition(vehicle_id)
+            parts = [f"lane {lane_id} ends in {lane.getLength(lane_id) - pos:.1f} m"]
+            leader = v.getLeader(vehicle_id, range_m)
+            if leader and leader[0]:
+                parts.insert(0, f"leader {leader[0]} at {leader[1]:.2f} m")
+            lights = v.getNextTLS(vehicle_id)
+            if lights:
+                parts.append(f"light {lights[0][0]} {lights[0][3]} in {lights[0][2]:.1f} m")
+        except self._errors as exc:
+            return f"(not readable: {exc})"
+        return "; ".join(parts)
+
+    # -- merging ----------------------------------------------------------------------
+    def lane_vehicles(self, lane_id: str) -> tuple[str, ...]:
+        """The vehicles on a lane now (upstream first)."""
+        try:
+            return tuple(self._t.lane.getLastStepVehicleIDs(lane_id))
+        except self._errors as exc:
+            raise SimulationError(f"lane {lane_id!r} cannot be read: {exc}") from exc
+
+    def lane_length_m(self, lane_id: str) -> float:
+        return float(self._t.lane.getLength(lane_id))
+
+    def strategic_wish(self, vehicle_id: str) -> int:
+        """+1 (left) or -1 (right) where the vehicle's lane-change model wants a strategic
+        change it has not made (its lane ends or closes, its route turns), 0 if none."""
+        v = self._t.vehicle
+        for direction, bit in ((1, LCA_LEFT), (-1, LCA_RIGHT)):
+            state = v.getLaneChangeState(vehicle_id, direction)[0]
+            if state != LCA_UNKNOWN and state & LCA_STRATEGIC and state & bit:
+                return direction
+        return 0
+
+    def follower_beside(self, vehicle_id: str, direction: int) -> tuple[str, float] | None:
+        """The nearest vehicle behind ``vehicle_id`` on the lane to its left (+1) or right
+        (-1), and the gap from that vehicle's front to its rear (negative while they
+        overlap; SUMO's distance plus the follower's minGap), or None."""
+        v = self._t.vehicle
+        found = (v.getLeftFollowers if direction > 0 else v.getRightFollowers)(vehicle_id)
+        if not found:
+            return None
+        fid, dist = min(found, key=lambda f: f[1])
+        return fid, float(dist) + float(v.getMinGap(fid))
+
+    def speed_and_length(self, vehicle_id: str) -> tuple[float, float]:
+        v = self._t.vehicle
+        return float(v.getSpeed(vehicle_id)), float(v.getLength(vehicle_id))
 
     def lane_ids(self, vehicle_ids: Sequence[str]) -> list[str]:
         """The lane each vehicle is on (one call each)."""

@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from sumo_platoon import rundir, signals
+from sumo_platoon.core.authority import share
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.results import RunFrames
@@ -48,6 +49,8 @@ from sumo_platoon.sumo.adapter import (
     error_messages,
     sumo_version,
 )
+from sumo_platoon.sumo.gap_opening import GapOpening
+from sumo_platoon.sumo.overrules import OVERRULES_CSV, OverruleLog
 from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
 
@@ -301,6 +304,9 @@ class Engine(RoadRules):
         mf.write_manifest(self.files.run_dir, manifest)
         log = EngineLog(self.files.staged("engine_log.csv"), sc.outputs.engine_log)
         events = PlatoonEventLog(self.files.staged("platoons.csv"))
+        self.overrules = OverruleLog(self.files.staged(OVERRULES_CSV))
+        ending, closable = state.plan.merge_lanes
+        self.gaps = GapOpening(self.adapter, ending, closable)
         t0 = time.perf_counter()
         status, reason = "ok", None
         reraise: BaseException | None = None
@@ -320,6 +326,7 @@ class Engine(RoadRules):
                 observer.stopped(self, state)
             log.close()
             events.close()
+            self.overrules.close()
             self.adapter.close()  # SUMO flushes its outputs here
         wall_s = time.perf_counter() - t0
         for observer in self.observers:
@@ -407,6 +414,8 @@ class Engine(RoadRules):
                 self._refresh_controlled(state)
             if limits_every and k % limits_every == 0 and state.controlled_ids:
                 self._refresh_speed_limits(state)
+            if self.gaps:
+                fleet.set_merge_caps(*self.gaps.caps(fleet))
             c = clock()
             if io_only:  # benchmark of the coupling alone: hold every speed, no law
                 target = fleet.speed_mps[state.controlled_slots]
@@ -420,6 +429,11 @@ class Engine(RoadRules):
                 if fleet.comm_events:
                     events.add(t, fleet, fleet.comm_events)
                     fleet.comm_events.clear()
+                if result.overruled.size:
+                    self.overrules.add(t, fleet, result.overruled,
+                                       fleet.authority.last_told_mps,
+                                       fleet.authority.last_accel_mps2,
+                                       self.adapter.overrule_context)
                 self._refresh_controlled(state)  # a degradation may re-plan inside the step
                 ctrl = state.controlled_slots
                 if log.enabled:
@@ -669,8 +683,17 @@ class Engine(RoadRules):
         """The declared vehicles (p{platoon}.v{member}) of a corridor scenario, else every
         vehicle the engine drove or looked at, with its first platoon and place."""
         if state.plan.declared_records:
-            return [dict(r) for r in state.plan.declared_records]
-        return [{"platoon": -1, "member": 0, **r} for r in state.records.values()]
+            return [{**r, **(self._authority_record(state, r["id"]) if r["role"] == "member"
+                             else {})} for r in state.plan.declared_records]
+        return [{"platoon": -1, "member": 0, **r,
+                 **(self._authority_record(state, r["id"]) if r["kind"] == "cav" else {})}
+                for r in state.records.values()]
+
+    @staticmethod
+    def _authority_record(state: _State, vid: str) -> dict:
+        commanded, overruled, emergencies = state.fleet.authority_of(vid)
+        return {"commanded_steps": commanded, "overruled_steps": overruled,
+                "emergency_steps": emergencies, "authority": share(commanded, overruled)}
 
     def _where(self, state: _State, what: str) -> str:
         t = state.start_time_s + state.steps_done * self.scenario.step_s
@@ -690,6 +713,9 @@ class Engine(RoadRules):
             "control_start_s": state.start_time_s,
             "vehicles_driven": sum(1 for r in state.records.values() if r["kind"] == "cav"),
             "collision_braking_vehicle_steps": state.fleet.collision_brakings,
+            "authority": self._authority_summary(state),
+            "gap_opening": {"vehicle_steps": self.gaps.yield_steps,
+                            "mergers_helped": len(self.gaps.mergers_helped)},
             "us_per_vehicle_step": 1e6 * wall_s / max(steps * n, 1),
             "sense_method": self.options.sense_method,
             "io_only": self.options.io_only,
@@ -702,6 +728,21 @@ class Engine(RoadRules):
             "warnings": state.warnings,
             **({"comm": self._comm_summary(state)} if state.fleet.comm is not None else {}),
         }
+
+    def _authority_summary(self, state: _State) -> dict:
+        """The share of the run's driven vehicle-steps whose command SUMO applied, the
+        lowest of any vehicle, and SUMO's emergency brakings (overrules.csv has each)."""
+        a = state.fleet.authority
+        per_vehicle = [share(*state.fleet.authority_of(r["id"])[:2])
+                       for r in state.records.values() if r["kind"] == "cav"]
+        per_vehicle = [x for x in per_vehicle if x == x]
+        return {"run": share(a.total_commanded, a.total_overruled),
+                "lowest_vehicle": min(per_vehicle) if per_vehicle else float("nan"),
+                "commanded_vehicle_steps": a.total_commanded,
+                "overruled_vehicle_steps": a.total_overruled,
+                "emergency_vehicle_steps": a.total_emergencies,
+                "first_emergency": getattr(self, "overrules", None)
+                and self.overrules.first_emergency}
 
     def _comm_summary(self, state: _State) -> dict:
         fleet = state.fleet

@@ -25,6 +25,8 @@ from sumo_platoon.errors import ScenarioError
 from sumo_platoon.params import PlatoonParams
 from sumo_platoon.scenario.corridor import corridor_of
 from sumo_platoon.scenario.junctions import yielding_of
+from sumo_platoon.scenario.merge_lanes import merge_lanes_of
+from sumo_platoon.scenario.sumocfg import sumocfg_additional_files
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.sumo import outputs_setup as setup
@@ -36,16 +38,18 @@ DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and 
 # would buy nothing; once a second still catches anything unforeseen
 CORRIDOR_FORMATION_INTERVAL_S = 1.0
 USER_LANE_CHANGE_MODE = 0b10_0000_0001  # strategic changes only, respecting others' gaps
-# Speed mode of controlled CAVs on a user's network: 32 (every SUMO check off, as on the
-# corridor) where nothing yields, so SUMO applies the laws' speeds exactly. Where links
-# yield or lights turn red (scenario/junctions.py) the default is 25 (SUMO keeps its safe
-# speed, right of way and red lights, as for every other vehicle; bit 3
-# alone does nothing without the safe speed, measured: a priority vehicle had to brake at
-# 9 m/s^2). SUMO's safe speed then also caps a CAV whenever its Krauss rule asks, with a
-# reaction time of 0.05 s assumed for them (so a 7.5 m gap behind a leader at 30 m/s still
-# allows 30.9 m/s), and its speed limit with the followers' speedFactor scaled by 1.1.
-USER_SPEED_MODE = 32
-YIELDING_SPEED_MODE = 25  # the default where the network has traffic lights or yielding links
+# Speed mode of controlled CAVs on a user's network: 25, SUMO's safe speed (to the leader,
+# a lane's end, a closed lane, a junction), right of way and red lights kept, as for every
+# other vehicle. The engine's command is what the controller wants; SUMO may lower it, and
+# the next step's law continues from the speed SUMO realised (the sensed state), the
+# overrule counted as lost controller authority (core/authority.py). 32 (every check off,
+# as on the paper's corridor) crashed CAVs where a lane ends: 102 collisions at an on-ramp
+# merge, 8 at a lane closure; 25 gave 0 on both. Bit 3 alone does nothing without the
+# safe speed (measured: a priority vehicle had to brake at 9 m/s^2). SUMO's safe speed
+# assumes a reaction time of USER_CONTROL_TAU_S for them (so a 7.5 m gap behind a leader at
+# 30 m/s still allows 30.9 m/s: the platoon's own gaps stay possible).
+SAFE_SPEED_MODE = 25
+SPEED_MODE_SAFE_BIT = 1
 USER_CONTROL_TAU_S = 0.05
 
 
@@ -63,8 +67,10 @@ class Plan:
     range_m: float = DEFAULT_RANGE_M
     formation_every_steps: int = 1  # SUMO's leaders asked every this many steps
     control_lanes: frozenset[str] = frozenset()  # lane or edge ids; empty: everywhere
+    # (lanes that end, lanes a rerouter may close): CAVs beside them open gaps for mergers
+    merge_lanes: tuple[frozenset[str], frozenset[str]] = (frozenset(), frozenset())
     lane_change_mode: int = 0
-    speed_mode: int = 32  # of controlled CAVs: SUMO's checks off (25 keeps right of way)
+    speed_mode: int = 32  # of controlled CAVs: SUMO's checks off (25 keeps its safe speed)
     control_tau_s: float | None = None  # the reaction time SUMO's safe speed assumes for them
     # SUMO's speed limit for them: a follower may drive 10 % above its own top speed (simpla's
     # follower speedFactor) to close up behind a head at the limit; heads stay at theirs
@@ -235,6 +241,8 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         range_m=sc.formation_range_m,
         formation_every_steps=_every_steps(sc, default_s=0.0),
         control_lanes=frozenset(sc.control_lanes),
+        merge_lanes=(merge_lanes_of(sc.network, sumocfg_additional_files(sc.sumocfg))
+                     if sc.network is not None else (frozenset(), frozenset())),
         lane_change_mode=USER_LANE_CHANGE_MODE if sc.lane_change_mode is None
         else sc.lane_change_mode,
         # SUMO without an end runs until its demand is exhausted; with one, to that end
@@ -243,9 +251,9 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         stop_when_empty=sc.description.startswith("the configuration has no end"),
         free_road=sc.free_road,
         speed_mode=speed_mode,
-        control_tau_s=USER_CONTROL_TAU_S if speed_mode & 1 else None,
-        control_speed_factor_scale=TransitionParams().catch_up_speed_factor if speed_mode & 1
-        else 1.0,
+        control_tau_s=USER_CONTROL_TAU_S if speed_mode & SPEED_MODE_SAFE_BIT else None,
+        control_speed_factor_scale=sc.catch_up_speed_factor,
+        transition=TransitionParams(catch_up_speed_factor=sc.catch_up_speed_factor),
         # the sumocfg's missing end, the step method, the seed... (sumo/options.py)
         warnings=(*sumo.warnings, *sumo.notes, *why),
         notes=why,
@@ -255,19 +263,16 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
 
 
 def _user_speed_mode(sc: Scenario) -> tuple[int, tuple[str, ...]]:
-    """The scenario's ``speed_mode``, else 32 on a network where nothing yields and 25
-    (right of way, red lights, safe speed) where something does; with the note saying why."""
-    if sc.speed_mode is not None:
+    """The scenario's ``speed_mode``, else 25 (SUMO's safe speed, right of way, red lights);
+    a mode without the safe-speed bit is the user's choice, said in the notes."""
+    if sc.speed_mode is None:
+        return SAFE_SPEED_MODE, ()
+    if sc.speed_mode & SPEED_MODE_SAFE_BIT:
         return sc.speed_mode, ()
-    if sc.network is None:
-        return USER_SPEED_MODE, ()
-    found = yielding_of(sc.network)
-    if not found.any:
-        return USER_SPEED_MODE, ()
-    return YIELDING_SPEED_MODE, (
-        f"speed_mode {YIELDING_SPEED_MODE} for the CAVs: the network has {found.describe()}, "
-        f"so SUMO keeps their right of way, red lights and safe speed (set speed_mode = "
-        f"{USER_SPEED_MODE} for the laws' speeds unchecked)",)
+    return sc.speed_mode, (
+        f"speed_mode {sc.speed_mode} for the CAVs (the scenario's): SUMO's safe speed is off, "
+        f"nothing stops a CAV at a lane's end, a closed lane or a slower leader but its "
+        f"law (unset: {SAFE_SPEED_MODE})",)
 
 
 def _every_steps(sc: Scenario, default_s: float) -> int:

@@ -1,0 +1,63 @@
+"""overrules.csv: every vehicle-step on which SUMO realised another speed than commanded.
+
+The counting is core/authority.py's; this is the record a user reads: which CAV, when,
+what it was told and what SUMO did, how hard it braked, and whether that was past the
+vType's own deceleration (an emergency, with what SUMO's safe speed may have answered to:
+the leader and its gap, the lane's end, the next light).
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+
+OVERRULES_CSV = "overrules.csv"
+COLUMNS = ("time_s", "vehicle", "platoon", "member", "commanded_mps", "realised_mps",
+           "accel_mps2", "emergency", "context")
+
+
+class OverruleLog:
+    def __init__(self, path: Path):
+        self.path = path
+        self._fh = open(path, "w", newline="", encoding="utf-8")  # noqa: SIM115 - close()
+        self._csv = csv.writer(self._fh)
+        self.error: OSError | None = None
+        self.first_emergency: dict | None = None
+        self._row(COLUMNS)
+
+    def _row(self, row) -> None:
+        if self.error is not None:
+            return
+        try:
+            self._csv.writerow(row)
+        except OSError as exc:  # a full disk or the file-size limit: outputs/verify.py says so
+            self.error = exc
+
+    def add(self, time_s: float, fleet, slots: np.ndarray, told_mps: np.ndarray,
+            accel_mps2: np.ndarray, context_of) -> None:
+        """The overruled ``slots`` of this step, what each was told at the last step and
+        the acceleration SUMO realised (``core.authority.Authority.compare``);
+        ``context_of(vehicle)`` describes an emergency's surroundings."""
+        for slot, told, accel in zip(slots.tolist(), told_mps.tolist(), accel_mps2.tolist(),
+                                     strict=True):
+            vid = fleet.ids[slot]
+            platoon, member, _ = fleet.place_of(slot)
+            emergency = -accel > float(fleet.max_decel[slot]) + 1e-9
+            context = context_of(vid) if emergency else ""
+            if emergency and self.first_emergency is None:
+                self.first_emergency = {"time_s": time_s, "vehicle": vid,
+                                        "decel_mps2": -accel,
+                                        "vtype_decel_mps2": float(fleet.max_decel[slot]),
+                                        "context": context}
+            self._row((f"{time_s:.6g}", vid, platoon, member, f"{told:.6g}",
+                       f"{float(fleet.speed_mps[slot]):.6g}", f"{accel:.4g}", int(emergency),
+                       context))
+
+    def close(self) -> None:
+        if not self._fh.closed:
+            try:
+                self._fh.close()
+            except OSError as exc:
+                self.error = exc
