@@ -26,9 +26,9 @@ from sumo_platoon.params import PlatoonParams
 from sumo_platoon.scenario.corridor import corridor_of
 from sumo_platoon.scenario.junctions import yielding_of
 from sumo_platoon.scenario.merge_lanes import merge_lanes_of
-from sumo_platoon.scenario.sumocfg import sumocfg_additional_files
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
+from sumo_platoon.scenario.sumocfg import sumocfg_additional_files
 from sumo_platoon.sumo import outputs_setup as setup
 from sumo_platoon.sumo.options import write_run_files
 
