@@ -107,8 +107,9 @@ def test_cavs_a_calibrator_inserts_are_taken_over_until_the_configuration_s_end(
 def test_control_lanes_keep_the_engine_to_its_lanes(tmp_path):
     """control_lanes = lane 0: a CAV is the engine's only there. CAVs of the lane-1 flow are
     SUMO's until their own lane changes bring them to lane 0, then they are taken over; a
-    lane-1 CAV that moved in ahead of a platoon head became its head, and the follower its
-    leader term pulled forward braked before the platoon ahead (not a collision)."""
+    lane-1 CAV that moved in ahead of a platoon head became its head; SUMO's safe speed
+    (speed mode 25) and the engine's collision braking keep everyone apart, and where
+    SUMO lowered a command the run's authority says how often."""
     cfg = ROOT / "tests" / "data" / "lanes" / "lanes.sumocfg"
     out = tmp_path / "run"
     proc = subprocess.run([sys.executable, "-m", "sumo_platoon", "run", str(cfg), "--out",
@@ -130,4 +131,8 @@ def test_control_lanes_keep_the_engine_to_its_lanes(tmp_path):
     reached = {v for v, s in mid_lanes if s.str.endswith("_0").any()}
     commanded = {v for v in log["vehicle"] if v.startswith("mid.")}
     assert commanded and commanded <= reached
-    assert manifest["collision_braking_vehicle_steps"] > 0
+    authority = manifest["authority"]
+    assert authority["commanded_vehicle_steps"] > 0.9 * len(log)
+    assert authority["run"] == pytest.approx(
+        1 - authority["overruled_vehicle_steps"] / authority["commanded_vehicle_steps"])
+    assert 0.9 < authority["run"] <= 1.0

@@ -105,10 +105,29 @@ def test_transitions_stay_within_their_bounds_and_nobody_collides(run):
     out, fcd, _ = run
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["n_collisions"] == 0
+    overrules = pd.read_csv(out / "overrules.csv")
+    emergencies = overrules[overrules["emergency"] == 1]
     for vid in ("c1", "c2", "c3", "c4", "c5"):
-        a = fcd[fcd["vehicle_id"] == vid].sort_values("timestep_time")["vehicle_acceleration"]
-        assert a.max() <= 2.6 + 1e-9 and a.min() >= -4.5 - 1e-9, vid
-        assert np.abs(np.diff(a.to_numpy()) / 0.1).max() <= 5.0 + 1e-6, vid
+        track = fcd[fcd["vehicle_id"] == vid].sort_values("timestep_time")
+        a = track["vehicle_acceleration"]
+        # the engine commands within the vType's decel; SUMO's safe speed may brake harder
+        # (speed mode 25), up to its emergencyDecel (9 m/s^2), and every such step is an
+        # emergency row of overrules.csv
+        hard = track.loc[a < -4.5 - 1e-9, "timestep_time"].round(1)
+        mine = emergencies.loc[emergencies["vehicle"] == vid, "time_s"].round(1)
+        assert set(hard) == set(mine), vid
+        assert a.max() <= 2.6 + 1e-9 and a.min() >= -9.0, vid
+        # the jerk bound is the transitions' on the commands: after a step SUMO overruled,
+        # the lag model carries on from the realised acceleration and the first second of
+        # that recovery is SUMO's doing, not a transition's
+        times = track["timestep_time"].to_numpy()
+        overruled = overrules.loc[overrules["vehicle"] == vid, "time_s"].to_numpy()
+        recovering = np.array([np.any((t - overruled >= -1e-6) & (t - overruled < 1.05))
+                               for t in times])
+        jerk = np.abs(np.diff(a.to_numpy()) / 0.1)
+        assert jerk[~recovering[1:]].max() <= 5.0 + 1e-6, vid
+        if vid == "c2":  # the cutter: SUMO braked c2 past 4.5 m/s^2 and said so
+            assert 0 < len(mine) < 20 and recovering.sum() > len(mine)
     # the human forced into the platoon 13.7 m ahead of c2 then brakes at 5.3 m/s^2 (SUMO's
     # own reaction to its 13 m gap to c1): c2 brakes as hard as needed, the gap stays > 2 m
     after = fcd[fcd["timestep_time"] >= 30.5].pivot(index="timestep_time", columns="vehicle_id",

@@ -7,7 +7,7 @@ ring's four junction corners, to the CS equilibrium L + d + v g = 5 + 5 + 13.89 
 
 Junction: a platoon of four CAVs turns left from a minor road at a priority junction while
 humans cross on the main road; with speed_mode = 25 SUMO keeps its right of way for the
-controlled CAVs (the default there: the network has yielding links), a human that merges in splits the platoon, every CAV arrives, nobody
+controlled CAVs (the default on every user network), a human that merges in splits the platoon, every CAV arrives, nobody
 collides.
 """
 
@@ -25,14 +25,20 @@ V_LIMIT = 13.89
 CS_GAP_M = 5 + 5 + V_LIMIT * 0.1
 
 
-def _built(tmp_path: Path, name: str) -> Path:
-    return built_network(tmp_path, name) / f"{name}.sumocfg"
+def _built(tmp_path: Path, name: str, *netconvert_args: str) -> Path:
+    return built_network(tmp_path, name, *netconvert_args) / f"{name}.sumocfg"
 
 
 @pytest.fixture(scope="module")
 def ring(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("ring")
-    run = run_engine(_built(tmp, "ring"), tmp / "run")
+    # the square ring stands for a round one: its corners keep the edges' speed (netconvert
+    # would limit a 90-degree corner to 3.9 m/s, and SUMO's safe speed, which controlled CAVs
+    # keep, would then slow every vehicle there)
+    # the followers start 75 m apart behind a head at the limit: they close up only with
+    # a catch-up allowance above their own limit, which the scenario asks for here
+    run = run_engine(_built(tmp, "ring", "--junctions.limit-turn-speed", "-1"), tmp / "run",
+                     overrides=["catch_up_speed_factor=1.1"])
     assert run.manifest["status"] == "ok"
     return run
 
@@ -40,7 +46,7 @@ def ring(tmp_path_factory):
 @pytest.fixture(scope="module")
 def junction(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("junction")
-    # no speed_mode given: the network's yielding links make the default 25
+    # no speed_mode given: 25, SUMO's safe speed and right of way kept
     run = run_engine(_built(tmp, "junction"), tmp / "run")
     assert run.manifest["status"] == "ok"
     return run
@@ -53,7 +59,8 @@ def test_a_ring_of_cavs_is_one_platoon_that_closes_up_to_the_cs_gap(ring):
         (f"c{i}", i + 1) for i in range(8)]
     assert not events["event"].isin(["split", "cut-in", "leave", "dissolve"]).any()
     assert ring.manifest["n_collisions"] == 0
-    assert ring.manifest["formation"]["speed_mode"] == 32  # nothing yields on the ring
+    # SUMO's safe speed kept (25) although nothing yields on the ring
+    assert ring.manifest["formation"]["speed_mode"] == 25
     fcd = pd.read_parquet(ring.run_dir / "fcd.parquet")
     # the last step at which no CAV is on a corner's internal lane
     on_edges = fcd.groupby("timestep_time")["vehicle_lane"].apply(
@@ -94,7 +101,6 @@ def test_a_platoon_turning_at_a_priority_junction_yields_and_arrives(junction):
     c2 = fcd[fcd["vehicle_id"] == "c2"]
     assert c2["vehicle_lane"].str.startswith(":c").any()
     manifest = json.loads((junction.run_dir / "manifest.json").read_text())
-    assert manifest["formation"]["speed_mode"] == 25
-    assert any("speed_mode 25 for the CAVs: the network has 8 junction link(s) that yield "
-               "(e.g. junction c)" in w for w in manifest["warnings"])
+    assert manifest["formation"]["speed_mode"] == 25  # the default on every user network
+    assert not any("speed_mode" in w for w in manifest["warnings"])
     assert np.isfinite(speed.to_numpy()).all()

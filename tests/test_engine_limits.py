@@ -18,19 +18,26 @@ def limits(tmp_path_factory):
     return run, pd.read_parquet(run.run_dir / "fcd.parquet")
 
 
-def test_the_head_slows_to_the_new_limit_at_the_cruise_pace(limits):
+def test_the_head_is_at_the_new_limit_where_it_begins(limits):
+    """SUMO's safe speed, which controlled CAVs keep, includes the next lane's limit: the
+    head is slowed to 20 m/s by the zone's start (SUMO brakes late, within the vType's
+    4.5 m/s^2), and every step it lowered the engine's command is in overrules.csv."""
     run, fcd = limits
     assert run.manifest["n_collisions"] == 0
     head = fcd[fcd["vehicle_id"] == "c1"].set_index("timestep_time")
     on_slow = head[head["vehicle_lane"].str.startswith("slow")]
     entered = on_slow.index.min()
     before = head.loc[: entered - 0.1]
-    assert before["vehicle_speed"].iloc[-1] == pytest.approx(30.0, abs=0.05)  # the old limit
-    # (30 - 20) / 1.5 = 6.7 s of braking, read within a second of entering: 20 m/s by +9 s
-    assert head.loc[entered + 9.0:, "vehicle_speed"].max() == pytest.approx(20.0, abs=0.02)
-    assert head["vehicle_acceleration"].min() == pytest.approx(-1.5, abs=0.05)
+    assert before["vehicle_speed"].max() == pytest.approx(30.0, abs=0.05)  # the old limit
+    assert on_slow["vehicle_speed"].max() <= 20.0 + 1e-6  # never above the new one
+    assert head["vehicle_acceleration"].min() == pytest.approx(-4.5, abs=1e-6)
+    overrules = pd.read_csv(run.run_dir / "overrules.csv")
+    mine = overrules[overrules["vehicle"] == "c1"]
+    assert 3 <= len(mine) <= 40 and (mine["time_s"] <= entered + 2.0).all()
+    assert (mine["emergency"] == 0).all() and mine["realised_mps"].min() >= 19.0
+    assert run.manifest["authority"]["emergency_vehicle_steps"] == 0
     for vid in ("c2", "c3"):
         follower = fcd[fcd["vehicle_id"] == vid].set_index("timestep_time")
-        assert follower["vehicle_acceleration"].min() > -2.2  # followed at service braking
+        assert follower["vehicle_acceleration"].min() >= -4.5 - 1e-9  # within its decel
         late = follower.loc[entered + 40.0:, "vehicle_speed"]
         assert late.to_numpy() == pytest.approx(20.0, abs=0.1)  # and settled behind it

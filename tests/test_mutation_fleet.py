@@ -8,6 +8,7 @@ through (docs/testing.md)."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -451,10 +452,11 @@ def test_the_head_of_a_ring_holds_its_speed(max_speed, law):
 def test_a_follower_may_exceed_its_top_speed_by_the_catch_up_factor():
     # top speed 22 m/s; member 2 (CS) 100 m behind member 1 at 21.99 m/s: its law asks
     # more than the room allows, so its next speed is its top speed times 1.1 (simpla's
-    # follower speedFactor) = 24.2 m/s when it drives at 24.19; the head (member 1) at
-    # 21.99 behind a human far ahead stops at 22 exactly
-    assert TransitionParams().catch_up_speed_factor == 1.1
-    fleet = Fleet(STEP_S, transition=NO_TRANSITION)
+    # follower speedFactor, asked for here) = 24.2 m/s when it drives at 24.19; the head
+    # (member 1) at 21.99 behind a human far ahead stops at 22 exactly
+    assert TransitionParams().catch_up_speed_factor == 1.0  # none unless asked
+    fleet = Fleet(STEP_S, transition=dataclasses.replace(NO_TRANSITION,
+                                                         catch_up_speed_factor=1.1))
     info = VehicleInfo(length_m=5.0, max_speed_mps=22.0)
     human, cav = _line(fleet, 25.0, [(300.0, 21.99), (100.0, 24.19)], info)
     got = fleet.step()

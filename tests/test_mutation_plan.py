@@ -124,9 +124,11 @@ def test_sumocfg_plan_defaults(tmp_path):
     assert plan.formation_every_steps == 1  # SUMO's leaders every step
     # strategic changes only (1), respecting others' speed and brake gaps (2 in bits 8-9)
     assert _lane_change_bits(plan.lane_change_mode) == [1, 0, 0, 0, 2]
-    # speed mode 32: bits 0-4 off, SUMO applies the laws' speeds as they are
-    assert plan.speed_mode == 32 and plan.control_tau_s is None
-    assert plan.control_speed_factor_scale == 1.0
+    # speed mode 25: SUMO's safe speed (bit 0), right of way (3) and red lights (4) kept,
+    # its acceleration bounds (1, 2) left to the engine; SUMO's safe speed assumes 0.05 s
+    assert plan.speed_mode == 25 and [(25 >> b) & 1 for b in range(5)] == [1, 0, 0, 1, 1]
+    assert plan.control_tau_s == 0.05
+    assert plan.control_speed_factor_scale == 1.0  # no catch-up unless the scenario asks
     assert plan.saturate and plan.check_stability and not plan.stop_when_empty
     assert plan.brake_for_lights is False and plan.notes == ()  # no light, nothing yields
     assert plan.cav_types == dict(sc.cav_types) and plan.cav_vehicles == dict(sc.cav_vehicles)
@@ -143,8 +145,15 @@ def test_sumocfg_plan_with_right_of_way_kept(tmp_path):
     tau, b = plan.control_tau_s, 4.5
     assert tau == 0.05
     assert -tau * b + math.sqrt((tau * b) ** 2 + 30.0 ** 2 + 2 * b * 7.5) == pytest.approx(30.88, abs=0.01)
-    assert plan.control_speed_factor_scale == TransitionParams().catch_up_speed_factor == 1.1
+    assert plan.control_speed_factor_scale == TransitionParams().catch_up_speed_factor == 1.0
     assert plan.formation_every_steps == 1  # 0.04 s is less than a step: every step
+    asked = dataclasses.replace(sc, catch_up_speed_factor=1.1)
+    plan, _ = _compile(tmp_path, asked, "asked")
+    assert plan.control_speed_factor_scale == plan.transition.catch_up_speed_factor == 1.1
+    off = dataclasses.replace(sc, speed_mode=32)
+    plan, _ = _compile(tmp_path, off, "off")
+    assert plan.control_tau_s is None and len(plan.notes) == 1
+    assert plan.notes[0].startswith("speed_mode 32 for the CAVs (the scenario's)")
 
 
 def test_plan_queries(tmp_path):
@@ -167,7 +176,7 @@ def test_plan_queries(tmp_path):
     assert (loose.max_accel(2.6), loose.max_decel(4.5), loose.max_speed(33.3)) == (np.inf,) * 3
     d = plan.describe()
     assert d["cav_types"] == ["t"] and d["cav_vehicles"] == ["a1", "f", "f.3", "g.x"]
-    assert d["range_m"] == 150.0 and d["every_steps"] == 1 and d["speed_mode"] == 32
+    assert d["range_m"] == 150.0 and d["every_steps"] == 1 and d["speed_mode"] == 32  # Plan's
     assert d["transition"] == TransitionParams().__dict__ and d["saturate"] is True
     assert d["notes"] == [] and d["brake_for_lights"] is False
 
@@ -231,8 +240,9 @@ def test_sumocfg_steps_run_from_its_begin_to_its_end_and_no_network_means_no_yie
     plan, _ = _compile(tmp_path, load_scenario(cfg))
     assert plan.n_steps == 300  # (40 - 10) s / 0.1 s
     plan, _ = _compile(tmp_path, dataclasses.replace(load_scenario(SUMOCFG), network=None), "none")
-    assert plan.speed_mode == 32 and not any("speed_mode" in w for w in plan.warnings)
+    assert plan.speed_mode == 25 and not any("speed_mode" in w for w in plan.warnings)
     assert plan.brake_for_lights is False and plan.notes == ()
+    assert plan.merge_lanes == (frozenset(), frozenset())  # no network, no lane that ends
 
 
 def test_sumocfg_plan_on_a_network_with_one_traffic_light(tmp_path):
@@ -249,5 +259,4 @@ def test_sumocfg_plan_on_a_network_with_one_traffic_light(tmp_path):
     plan, _ = _compile(tmp_path, load_scenario(folder / "junction.sumocfg"))
     assert plan.brake_for_lights is True  # one light is a light
     assert plan.speed_mode == 25 and plan.control_tau_s == 0.05
-    assert len(plan.notes) == 1 and plan.notes[0].startswith("speed_mode 25 for the CAVs")
-    assert plan.notes[0] in plan.warnings and plan.describe()["notes"] == list(plan.notes)
+    assert plan.notes == () and plan.describe()["notes"] == []

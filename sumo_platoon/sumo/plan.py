@@ -100,7 +100,9 @@ class Plan:
                 vehicle_id.rsplit(".", 1)[0])
             if own is not None:
                 return own
-        return self.cav_types.get(vtype_id)
+        # a per-vehicle vType setter (the engine's setTau) makes SUMO clone the vehicle's
+        # type as "TYPE@VEHICLE": the CAV is still of TYPE
+        return self.cav_types.get(vtype_id) or self.cav_types.get(vtype_id.split("@", 1)[0])
 
     def max_accel(self, vtype_accel_mps2: float) -> float:
         return vtype_accel_mps2 if self.saturate else np.inf
