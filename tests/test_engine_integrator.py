@@ -78,6 +78,15 @@ def _compare(tmp_path, short_net, platoons, step_method):
     assert dv.max() < BOUND_M
     # the run really exercised the laws: the platoon braked by 20 m/s
     assert ref["speed_mps"].min() < 10.5
+    # the corridor keeps its unchecked laws (speed mode 32): SUMO applied every command,
+    # one per member and step (sent at steps 0..N-1, each compared at the next)
+    authority = run.manifest["authority"]
+    members = [r for r in run.manifest["vehicles"] if r["role"] == "member"]
+    steps = round(sc.duration_s / sc.step_s)
+    assert authority["commanded_vehicle_steps"] == len(members) * steps
+    assert authority["run"] == 1.0 and authority["overruled_vehicle_steps"] == 0
+    assert all(r["authority"] == 1.0 and r["commanded_steps"] == steps for r in members)
+    assert run.manifest["formation"]["speed_mode"] == 32
     return float(per_vehicle.max()), float(dv.max())
 
 
