@@ -73,6 +73,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--convention-study", action="store_true",
                    help="also test the open conventions one by one against the paper's tables "
                         "(reference backend, about a minute; docs/studies.md)")
+    p.add_argument("--ablation", action="store_true",
+                   help="instead of the study: each option of the paper set on alone and off "
+                        "alone against the default, every cell of Tables 2-7 (OUT/ablation; "
+                        "with --doc its own block of the report, the others untouched)")
     p.set_defaults(func=run)
 
 
@@ -113,6 +117,8 @@ def run(args: argparse.Namespace) -> int:
     if args.out is None:
         args.out = str(default_out(args.conventions))
     n_values, platoons = _ints(args.n), _ints(args.platoons)
+    if args.ablation:
+        return run_ablation_cmd(args, n_values, scenarios, platoons, fixed)
     total = len(n_values) * len(platoons) * len(scenarios) * 4 + 2
     bar = StudyBar(total, label="reproduce")
     try:
@@ -154,3 +160,32 @@ def run(args: argparse.Namespace) -> int:
         log.warning("reproduce: interrupted; run the same command again to resume")
         return 130
     return 1 if o.n_failed else 0
+
+
+def run_ablation_cmd(args: argparse.Namespace, n_values: list[int], scenarios: list[str],
+                     platoons: list[int], fixed: dict) -> int:
+    """``reproduce --ablation``: only the ablation (studies/ablation.py), into OUT/ablation;
+    the study's own blocks of the report are left as they are."""
+    from sumo_platoon.errors import ParameterError
+    from sumo_platoon.studies.ablation import BEGIN, END, plan, run_ablation
+    from sumo_platoon.studies.reproduce import splice
+
+    if args.conventions != "default" or fixed or args.convention_study or args.scheduler:
+        raise ParameterError("--ablation takes no --conventions, --set, --convention-study or "
+                             "--scheduler: it varies the paper set's options itself")
+    out = Path(args.out) / "ablation"
+    bar = StudyBar(len(plan(n_values, scenarios, platoons, args.backend)[2]), label="ablation")
+    try:
+        abl = run_ablation(out, jobs=args.jobs, backend=args.backend, n_values=n_values,
+                           scenarios=scenarios, platoons=platoons, progress=bar.progress,
+                           on_status=bar.status)
+    finally:
+        bar.close()
+    doc_file = doc_target(args)
+    if doc_file is not None:
+        splice(doc_file, abl.markdown, begin=BEGIN, end=END)
+    run = abl.doc["run"]
+    log.info(f"reproduce --ablation: {run['ok']} of {run['runs']} runs ok in "
+             f"{run['wall_s']:.0f} s; {out / 'ablation.md'}"
+             + (f"; report in {doc_file}" if doc_file else ""))
+    return 1 if run["failed"] else 0
