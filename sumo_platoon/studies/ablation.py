@@ -386,7 +386,7 @@ def run_ablation(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo",
                   "runs": outcome.n_points, "ok": outcome.n_ok, "failed": outcome.n_failed,
                   "reused": outcome.n_reused, "sweep_wall_s": sweep_s,
                   "wall_s": time.perf_counter() - t0, "backend": backend, "jobs": jobs}
-    atomic_write_text(out_dir / "cells.csv", cells.to_csv(index=False, float_format="%.6g"))
+    atomic_write_text(out_dir / "cells.csv", cells.to_csv(index=False, float_format="%.9g"))
     atomic_write_json(out_dir / "ablation.json", doc)
     md = ablation_markdown(doc)
     atomic_write_text(out_dir / "ablation.md", md)
