@@ -264,6 +264,12 @@ def compare(cells: pd.DataFrame, column: str, reference: str) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def closed_form_jmax_mps3(system: str, k_a: float, braking_mps2: float, lag_s: float) -> float:
+    """Scenario 2's J_max under ``paper``: k_a |Δa_0| / phi (CTG-based, hybrid), |Δa_0| / phi
+    (CS), from nothing but the law's weight on a_0, the step and the lag."""
+    return (1.0 if system == "cs" else float(k_a)) * float(braking_mps2) / float(lag_s)
+
+
 def jmax_identities(cells: pd.DataFrame, variant: str = "paper") -> list[dict[str, Any]]:
     """Scenario 2's J_max under a reading against its closed form: vehicle 1's jerk just
     after vehicle 0's braking step, (u - a) / phi with a = 0 and u the step seen through
@@ -280,7 +286,7 @@ def jmax_identities(cells: pd.DataFrame, variant: str = "paper") -> list[dict[st
         p = PRESETS[name]
         phi = float(p.vehicle.actuation_lag_s)
         weight = 1.0 if system == "cs" else float(p.ctg.k_a)
-        closed = weight * step / phi
+        closed = closed_form_jmax_mps3(system, p.ctg.k_a, step, phi)
         sel = cells[(cells["moe"] == "Jmax") & (cells["scenario"] == "S2")
                     & (cells["system"] == system) & (cells["r"] == r)]
         ours = sel[variant].to_numpy(float)
