@@ -1,0 +1,5 @@
+<edges>
+    <edge id="a" from="w" to="m1" numLanes="2" speed="33.33"/>
+    <edge id="b" from="m1" to="m2" numLanes="2" speed="33.33"/>
+    <edge id="c" from="m2" to="e" numLanes="2" speed="33.33"/>
+</edges>
