@@ -211,6 +211,19 @@ class PluginRunError(RuntimeError):
     """The plugin refused (exit 2) or failed (exit 1) the run: a result of the bench."""
 
 
+def _portable(message: str) -> str:
+    """A message without this checkout's path or a temporary folder's name, so that the
+    table in the docs changes only when a result does."""
+    message = message.replace(str(ROOT) + os.sep, "")
+    return re.sub(r"/tmp/sumo-platoon-check-[^/]+/", "<pre-check folder>/", message)
+
+
+def sumo_version() -> str:
+    proc = subprocess.run([sumo_binary(), "--version"], capture_output=True, text=True)
+    first = proc.stdout.splitlines()[0] if proc.stdout else ""
+    return first.rsplit(" ", 1)[-1] if first else "?"
+
+
 def run_plugin(cfg: Path, out: Path) -> Path:
     """``sumo-platoon run CFG --out OUT`` in its own process (libsumo: one per process),
     with this checkout's package first on the path."""
@@ -221,8 +234,8 @@ def run_plugin(cfg: Path, out: Path) -> Path:
     proc = subprocess.run(command, capture_output=True, text=True, env=env, cwd=ROOT)
     if proc.returncode != 0:
         errors = [line for line in proc.stderr.splitlines() if line.startswith("error")]
-        raise PluginRunError(f"exit {proc.returncode}: "
-                             + (errors[-1] if errors else proc.stderr.strip()[-500:]))
+        raise PluginRunError(_portable(f"exit {proc.returncode}: "
+                                       + (errors[-1] if errors else proc.stderr.strip()[-500:])))
     return out
 
 
@@ -355,7 +368,7 @@ def _mark(ok: bool) -> str:
 
 def table_rows(results: list[Result]) -> list[str]:
     head = ("| scenario | collisions p / b | emergency warnings p / b | driven share, lowest CAV"
-            " (CAVs < 95 %) | largest platoon / n, duplicate members | mean CAV trip p / b s"
+            " (CAVs < 95 %) | largest platoon / n, states with a member number twice | mean CAV trip p / b s"
             " (ratio; arrived p / b) | authority | targets |")
     rule = "|" + "---|" * 8
     rows = [head, rule]
@@ -431,10 +444,8 @@ def main(argv: list[str] | None = None) -> int:
     table = markdown_table(results)
     print(table, end="")
     if args.write_docs:
-        import sumo
-
         stamp = (f"Measured by `python tools/safety_bench.py --write-docs` (SUMO "
-                 f"{getattr(sumo, '__version__', '?')}, {len(results)} scenarios). p = the "
+                 f"{sumo_version()}, {len(results)} scenarios). p = the "
                  f"plugin, b = the baseline (the same CAVs on SUMO's CACC).\n\n")
         write_docs(table, stamp=stamp)
     if args.work is None:
