@@ -46,6 +46,7 @@ END_MARK = "<!-- safety-bench:end -->"
 MOVING_MPS = 0.1  # a CAV standing (queue, stop, red light) is not asked to be driven
 DRIVEN_SHARE_MIN = 0.95
 TRIP_RATIO_TOL = 0.05
+RUN_TIMEOUT_S = 600.0  # each scenario takes seconds; a hang should end the bench, not stall it
 DEFAULT_N = 10  # sumo_platoon.scenario.sumocfg.DEFAULT_MAX_SIZE, when a vType has no platoon.n
 # the options the plugin starts SUMO with (docs/engine.md "SUMO options"), given to the
 # baseline too so that both sides count collisions and teleports alike
@@ -200,7 +201,7 @@ def run_baseline(cfg: Path, out: Path) -> Path:
                "--tripinfo-output", str(out / "tripinfo.xml"),
                "--collision-output", str(out / "collisions.xml"),
                "--log", str(out / "sumo.log")]
-    proc = subprocess.run(command, capture_output=True, text=True, cwd=out)
+    proc = subprocess.run(command, capture_output=True, text=True, cwd=out, timeout=RUN_TIMEOUT_S)
     if proc.returncode != 0:
         raise RuntimeError(f"baseline {cfg.name}: sumo exited {proc.returncode}: "
                            f"{proc.stderr.strip()[-2000:]}")
@@ -231,7 +232,8 @@ def run_plugin(cfg: Path, out: Path) -> Path:
                "--no-moe"]
     env = dict(os.environ)
     env["PYTHONPATH"] = str(ROOT) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-    proc = subprocess.run(command, capture_output=True, text=True, env=env, cwd=ROOT)
+    proc = subprocess.run(command, capture_output=True, text=True, env=env, cwd=ROOT,
+                          timeout=RUN_TIMEOUT_S)
     if proc.returncode != 0:
         errors = [line for line in proc.stderr.splitlines() if line.startswith("error")]
         raise PluginRunError(_portable(f"exit {proc.returncode}: "
