@@ -14,6 +14,12 @@ the distance driven), ``edge``,
 Parquet writer stores pos, speed, acceleration, distance and odometer as float32 (x and y as
 doubles): about 2.4e-4 m of rounding at 8 km; the XML at ``--precision 6`` keeps 1e-6 m.
 Other attributes are kept under their SUMO names.
+
+``type`` is the vType the user wrote: where SUMO cloned a vehicle's vType (a per-vehicle
+setter such as the engine's ``setTau`` makes SUMO rename it ``<vType>@<vehicle>``, e.g.
+``BUS@bus`` or ``car@car.0``; sumo/vtype_clones.py) the reader strips the clone suffix, so
+filtering by the vType of the route file finds every vehicle of it, CAVs included. The
+file itself keeps SUMO's names.
 """
 
 from __future__ import annotations
@@ -28,6 +34,7 @@ import pyarrow.parquet as pq
 
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.outputs.xmlstream import PathLike, check_file, iter_groups
+from sumo_platoon.sumo.vtype_clones import original_vtype
 
 # SUMO attribute -> column name; the Parquet columns are "vehicle_" + attribute.
 FCD_COLUMNS: dict[str, str] = {
@@ -66,6 +73,38 @@ def _tidy(frame: pd.DataFrame) -> pd.DataFrame:
     return frame.sort_values(["time_s", "vehicle"], kind="stable").reset_index(drop=True)
 
 
+def _original_types(frame: pd.DataFrame) -> pd.DataFrame:
+    """``type`` with SUMO's vType clones (``<vType>@<vehicle>``) named by their vType.
+    Works on the categories: each (clone, vehicle) pair is resolved once, not per row."""
+    if "type" not in frame.columns or not isinstance(frame["type"].dtype, pd.CategoricalDtype):
+        return frame
+    types = frame["type"].cat
+    names = np.asarray(types.categories, dtype=object)
+    clones = np.flatnonzero(np.char.find(names.astype(str), "@") >= 0)
+    if clones.size == 0:
+        return frame
+    type_codes = types.codes.to_numpy().astype(np.int64)
+    vehicles = frame["vehicle"].astype("category").cat
+    vehicle_codes = vehicles.codes.to_numpy().astype(np.int64) + 1  # 0: no vehicle id
+    vehicle_names = ["", *map(str, vehicles.categories)]
+    rows = np.flatnonzero(np.isin(type_codes, clones))
+    if rows.size == 0:
+        return frame
+    width = len(vehicle_names)
+    pairs, inverse = np.unique(type_codes[rows] * width + vehicle_codes[rows], return_inverse=True)
+    resolved = [original_vtype(str(names[k // width]), vehicle_names[k % width])
+                for k in pairs.tolist()]
+    kept = np.setdiff1d(np.arange(names.size), clones)
+    categories = sorted({*map(str, names[kept]), *resolved})
+    rank = {name: k for k, name in enumerate(categories)}
+    remap = np.full(names.size + 1, -1, dtype=np.int64)  # remap[-1]: a missing type stays -1
+    remap[kept] = [rank[str(n)] for n in names[kept]]
+    codes = remap[type_codes]
+    codes[rows] = np.array([rank[n] for n in resolved], dtype=np.int64)[inverse.ravel()]
+    frame["type"] = pd.Categorical.from_codes(codes, categories=categories)  # sorted, as _tidy
+    return frame
+
+
 def read_fcd_xml(path: PathLike) -> pd.DataFrame:
     """FCD from XML or gzipped XML, streamed."""
     times: list[str] = []
@@ -81,7 +120,7 @@ def read_fcd_xml(path: PathLike) -> pd.DataFrame:
     frame = pd.DataFrame(rows)  # attributes missing from some rows become NaN
     frame = frame.rename(columns={k: v for k, v in FCD_COLUMNS.items() if k in frame.columns})
     frame.insert(0, "time_s", times)
-    return _tidy(frame)
+    return _original_types(_tidy(frame))
 
 
 def _dictionary(column: pa.ChunkedArray) -> tuple[np.ndarray, list[str]]:
@@ -191,7 +230,7 @@ def read_fcd_parquet(path: PathLike, columns: Sequence[str] | None = None) -> pd
             out[name] = (converted.astype(np.float64)
                              if converted.notna().any() or series.isna().all() else series)
         del data
-    return pd.DataFrame(out, copy=False)  # no second copy of the float columns
+    return _original_types(pd.DataFrame(out, copy=False))  # no second copy of the floats
 
 
 def read_fcd(path: PathLike, columns: Sequence[str] | None = None) -> pd.DataFrame:

@@ -29,6 +29,7 @@ from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.sumo import outputs_setup as setup
 from sumo_platoon.sumo.options import write_run_files
+from sumo_platoon.sumo.vtype_clones import original_vtype
 
 DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and V2V range)
 # On the corridor the CAV lane is the CAVs' own and nobody changes lanes: only departures and
@@ -94,7 +95,10 @@ class Plan:
                 vehicle_id.rsplit(".", 1)[0])
             if own is not None:
                 return own
-        return self.cav_types.get(vtype_id)
+        found = self.cav_types.get(vtype_id)
+        if found is None:  # SUMO's clone of the vType (sumo/vtype_clones.py), e.g. BUS@bus
+            found = self.cav_types.get(original_vtype(vtype_id, vehicle_id))
+        return found
 
     def max_accel(self, vtype_accel_mps2: float) -> float:
         return vtype_accel_mps2 if self.saturate else np.inf
