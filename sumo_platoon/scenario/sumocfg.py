@@ -222,7 +222,7 @@ def _platoon_table(merged: dict[str, tuple[str, _Source]], n: int) -> dict[str, 
 def sumo_rejection(cfg: Path, timeout_s: float = 60.0) -> str | None:
     """SUMO's own error messages for the configuration, or None if SUMO loads it.
 
-    SUMO (the binary, not libsumo) loads the configuration and runs one step with every
+    SUMO (libsumo, in a child process) loads the configuration and runs one step with every
     output redirected into a throw-away folder (sumo/options.py, ``dry_check_config``), so
     the check writes nothing beside the user's files; routes further ahead than SUMO's
     read-ahead are checked at run time.

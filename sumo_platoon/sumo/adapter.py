@@ -90,6 +90,36 @@ def sumo_version() -> str:
         return "unknown"
 
 
+# A child process that starts SUMO with the given options, makes one step and closes it:
+# the pre-run check. The simulation's end is left as the options say, because a <flow>
+# without an end ends at the simulation's (SUMO's CACC platoon test: begin="1", no end, was
+# refused as "ends before its begin time" when the check ran with --end begin + one step).
+# A child, because libsumo runs one simulation per process and crashes on some load errors
+# (measured: a missing variableSpeedSign file ends it with SIGSEGV after SUMO's message).
+_ONE_STEP = """
+import sys
+import libsumo
+try:
+    libsumo.start(["sumo", *sys.argv[1:]])
+    libsumo.simulationStep()
+except Exception as exc:
+    print(f"Error: {exc}", file=sys.stderr)
+    sys.exit(1)
+libsumo.close()
+"""
+
+
+def sumo_one_step(args: Sequence[str], timeout_s: float, cwd: str | None = None) -> tuple[int, str]:
+    """(exit code, SUMO's messages) of SUMO started with ``args`` and stepped once, in a
+    child process; the options' own end is kept."""
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, "-c", _ONE_STEP, *args], capture_output=True,
+                          text=True, timeout=timeout_s, cwd=cwd)
+    return proc.returncode, proc.stderr + proc.stdout
+
+
 class SumoAdapter:
     """One SUMO simulation. Not reusable: libsumo runs one simulation per process."""
 

@@ -42,6 +42,7 @@ from xml.sax.saxutils import quoteattr
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.outputs.fcd import FCD_ATTRIBUTES
 from sumo_platoon.scenario.model import OutputSpec, Scenario
+from sumo_platoon.sumo.additional_files import file_references, resolve_input
 from sumo_platoon.sumo.option_catalog import (
     is_true,
     option_catalog,
@@ -50,6 +51,7 @@ from sumo_platoon.sumo.option_catalog import (
 )
 
 REPLAY_CONFIG = "run.sumocfg"
+_BARE_ERRORS = frozenset({"Error: Process Error", "Error: Error: Process Error"})
 DEFAULT_SEED = 42
 # the project's choice where the user says nothing, and why (docs/engine.md)
 PROJECT_DEFAULTS: dict[str, tuple[str, str]] = {
@@ -358,22 +360,26 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
 
 
 def _declared_files(path: Path) -> set[str]:
+    """The outputs an additional file (the project's detectors) declares."""
     from lxml import etree
 
     try:
-        return {el.get("file") for el in etree.parse(str(path)).iter()
-                if isinstance(el.tag, str) and el.get("file")}
+        outputs, _ = file_references(etree.parse(str(path)).getroot())
     except (OSError, etree.XMLSyntaxError):
         return set()
+    return {el.get(attr) for el, attr in outputs}
 
 
 def _stage_additional_outputs(m: _Merge, stage, taken: set[str]) -> list[tuple[str, str]]:
     """A user's additional file that declares outputs (``file="..."`` of a detector,
-    edgeData, ...) is copied into the staging area with each such file by its bare name:
-    SUMO resolves those against the additional file's folder, so they land in the run
-    folder (and in the manifest) instead of beside the user's file. Other relative
-    references in such a file would break in the copy; the project's own detectors file
-    names its outputs by bare name already and is used as is."""
+    edgeData, a calibrator's ``output``, ...: sumo/additional_files.py, from SUMO's XSD) is
+    copied into the staging area with each output by its bare name: SUMO resolves those
+    against the additional file's folder, so they land in the run folder (and in the
+    manifest) instead of beside the user's file. The inputs it names (a variable speed
+    sign's steps, a calibrator's definitions, an include) are named by absolute path in
+    the copy, as SUMO would have found them from the original; a file that declares no
+    output is used as is. The project's own detectors file names its outputs by bare name
+    already and is used as is."""
     from lxml import etree
 
     value = m.values.get("additional-files")
@@ -391,22 +397,26 @@ def _stage_additional_outputs(m: _Merge, stage, taken: set[str]) -> list[tuple[s
         except etree.XMLSyntaxError:
             paths.append(path)  # SUMO will say what is wrong with it
             continue
-        declared = [el for el in tree.iter() if isinstance(el.tag, str) and el.get("file")]
-        if not declared:
+        outputs, inputs = file_references(tree.getroot())
+        if not outputs:
             paths.append(path)
             continue
-        for el in declared:
-            requested = str((p.parent / el.get("file")).resolve())
-            name = stage(f"{el.tag} {el.get('id', '')} file".replace("  ", " "),
+        for el, attr in outputs:
+            requested = str((p.parent / el.get(attr)).resolve())
+            name = stage(f"{el.tag} {el.get('id', '')} {attr}".replace("  ", " "),
                          Path(requested).name, requested, f"additional file {p.name}",
                          "every output goes into the run folder and its manifest", record_only=True)
-            el.set("file", name)
+            el.set(attr, name)
+        for el, attr in inputs:  # read by SUMO from where the original file names them
+            el.set(attr, resolve_input(el.get(attr), p))
         copy_name = f"user-{p.name}" if f"user-{p.name}" not in taken else f"user-{len(copies)}-{p.name}"
         taken.add(copy_name)
         copies.append((copy_name, etree.tostring(tree, encoding="unicode")))
         paths.append(str(m.staging / copy_name))
         m.notes.append(f"additional-files {p.name}: run from a copy ({copy_name}) whose output "
-                       f"file names point into the run folder")
+                       f"file names point into the run folder"
+                       + (f" and whose {len(inputs)} input(s) are named by absolute path"
+                          if inputs else ""))
     m.values["additional-files"] = ",".join(paths)
     return copies
 
@@ -448,26 +458,29 @@ def sumo_dry_check(scenario: Scenario, extra: Sequence[Path] = (), timeout_s: fl
                 additional = copy
         plan = plan_sumo_run(scenario, files, routes, additional)
         config = write_replay_config(plan)
-        import sumolib
+        from sumo_platoon.sumo.adapter import sumo_one_step
 
-        # one step: SUMO refuses an edgeData whose end is at its begin
-        proc = subprocess.run([sumolib.checkBinary("sumo"), "-c", str(config), "--end",
-                               repr(plan.begin_s + scenario.step_s), "--no-warnings", "true"],
-                              capture_output=True, text=True, timeout=timeout_s, cwd=tmp)
+        # one step with the run's own options, its end included: an --end here would change
+        # the meaning of a <flow> without an end (it ends at the simulation's end)
+        code, text = sumo_one_step(["-c", str(config), "--no-warnings", "true"], timeout_s,
+                                   cwd=str(tmp))
     except (OSError, subprocess.TimeoutExpired) as exc:
         return f"could not run sumo to check the options: {exc}"
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    # SUMO reports some bad values (collision.action explode) as an Error and goes on
-    errors = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines() if ln.startswith("Error")]
-    if proc.returncode == 0 and not errors:
+    # SUMO reports some bad values (collision.action explode) as an Error and goes on;
+    # libsumo adds a bare "Process Error" after SUMO's own message
+    errors = [ln.strip() for ln in text.splitlines()
+              if ln.startswith("Error") and ln.strip() not in _BARE_ERRORS]
+    if code == 0 and not errors:
         return None
-    return " / ".join(errors) or f"sumo exited with code {proc.returncode}"
+    return " / ".join(errors) or f"sumo exited with code {code}"
 
 
 def dry_check_config(cfg: str | Path, sumo_args: Sequence[str] = (), timeout_s: float = 60.0) -> str | None:
     """``sumo_dry_check`` for a bare .sumocfg (before any Scenario exists, e.g. while the
     sumocfg loader validates the file): SUMO loads the configuration and runs one step
+    (its end as the run's: the sumocfg's, else begin + the loader's default duration)
     with every output redirected into a throw-away folder, so that, unlike
     ``sumo -c FILE --end BEGIN``, nothing (myfcd.xml, tripinfo, detector files) appears
     beside the user's files. None if SUMO accepts it, else its error lines."""
@@ -477,8 +490,12 @@ def dry_check_config(cfg: str | Path, sumo_args: Sequence[str] = (), timeout_s: 
     except ScenarioError as exc:
         return str(exc)
     net = options.get("net-file", "")
+    from sumo_platoon.scenario.sumocfg import DEFAULT_DURATION_S
+
     begin = float(options.get("begin", "0") or 0)
-    end = float(options["end"]) if options.get("end") else begin + 1.0
+    # without an end the run lasts the loader's default (the plan's end then bounds the
+    # flows without an end of their own, as in the run)
+    end = float(options["end"]) if options.get("end") else begin + DEFAULT_DURATION_S
     step = float(options.get("step-length", "1") or 1)
     scenario = Scenario(name=path.stem, source=path, network=(path.parent / net).resolve(),
                         sumocfg=path, step_s=step, duration_s=max(end - begin, step),
