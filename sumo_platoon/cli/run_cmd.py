@@ -72,6 +72,7 @@ def main(args: argparse.Namespace) -> int:
     from sumo_platoon.precheck import check_before_run, precheck_messages
     from sumo_platoon.progress import StepBar
     from sumo_platoon.sumo.engine import RunOptions, run_any
+    from sumo_platoon.sumo.run_status import status_line
 
     if args.gui:  # before anything starts: no minute of TraCI retries against no display
         from sumo_platoon.sumo.display import check_display
@@ -124,7 +125,10 @@ def main(args: argparse.Namespace) -> int:
         # a scenario the engine could only refuse once SUMO had started (e.g. a sumocfg's
         # vehicle that does not fit its platoon) is still bad input: exit 2, as at load
         return 2 if str(m.get("reason") or "").startswith("ScenarioError") else 1
-    print(f"{scenario.name}: {m['steps']} steps ({m['simulated_s']:g} s simulated) in "
+    for note in m.get("status_notes") or []:
+        if note["kind"] != "stability":  # the pre-check's warnings said that one already
+            print(f"note: {note['message']}", file=sys.stderr)
+    print(f"{scenario.name}: {status_line(m)}: {m['steps']} steps ({m['simulated_s']:g} s simulated) in "
           f"{m['wall_time_s']:.2f} s, {len(m['vehicles'])} vehicles, "
           f"{len(collisions)} collision(s) -> {result.run_dir}")
     return 0

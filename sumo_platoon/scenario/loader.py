@@ -13,6 +13,7 @@ import math
 import re
 import tomllib
 from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -179,7 +180,34 @@ def _rewrap(ck: Checker, key: str, exc: ParameterError) -> ScenarioError:
     return ck.fail(key, str(exc))
 
 
-def _platoon(ck: Checker, key: str, table: Any, step_s: float, interpolate: bool) -> PlatoonSpec:
+@dataclass(frozen=True)
+class StepSource:
+    """Where a run's step comes from, for the message at a step the laws cannot use:
+    ``where`` follows the step's value, ``fix`` says how to choose another (``{step}``
+    is the step suggested)."""
+
+    where: str = ""
+    fix: str = "--set step_s={step}, or step_s = {step} in the scenario file"
+
+
+SCENARIO_STEP = StepSource()
+# the steps a message suggests, largest first: the first that divides g and is no longer
+# than the run's step
+_SUGGESTED_STEPS_S = (0.1, 0.05, 0.02, 0.01)
+
+
+def suggested_step_s(delay_s: float, step_s: float) -> float:
+    """The largest of 0.1, 0.05, 0.02, 0.01 s (else the delay itself) that is at most
+    ``step_s`` and makes ``delay_s`` a whole number of steps."""
+    for s in _SUGGESTED_STEPS_S:
+        ratio = delay_s / s
+        if s <= step_s + 1e-12 and abs(ratio - round(ratio)) <= 1e-9 * max(1.0, ratio):
+            return s
+    return delay_s
+
+
+def _platoon(ck: Checker, key: str, table: Any, step_s: float, interpolate: bool,
+             step_source: StepSource = SCENARIO_STEP) -> PlatoonSpec:
     ck.keys(key, table, PLATOON_SCHEMA)
     preset_name = table.get("preset")
     base = None
@@ -220,12 +248,13 @@ def _platoon(ck: Checker, key: str, table: Any, step_s: float, interpolate: bool
         params = dataclasses.replace(base, system=system or base.system, **changes)
     except ParameterError as exc:
         raise _rewrap(ck, key, exc) from exc
-    _check_delay_steps(ck, key, params, step_s, interpolate, table)
+    _check_delay_steps(ck, key, params, step_s, interpolate, table, step_source)
     return PlatoonSpec(params=params, preset=preset_name)
 
 
 def _check_delay_steps(ck: Checker, key: str, params: PlatoonParams, step_s: float,
-                       interpolate: bool, table: dict) -> None:
+                       interpolate: bool, table: dict,
+                       step_source: StepSource = SCENARIO_STEP) -> None:
     # Every delayed look-up of the compensating laws is at g or sigma_i = (i-1) g, so g is
     # the one delay that must fall on the state history's grid.
     g_s = params.delays.g_s
@@ -235,11 +264,13 @@ def _check_delay_steps(ck: Checker, key: str, params: PlatoonParams, step_s: flo
     given = "compensation_delay_s" in table.get("delays", {})
     how = "" if given else (
         f" (g defaults to max(sensor, communication, per-hop delay) = {g_s:g} s)")
+    fix = step_source.fix.format(step=f"{suggested_step_s(g_s, step_s):g}")
     raise ck.fail(
         f"{key}.delays.compensation_delay_s",
-        f"the compensation delay g = {g_s:g} s is {steps:.4g} steps of {step_s:g} s{how}; "
-        f"expected a whole number of steps (set compensation_delay_s to a multiple of "
-        f"step_s, or interpolate_delays = true)",
+        f"the compensation delay g = {g_s:g} s is {steps:.4g} steps of {step_s:g} s"
+        f"{step_source.where}{how}; the laws look up delayed states on the step grid, so g "
+        f"must be a whole number of steps: run at a step that divides it ({fix}), set "
+        f"compensation_delay_s to a multiple of the step, or interpolate_delays = true",
     )
 
 
@@ -379,7 +410,8 @@ def _outputs(ck: Checker, table: Any) -> OutputSpec:
 _COMM_ERROR_RE = re.compile(r"CommParams\.(\w+) = ")
 
 
-def comm_from_table(ck: Checker, table: Any, step_s: float) -> CommParams | None:
+def comm_from_table(ck: Checker, table: Any, step_s: float,
+                    step_source: StepSource = SCENARIO_STEP) -> CommParams | None:
     """The ``[comm]`` table as ``CommParams`` (None without one), checked against the step.
 
     A table that gives ``loss_probability`` but no ``loss_model`` means independent loss
@@ -401,6 +433,10 @@ def comm_from_table(ck: Checker, table: Any, step_s: float) -> CommParams | None
         match = _COMM_ERROR_RE.search(str(exc))
         key = f"comm.{match.group(1)}" if match and match.group(1) in COMM_KEYS else "comm"
         message = str(exc).removeprefix("[comm]: ")
+        if key == "comm.beacon_period_s":  # a beacon between two steps: the step is wrong
+            step = suggested_step_s(float(table["beacon_period_s"]), step_s)
+            message += (f"; the run's step is {step_s:g} s{step_source.where}: run at a step "
+                        f"that divides it ({step_source.fix.format(step=f'{step:g}')})")
         raise ck.fail(key, message) from exc
     return params
 

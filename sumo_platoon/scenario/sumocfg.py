@@ -34,7 +34,7 @@ from sumo_platoon.errors import ScenarioError
 from sumo_platoon.limits import MAX_PLATOON_SIZE
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.loader import Checker, _platoon, comm_from_table
+from sumo_platoon.scenario.loader import Checker, StepSource, _platoon, comm_from_table
 from sumo_platoon.scenario.model import DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
 from sumo_platoon.scenario.schema import PLATOON_SCHEMA, did_you_mean
@@ -296,10 +296,11 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
     step_s = ck.number("step_s", raw["step_s"], minimum=0, strict=True, maximum=10)
     duration_s = ck.number("duration_s", raw["duration_s"], minimum=0, strict=True)
     interpolate = ck.boolean("interpolate_delays", raw.get("interpolate_delays", False))
+    step_source = _step_source(step, overrides)
     specs = []
     for k, table in enumerate(raw["platoon"]):
         try:
-            specs.append(_platoon(ck, f"platoon[{k}]", table, step_s, interpolate))
+            specs.append(_platoon(ck, f"platoon[{k}]", table, step_s, interpolate, step_source))
         except ScenarioError as exc:
             raise _blame_source(exc, k, sources, vtypes, vehicles) from exc
     detectors = raw.get("detectors", {}).get("positions_m", [])
@@ -328,7 +329,7 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                           ck.integer("lane_change_mode", raw["lane_change_mode"], minimum=0)),
         speed_mode=(None if raw.get("speed_mode") is None else
                     ck.integer("speed_mode", raw["speed_mode"], minimum=0)),
-        comm=comm_from_table(ck, raw.get("comm"), step_s),
+        comm=comm_from_table(ck, raw.get("comm"), step_s, step_source),
     )
     if end is None:
         scenario = replace(scenario, description=f"the configuration has no end: the run "
@@ -340,18 +341,35 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
     return scenario
 
 
+def _step_source(step: str | None, overrides) -> StepSource:
+    """Where the run's step comes from, and how to change it, for the step checks."""
+    fix = '--set step_s={step}, or <step-length value="{step}"/> in the configuration\'s <time>'
+    if any(str(o).replace(" ", "").startswith("step_s=") for o in overrides):
+        return StepSource(" (--set step_s)", fix)
+    if step is None:
+        return StepSource(" (SUMO's default step-length: the configuration sets none)", fix)
+    return StepSource(" (the configuration's step-length)", fix)
+
+
 def _blame_source(exc: ScenarioError, k: int, sources, vtypes, vehicles) -> ScenarioError:
-    """Point an error about ``platoon[k].X`` at the vType or vehicle that declared X."""
+    """Point an error about ``platoon[k].X`` at the vType or vehicle that declared X (or,
+    for a value it left to its preset or the defaults, at the vType or vehicle itself)."""
     key = exc.key or ""
     prefix = f"platoon[{k}]"
     if not key.startswith(prefix):
         return exc
     param = PREFIX + key[len(prefix) + 1:]
-    params = sources[k][1]
+    name, params = sources[k]
+    message = str(exc).split(f"{key}: ", 1)[-1]
     if param in params:
         src = params[param][1]
-        message = str(exc).split(f"{key}: ", 1)[-1]
         return ScenarioError(message, file=str(src.file), key=src.where(param))
+    own = [src for _, src in params.values() if src.id == name] or [
+        src for _, src in params.values()]
+    if own:
+        src = own[0]
+        return ScenarioError(message, file=str(src.file),
+                             key=f"{src.kind} {src.id!r} ({param} not set)")
     return exc
 
 

@@ -50,6 +50,7 @@ from sumo_platoon.sumo.adapter import (
 )
 from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
+from sumo_platoon.sumo.run_status import status_notes
 
 ProgressFn = Callable[[int, int], None]
 LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
@@ -331,6 +332,7 @@ class Engine(RoadRules):
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["platoon_events"] = events.counts
         manifest.update(self._summary(state, status, reason, wall_s))
+        manifest["status_notes"] = status_notes(sc, manifest)  # "ok", but ... (run_status.py)
         mf.write_manifest(self.files.run_dir, manifest)
         if status == "ok" and self.options.compute_moe:
             manifest.update(_compute_moe(self.files.run_dir))
