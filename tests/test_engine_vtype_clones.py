@@ -98,3 +98,23 @@ def test_the_fcd_names_the_cavs_by_the_vtype_in_the_file(bus_run):
     assert types.to_dict() == {"bus": {"BUS"}, "car.0": {"car"}}
     raw = pd.read_parquet(run.run_dir / "fcd.parquet")
     assert "car@car.0" in set(raw["vehicle_type"])  # SUMO's own file keeps the clone
+
+
+def test_tripinfo_and_emission_types_are_the_vtypes_written(tmp_path):
+    from sumo_platoon.outputs.measurements import read_emission_output, read_tripinfo
+
+    trips = tmp_path / "tripinfo.xml"
+    trips.write_text(
+        '<tripinfos>\n'
+        '<tripinfo id="bus" depart="0.00" arrival="196.10" duration="196.10" vType="BUS@bus"/>\n'
+        '<tripinfo id="car.0" depart="0.00" arrival="99.60" duration="99.60" vType="car@car.0"/>\n'
+        '<tripinfo id="h" depart="1.00" arrival="99.00" duration="98.00" vType="a@b"/>\n'
+        '</tripinfos>\n')
+    assert read_tripinfo(trips)["type"].astype(str).tolist() == ["BUS", "car", "a@b"]
+    emission = tmp_path / "emission.xml"
+    emission.write_text(
+        '<emission-export>\n<timestep time="0.00">\n'
+        '<vehicle id="bus" eclass="HBEFA3/PC_G_EU4" CO2="1" type="BUS@bus" speed="1" lane="e_0" pos="1"/>\n'
+        '<vehicle id="h" eclass="HBEFA3/PC_G_EU4" CO2="1" type="human" speed="1" lane="e_0" pos="1"/>\n'
+        '</timestep>\n</emission-export>\n')
+    assert read_emission_output(emission)["type"].astype(str).tolist() == ["BUS", "human"]

@@ -25,6 +25,7 @@ from lxml import etree
 
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.outputs.xmlstream import PathLike, check_file, iter_groups, iter_records
+from sumo_platoon.sumo.vtype_clones import original_vtype
 
 MeasurementKind = Literal["edgedata", "lanedata", "edge_emissions", "lane_emissions",
                           "tripinfo", "summary", "emission"]
@@ -206,6 +207,7 @@ def read_tripinfo(path: PathLike) -> pd.DataFrame:
             emissions[ctx.get("tripinfo", {}).get("id", "")] = attrs
         else:
             trips.append({**attrs, **emissions.pop(attrs.get("id", ""), {})})
+    _original_types(trips, "vType")
     if not trips:
         return pd.DataFrame(columns=list(TRIPINFO.values())[:4])
     return _tidy(trips, TRIPINFO)
@@ -224,7 +226,17 @@ def read_emission_output(path: PathLike) -> pd.DataFrame:
         rows += [{"time_s": step.get("time"), **v} for v in vehicles]
     if not rows:
         return pd.DataFrame(columns=["time_s", "vehicle"])
+    _original_types(rows, "type")
     return _tidy(rows, EMISSION)
+
+
+def _original_types(rows: list[dict[str, str]], attr: str) -> None:
+    """Each row's vType as the user wrote it: SUMO's clone ``<vType>@<vehicle>`` (any
+    per-vehicle vType setter makes one; sumo/vtype_clones.py) named by its vType."""
+    for row in rows:
+        vtype = row.get(attr)
+        if vtype and "@" in vtype:
+            row[attr] = original_vtype(vtype, row.get("id", ""))
 
 
 def read_measurement(path: PathLike) -> tuple[MeasurementKind, pd.DataFrame]:
