@@ -3,9 +3,10 @@ the baseline, the same CAVs on SUMO's CACC (tools/safety_bench.py).
 
 Each scenario's test asserts the issue's targets on real SUMO runs: 0 collisions; no more
 emergency warnings than the baseline; every CAV driven >= 95 % of its moving time; platoons
-<= n with unique member numbers; mean CAV trip time within 5 % of the baseline. Scenarios
-today's engine fails are marked xfail (strict=False) with the numbers measured when the
-mark was set: remove a mark once its scenario passes. The runs are shared: one
+<= n with unique member numbers, on every scenario; the controller authority reported. The
+mean CAV trip time within 5 % of the baseline is a test of its own: the scenarios the engine
+misses it on are marked xfail (strict=False) with the numbers measured when the mark was
+set: remove a mark once its scenario passes. The runs are shared: one
 module-scoped fixture runs every selected scenario (two at a time) once.
 
 The measuring functions are also tested by hand on small tables (both sides of each check),
@@ -37,29 +38,26 @@ bench = _tool("safety_bench")
 build_nets = _tool("build_safety_nets")
 build_networks = _tool("build_networks")
 
-# measured on today's engine (tools/safety_bench.py, this branch); p = plugin, b = baseline
-TODAY_FAILS = {
-    "onramp": "emergency warnings 22 vs baseline 0 (ramp CAVs stopping at the end of acc_0)",
-    "closure": "emergency warnings 30 vs baseline 0",
-    "lanedrop": "trip time ratio 1.060 (69.5 s vs 65.5 s)",
-    "vss_file": "refused: the sign's file= input is rewritten into the run folder "
-                "('Cannot read file .../.incomplete/vss_file.def.xml')",
-    "busstops": "buses driven 19.6-36.3 % of their moving time (not taken back after the "
-                "first stop); trip time ratio 1.081",
-    "arterial": "16 platoon states with a member number twice; trip time ratio 1.107",
-    "sublane": "trip time ratio 1.124 (86.0 s vs 76.5 s)",
-    "roundabout": "platoon of 7 with n = 4, 47 states with duplicate member numbers; "
-                  "trip time ratio 1.138",
-    "junction_turns": "platoon of 5 with n = 4, 17 states with duplicate member numbers; "
-                      "trip time ratio 0.848",
+# The trip-time target, where the engine misses it (measured on this session's engine,
+# tools/safety_bench.py; p = plugin, b = baseline, SUMO's CACC). Every other target holds on
+# every scenario, unmarked. The CAVs drive the paper's hybrid laws (its time gaps) through
+# lights, stops and yielding junctions, where SUMO's CACC closes up faster; the cause is not
+# established (docs/engine.md, the safety set).
+TRIP_TIME_FAILS = {
+    "arterial": "trip time ratio 1.131 (120.5 s vs 106.6 s)",
+    "busstops": "trip time ratio 1.072 (45.4 s vs 42.3 s), 23 of 26 CAVs arrived vs 26",
+    "roundabout": "trip time ratio 1.210 (64.8 s vs 53.6 s)",
+    "sublane": "trip time ratio 1.100 (84.1 s vs 76.5 s)",
 }
+SAFETY_TARGETS = ("collisions", "emergency", "driven", "platoons")
 NAMES = bench.scenario_names()
-SHARED_RUN_TESTS = ("test_safety_targets", "test_the_baseline_is_clean")
+SHARED_RUN_TESTS = ("test_safety_targets", "test_trip_time_within_5_percent_of_sumos_cacc",
+                    "test_the_baseline_is_clean")
 
 
 def _param(name: str):
-    marks = ([pytest.mark.xfail(strict=False, reason=TODAY_FAILS[name])]
-             if name in TODAY_FAILS else [])
+    marks = ([pytest.mark.xfail(strict=False, reason=TRIP_TIME_FAILS[name])]
+             if name in TRIP_TIME_FAILS else [])
     return pytest.param(name, marks=marks, id=name)
 
 
@@ -103,20 +101,35 @@ def test_every_scenario_has_cavs_a_step_an_end_and_a_tripinfo(name):
     assert cavs and all(1 <= n <= 10 for n in cavs.values())
 
 
-@pytest.mark.parametrize("name", [_param(n) for n in NAMES])
+def _describe(name, r) -> str:
+    p, b = r.plugin, r.baseline
+    share = p.driven_share
+    return (f"{name}: collisions {p.collisions} (b {b.collisions}), emergency "
+            f"warnings {p.emergency_warnings} (b {b.emergency_warnings}), lowest driven share "
+            f"{share.min() if len(share) else float('nan'):.3f}, largest platoon "
+            f"{p.largest_platoon} (excess over n {p.platoon_excess}, duplicate states "
+            f"{p.duplicate_members}), trip ratio {r.trip_ratio:.3f} "
+            f"({len(p.trip_times_s)} / {len(b.trip_times_s)} CAVs arrived)")
+
+
+@pytest.mark.parametrize("name", NAMES)
 def test_safety_targets(name, results):
+    """0 collisions, no more emergency warnings than SUMO's CACC, every CAV driven >= 95 %
+    of its moving time, platoons <= n with unique members: on every scenario."""
     r = results[name]
     assert r.plugin is not None, f"{name}: the plugin did not run: {r.error}"
-    p, b = r.plugin, r.baseline
-    failed = [k for k, ok in r.targets().items() if not ok]
-    share = p.driven_share
-    assert not failed, (
-        f"{name} fails {failed}: collisions {p.collisions} (b {b.collisions}), emergency "
-        f"warnings {p.emergency_warnings} (b {b.emergency_warnings}), lowest driven share "
-        f"{share.min() if len(share) else float('nan'):.3f}, largest platoon "
-        f"{p.largest_platoon} (excess over n {p.platoon_excess}, duplicate states "
-        f"{p.duplicate_members}), trip ratio {r.trip_ratio:.3f} "
-        f"({len(p.trip_times_s)} / {len(b.trip_times_s)} CAVs arrived)")
+    targets = r.targets()
+    failed = [k for k in SAFETY_TARGETS if not targets[k]]
+    assert not failed, f"fails {failed}: {_describe(name, r)}"
+    authority = r.plugin.authority
+    assert authority is not None and 0.85 < authority <= 1.0, _describe(name, r)
+
+
+@pytest.mark.parametrize("name", [_param(n) for n in NAMES])
+def test_trip_time_within_5_percent_of_sumos_cacc(name, results):
+    r = results[name]
+    assert r.plugin is not None, f"{name}: the plugin did not run: {r.error}"
+    assert r.targets()["trip_time"], _describe(name, r)
 
 
 @pytest.mark.parametrize("name", NAMES)

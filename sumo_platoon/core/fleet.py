@@ -64,6 +64,7 @@ TOP_SPEED_TOLERANCE_MPS = 0.01  # a free-road speed that moves less is not a new
 # A head on a free road (the cruise law, k_v (v_des - v)) changes its speed at most this
 # fast: a new, lower speed limit 11 m/s below would otherwise ask k_v x 11 m/s^2 at once.
 CRUISE_ACCEL_MPS2 = 1.5
+CRUISE_SPEED_UP_MPS2 = np.inf  # speeding up: the vType's accel, as SUMO's own drivers
 OVERSPEED_DECEL_MPS2 = 1.0
 # a head with nothing ahead within range: SUMO's own model drives it, or it holds its
 # free-road speed under the cruise law
@@ -636,7 +637,7 @@ class Fleet:
             self._new_roles = self._new_roles[:0]
         if self._cruising.size:  # the law's own pace on a free road; braking below stays free
             c = self._cruising
-            command[c] = np.minimum(np.maximum(command[c], -CRUISE_ACCEL_MPS2), CRUISE_ACCEL_MPS2)
+            command[c] = np.minimum(np.maximum(command[c], -CRUISE_ACCEL_MPS2), CRUISE_SPEED_UP_MPS2)
         ceiling = None
         if self.comm is not None and np.count_nonzero(self.comm.effective):
             ceiling = self._braking_ceiling(command)
