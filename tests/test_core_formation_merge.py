@@ -54,3 +54,41 @@ def test_merged_chains_never_exceed_the_size():
     for platoon in {p.platoon for p in f.place.values()}:
         members = _members(f, platoon)
         assert len(members) <= 10 and members == list(range(1, len(members) + 1))
+
+
+def test_a_cav_far_behind_waits_and_joins_when_near():
+    near = {"ok": False}
+    f = Formation(lambda fo, a: a < 50, lambda head: 10, lambda s: s < 50,
+                  close_enough=lambda slot, ahead: near["ok"] or slot != 2)
+    f.update({0: HUMAN, 1: 0, 2: 1})
+    main = f.place[0].platoon
+    assert f.place[2].member == 1 and f.place[2].platoon != main  # too far: heads
+    assert f.waiting == {2}
+    near["ok"] = True
+    events = f.resettle([2])
+    assert (f.place[2].platoon, f.place[2].member) == (main, 3) and f.waiting == set()
+    assert [(e.slot, e.event) for e in events][0] == (2, "join")
+    # once in, it stays whatever the gap (no flapping at the threshold)
+    near["ok"] = False
+    f.resettle([2])
+    assert (f.place[2].platoon, f.place[2].member) == (main, 3)
+
+
+def test_the_fleet_joins_within_two_seconds_plus_ten_metres():
+    import numpy as np
+
+    from sumo_platoon.core.fleet import JOIN_STANDSTILL_M, JOIN_TIME_GAP_S, Fleet, VehicleInfo
+    from sumo_platoon.presets import preset
+
+    assert (JOIN_TIME_GAP_S, JOIN_STANDSTILL_M) == (2.0, 10.0)
+    info = VehicleInfo(length_m=5.0)
+    for ftf, joined in ((5.0 + 2.0 * 10.0 + 10.0 - 0.01, True), (5.0 + 30.0 + 0.01, False)):
+        fleet = Fleet(0.1)
+        head = fleet.admit_cav("a", preset("hybrid-5.2"), info, 10.0, 100.0)
+        tail = fleet.admit_cav("b", preset("hybrid-5.2"), info, 10.0, 100.0 - ftf)
+        fleet.observe(np.array([head, tail]), np.array([-1, head]), np.array([0.0, ftf]))
+        assert (fleet.place_of(tail)[1] == 2) is joined, ftf
+        if not joined:  # it closes in: near at the next look, it joins
+            fleet.odometer_m[tail] += 1.0
+            fleet.observe(np.array([head, tail]), np.array([-1, head]), np.array([0.0, ftf - 1.0]))
+            assert fleet.place_of(tail)[1] == 2

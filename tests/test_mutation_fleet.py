@@ -450,7 +450,7 @@ def test_the_head_of_a_ring_holds_its_speed(max_speed, law):
 
 
 def test_a_follower_may_exceed_its_top_speed_by_the_catch_up_factor():
-    # top speed 22 m/s; member 2 (CS) 100 m behind member 1 at 21.99 m/s: its law asks
+    # top speed 22 m/s; member 2 (CS) 60 m behind member 1 at 21.99 m/s: its law asks
     # more than the room allows, so its next speed is its top speed times 1.1 (simpla's
     # follower speedFactor, asked for here) = 24.2 m/s when it drives at 24.19; the head
     # (member 1) at 21.99 behind a human far ahead stops at 22 exactly
@@ -458,7 +458,8 @@ def test_a_follower_may_exceed_its_top_speed_by_the_catch_up_factor():
     fleet = Fleet(STEP_S, transition=dataclasses.replace(NO_TRANSITION,
                                                          catch_up_speed_factor=1.1))
     info = VehicleInfo(length_m=5.0, max_speed_mps=22.0)
-    human, cav = _line(fleet, 25.0, [(300.0, 21.99), (100.0, 24.19)], info)
+    human, cav = _line(fleet, 25.0, [(300.0, 21.99), (60.0, 24.19)], info)
+    assert fleet.place_of(cav[1])[1] == 2  # near enough to join: 55 m <= 2 s x 24.19 + 10
     got = fleet.step()
     assert got.next_speed_mps[cav[0]] == pytest.approx(22.0, rel=1e-12)
     assert got.next_speed_mps[cav[1]] == pytest.approx(24.2, rel=1e-12)
@@ -629,7 +630,9 @@ def test_a_lone_cruising_cav_in_a_one_slot_fleet():
     fleet.observe(cav, np.array([NO_VEHICLE]), np.array([0.0]))
     got = fleet.step()
     assert got.controlled.tolist() == [0]
-    assert got.command_mps2[0] == 1.5  # k_v (25 - 20) = 3.5, at most 1.5 m/s^2 on a free road
+    # k_v (25 - 20) = 3.5: a free head speeds up as its law says (its vType's accel, here
+    # none, bounds it); only its slowing is held to the cruise pace of 1.5 m/s^2
+    assert got.command_mps2[0] == pytest.approx(0.7 * 5.0)
     assert fleet.collision_brakings == 0
 
 

@@ -60,12 +60,21 @@ EMERGENCY_GAP_M = 2.0
 # it as they follow any braking of theirs.
 STOP_DECEL_MPS2 = 1.5
 STOP_SHORT_M = 0.1
+STOP_TARGET_MOVED_M = 1.0  # a stop target this much farther than a step ago is a new one
 TOP_SPEED_TOLERANCE_MPS = 0.01  # a free-road speed that moves less is not a new one
 # A head on a free road (the cruise law, k_v (v_des - v)) changes its speed at most this
 # fast: a new, lower speed limit 11 m/s below would otherwise ask k_v x 11 m/s^2 at once.
 CRUISE_ACCEL_MPS2 = 1.5
 CRUISE_SPEED_UP_MPS2 = np.inf  # speeding up: the vType's accel, as SUMO's own drivers
 OVERSPEED_DECEL_MPS2 = 1.0
+# A CAV joins the platoon ahead only within JOIN_TIME_GAP_S x speed + JOIN_STANDSTILL_M of
+# its tail (bumper to bumper); farther back it heads a platoon of its own and approaches
+# under its head's CTG law at its own pace (simpla's catch-up, Plexe's ACC approach). Joined
+# 90 m back, a follower closed the gap only at the transitions' 2 m/s and, behind a head
+# slowed in a roundabout, drove its whole approach at that head's pace: CAV trips 21 %
+# longer than SUMO's CACC there. The hybrid head's equilibrium (1.4 s) lies inside.
+JOIN_TIME_GAP_S = 2.0
+JOIN_STANDSTILL_M = 10.0
 # a head with nothing ahead within range: SUMO's own model drives it, or it holds its
 # free-road speed under the cruise law
 FREE_ROAD = ("sumo", "cruise")
@@ -132,7 +141,8 @@ class Fleet:
         # r = 3): each row is gathered and weighed for every slot, every step
         self.controller = SlotController(self.history, n_positions=1, n_others=0)
         self.transitions = Transitions(capacity, step_s, transition)
-        self.formation = Formation(self._compatible, self._max_size, self._is_cav)
+        self.formation = Formation(self._compatible, self._max_size, self._is_cav,
+                                   self._close_enough)
         self.capacity = 0
         self._free: list[int] = []
         self.ids: list[str | None] = []
@@ -311,6 +321,13 @@ class Fleet:
             return False  # a weaker braker does not close to a platoon gap behind a stronger one
         return a.system != "ctg" or a.predecessors == b.predecessors
 
+    def _close_enough(self, slot: int, ahead: int) -> bool:
+        """Near enough to the vehicle ahead to join its platoon now (an unknown link, as at
+        the corridor's insertion in formation, counts as near)."""
+        gap = float(self._bumper_gap_m(np.array([slot]), np.array([ahead]))[0])
+        speed = max(float(self.speed_mps[slot]), float(self.speed_mps[ahead]))
+        return not gap > JOIN_TIME_GAP_S * speed + JOIN_STANDSTILL_M
+
     def _max_size(self, head: int) -> int:
         return self.params[head].size
 
@@ -333,7 +350,8 @@ class Fleet:
         moved = ~(np.abs(link - self.link_m[cav_slots]) <= LINK_DRIFT_TOLERANCE_M)  # NaN: moved
         moved &= ~nothing
         moved |= ahead != self.ahead[cav_slots]
-        if not np.count_nonzero(moved) and not self._unplaced:  # the usual step
+        near = self._now_near()
+        if not np.count_nonzero(moved) and not self._unplaced and not near:  # the usual step
             return events, []
         changed = moved.nonzero()[0]
         slots = cav_slots[changed]
@@ -345,6 +363,9 @@ class Fleet:
             new_ahead.setdefault(s, int(self.ahead[s]))
         self._unplaced.clear()
         events += self.formation.update(new_ahead)
+        near = [s for s in near if s in self.formation.waiting]  # update may have settled them
+        if near:
+            events += self.formation.resettle(near)
         replan = set(self.formation.changed) | {int(s) for s in slots}
         self.formation.changed.clear()
         touched = {self.formation.place[s].platoon for s in replan if s in self.formation.place}
@@ -354,6 +375,19 @@ class Fleet:
         orphans = [int(a) for a in set(old_ahead.tolist()) - {NO_VEHICLE}
                    if not self.is_cav[a] and not self.formation.followers.get(int(a))]
         return events, orphans
+
+    def _now_near(self) -> list[int]:
+        """The CAVs waiting to join the platoon ahead that are near enough now."""
+        waiting = self.formation.waiting
+        if not waiting:
+            return []
+        slots = np.fromiter(waiting, dtype=np.intp, count=len(waiting))
+        ahead = self.ahead[slots]
+        known = ahead >= 0
+        slots, ahead = slots[known], ahead[known]
+        gap = self._bumper_gap_m(slots, ahead)
+        speed = np.maximum(self.speed_mps[slots], self.speed_mps[ahead])
+        return slots[~(gap > JOIN_TIME_GAP_S * speed + JOIN_STANDSTILL_M)].tolist()
 
     # -- roles ------------------------------------------------------------------------
     def _chain(self, slot: int, place: Place, count: int) -> list[int]:
@@ -711,6 +745,12 @@ class Fleet:
             # CTG: the same own-speed time gap the law uses; CS: none
             errors = (pos + np.array(anchors[1:]) - self.odometer_m[slot]
                       - np.array(spec.spacing_m) - np.array(spec.time_gap_s) * self.speed_mps[slot])
+            if spec.law == "ctg":
+                # too far back (a positive error) is not hidden from a CTG law: it closes in
+                # at its own pace, within the limiter's accel and jerk (overdamped: with the
+                # presets' gains its poles are real), instead of at the hidden gap's 2 m/s,
+                # which held a head formed 90 m back at its predecessor's speed for 36 s
+                errors = np.minimum(errors, 0.0)
             layout = row_layout(spec, self.step_s, self.interpolate)
             self.transitions.begin(slot, errors, layout.gap_sensitivity, float(self._accel[slot]))
 
@@ -767,10 +807,17 @@ class Fleet:
         """The CAVs that have a stop ahead on their route (or a red light) and how far it
         is, this step; a CAV no longer in the set is no longer braking for one."""
         slots = np.asarray(slots, dtype=np.intp)
+        distance_m = np.asarray(distance_m, dtype=float)
         if self._stop_slots.size:
             self._stop_engaged[self._stop_slots[~np.isin(self._stop_slots, slots)]] = False
+            # a target farther than the last one (a light turned green before the CAV's own
+            # stop further on) is a new one: braking for it starts again when needed.
+            # Without this a bus held at a red light stood there for good, its bound 0
+            before = np.full(self.capacity, np.inf)
+            before[self._stop_slots] = self._stop_distance_m
+            self._stop_engaged[slots[distance_m > before[slots] + STOP_TARGET_MOVED_M]] = False
         self._stop_slots = slots
-        self._stop_distance_m = np.asarray(distance_m, dtype=float)
+        self._stop_distance_m = distance_m
 
     def set_merge_caps(self, slots: np.ndarray, cap_mps2: np.ndarray) -> None:
         """This step's caps on the commands of CAVs opening a gap for a merger

@@ -67,10 +67,15 @@ class Formation:
     """Membership of every CAV slot, kept up to date from the vehicles ahead."""
 
     def __init__(self, compatible: Callable[[int, int], bool],
-                 max_size: Callable[[int], int], is_member: Callable[[int], bool]):
+                 max_size: Callable[[int], int], is_member: Callable[[int], bool],
+                 close_enough: Callable[[int, int], bool] | None = None):
         self._compatible = compatible  # (follower slot, slot ahead) -> may join
         self._max_size = max_size  # head slot -> largest platoon it heads
         self._is_member = is_member  # slot -> is a CAV under formation
+        # (slot, slot ahead) -> near enough to join now; a CAV kept out only by this waits
+        # (``waiting``) and is settled again when the caller finds it near (``resettle``)
+        self._close_enough = close_enough or (lambda slot, ahead: True)
+        self.waiting: set[int] = set()
         self.ahead: dict[int, int] = {}
         self.followers: dict[int, set[int]] = {}
         self.place: dict[int, Place] = {}
@@ -89,6 +94,7 @@ class Formation:
         events = []
         place = self.place.pop(slot, None)
         self.changed.discard(slot)
+        self.waiting.discard(slot)
         if place is not None:
             self._size[place.platoon] -= 1
             self.members.get(place.platoon, set()).discard(slot)
@@ -123,6 +129,10 @@ class Formation:
                 self.followers.setdefault(new, set()).add(slot)
             changed.append(slot)
         return self._reform(changed)
+
+    def resettle(self, slots: Iterable[int]) -> list[Event]:
+        """Settle these CAVs again with what they have ahead (a waiting CAV now near)."""
+        return self._reform(list(slots))
 
     def _unlink(self, slot: int) -> None:
         old = self.ahead.get(slot, NO_VEHICLE)
@@ -170,6 +180,14 @@ class Formation:
             and not self._ahead_of_in_platoon(slot, front)
             and not self._place_behind_taken(slot, ahead, front)
         )
+        # a CAV already right behind ``ahead`` in its platoon stays whatever the gap; one
+        # that would join it now does so only when near (an approach at its own pace first)
+        staying = (old is not None and front is not None and old.platoon == front.platoon
+                   and old.member == front.member + 1)
+        self.waiting.discard(slot)
+        if joins and not staying and not self._close_enough(slot, ahead):
+            joins = False
+            self.waiting.add(slot)
         if joins:
             new = Place(front.platoon, front.member + 1, front.head, front.exogenous)
         else:
