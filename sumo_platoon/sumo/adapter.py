@@ -392,3 +392,27 @@ class SumoAdapter:
                 self._seen_collisions.add(col.key())
                 found.append(col)
         return found
+
+    # -- colours (sumo-gui: sumo/gui_colours.py) ------------------------------------------
+    def get_color(self, vehicle_id: str) -> tuple[int, int, int, int] | None:
+        """The vehicle's colour (r, g, b, a in 0..255), None if SUMO no longer has it."""
+        try:
+            return tuple(int(c) for c in self._t.vehicle.getColor(vehicle_id))
+        except self._errors:
+            return None
+
+    def get_type_color(self, vehicle_id: str) -> tuple[int, int, int, int] | None:
+        """The colour of the vehicle's vType, None if SUMO no longer has the vehicle."""
+        try:
+            vtype = self._t.vehicle.getTypeID(vehicle_id)
+            return tuple(int(c) for c in self._t.vehicletype.getColor(vtype))
+        except self._errors:
+            return None
+
+    def set_color(self, vehicle_id: str, rgba: Sequence[int]) -> bool:
+        """Paint the vehicle; False if SUMO no longer has it (it arrived in the last step)."""
+        try:
+            self._t.vehicle.setColor(vehicle_id, tuple(int(c) for c in rgba))
+        except self._errors:
+            return False
+        return True

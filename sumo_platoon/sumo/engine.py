@@ -279,6 +279,10 @@ class Engine(RoadRules):
         self.adapter = SumoAdapter(gui=self.options.gui, sense_method=self.options.sense_method)
         self.profile_description: dict | None = None  # the leader's profile, every parameter
         self.observers = list(observers)
+        if self.options.gui:  # CAVs coloured by platoon and role (docs/engine.md, legend)
+            from sumo_platoon.sumo.gui_colours import PlatoonColours
+
+            self.observers.append(PlatoonColours())
 
     # -- the pipeline -----------------------------------------------------------------
     def run(self) -> RunResult:
