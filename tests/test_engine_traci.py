@@ -34,3 +34,32 @@ print(result.manifest["status"], result.manifest["reason"])
     assert len(a) == len(b) == 401 * 6
     assert (a["vehicle_pos"] - b["vehicle_pos"]).abs().max() == 0.0
     assert (a["vehicle_speed"] - b["vehicle_speed"]).abs().max() == 0.0
+
+
+def test_traci_path_on_a_user_sumocfg_with_free_road_cavs_and_colours(tmp_path):
+    """scenarios/flow_corridor: the first CAV has no leader in range (TraCI's getLeader
+    says None there, libsumo ('', -1): the GUI path failed at its first step); with
+    gui=True the platoon colours are set over TraCI too. Same FCD as the libsumo run."""
+    cfg = SCENARIOS / "flow_corridor" / "flow.sumocfg"
+    out = tmp_path / "traci"
+    code = f"""
+from dataclasses import replace
+from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.sumo import engine, outputs_setup as setup
+gui_plan = setup.sumo_plan
+setup.sumo_plan = lambda *a, **k: replace(gui_plan(*a, **k), binary="sumo", gui_options=())
+sc = load_scenario({str(cfg)!r}, ["duration_s=30"])
+e = engine.Engine(sc, {str(out)!r}, engine.RunOptions(gui=True, compute_moe=False))
+print(type(e.observers[-1]).__name__)
+result = e.run()
+print(result.manifest["status"], result.manifest["reason"])
+"""
+    proc = run_python(code, timeout_s=300)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.strip().splitlines()  # TraCI's "Retrying in 1 seconds" between
+    assert lines[0] == "PlatoonColours" and lines[-1] == "ok None", proc.stdout
+    ref = run_engine(cfg, tmp_path / "libsumo", overrides=["duration_s=30"])
+    a = pd.read_parquet(out / "fcd.parquet").sort_values(["timestep_time", "vehicle_id"])
+    b = pd.read_parquet(ref.run_dir / "fcd.parquet").sort_values(["timestep_time", "vehicle_id"])
+    assert len(a) == len(b) > 300 * 5
+    assert (a["vehicle_pos"].to_numpy() == b["vehicle_pos"].to_numpy()).all()

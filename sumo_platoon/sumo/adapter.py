@@ -237,9 +237,12 @@ class SumoAdapter:
         """SUMO's leader of each vehicle and the gap to it (bumper to bumper minus the
         follower's minGap), ('', -1) when none within ``range_m``."""
         try:
-            return list(map(self._get_leader, vehicle_ids, [range_m] * len(vehicle_ids)))
+            found = list(map(self._get_leader, vehicle_ids, [range_m] * len(vehicle_ids)))
         except self._errors as exc:
             raise SimulationError(f"getLeader failed at t = {self.time_s():g} s: {exc}") from exc
+        if self.gui:  # TraCI's getLeader says None where libsumo says ('', -1)
+            found = [f if f is not None else ("", -1.0) for f in found]
+        return found
 
     def vehicle_geometry(self, vehicle_id: str) -> tuple[float, float, float, float]:
         """(length, minGap, accel, decel) of one vehicle, from its vType."""
@@ -416,3 +419,22 @@ class SumoAdapter:
         except self._errors:
             return False
         return True
+
+    def gui_view(self, track: str | None = None, zoom: float | None = None) -> None:
+        """sumo-gui's view (``--gui`` only) following vehicle ``track``, at ``zoom`` %."""
+        gui = self._t.gui
+        try:
+            if track is not None:
+                gui.trackVehicle("View #0", track)
+            if zoom is not None:
+                gui.setZoom("View #0", zoom)
+        except self._errors as exc:
+            raise SimulationError(f"sumo-gui view: {exc}") from exc
+
+    def gui_screenshot(self, path: str, width: int = -1, height: int = -1) -> None:
+        """sumo-gui's view saved to ``path`` when it next draws (``--gui`` only; -1: the
+        window's size)."""
+        try:
+            self._t.gui.screenshot("View #0", path, width, height)
+        except self._errors as exc:
+            raise SimulationError(f"sumo-gui screenshot failed: {exc}") from exc
