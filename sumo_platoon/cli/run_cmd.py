@@ -67,6 +67,22 @@ def parse_outage(text: str) -> tuple[str, float, float]:
     return vid, start, end
 
 
+def counts_line(manifest: dict) -> str:
+    """SUMO's own counts (statistics.xml) and the CAVs the engine drove; the engine's
+    collision count where SUMO wrote no statistics (a run SUMO did not get to close)."""
+    from sumo_platoon.outputs.statistics import summary_text
+
+    counts = manifest.get("sumo_counts")
+    driven = manifest.get("vehicles_driven")
+    cavs = f"; {driven} CAV(s) driven by the engine" if driven is not None else ""
+    if not counts:
+        return f"{len(manifest.get('collisions', []))} collision(s) (SUMO wrote no statistics){cavs}"
+    engine = len(manifest.get("collisions", []))
+    differ = ("" if "collisions" not in counts or counts["collisions"] == engine else
+              f" (the engine's list in manifest.json has {engine})")
+    return f"SUMO: {summary_text(counts)}{differ}{cavs}"
+
+
 def main(args: argparse.Namespace) -> int:
     from sumo_platoon.api import default_run_dir, load_scenario
     from sumo_platoon.precheck import check_before_run, precheck_messages
@@ -125,7 +141,6 @@ def main(args: argparse.Namespace) -> int:
         # vehicle that does not fit its platoon) is still bad input: exit 2, as at load
         return 2 if str(m.get("reason") or "").startswith("ScenarioError") else 1
     print(f"{scenario.name}: {m['steps']} steps ({m['simulated_s']:g} s simulated) in "
-          f"{m['wall_time_s']:.2f} s, {len(m['vehicles'])} vehicles, "
-          f"{len(collisions)} collision(s) -> {result.run_dir}")
+          f"{m['wall_time_s']:.2f} s; {counts_line(m)} -> {result.run_dir}")
     return 0
 

@@ -332,6 +332,7 @@ class Engine(RoadRules):
         if status == "failed" and sumo_errors and "SUMO" in (reason or ""):
             reason = f"{reason} | sumo.log: {' / '.join(sumo_errors[-3:])}"
         manifest["files"] = self.files.publish()
+        manifest["sumo_counts"] = _sumo_counts(state.plan, self.files.run_dir)
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["platoon_events"] = events.counts
         manifest.update(self._summary(state, status, reason, wall_s))
@@ -722,6 +723,16 @@ def _sumo_errors(log_path: Path) -> list[str]:
     if not log_path.is_file():
         return []
     return error_messages(log_path.read_text(encoding="utf-8", errors="replace"))
+
+
+def _sumo_counts(plan: Plan, run_dir: Path) -> dict | None:
+    """SUMO's own counts (inserted, arrived, teleported, collisions) from the run's
+    statistic output, None if SUMO wrote none (outputs/statistics.py)."""
+    from sumo_platoon.outputs.statistics import run_counts
+
+    outputs = getattr(plan.sumo, "outputs", ())
+    name = next((o.name for o in outputs if o.option == "statistic-output"), None)
+    return run_counts(run_dir, name) if name is not None else None
 
 
 def _compute_moe(run_dir: Path) -> dict:

@@ -52,6 +52,7 @@ from sumo_platoon.sumo.option_catalog import (
 REPLAY_CONFIG = "run.sumocfg"
 DEFAULT_SEED = 42
 # the project's choice where the user says nothing, and why (docs/engine.md)
+STATISTICS_FILE = "statistics.xml"
 PROJECT_DEFAULTS: dict[str, tuple[str, str]] = {
     "collision.action": ("warn", "a collision is logged and both vehicles stay"),
     "collision.mingap-factor": ("0", "a collision is an overlap of bumpers, not of minGap"),
@@ -328,7 +329,13 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
             m.require("device.ssm.explicit", ",".join(b.sumo_id for b in vehicle_map), why)
         elif scenario.sumocfg is not None:  # a user's vTypes carry no device param
             m.require("device.ssm.probability", "1", why + ", for every vehicle of the sumocfg")
-    handled = {"log"} | ({"fcd-output"} if scenario.outputs.fcd else set()) | (
+    # SUMO's own counts (inserted, arrived, teleports, collisions) for the run's summary
+    stage("statistic-output", STATISTICS_FILE, m.user("statistic-output"),
+          m.source.get("statistic-output", "project"),
+          "the run's summary reads SUMO's own counts from it")
+    m.default("duration-log.statistics", "true",
+              "statistics.xml then counts the arrived vehicles (vehicleTripStatistics)")
+    handled = {"log", "statistic-output"} | ({"fcd-output"} if scenario.outputs.fcd else set()) | (
         {"device.ssm.file"} if scenario.outputs.ssm else set())
     for name in list(m.values):
         info = catalog.options[name]
