@@ -32,7 +32,7 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
@@ -94,6 +94,9 @@ class PrecheckFinding:
     margin: float  # < 0: by how much it is violated (a gap: the bumper gap in m)
     severity: Severity
     message: str
+    # what the message names first ("platoon 0 (hybrid, n=5)", "vType 'cav' (...)"); the
+    # message is subject + ": " + the finding, so equal findings are told apart from it
+    subject: str = ""
 
     def as_dict(self) -> dict:
         """For a manifest (JSON has no infinity: a non-finite margin becomes its text)."""
@@ -261,12 +264,73 @@ def precheck(scenario: Scenario, grid: FrequencyGrid = DEFAULT_GRID) -> list[Pre
         found.extend(_discrete_findings(p, spec.params, scenario.step_s, scenario.lag_method,
                                         scenario.step_method, scenario.interpolate_delays,
                                         accel if p == 0 else "sensed"))
+    if scenario.sumocfg is not None:  # "platoon 1" would be the second CAV vType
+        found = _renamed(found, _sumocfg_subjects(scenario))
     return found
 
 
+def _subject(f: PrecheckFinding) -> str:
+    return f.subject or _where(f.platoon, _Sized(f.system, f.size))
+
+
+@dataclass(frozen=True)
+class _Sized:  # what _where reads of a PlatoonParams
+    system: str
+    size: int
+
+
 def precheck_messages(findings: Sequence[PrecheckFinding]) -> list[str]:
-    """One line per finding, prefixed by how serious it is."""
-    return [f"{f.severity}: {f.message}" for f in findings]
+    """One line per distinct finding, prefixed by how serious it is: the same violation
+    (condition, system, size checked, margin and frequency alike) of several platoons (or
+    vTypes) is one line that names them all and says how many."""
+    groups: dict[tuple, list[tuple[PrecheckFinding, str]]] = {}
+    for k, f in enumerate(findings):
+        subject = _subject(f)
+        if not f.message.startswith(subject + ": "):
+            groups[(k,)] = [(f, subject)]
+            continue
+        name, _, detail = subject.partition(" (")
+        groups.setdefault((f.severity, f.condition, detail, f.message[len(subject) + 2:]),
+                          []).append((f, name))
+    lines = []
+    for key, members in groups.items():
+        f = members[0][0]
+        if len(members) == 1:
+            lines.append(f"{f.severity}: {f.message}")
+            continue
+        _, _, detail, rest = key
+        names = [n for _, n in members]
+        kind = names[0].split(" ", 1)[0]
+        if all(n.split(" ", 1)[0] == kind and " " in n for n in names):
+            label = f"{kind}s " + ", ".join(n.split(" ", 1)[1] for n in names)
+        else:
+            kind, label = "platoon", ", ".join(names)
+        lines.append(f"{f.severity}: {label} ({detail}: {rest} (the same finding for "
+                     f"{len(members)} {kind}s)")
+    return lines
+
+
+def _sumocfg_subjects(scenario: Scenario) -> list[str]:
+    """What a user's sumocfg calls each of scenario.platoons: the vType (or the vehicle)
+    that declares it, with the size checked: the largest platoon such a CAV heads."""
+    from sumo_platoon.scenario.sumocfg import DEFAULT_MAX_SIZE
+
+    named = [("vType", n) for n, _ in scenario.cav_types] + [
+        ("vehicle", n) for n, _ in scenario.cav_vehicles]
+    return [f"{kind} {name!r} ({spec.params.system}, checked at n = {spec.params.size}, the "
+            f"largest platoon it heads: platoon.n, {DEFAULT_MAX_SIZE} if unset)"
+            for (kind, name), spec in zip(named, scenario.platoons, strict=False)]
+
+
+def _renamed(findings: list[PrecheckFinding], subjects: list[str]) -> list[PrecheckFinding]:
+    out = []
+    for f in findings:
+        old = _where(f.platoon, _Sized(f.system, f.size))
+        if f.platoon < len(subjects) and f.message.startswith(old):
+            new = subjects[f.platoon]
+            f = replace(f, subject=new, message=new + f.message[len(old):])
+        out.append(f)
+    return out
 
 
 def enforce(findings: Sequence[PrecheckFinding], strict: bool = False) -> None:

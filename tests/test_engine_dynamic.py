@@ -67,10 +67,19 @@ def test_each_formed_platoon_is_checked_and_a_violation_is_an_event(flow_run):
     assert (unstable["member"] >= 2).all()
     checked = unstable.groupby(["platoon", "member"]).size()
     assert (checked == 2).all()  # once per platoon and size: Eq. 18 and Eq. 14 + 18
-    # the warnings name each distinct finding once, however many platoons it applies to
+    # the warnings name each distinct finding once, with the number of platoons it
+    # concerns and the sizes checked (those formed: no default the user never set)
     warnings = json.loads((out / "manifest.json").read_text())["warnings"]
-    found = [w for w in warnings if "the first platoon found so" in w]
+    found = [w for w in warnings if "formed so" in w]
     assert len(found) == len(set(unstable["detail"])) < len(unstable)
+    for detail, rows in unstable.groupby("detail"):
+        line = next(w for w in found if w.startswith(detail + ": "))
+        k = rows["platoon"].nunique()
+        assert f": {k} platoon{'s' if k > 1 else ''} formed so (n = " in line, line
+        sizes = sorted(rows["member"].unique())
+        assert f"n = {sizes[0]}" in line and (len(sizes) == 1 or str(sizes[-1]) in line)
+        first = rows.sort_values("time_s").iloc[0]
+        assert f"the first, platoon {first['platoon']}, at t = {first['time_s']:g} s" in line
 
 
 def test_the_run_reports_its_platoon_episodes_and_corridor_measures(flow_run):

@@ -48,7 +48,13 @@ from sumo_platoon.sumo.adapter import (
     error_messages,
     sumo_version,
 )
-from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
+from sumo_platoon.sumo.plan import (
+    Plan,
+    checked_size,
+    compile_corridor,
+    compile_sumocfg,
+    platoon_findings,
+)
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
 
 ProgressFn = Callable[[int, int], None]
@@ -233,6 +239,36 @@ def _first_places(fleet: Fleet, events):
             yield e.slot, e.platoon, e.member
 
 
+def _ranges(values: list[int]) -> str:
+    """[2, 3, 4, 7] -> "2-4, 7"."""
+    runs: list[list[int]] = []
+    for v in values:
+        if runs and v == runs[-1][-1] + 1:
+            runs[-1].append(v)
+        else:
+            runs.append([v])
+    return ", ".join(f"{r[0]}-{r[-1]}" if len(r) > 2 else ", ".join(map(str, r)) for r in runs)
+
+
+@dataclass
+class FindingCount:
+    """One stability finding of the platoons formed: where its warning line is, the first
+    platoon found so, and every platoon and size (as checked) it concerns."""
+
+    index: int  # in the run's warnings
+    first_time_s: float
+    first_platoon: int
+    platoons: set = field(default_factory=set)
+    sizes: set = field(default_factory=set)
+
+    def message(self, finding: str) -> str:
+        k = len(self.platoons)
+        n = f"n = {_ranges(sorted(self.sizes))}"
+        return (f"{finding}: {k} platoon{'s' if k > 1 else ''} formed so ({n} as checked), "
+                f"the first, platoon {self.first_platoon}, at t = {self.first_time_s:g} s "
+                f"(platoons.csv has an 'unstable' row for each)")
+
+
 @dataclass
 class _State:
     """What the engine holds while a run is under way (the compiled plan and the fleet)."""
@@ -266,6 +302,7 @@ class _State:
     outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
     checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
     warned: set = field(default_factory=set)  # findings already in the warnings
+    found: dict = field(default_factory=dict)  # finding -> FindingCount (its warning line)
     stops: dict = field(default_factory=dict)  # CAV -> (edge, end position m) of its next stop
     stopping: set = field(default_factory=set)  # CAVs handed to SUMO until their stop ends
 
@@ -650,14 +687,17 @@ class Engine(RoadRules):
             if size < 2 or (pid, size) in state.checked:
                 continue
             state.checked.add((pid, size))
-            for finding in platoon_findings(tuple({fleet.params[s] for s in members}), size):
+            classes = tuple({fleet.params[s] for s in members})
+            checked_n = max(checked_size(c, size) for c in classes)
+            for finding in platoon_findings(classes, size):
                 events.add_check(t, fleet.ids[min(members)], pid, size, finding)
-                if finding in state.warned:  # the data keeps every platoon; the warning, one
-                    continue
-                state.warned.add(finding)
-                state.warnings.append(
-                    f"t = {t:g} s, platoon {pid} (n = {size}): {finding} (the first platoon "
-                    f"found so; platoons.csv has an 'unstable' row for every one)")
+                # the data keeps every platoon; the warnings, one line per finding
+                seen = state.found.setdefault(finding, FindingCount(len(state.warnings), t, pid))
+                if seen.index == len(state.warnings):
+                    state.warnings.append("")
+                seen.platoons.add(pid)
+                seen.sizes.add(checked_n)
+                state.warnings[seen.index] = seen.message(finding)
 
     def _after_step(self, state: _State) -> None:
         new = self.adapter.new_collisions()

@@ -276,6 +276,12 @@ def _every_steps(sc: Scenario, default_s: float) -> int:
 
 
 @functools.lru_cache(maxsize=1024)
+def checked_size(params: PlatoonParams, size: int) -> int:
+    """The size a formed platoon of ``size`` is checked at: a CTG law with r predecessors
+    is judged on at least r + ... members (its rows exist only from there)."""
+    return max(size, params.predecessors if params.system == "ctg" else 1)
+
+
 def platoon_findings(classes: tuple[PlatoonParams, ...], size: int) -> tuple[str, ...]:
     """The violated conditions (Props 1-5, as the pre-check chooses them per system) of a
     platoon of ``size`` built from each member parameter set in ``classes``; cached by
@@ -284,7 +290,7 @@ def platoon_findings(classes: tuple[PlatoonParams, ...], size: int) -> tuple[str
 
     out = []
     for params in classes:
-        n = max(size, params.predecessors if params.system == "ctg" else 1)
+        n = checked_size(params, size)
         for finding in _stability_findings(0, params.with_(size=n), DEFAULT_GRID):
             out.append(f"members with phi = {params.vehicle.actuation_lag_s:g} s: "
                        f"{finding.equation} ({finding.label}) violated, margin "
