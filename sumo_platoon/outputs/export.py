@@ -153,12 +153,46 @@ def export_detectors(folder: str | Path, out_dir: str | Path | None = None) -> p
         return _export(src, dest)
 
 
+def run_end_of(folder: Path) -> float | None:
+    """The SUMO time of a run folder's last step (manifest: control_start_s + simulated_s),
+    None for a folder that is not a finished run's."""
+    import json
+
+    try:
+        m = json.loads((folder / "manifest.json").read_text(encoding="utf-8"))
+        return float(m["control_start_s"]) + float(m["simulated_s"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def clip_to_run(frame: pd.DataFrame, run_end_s: float | None) -> tuple[pd.DataFrame, str]:
+    """Interval ends past the run's last step set to it, and a note saying so.
+
+    The engine's last step is labelled ``run_end_s`` (its FCD has that row); SUMO closes the
+    interval under way when the engine closes it, one step later, and writes that time as
+    its end (a sumocfg ending at 1100 s: an interval ending at 1100.1 s). The values are
+    SUMO's, measured over the steps labelled begin .. run_end_s."""
+    if run_end_s is None or frame.empty or not {"begin_s", "end_s"} <= set(frame.columns):
+        return frame, ""
+    end = pd.to_numeric(frame["end_s"], errors="coerce")
+    past = end > run_end_s + 1e-9
+    if not past.any():
+        return frame, ""
+    frame = frame.copy()
+    frame["end_s"] = end.where(~past, run_end_s)
+    was = sorted(set(end[past].round(9)))
+    return frame, (f"{int(past.sum())} interval end(s) at {', '.join(f'{x:g}' for x in was)} s "
+                   f"clipped to the run's last step, {run_end_s:g} s (SUMO closed them one step "
+                   f"later, when the run ended)")
+
+
 def _export(src: Path, dest: Path) -> pd.DataFrame:
     rows = []
     # hidden files are the tool's own bookkeeping (markers, locks), never SUMO outputs
     files = [p for p in sorted(src.iterdir()) if p.is_file() and not p.name.startswith(".")
              and p.resolve().parent != dest.resolve()]
     classified = [(path, *classify(path)) for path in files]
+    run_end_s = run_end_of(src)
     names = csv_names([p for p, _kind, reason, error in classified if error or not reason])
     for path, kind, reason, error in classified:
         row = {"source": path.name, "kind": kind or "unknown", "csv": "", "rows": 0,
@@ -177,6 +211,9 @@ def _export(src: Path, dest: Path) -> pd.DataFrame:
             rows.append({**row, "status": "unreadable", "reason": "unreadable",
                          "description": KIND_DESCRIPTION.get(kind, "unreadable"), "error": error})
             continue
+        frame, clipped = clip_to_run(frame, run_end_s)
+        if clipped:
+            row["note"] = "; ".join(x for x in (row["note"], clipped) if x)
         csv = dest / csv_name
         _write_csv(frame, csv)
         id_col = next((c for c in ("detector", "edge", "vehicle") if c in frame.columns), None)
