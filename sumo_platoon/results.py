@@ -34,7 +34,9 @@ def read_engine_log(run_dir: str | Path) -> pd.DataFrame:
         raise OutputReadError(f"{path}: no engine log in this run folder (it is written when "
                               "the scenario has outputs.engine_log = true, the default)")
     try:
-        frame = pd.read_csv(path, dtype={"vehicle": "category"}, engine="pyarrow")
+        # ids are text: a category dtype alone lets pyarrow read "0.10" and "0.1" as 0.1
+        frame = pd.read_csv(path, dtype={"vehicle": str}, engine="pyarrow")
+        frame["vehicle"] = frame["vehicle"].astype("category")
     except Exception as exc:  # pyarrow and pandas raise several types for a bad CSV
         raise OutputReadError(f"{path}: unreadable CSV ({exc})") from exc
     return frame
@@ -48,7 +50,7 @@ def read_platoons(run_dir: str | Path) -> pd.DataFrame:
         return pd.DataFrame({c: pd.Series(dtype="float64" if c == "time_s" else "object")
                              for c in PLATOON_COLUMNS})
     try:
-        frame = pd.read_csv(path)
+        frame = pd.read_csv(path, dtype={"vehicle": str})
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise OutputReadError(f"{path}: unreadable CSV ({exc})") from exc
     missing = [c for c in PLATOON_COLUMNS if c not in frame.columns]

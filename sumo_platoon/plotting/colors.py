@@ -75,3 +75,72 @@ def legend_outside(ax, fig=None, title: str | None = None, ncol: int | None = No
     return ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.01, 1.0),
                      borderaxespad=0.0, fontsize=7, ncol=ncol, title=title,
                      title_fontsize=7, frameon=False, **kw)
+
+
+# -- many vehicles: a colour bar instead of a legend -------------------------------------
+LEGEND_MAX = 12  # more vehicles than this: no legend, a colour bar by order of appearance
+OTHER_COLOR = (0.72, 0.72, 0.72, 1.0)  # SUMO's own vehicles (humans, vehicle 0)
+COLORBAR_CMAP = "viridis"
+
+
+def is_driven(vehicle: Mapping[str, Any]) -> bool:
+    """A vehicle of a platoon (a CAV), not SUMO's own (vehicle 0, a human driver)."""
+    kind = vehicle.get("kind")
+    if kind is not None:
+        return kind == "cav"
+    return int(vehicle.get("member", 0)) >= 1
+
+
+def styles_for(vehicles: Sequence[Mapping[str, Any]]) -> tuple[dict[str, VehicleStyle], bool]:
+    """(styles, collapsed): one colour per vehicle and a legend up to ``LEGEND_MAX``
+    vehicles, past it ``collapsed_styles`` and a colour bar."""
+    if len(vehicles) > LEGEND_MAX:
+        return collapsed_styles(vehicles), True
+    return vehicle_styles(vehicles), False
+
+
+def collapsed_styles(vehicles: Sequence[Mapping[str, Any]]) -> dict[str, VehicleStyle]:
+    """Past ``LEGEND_MAX`` vehicles: the CAVs through ``viridis`` by their order in the
+    manifest (the order the engine met them: departure order on a flow), the others a thin
+    light grey; ``colorbar_for`` draws the key."""
+    from matplotlib import colormaps
+
+    cmap = colormaps[COLORBAR_CMAP]
+    cavs = [str(v["id"]) for v in vehicles if is_driven(v)]
+    rank = {vid: k for k, vid in enumerate(cavs)}
+    top = max(len(cavs) - 1, 1)
+    out = {}
+    for v in vehicles:
+        vid, k, m = str(v["id"]), int(v.get("platoon", -1)), int(v.get("member", 0))
+        if vid in rank:  # viridis's yellow end is pale on white: stop at 0.9
+            r, g, b, a = cmap(0.9 * rank[vid] / top)
+            out[vid] = VehicleStyle((float(r), float(g), float(b), float(a)), "-", vid, k, m)
+        else:
+            out[vid] = VehicleStyle(OTHER_COLOR, "-", vid, k, -1)
+    return out
+
+
+def colorbar_for(fig, axes, styles: Mapping[str, VehicleStyle], n_ticks: int = 6):
+    """The key of ``collapsed_styles``: a colour bar from the first CAV to the last, a few
+    labelled by id, and a note on the grey lines."""
+    import numpy as np
+    from matplotlib import colormaps
+    from matplotlib.cm import ScalarMappable
+    from matplotlib.colors import Normalize
+    from matplotlib.lines import Line2D
+
+    cavs = [vid for vid, st in styles.items() if st.member != -1]
+    top = max(len(cavs) - 1, 1)
+    sm = ScalarMappable(norm=Normalize(0, top / 0.9), cmap=colormaps[COLORBAR_CMAP])
+    bar = fig.colorbar(sm, ax=axes, pad=0.02, fraction=0.04)
+    ticks = sorted({int(round(x)) for x in np.linspace(0, len(cavs) - 1, min(n_ticks, len(cavs)))})
+    bar.set_ticks(ticks)
+    bar.set_ticklabels([cavs[k] for k in ticks], fontsize=7)
+    bar.set_label(f"{len(cavs)} CAVs, in the order the engine met them", fontsize=8)
+    bar.ax.set_ylim(0, top)
+    if len(cavs) < len(styles):
+        ax = axes[0] if isinstance(axes, (list, tuple)) else axes
+        ax.legend([Line2D([], [], color=OTHER_COLOR, lw=1.0)],
+                  [f"{len(styles) - len(cavs)} other vehicles (SUMO's)"], loc="lower left",
+                  fontsize=7, frameon=True, framealpha=0.8)
+    return bar

@@ -11,6 +11,12 @@
 - ``speed.png``: speed of every vehicle against time.
 - ``trajectory.png``: position along each vehicle's route (start + SUMO's odometer, so right
   on a ring or through a junction too) against time.
+
+Vehicle ids are text throughout ("0.10" and "0.1" are two vehicles). Past ``LEGEND_MAX``
+(12) vehicles the legend gives way to a colour bar (plotting/colors.py); the spacing
+error's axis is set by the bulk of the data, a rare spike clipped and marked
+(plotting/scales.py); a panel relative to the first vehicle says so when that vehicle is
+in only part of the run (a flow).
 """
 
 from __future__ import annotations
@@ -50,7 +56,7 @@ def _spacing_error(run_dir: Path, pos: pd.DataFrame, vehicles: list[dict],
     log = run_dir / "engine_log.csv"
     if log.exists() and log.stat().st_size > 0:
         try:
-            frame = pd.read_csv(log)
+            frame = pd.read_csv(log, dtype={"vehicle": str})  # "0.10" is not "0.1"
         except (pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
             raise OutputReadError(f"{log}: unreadable CSV ({exc})") from exc
         missing = [c for c in ENGINE_LOG_COLUMNS if c not in frame.columns]
@@ -75,8 +81,11 @@ def _plot_lines(ax, frame: pd.DataFrame, ids: list[str], styles: dict) -> None:
         if vid not in frame.columns:
             continue
         st = styles[vid]
+        if st.member == -1:  # SUMO's own vehicle among many: thin, behind the CAVs
+            ax.plot(frame.index, frame[vid], lw=0.6, color=st.color, zorder=1)
+            continue
         ax.plot(frame.index, frame[vid], lw=1.1 if st.member else 1.4, color=st.color,
-                linestyle=st.linestyle, label=st.label)
+                linestyle=st.linestyle, label=st.label, zorder=2)
 
 
 def _timespace(ax, plt, fcd: pd.DataFrame, pos: pd.DataFrame, speed: pd.DataFrame,
@@ -102,12 +111,28 @@ def _timespace(ax, plt, fcd: pd.DataFrame, pos: pd.DataFrame, speed: pd.DataFram
     return lines
 
 
+SHARED_SHARE = 0.9  # the reference must be in the run this share of the time
+
+
+def _unless_shared(ax, position: pd.DataFrame, lead: str) -> None:
+    """A panel relative to ``lead`` says so when ``lead`` is there for only part of the run
+    (a flow of vehicles: the first one arrives long before the last departs)."""
+    present = position[lead].notna().mean() if lead in position.columns else 0.0
+    if present >= SHARED_SHARE:
+        return
+    ax.text(0.98, 0.95, f"{lead} is in the run for {present:.0%} of it: the lines end with "
+            f"it\n(a flow has no common reference; (a) shows every vehicle)",
+            transform=ax.transAxes, ha="right", va="top", fontsize=8, color="dimgray",
+            bbox={"facecolor": "white", "alpha": 0.85, "edgecolor": "lightgray"})
+
+
 def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Path]:
     """Write figure3.png, speed.png, trajectory.png and timespace.png; returns their paths.
 
     Every vehicle keeps its colour and line style in every panel (``plotting.colors``);
     legends stand to the right of the data."""
-    from sumo_platoon.plotting.colors import legend_outside, vehicle_styles
+    from sumo_platoon.plotting.colors import colorbar_for, legend_outside, styles_for
+    from sumo_platoon.plotting.scales import apply_robust_scale
 
     d = Path(run_dir)
     manifest = read_manifest(d)
@@ -135,10 +160,19 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
         step = float(np.median(np.diff(wide["speed_mps"].index.to_numpy())))
         accel = wide["speed_mps"].diff() / step
     spacing, spacing_label = _spacing_error(d, position, vehicles, lengths)
-    styles = vehicle_styles(vehicles)
+    styles, many = styles_for(vehicles)
     title = manifest.get("scenario_name") or d.name
     written = []
     width = 9.5 if len(ids) <= 14 else 11.0
+
+    def key(fig, axes, ax, tight=True):
+        """A legend right of ``ax``, or past LEGEND_MAX vehicles a colour bar."""
+        if many:
+            colorbar_for(fig, axes, styles)
+            if tight:
+                fig.set_layout_engine("constrained")
+        else:
+            legend_outside(ax, title="vehicle")
 
     fig, (ax_e, ax_a) = plt.subplots(2, 1, figsize=(width, 7), sharex=True)
     _plot_lines(ax_e, spacing, [i for i in ids if i in spacing.columns], styles)
@@ -150,8 +184,11 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     ax_a.set_title("(b) acceleration")
     for ax in (ax_e, ax_a):
         ax.grid(True, alpha=0.3)
-    legend_outside(ax_a, title="vehicle")  # every vehicle is in (b); (a) uses the same look
-    written.append(save_png(fig, out / "figure3.png"))
+    # a stop line's 145 m must not flatten every other line; accelerations are bounded by
+    # the vTypes' accel and decel, and a CAV's hard braking is what (b) is there to show
+    apply_robust_scale(ax_e, spacing[[i for i in ids if i in spacing.columns]], "m")
+    key(fig, [ax_e, ax_a], ax_a)  # every vehicle is in (b); (a) uses the same look
+    written.append(save_png(fig, out / "figure3.png", tight=not many))
 
     fig, ax = plt.subplots(figsize=(width, 4.5))
     _plot_lines(ax, wide["speed_mps"], ids, styles)
@@ -159,8 +196,8 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     ax.set_ylabel("speed (m/s)")
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
-    legend_outside(ax, title="vehicle")
-    written.append(save_png(fig, out / "speed.png"))
+    key(fig, [ax], ax)
+    written.append(save_png(fig, out / "speed.png", tight=not many))
 
     # on a corridor of kilometres the vehicles are one band: (b) shows each one's distance
     # behind vehicle 0, where the platoon's spacing and its changes are visible
@@ -176,8 +213,9 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     ax_r.set_xlabel("time (s)")
     for ax in (ax_p, ax_r):
         ax.grid(True, alpha=0.3)
-    legend_outside(ax_p, title="vehicle")
-    written.append(save_png(fig, out / "trajectory.png"))
+    _unless_shared(ax_r, wide["position"], lead)
+    key(fig, [ax_p, ax_r], ax_p)
+    written.append(save_png(fig, out / "trajectory.png", tight=not many))
 
     from matplotlib.colors import Normalize
 
@@ -193,6 +231,7 @@ def plot_run(run_dir: str | Path, out_dir: str | Path | None = None) -> list[Pat
     ax_u.set_xlabel("time (s)")
     for ax in (ax_t, ax_u):
         ax.grid(True, alpha=0.3)
+    _unless_shared(ax_u, wide["position"], lead)
     if lines is not None:
         fig.colorbar(lines, ax=[ax_t, ax_u], label="speed (m/s)", pad=0.02)
     written.append(save_png(fig, out / "timespace.png", tight=False))

@@ -33,7 +33,7 @@ def run_traces(run_dir: str | Path) -> pd.DataFrame:
     log_path = d / "engine_log.csv"
     if not log_path.exists():
         raise OutputReadError(f"{log_path}: no engine log (run with outputs.engine_log = true)")
-    log = pd.read_csv(log_path)[["time_s", "vehicle", "spacing_error_m"]]
+    log = pd.read_csv(log_path, dtype={"vehicle": str})[["time_s", "vehicle", "spacing_error_m"]]
     fcd = fcd.assign(time_s=fcd["time_s"].round(6))
     log = log.assign(time_s=log["time_s"].round(6))
     out = fcd.merge(log, on=["time_s", "vehicle"], how="left")
