@@ -269,9 +269,12 @@ class SumoAdapter:
         """SUMO's leader of each vehicle and the gap to it (bumper to bumper minus the
         follower's minGap), ('', -1) when none within ``range_m``."""
         try:
-            return list(map(self._get_leader, vehicle_ids, [range_m] * len(vehicle_ids)))
+            found = list(map(self._get_leader, vehicle_ids, [range_m] * len(vehicle_ids)))
         except self._errors as exc:
             raise SimulationError(f"getLeader failed at t = {self.time_s():g} s: {exc}") from exc
+        if self.gui:  # TraCI's getLeader says None where libsumo says ('', -1)
+            found = [f if f is not None else ("", -1.0) for f in found]
+        return found
 
     def vehicle_geometry(self, vehicle_id: str) -> tuple[float, float, float, float]:
         """(length, minGap, accel, decel) of one vehicle, from its vType."""
@@ -486,3 +489,46 @@ class SumoAdapter:
                 self._seen_collisions.add(col.key())
                 found.append(col)
         return found
+
+    # -- colours (sumo-gui: sumo/gui_colours.py) ------------------------------------------
+    def get_color(self, vehicle_id: str) -> tuple[int, int, int, int] | None:
+        """The vehicle's colour (r, g, b, a in 0..255), None if SUMO no longer has it."""
+        try:
+            return tuple(int(c) for c in self._t.vehicle.getColor(vehicle_id))
+        except self._errors:
+            return None
+
+    def get_type_color(self, vehicle_id: str) -> tuple[int, int, int, int] | None:
+        """The colour of the vehicle's vType, None if SUMO no longer has the vehicle."""
+        try:
+            vtype = self._t.vehicle.getTypeID(vehicle_id)
+            return tuple(int(c) for c in self._t.vehicletype.getColor(vtype))
+        except self._errors:
+            return None
+
+    def set_color(self, vehicle_id: str, rgba: Sequence[int]) -> bool:
+        """Paint the vehicle; False if SUMO no longer has it (it arrived in the last step)."""
+        try:
+            self._t.vehicle.setColor(vehicle_id, tuple(int(c) for c in rgba))
+        except self._errors:
+            return False
+        return True
+
+    def gui_view(self, track: str | None = None, zoom: float | None = None) -> None:
+        """sumo-gui's view (``--gui`` only) following vehicle ``track``, at ``zoom`` %."""
+        gui = self._t.gui
+        try:
+            if track is not None:
+                gui.trackVehicle("View #0", track)
+            if zoom is not None:
+                gui.setZoom("View #0", zoom)
+        except self._errors as exc:
+            raise SimulationError(f"sumo-gui view: {exc}") from exc
+
+    def gui_screenshot(self, path: str, width: int = -1, height: int = -1) -> None:
+        """sumo-gui's view saved to ``path`` when it next draws (``--gui`` only; -1: the
+        window's size)."""
+        try:
+            self._t.gui.screenshot("View #0", path, width, height)
+        except self._errors as exc:
+            raise SimulationError(f"sumo-gui screenshot failed: {exc}") from exc

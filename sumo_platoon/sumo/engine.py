@@ -51,7 +51,13 @@ from sumo_platoon.sumo.adapter import (
 )
 from sumo_platoon.sumo.gap_opening import GapOpening
 from sumo_platoon.sumo.overrules import OVERRULES_CSV, OverruleLog
-from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
+from sumo_platoon.sumo.plan import (
+    Plan,
+    checked_size,
+    compile_corridor,
+    compile_sumocfg,
+    platoon_findings,
+)
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
 from sumo_platoon.sumo.run_status import status_notes
 
@@ -237,6 +243,36 @@ def _first_places(fleet: Fleet, events):
             yield e.slot, e.platoon, e.member
 
 
+def _ranges(values: list[int]) -> str:
+    """[2, 3, 4, 7] -> "2-4, 7"."""
+    runs: list[list[int]] = []
+    for v in values:
+        if runs and v == runs[-1][-1] + 1:
+            runs[-1].append(v)
+        else:
+            runs.append([v])
+    return ", ".join(f"{r[0]}-{r[-1]}" if len(r) > 2 else ", ".join(map(str, r)) for r in runs)
+
+
+@dataclass
+class FindingCount:
+    """One stability finding of the platoons formed: where its warning line is, the first
+    platoon found so, and every platoon and size (as checked) it concerns."""
+
+    index: int  # in the run's warnings
+    first_time_s: float
+    first_platoon: int
+    platoons: set = field(default_factory=set)
+    sizes: set = field(default_factory=set)
+
+    def message(self, finding: str) -> str:
+        k = len(self.platoons)
+        n = f"n = {_ranges(sorted(self.sizes))}"
+        return (f"{finding}: {k} platoon{'s' if k > 1 else ''} formed so ({n} as checked), "
+                f"the first, platoon {self.first_platoon}, at t = {self.first_time_s:g} s "
+                f"(platoons.csv has an 'unstable' row for each)")
+
+
 @dataclass
 class _State:
     """What the engine holds while a run is under way (the compiled plan and the fleet)."""
@@ -270,6 +306,7 @@ class _State:
     outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
     checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
     warned: set = field(default_factory=set)  # findings already in the warnings
+    found: dict = field(default_factory=dict)  # finding -> FindingCount (its warning line)
     stops: dict = field(default_factory=dict)  # CAV -> (edge, end position m) of its next stop
     stopping: set = field(default_factory=set)  # CAVs handed to SUMO until their stop ends
 
@@ -283,6 +320,10 @@ class Engine(RoadRules):
         self.adapter = SumoAdapter(gui=self.options.gui, sense_method=self.options.sense_method)
         self.profile_description: dict | None = None  # the leader's profile, every parameter
         self.observers = list(observers)
+        if self.options.gui:  # CAVs coloured by platoon and role (docs/engine.md, legend)
+            from sumo_platoon.sumo.gui_colours import PlatoonColours
+
+            self.observers.append(PlatoonColours())
 
     # -- the pipeline -----------------------------------------------------------------
     def run(self) -> RunResult:
@@ -336,6 +377,7 @@ class Engine(RoadRules):
         if status == "failed" and sumo_errors and "SUMO" in (reason or ""):
             reason = f"{reason} | sumo.log: {' / '.join(sumo_errors[-3:])}"
         manifest["files"] = self.files.publish()
+        manifest["sumo_counts"] = _sumo_counts(state.plan, self.files.run_dir)
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["platoon_events"] = events.counts
         manifest.update(self._summary(state, status, reason, wall_s))
@@ -661,14 +703,17 @@ class Engine(RoadRules):
             if size < 2 or (pid, size) in state.checked:
                 continue
             state.checked.add((pid, size))
-            for finding in platoon_findings(tuple({fleet.params[s] for s in members}), size):
+            classes = tuple({fleet.params[s] for s in members})
+            checked_n = max(checked_size(c, size) for c in classes)
+            for finding in platoon_findings(classes, size):
                 events.add_check(t, fleet.ids[min(members)], pid, size, finding)
-                if finding in state.warned:  # the data keeps every platoon; the warning, one
-                    continue
-                state.warned.add(finding)
-                state.warnings.append(
-                    f"t = {t:g} s, platoon {pid} (n = {size}): {finding} (the first platoon "
-                    f"found so; platoons.csv has an 'unstable' row for every one)")
+                # the data keeps every platoon; the warnings, one line per finding
+                seen = state.found.setdefault(finding, FindingCount(len(state.warnings), t, pid))
+                if seen.index == len(state.warnings):
+                    state.warnings.append("")
+                seen.platoons.add(pid)
+                seen.sizes.add(checked_n)
+                state.warnings[seen.index] = seen.message(finding)
 
     def _after_step(self, state: _State) -> None:
         new = self.adapter.new_collisions()
@@ -761,6 +806,16 @@ def _sumo_errors(log_path: Path) -> list[str]:
     if not log_path.is_file():
         return []
     return error_messages(log_path.read_text(encoding="utf-8", errors="replace"))
+
+
+def _sumo_counts(plan: Plan, run_dir: Path) -> dict | None:
+    """SUMO's own counts (inserted, arrived, teleported, collisions) from the run's
+    statistic output, None if SUMO wrote none (outputs/statistics.py)."""
+    from sumo_platoon.outputs.statistics import run_counts
+
+    outputs = getattr(plan.sumo, "outputs", ())
+    name = next((o.name for o in outputs if o.option == "statistic-output"), None)
+    return run_counts(run_dir, name) if name is not None else None
 
 
 def _compute_moe(run_dir: Path) -> dict:
