@@ -71,3 +71,34 @@ def test_gap_opening_settles_at_the_time_gap_behind_a_steady_merger():
         v += u * dt
     assert gap == pytest.approx(MERGE_TIME_GAP_S * 20.0, abs=0.05)
     assert v == pytest.approx(20.0, abs=0.01) and a_min >= -MERGE_DECEL_MPS2
+
+
+def test_after_an_overrule_the_model_continues_from_what_sumo_did():
+    """The vehicle model's state is the sensed one: the next command's lag step starts from
+    the acceleration SUMO realised, (v_real - v_before) / step, not the commanded one."""
+    from sumo_platoon.core.fleet import Fleet, VehicleInfo
+    from sumo_platoon.core.formation import NO_VEHICLE
+    from sumo_platoon.presets import preset
+
+    fleet = Fleet(0.1, free_road="cruise")
+    slot = fleet.admit_cav("c", preset("hybrid-5.2"), VehicleInfo(length_m=5.0,
+                           max_accel_mps2=2.6, max_decel_mps2=4.5, max_speed_mps=30.0),
+                           20.0, 0.0)
+    fleet.observe(np.array([slot]), np.array([NO_VEHICLE]), np.array([0.0]))
+    told = float(fleet.step().next_speed_mps[slot])
+    assert told > 20.0  # the cruise law speeds it up towards 30 m/s
+    # SUMO realised 19.5 m/s instead (a lane's end ahead, say): -5 m/s^2, past its 4.5
+    fleet.speed_mps[slot] = 19.5
+    fleet.odometer_m[slot] = 1.95
+    got = fleet.step()
+    assert got.overruled.tolist() == [slot]
+    assert got.accel_mps2[slot] == pytest.approx(-5.0)
+    a = fleet.authority
+    assert (a.commanded[slot], a.overruled[slot], a.emergencies[slot]) == (1, 1, 1)
+    assert a.last_told_mps[0] == pytest.approx(told)
+    expected = 19.5 + fleet._accel_to_speed[slot] * -5.0 + fleet._command_to_speed[slot] * \
+        got.command_mps2[slot]
+    assert got.next_speed_mps[slot] == pytest.approx(expected, rel=1e-12)
+    assert fleet.authority_of("c") == (1, 1, 1)
+    fleet.release("c")
+    assert fleet.authority_of("c") == (1, 1, 1)  # kept for the vehicle's record

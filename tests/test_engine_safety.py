@@ -82,3 +82,48 @@ def test_every_platoon_is_a_chain_of_at_most_n(onramp):
     assert per.size().max() <= 10  # platoon.n of hybrid-5.2
     assert (per.nunique() == per.size()).all()  # one member of each number
     assert per.size().max() >= 3  # platoons did form
+
+
+def test_no_cav_is_faster_than_sumo_allows_under_a_variable_speed_sign(tmp_path):
+    """scenarios/safety/vss_inline: the sign lowers 33.33 -> 22.22 m/s at 60 s and -> 13.89
+    at 150 s. Every controlled CAV, every step: its speed <= SUMO's own limit for it (the
+    sign's limit x its speedFactor, getAllowedSpeed), except just after the sign stepped
+    down, when it brakes towards the new limit at its vType's 4.5 m/s^2 (as SUMO's own
+    drivers do) and never more slowly."""
+    import numpy as np
+
+    from sumo_platoon.scenario.sumocfg import load_sumocfg
+    from sumo_platoon.sumo.engine import Engine, RunOptions, StepObserver
+
+    class Excess(StepObserver):
+        def __init__(self):
+            self.by_vehicle: dict[str, list[tuple[float, float]]] = {}
+
+        def stepped(self, engine, state, step):
+            present = set(engine.adapter.vehicle_ids())  # arrivals leave the list next step
+            ids = [v for v in state.controlled_ids if v in present]
+            if not ids:
+                return
+            allowed = np.array(engine.adapter.allowed_speeds(ids))
+            odometer, speed = np.zeros(len(ids)), np.zeros(len(ids))
+            engine.adapter.sense(ids, odometer, speed)
+            t = engine.adapter.time_s()
+            for vid, excess in zip(ids, speed - allowed, strict=True):
+                self.by_vehicle.setdefault(vid, []).append((t, float(excess)))
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[1]
+    sc = load_sumocfg(root / "scenarios" / "safety" / "vss_inline" / "vss_inline.sumocfg")
+    probe = Excess()
+    result = Engine(sc, tmp_path / "run", RunOptions(compute_moe=False), observers=[probe]).run()
+    assert result.manifest["status"] == "ok", result.manifest["reason"]
+    assert result.manifest["n_collisions"] == 0
+    over = 0
+    for rows in probe.by_vehicle.values():
+        for (t0, e0), (t1, e1) in zip(rows, rows[1:], strict=False):
+            if e0 > 1e-6 and abs(t1 - t0 - 0.1) < 1e-6:
+                over += 1
+                assert e1 <= max(e0 - 4.5 * 0.1 + 1e-6, 1e-6), (t0, e0, e1)
+    # the sign stepped down twice under CAVs that had to brake: a few seconds of it, no more
+    assert 5 <= over <= 400
+    worst = max(e for rows in probe.by_vehicle.values() for _, e in rows)
+    assert 5.0 < worst <= 33.33 - 22.22 + 1e-6

@@ -216,3 +216,16 @@ def test_a_run_folder_duration_is_its_fcd_span_and_the_json_two_space_indented(t
     assert corridor["episodes_per_hour"] == pytest.approx(3600 * 2 / 9.0)
     text = (tmp_path / "platoon_measures.json").read_text()
     assert text.splitlines()[1].startswith('  "cav_km": ')  # two spaces, like moe.json
+
+
+def test_an_episodes_authority_is_the_share_of_member_steps_sumo_left_alone():
+    m = membership(EVENTS, _fcd(["A", "B", "C"], np.arange(10.0)))
+    # platoon 0: A 10 samples, B 5 (15); SUMO overruled A at 2 s and B at 3 s; C at 4 s.
+    # An overrule of B after it left (7 s) is nobody's in platoon 0
+    overrules = pd.DataFrame({"time_s": [2.0, 3.0, 4.0, 7.0], "vehicle": ["A", "B", "C", "B"]})
+    ep = episode_table(EVENTS, m, overrules).set_index("platoon")
+    assert ep.loc[0, "authority"] == pytest.approx(1 - 2 / 15)
+    assert ep.loc[1, "authority"] == pytest.approx(1 - 1 / 10)
+    clean = episode_table(EVENTS, m, overrules.iloc[:0]).set_index("platoon")
+    assert (clean["authority"] == 1.0).all()
+    assert episode_table(EVENTS, m)["authority"].isna().all()  # no overrules.csv: unknown

@@ -104,11 +104,11 @@ def test_a_light_and_a_stop_ahead_keep_the_nearer():
     assert dict(zip(slots, distances, strict=True)) == {0: 30.0, 1: 49.0}
 
 
-def _stop_state(speed_mps, vids=("c",)):
+def _stop_state(speed_mps, vids=("c",), start_m=299.8):
     fleet = SimpleNamespace(slot_of={"c": 0}, is_cav=np.array([True]),
                             is_controlled=np.array([True]),
                             speed_mps=np.array([speed_mps]))
-    return SimpleNamespace(fleet=fleet, stops={v: ("e", 300.0) for v in vids},
+    return SimpleNamespace(fleet=fleet, stops={v: ("e", 300.0, start_m) for v in vids},
                            warnings=[], stopping=set())
 
 
@@ -133,6 +133,17 @@ def test_a_stopping_cav_goes_to_sumo_standing_just_short_of_its_stop(speed_mps, 
         assert (slots, distances) == ([0], [distance_m])
         assert ad.released == [] and "c" in state.stops and not state.stopping
     assert "gone" in state.stops and state.warnings == []
+
+
+@pytest.mark.parametrize("distance_m, handed", [(30.0, True), (30.01, False), (1.5, True)])
+def test_a_cav_standing_in_its_bus_stops_stretch_goes_to_sumo(distance_m, handed):
+    # a bus stop from 270 to 300 m: standing 30 m short of its end is standing inside it
+    # (behind a bus at the stop); SUMO stops it at its last free place
+    ad = FakeAdapter(distances={"c": distance_m})
+    host = Host(ad)
+    state = _stop_state(0.0, start_m=270.0)
+    slots, _ = host._approach_stops(state, None, 10.0)
+    assert (ad.released == ["c"]) is handed and (slots == []) is handed
 
 
 def test_a_stop_sumo_has_begun_is_handed_over_and_one_off_the_route_is_dropped():

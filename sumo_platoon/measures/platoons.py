@@ -10,7 +10,8 @@ time is the number of its members present then.
 - ``episode_table``: one row per platoon episode (an id from its form to its dissolve):
   start, end, duration, largest and time-mean size, vehicles, member-km, mean speed,
   largest jerk of a member, VT-Micro fuel of its members while they were in it, joins and
-  splits;
+  splits, and its controller authority (the share of its member-steps whose speed was the
+  one the engine commanded, from the run's overrules.csv; NaN for a run without one);
 - ``corridor_measures``: CAV-km, the share of CAV-km driven in a platoon of two or more,
   the CAV-weighted mean platoon size and its distribution, platoon episodes per hour.
 """
@@ -31,7 +32,8 @@ EPISODES_CSV = "platoon_episodes.csv"
 PLACE_EVENTS = ("form", "join", "split", "cut-in", "reindex", "exogenous", "leave")
 EPISODE_COLUMNS = ("platoon", "start_s", "end_s", "duration_s", "max_size", "mean_size",
                    "vehicles", "member_km", "mean_speed_mps", "max_jerk_mps3", "fuel_L",
-                   "joins", "splits")
+                   "joins", "splits", "authority")
+OVERRULES_CSV = "overrules.csv"  # sumo/overrules.py: the vehicle-steps SUMO overruled
 
 
 def read_events(path: str | Path) -> pd.DataFrame:
@@ -77,9 +79,27 @@ def membership(events: pd.DataFrame, fcd: pd.DataFrame) -> pd.DataFrame:
     return joined.reset_index(drop=True)
 
 
-def episode_table(events: pd.DataFrame, samples: pd.DataFrame) -> pd.DataFrame:
+def _overruled(samples: pd.DataFrame, overrules: pd.DataFrame | None) -> np.ndarray | None:
+    """Per membership sample: was its state SUMO's, not the command (None: not known)."""
+    if overrules is None:
+        return None
+    key = ["vehicle", "t_us"]
+    left = pd.DataFrame({"vehicle": samples["vehicle"].astype(str).to_numpy(),
+                         "t_us": np.round(samples["time_s"].to_numpy() * 1e6).astype(np.int64)})
+    right = pd.DataFrame({"vehicle": overrules["vehicle"].astype(str).to_numpy(),
+                          "t_us": np.round(overrules["time_s"].to_numpy(dtype=float) * 1e6
+                                           ).astype(np.int64)}).drop_duplicates(key)
+    right["hit"] = True
+    return left.merge(right, on=key, how="left")["hit"].fillna(False).to_numpy(dtype=bool)
+
+
+def episode_table(events: pd.DataFrame, samples: pd.DataFrame,
+                  overrules: pd.DataFrame | None = None) -> pd.DataFrame:
     """One row per platoon episode (columns ``EPISODE_COLUMNS``)."""
     step_s = samples.attrs.get("step_s", 1.0)  # membership's; 1 s for a frame built otherwise
+    hit = _overruled(samples, overrules)
+    if hit is not None:
+        samples = samples.assign(overruled=hit)
     rows = []
     counts = events.groupby(["platoon", "event"]).size().unstack(fill_value=0)
     for pid, group in samples.groupby("platoon"):
@@ -111,6 +131,8 @@ def episode_table(events: pd.DataFrame, samples: pd.DataFrame) -> pd.DataFrame:
             "fuel_L": fuel,
             "joins": int(c.get("join", 0)),
             "splits": int(c.get("split", 0) + c.get("cut-in", 0)),
+            "authority": (1.0 - float(group["overruled"].mean()) if hit is not None
+                          else float("nan")),
         })
     return pd.DataFrame(rows, columns=list(EPISODE_COLUMNS))
 
@@ -163,7 +185,9 @@ def platoon_measures_for_run(run_dir: str | Path) -> dict | None:
         return None
     events, fcd = read
     samples = membership(events, fcd)
-    episodes = episode_table(events, samples)
+    overrules = (pd.read_csv(d / OVERRULES_CSV, dtype={"vehicle": str})
+                 if (d / OVERRULES_CSV).is_file() else None)
+    episodes = episode_table(events, samples, overrules)
     times = fcd["time_s"].to_numpy()
     duration = float(times.max() - times.min()) if times.size else 0.0
     corridor = corridor_measures(samples, duration)

@@ -311,6 +311,14 @@ class SumoAdapter:
         except self._errors as exc:
             raise SimulationError(f"getAllowedSpeed failed at t = {self.time_s():g} s: {exc}") from exc
 
+    def allowed_speeds(self, vehicle_ids: Sequence[str]) -> list[float]:
+        """SUMO's own speed limit for each vehicle where it is now: the lane's limit (a
+        variable speed sign's, its vClass's) x its speedFactor, capped by its maxSpeed."""
+        try:
+            return list(map(self._get_allowed_speed, vehicle_ids))
+        except self._errors as exc:
+            raise SimulationError(f"getAllowedSpeed failed at t = {self.time_s():g} s: {exc}") from exc
+
     def force_lane_change(self, vehicle_id: str, lane_index: int, duration_s: float = 1.0) -> None:
         """Move a vehicle to another lane now, whatever the gaps (a probe's cut-in)."""
         v = self._t.vehicle
@@ -395,13 +403,15 @@ class SumoAdapter:
         return self._t.vehicle.getTypeID(vehicle_id)
 
     # -- stops ----------------------------------------------------------------------------
-    def next_stop(self, vehicle_id: str) -> tuple[str, float] | None:
-        """(edge, end position in m) of the vehicle's next stop on its route, or None."""
+    def next_stop(self, vehicle_id: str) -> tuple[str, float, float] | None:
+        """(edge, end position, start position in m) of the vehicle's next stop on its
+        route, or None (a bus stop's stretch; a plain stop's is SUMO's few cm)."""
         try:
             stops = self._t.vehicle.getStops(vehicle_id, 1)
             if not stops:
                 return None
-            return self._t.lane.getEdgeID(stops[0].lane), float(stops[0].endPos)
+            return (self._t.lane.getEdgeID(stops[0].lane), float(stops[0].endPos),
+                    float(stops[0].startPos))
         except self._errors as exc:
             raise SimulationError(f"vehicle {vehicle_id!r}: its stops cannot be read: {exc}") from exc
 

@@ -68,7 +68,7 @@ class RoadRules:
         ad, fleet = self.adapter, state.fleet
         slots, distances = [], []
         started = ad.stop_starting_ids()
-        for vid, (edge, position_m) in list(state.stops.items()):
+        for vid, (edge, position_m, start_m) in list(state.stops.items()):
             slot = fleet.slot_of.get(vid)
             if slot is None or not fleet.is_cav[slot]:
                 continue
@@ -78,8 +78,12 @@ class RoadRules:
                 state.warnings.append(f"t = {t:g} s: {vid} did not stop at {edge} "
                                       f"{position_m:g} m (its route no longer reaches it)")
                 continue
+            # standing just short of the stop's end, or anywhere in its stretch (a bus stop
+            # with a bus ahead in it: SUMO stops a vehicle at its last free place, so the
+            # second bus need not wait for the first to leave)
+            within = max(STOP_HANDOVER_M, position_m - start_m)
             if vid in started or (fleet.speed_mps[slot] <= STOP_STANDING_MPS
-                                  and distance <= STOP_HANDOVER_M):  # at its stop, or just short
+                                  and distance <= within):  # at its stop, or just short
                 if fleet.is_controlled[slot]:
                     ad.release_control([vid])
                 self._release(state, vid, events, t,
