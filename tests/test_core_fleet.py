@@ -123,13 +123,20 @@ def test_a_cav_brakes_for_its_stop_at_a_constant_deceleration_once_it_needs_1_5(
     got = fleet.step().command_mps2[head]
     assert got == pytest.approx(-25.0 ** 2 / (2 * (200.0 - STOP_SHORT_M)), rel=1e-12)
     assert STOP_DECEL_MPS2 == 1.5 and fleet.stop_brakings == 1
-    # once engaged it stays engaged, even where the bound falls below 1.5 (a gentle tail)
-    fleet.set_stop_distances(np.array([head]), np.array([400.0]))
-    assert fleet.step().command_mps2[head] == pytest.approx(-625.0 / (2 * 399.9), rel=1e-12)
+    # once engaged it stays engaged, even where the bound falls below 1.5 (a gentle tail:
+    # slower, nearly as far): 15^2 / (2 x 198.9) = 0.566 m/s^2
+    fleet.speed_mps[head] = 15.0
+    fleet.set_stop_distances(np.array([head]), np.array([199.0]))
+    assert fleet.step().command_mps2[head] == pytest.approx(-225.0 / (2 * 198.9), rel=1e-12)
     # standing at the stop: the bound is 0, it holds
     fleet.speed_mps[head] = 0.0
     fleet.set_stop_distances(np.array([head]), np.array([0.05]))
     assert fleet.step().command_mps2[head] == 0.0
+    assert fleet.stop_brakings == 3
+    # a target more than 1 m farther than a step ago (a light turned green before the CAV's
+    # own stop further on) is a new one: not engaged, the law drives it off again
+    fleet.set_stop_distances(np.array([head]), np.array([1.06]))
+    assert fleet.step().command_mps2[head] > 0 and fleet.stop_brakings == 3
     # the follower keeps its own law (the stop is not its)
     fleet.set_stop_distances(np.zeros(0, dtype=np.intp), np.zeros(0))
     assert fleet.stop_brakings == 3

@@ -74,7 +74,7 @@ def test_a_cav_far_behind_waits_and_joins_when_near():
     assert (f.place[2].platoon, f.place[2].member) == (main, 3)
 
 
-def test_the_fleet_joins_within_two_seconds_plus_ten_metres():
+def test_the_fleet_joins_within_its_standstill_gap_two_seconds_and_ten_metres():
     import numpy as np
 
     from sumo_platoon.core.fleet import JOIN_STANDSTILL_M, JOIN_TIME_GAP_S, Fleet, VehicleInfo
@@ -82,7 +82,10 @@ def test_the_fleet_joins_within_two_seconds_plus_ten_metres():
 
     assert (JOIN_TIME_GAP_S, JOIN_STANDSTILL_M) == (2.0, 10.0)
     info = VehicleInfo(length_m=5.0)
-    for ftf, joined in ((5.0 + 2.0 * 10.0 + 10.0 - 0.01, True), (5.0 + 30.0 + 0.01, False)):
+    d = preset("hybrid-5.2").vehicle.standstill_gap_m
+    assert d == 5.0
+    # front to front = length 5 + bumper gap; the threshold d + 2 s x 10 m/s + 10 m = 35 m
+    for ftf, joined in ((5.0 + 35.0 - 0.01, True), (5.0 + 35.0 + 0.01, False)):
         fleet = Fleet(0.1)
         head = fleet.admit_cav("a", preset("hybrid-5.2"), info, 10.0, 100.0)
         tail = fleet.admit_cav("b", preset("hybrid-5.2"), info, 10.0, 100.0 - ftf)

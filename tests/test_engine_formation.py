@@ -58,24 +58,34 @@ def _events(events, vehicle):
 
 
 def test_join_split_by_size_and_cut_in_are_logged_as_they_happen(run):
-    _, _, events = run
+    _, fcd, events = run
     assert _events(events, "c1") == [("form", 1)]
-    # c4 catches up alone and heads; c5 joins it; the two cannot merge into the platoon
-    # ahead (3 + 2 > platoon.n = 4), so c4 stays a head, behind c3 at a CTG gap
+    # c4 departs 190 m behind and heads a platoon of its own; it joins the platoon ahead
+    # as its 4th member (3 + 1 <= platoon.n = 4) only once within d + 2 s x v + 10 m of
+    # c3's rear (v the faster of the two: 15 + 2 x 30 + 10 = 85 m while it catches up at
+    # its 30 m/s); c5, 80 m behind c4, waits the same way
     assert _events(events, "c4")[0] == ("form", 1)
-    assert ("join", 2) in _events(events, "c5")
-    before = events[events["time_s"] < 30]
-    assert before.loc[before["vehicle"] == "c4", "member"].max() == 1
+    assert _events(events, "c5")[0] == ("form", 1)
     exo = events[(events["vehicle"] == "c4") & (events["event"] == "exogenous")]["time_s"]
     assert 9 < exo.iloc[0] < 16  # 190 m behind at 20 m/s, cruising at 30 m/s into range
+    joined = events[(events["vehicle"] == "c4") & (events["event"] == "join")].iloc[0]
+    assert joined["member"] == 4 and joined["time_s"] < 30.0
+    at = fcd[fcd["timestep_time"].round(1) == round(joined["time_s"], 1)].set_index("vehicle_id")
+    bumper = at.loc["c3", "road_m"] - 5.0 - at.loc["c4", "road_m"]
+    join_gap = 15.0 + 2.0 * at.loc[["c3", "c4"], "vehicle_speed"].max() + 10.0
+    assert join_gap - 4.0 < bumper <= join_gap + 0.1  # it joined as it came within it
+    before = events[events["time_s"] < 30]
+    assert before.loc[before["vehicle"] == "c5", "member"].max() == 1
     cut = events[events["event"] == "cut-in"]
     assert list(cut["vehicle"]) == ["c2"] and 30.0 <= cut["time_s"].iloc[0] <= 31.0
     new = cut["platoon"].iloc[0]
-    after = events[(events["time_s"] == cut["time_s"].iloc[0]) & (events["platoon"] == new)]
-    # the cut-in splits c1 off; c2 heads, and c4's platoon now fits behind it: 2 + 2 = 4
-    assert sorted(zip(after["vehicle"], after["member"], strict=True)) == [
-        ("c2", 1), ("c2", 1), ("c3", 2), ("c4", 3), ("c5", 4)]
-    assert (events["event"] == "dissolve").sum() == 1
+    # the cut-in splits c1 off; c2 heads, c3 follows, and c4 and c5 (4 in all) end behind
+    soon = events[(events["time_s"] >= cut["time_s"].iloc[0]) & (events["time_s"] < 40.0)
+                  & (events["event"] != "dissolve")]
+    last = soon.groupby("vehicle").tail(1).set_index("vehicle")
+    assert [(v, last.loc[v, "platoon"], last.loc[v, "member"]) for v in ("c3", "c4", "c5")] == [
+        ("c3", new, 2), ("c4", new, 3), ("c5", new, 4)]
+    assert (events["event"] == "dissolve").sum() >= 1
 
 
 def test_every_platoon_settles_at_its_equilibrium_gap(run):
@@ -93,10 +103,11 @@ def test_every_platoon_settles_at_its_equilibrium_gap(run):
         assert 0 < gap.iloc[-1] - CS_GAP_M < 5.0
         assert gap.iloc[-1] - CS_GAP_M < 0.6 * (gap.loc[110.0] - CS_GAP_M)
         assert gap.loc[35.0:].min() > CS_GAP_M - 0.1
-    # c4 closes its catch-up at the hidden gap's rate (gap_rate_mps = 2 m/s), not faster
+    # c4 joined 60 m back: it closes the rest at the hidden gap's rate (gap_rate_mps =
+    # 2 m/s) at most, never faster
     catch_up = by_time["c3"] - by_time["c4"]
-    closing_mps = (catch_up.loc[50.0] - catch_up.loc[90.0]) / 40.0
-    assert 1.5 < closing_mps <= 2.0 + 0.05
+    closing_mps = -np.diff(catch_up.loc[35.0:].to_numpy()) / 0.1
+    assert 0.3 < closing_mps.max() <= 2.0 + 0.05
     # the cut-in left c1 with the human in a 27.5 m gap: not a platoon gap, c1 holds 49.5 m
     assert pos["c1"] - pos["cutter"] > 20.0
 

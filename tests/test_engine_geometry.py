@@ -1,7 +1,7 @@
 """Platoons on a ring and through a junction, in real SUMO (networks built here by
 netconvert from the plain-XML sources in tests/data/ring and tests/data/junction).
 
-Ring: eight CAVs 75 m apart on a 600 m single-lane ring form one platoon whose head has its
+Ring: eight CAVs 30 m apart on a 600 m single-lane ring form one platoon whose head has its
 own tail ahead; the head holds the lane's speed and the followers close up, across the
 ring's four junction corners, to the CS equilibrium L + d + v g = 5 + 5 + 13.89 (0.1) m.
 

@@ -66,7 +66,7 @@ def test_the_merge_is_safe_with_sumos_safe_speed_kept(onramp):
     hard = overrules[overrules["emergency"] == 1]
     assert len(hard) == a["emergency_vehicle_steps"]
     assert (hard["accel_mps2"] >= -9.0).all()  # within SUMO's emergencyDecel
-    assert hard["context"].str.contains("lane ").all()
+    assert hard["context"].astype(str).str.contains("lane ").all()
     cavs = [r for r in m["vehicles"] if r.get("kind") == "cav"]
     assert len(cavs) > 100
     assert sum(r["commanded_steps"] for r in cavs) == a["commanded_vehicle_steps"]

@@ -137,8 +137,13 @@ def test_the_signs_file_stays_an_input_and_the_detector_file_is_redirected(vss_r
     outputs = {o["file"] for o in run.manifest["sumo_outputs"]}
     assert "loop_b.xml" in outputs and "vss.def.xml" not in outputs
     loops = etree.parse(str(run.run_dir / "loop_b.xml")).getroot().findall("interval")
-    # all four: c1-c3, and h1, which keeps right onto lane 0 at t = 17.2 s
-    assert sum(int(i.get("nVehEntered")) for i in loops) == 4
+    # every vehicle SUMO's FCD shows crossing 1000 m of hw_b_0 (c1-c3 at least)
+    fcd = pd.read_parquet(run.run_dir / "fcd.parquet")
+    on = fcd[fcd["vehicle_lane"] == "hw_b_0"]
+    crossed = {v for v, g in on.groupby("vehicle_id")
+               if g["vehicle_pos"].min() < 1000.0 <= g["vehicle_pos"].max()}
+    assert {"c1", "c2", "c3"} <= crossed
+    assert sum(int(i.get("nVehEntered")) for i in loops) == len(crossed)
 
 
 def test_a_flow_with_a_late_begin_and_no_end_passes_the_check_and_runs(tmp_path):

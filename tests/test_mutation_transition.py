@@ -200,4 +200,4 @@ def test_defaults_are_the_documented_comfort_and_gap_figures():
     p = TransitionParams()
     assert (p.max_accel_mps2, p.max_decel_mps2, p.max_jerk_mps3) == (2.5, 4.5, 5.0)
     assert (p.gap_rate_mps, p.gap_accel_mps2, p.start_tolerance_m) == (2.0, 0.5, 0.05)
-    assert p.catch_up_speed_factor == 1.1  # simpla's follower speedFactor
+    assert p.catch_up_speed_factor == 1.0  # none unless asked (simpla's is 1.1)

@@ -40,14 +40,11 @@ build_networks = _tool("build_networks")
 
 # The trip-time target, where the engine misses it (measured on this session's engine,
 # tools/safety_bench.py; p = plugin, b = baseline, SUMO's CACC). Every other target holds on
-# every scenario, unmarked. The CAVs drive the paper's hybrid laws (its time gaps) through
-# lights, stops and yielding junctions, where SUMO's CACC closes up faster; the cause is not
-# established (docs/engine.md, the safety set).
+# every scenario, unmarked.
 TRIP_TIME_FAILS = {
-    "arterial": "trip time ratio 1.131 (120.5 s vs 106.6 s)",
-    "busstops": "trip time ratio 1.072 (45.4 s vs 42.3 s), 23 of 26 CAVs arrived vs 26",
-    "roundabout": "trip time ratio 1.210 (64.8 s vs 53.6 s)",
-    "sublane": "trip time ratio 1.100 (84.1 s vs 76.5 s)",
+    "busstops": "trip time ratio 1.097 (70.2 s vs 64.0 s): the CAV buses approach each stop at "
+                "1.5 m/s^2 and a few seconds' lag then misses a green further on (bus 1: "
+                "+6 s at the first stop, +21 s at the second)",
 }
 SAFETY_TARGETS = ("collisions", "emergency", "driven", "platoons")
 NAMES = bench.scenario_names()

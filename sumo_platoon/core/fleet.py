@@ -67,12 +67,13 @@ TOP_SPEED_TOLERANCE_MPS = 0.01  # a free-road speed that moves less is not a new
 CRUISE_ACCEL_MPS2 = 1.5
 CRUISE_SPEED_UP_MPS2 = np.inf  # speeding up: the vType's accel, as SUMO's own drivers
 OVERSPEED_DECEL_MPS2 = 1.0
-# A CAV joins the platoon ahead only within JOIN_TIME_GAP_S x speed + JOIN_STANDSTILL_M of
-# its tail (bumper to bumper); farther back it heads a platoon of its own and approaches
-# under its head's CTG law at its own pace (simpla's catch-up, Plexe's ACC approach). Joined
-# 90 m back, a follower closed the gap only at the transitions' 2 m/s and, behind a head
-# slowed in a roundabout, drove its whole approach at that head's pace: CAV trips 21 %
-# longer than SUMO's CACC there. The hybrid head's equilibrium (1.4 s) lies inside.
+# A CAV joins the platoon ahead only within d + JOIN_TIME_GAP_S x speed + JOIN_STANDSTILL_M
+# of its tail (bumper to bumper; d its own standstill gap); farther back it heads a platoon
+# of its own and approaches under its head's CTG law at its own pace (simpla's catch-up,
+# Plexe's ACC approach). Joined 90 m back, a follower closed the gap only at the
+# transitions' 2 m/s and, behind a head slowed in a roundabout, drove its whole approach at
+# that head's pace: CAV trips 21 % longer than SUMO's CACC there. Every head law's
+# equilibrium, d + h v with h <= 1.4 s, lies inside, so an approaching head always joins.
 JOIN_TIME_GAP_S = 2.0
 JOIN_STANDSTILL_M = 10.0
 # a head with nothing ahead within range: SUMO's own model drives it, or it holds its
@@ -325,8 +326,13 @@ class Fleet:
         """Near enough to the vehicle ahead to join its platoon now (an unknown link, as at
         the corridor's insertion in formation, counts as near)."""
         gap = float(self._bumper_gap_m(np.array([slot]), np.array([ahead]))[0])
-        speed = max(float(self.speed_mps[slot]), float(self.speed_mps[ahead]))
-        return not gap > JOIN_TIME_GAP_S * speed + JOIN_STANDSTILL_M
+        return not gap > float(self._join_gap_m(np.array([slot]), np.array([ahead]))[0])
+
+    def _join_gap_m(self, slots: np.ndarray, ahead: np.ndarray) -> np.ndarray:
+        """The bumper gap within which ``slots`` join the platoon of the vehicles ahead."""
+        standstill = np.array([self.params[int(s)].vehicle.standstill_gap_m for s in slots])
+        speed = np.maximum(self.speed_mps[slots], self.speed_mps[ahead])
+        return standstill + JOIN_TIME_GAP_S * speed + JOIN_STANDSTILL_M
 
     def _max_size(self, head: int) -> int:
         return self.params[head].size
@@ -386,8 +392,7 @@ class Fleet:
         known = ahead >= 0
         slots, ahead = slots[known], ahead[known]
         gap = self._bumper_gap_m(slots, ahead)
-        speed = np.maximum(self.speed_mps[slots], self.speed_mps[ahead])
-        return slots[~(gap > JOIN_TIME_GAP_S * speed + JOIN_STANDSTILL_M)].tolist()
+        return slots[~(gap > self._join_gap_m(slots, ahead))].tolist()
 
     # -- roles ------------------------------------------------------------------------
     def _chain(self, slot: int, place: Place, count: int) -> list[int]:
