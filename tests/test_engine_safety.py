@@ -127,3 +127,31 @@ def test_no_cav_is_faster_than_sumo_allows_under_a_variable_speed_sign(tmp_path)
     assert 5 <= over <= 400
     worst = max(e for rows in probe.by_vehicle.values() for _, e in rows)
     assert 5.0 < worst <= 33.33 - 22.22 + 1e-6
+
+
+def test_a_users_cav_vtypes_are_checked_each_behind_its_own_leader(tmp_path):
+    """scenarios/safety/busstops with its bus vType declared before the car: chained one
+    behind the other, the pre-check put a car (10 m front-to-front) behind a 12 m bus and
+    refused the file (-2 m at standstill); a user's vTypes are classes, not a corridor."""
+    import dataclasses
+    import re
+    import shutil
+    from pathlib import Path
+
+    from sumo_platoon.precheck import precheck
+    from sumo_platoon.scenario.sumocfg import load_sumocfg
+
+    src = Path(__file__).resolve().parents[1] / "scenarios" / "safety" / "busstops"
+    folder = tmp_path / "busstops"
+    shutil.copytree(src, folder)
+    routes = folder / "busstops.rou.xml"
+    text = routes.read_text()
+    car, bus = re.findall(r'    <vType id="(?:cav|bus)".*?</vType>\n', text, re.S)
+    routes.write_text(text.replace(car, "@CAR@").replace(bus, car).replace("@CAR@", bus))
+    sc = load_sumocfg(folder / "busstops.sumocfg", check_with_sumo=False)
+    assert [name for name, _ in sc.cav_types] == ["bus", "cav"] and sc.chained is False
+    gaps = [f for f in precheck(sc) if "bumper gap" in str(f)]
+    assert gaps == []
+    chained = [f for f in precheck(dataclasses.replace(sc, chained=True))
+               if "bumper gap" in str(f)]
+    assert len(chained) == 1 and "-2 m at standstill" in str(chained[0])

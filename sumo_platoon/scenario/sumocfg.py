@@ -327,6 +327,10 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         cav_types=tuple((names[k], specs[k].params) for k in range(n_types)),
         cav_vehicles=tuple((names[k], specs[k].params) for k in range(n_types, len(names))),
         leader=LeaderSpec(kind="sumo"),
+        # the CAV vTypes of a user's files are classes, not platoons one behind the
+        # other: each is checked behind its own leader (chained, a car behind a 12 m bus
+        # was refused for a -2 m gap that no road holds)
+        chained=False,
         formation_interval_s=(None if raw.get("formation_interval_s") is None else
                               ck.number("formation_interval_s", raw["formation_interval_s"],
                                         minimum=0)),

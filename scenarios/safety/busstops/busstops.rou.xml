@@ -5,9 +5,8 @@
         <param key="platoon.preset" value="hybrid-5.2"/>
         <param key="platoon.n" value="4"/>
     </vType>
-    <!-- the bus vType is declared after the car: today's pre-check chains the vTypes in file
-         order and refuses a 5 m-spacing car behind a 12 m bus ("equilibrium bumper gap of
-         p1.v1 behind p0.v3 is -2 m"), a chain SUMO never builds from this order alone -->
+    <!-- either order of the two vTypes is fine: the pre-check checks each behind its own
+         leader (it once chained them in file order and refused a car behind a bus) -->
     <vType id="bus" vClass="bus" length="12" minGap="3" accel="1.2" decel="4" sigma="0" speedDev="0">
         <param key="platoon.preset" value="hybrid-5.2"/>
         <param key="platoon.n" value="3"/>
