@@ -49,6 +49,7 @@ from sumo_platoon.sumo.adapter import (
     error_messages,
     sumo_version,
 )
+from sumo_platoon.sumo.csv_log import CsvLog
 from sumo_platoon.sumo.gap_opening import GapOpening
 from sumo_platoon.sumo.overrules import OVERRULES_CSV, OverruleLog
 from sumo_platoon.sumo.plan import (
@@ -174,28 +175,14 @@ class EngineLog:
             self._writer = None
 
 
-class PlatoonEventLog:
+class PlatoonEventLog(CsvLog):
     """platoons.csv: one row per formation event (docs/engine.md lists the events)."""
 
     COLUMNS = ("time_s", "vehicle", "platoon", "role", "member", "event", "detail")
 
     def __init__(self, path: Path):
-        import csv
-
-        self.path = path
-        self._fh = open(path, "w", newline="", encoding="utf-8")  # noqa: SIM115 - close()
-        self._csv = csv.writer(self._fh)
-        self.error: OSError | None = None
-        self._row(self.COLUMNS)
+        super().__init__(path, self.COLUMNS)
         self.counts: dict[str, int] = {}
-
-    def _row(self, row) -> None:
-        if self.error is not None:
-            return
-        try:
-            self._csv.writerow(row)
-        except OSError as exc:  # a full disk or the file-size limit: outputs/verify.py says so
-            self.error = exc
 
     def add(self, time_s: float, fleet: Fleet, events, names: dict | None = None,
             details: dict | None = None) -> None:
@@ -212,13 +199,6 @@ class PlatoonEventLog:
     def add_check(self, time_s: float, vehicle: str, platoon: int, size: int, finding) -> None:
         self._row((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable", finding))
         self.counts["unstable"] = self.counts.get("unstable", 0) + 1
-
-    def close(self) -> None:
-        if not self._fh.closed:
-            try:
-                self._fh.close()
-            except OSError as exc:
-                self.error = exc
 
 
 class StepObserver:

@@ -8,32 +8,21 @@ the leader and its gap, the lane's end, the next light).
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
+
+from sumo_platoon.sumo.csv_log import CsvLog
 
 OVERRULES_CSV = "overrules.csv"
 COLUMNS = ("time_s", "vehicle", "platoon", "member", "commanded_mps", "realised_mps",
            "accel_mps2", "emergency", "context")
 
 
-class OverruleLog:
+class OverruleLog(CsvLog):
     def __init__(self, path: Path):
-        self.path = path
-        self._fh = open(path, "w", newline="", encoding="utf-8")  # noqa: SIM115 - close()
-        self._csv = csv.writer(self._fh)
-        self.error: OSError | None = None
+        super().__init__(path, COLUMNS)
         self.first_emergency: dict | None = None
-        self._row(COLUMNS)
-
-    def _row(self, row) -> None:
-        if self.error is not None:
-            return
-        try:
-            self._csv.writerow(row)
-        except OSError as exc:  # a full disk or the file-size limit: outputs/verify.py says so
-            self.error = exc
 
     def add(self, time_s: float, fleet, slots: np.ndarray, told_mps: np.ndarray,
             accel_mps2: np.ndarray, context_of) -> None:
@@ -54,10 +43,3 @@ class OverruleLog:
             self._row((f"{time_s:.6g}", vid, platoon, member, f"{told:.6g}",
                        f"{float(fleet.speed_mps[slot]):.6g}", f"{accel:.4g}", int(emergency),
                        context))
-
-    def close(self) -> None:
-        if not self._fh.closed:
-            try:
-                self._fh.close()
-            except OSError as exc:
-                self.error = exc
