@@ -53,6 +53,13 @@ MANIFEST = "manifest.json"
 STAGING = ".incomplete"
 # written by the run (or by `metrics` into it), whatever the manifest's file list says
 RUN_OWN_NAMES = frozenset({MANIFEST, "moe.csv", "moe.json", RUN_MARKER, STAGING})
+# every name the engine, `metrics`, a sweep's backend or `export-detectors` may write into a
+# run folder: a user's SUMO output is never given one of these (sumo/options.py renames it)
+ENGINE_FILE_NAMES = RUN_OWN_NAMES | frozenset({
+    "manifest.unverified.json", "moe_paper.csv", "engine_log.csv", "platoons.csv",
+    "platoon_episodes.csv", "platoon_measures.json", "overrules.csv", "sumo.log",
+    "run.sumocfg", "routes.rou.xml", "detectors.add.xml", "fcd.parquet", "fcd.xml", "ssm.xml",
+    "trace.parquet", "detectors_csv", "worker.log"})
 
 
 class FolderError(SumoPlatoonError):

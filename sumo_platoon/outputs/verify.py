@@ -105,6 +105,11 @@ def _csv_whole(path: Path) -> None:
             raise OutputReadError(f"{path}: ends mid-line (no final newline)")
 
 
+def _starts_with_tag(path: Path) -> bool:
+    with open(path, "rb") as fh:
+        return fh.read(256).lstrip().startswith(b"<")
+
+
 def check_output(path: Path) -> str | None:
     """None if ``path`` is whole, else what is wrong with it (file named, OS error if any)."""
     path = Path(path)
@@ -118,6 +123,8 @@ def check_output(path: Path) -> str | None:
             _parquet_whole(path)
         elif name.endswith(".csv"):
             _csv_whole(path)
+        elif name.endswith(".json") and _starts_with_tag(path):
+            _xml_whole(path)  # a SUMO output a user named .json: SUMO writes XML there
         elif name.endswith(".json"):
             json.loads(path.read_text(encoding="utf-8"))
     except (OutputReadError, OSError, ValueError) as exc:

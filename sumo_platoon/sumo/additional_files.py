@@ -33,6 +33,12 @@ INPUT_ATTRIBUTES: frozenset[tuple[str, str]] = frozenset({
     ("calibrator", "file"),
     ("include", "href"),
 })
+# outputs SUMO resolves against its working directory, not the additional file's folder
+# (a calibrator's ``output="cal.xml"`` lands in the cwd: seen with SUMO 1.28); the copy
+# names them by absolute path in the staging area. ``timedEvent dest`` the same, to be safe.
+CWD_RELATIVE_OUTPUTS: frozenset[tuple[str, str]] = frozenset({
+    ("calibrator", "output"), ("timedEvent", "dest"),
+})
 # a ``file`` the XSD does not know (e.g. an old rerouter's) is treated as an input: SUMO
 # either reads it or ignores it, and redirecting it would break a read
 FILE_ATTRIBUTES = ("file", "output", "dest", "href")

@@ -788,8 +788,17 @@ def _compute_moe(run_dir: Path) -> dict:
 def run_scenario(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:
     """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process),
     built beside it and swapped in when it succeeded (sumo_platoon/rundir.py)."""
+    from sumo_platoon.sumo import strays
+    from sumo_platoon.sumo.options import watched_folders
+
     slot = rundir.claim(run_dir)
-    where, manifest = slot.finish(lambda build: Engine(scenario, build, options).run().manifest)
+    before = strays.snapshot(watched_folders(scenario))  # nothing may appear there (strays.py)
+
+    def run(build: Path) -> dict:
+        manifest = Engine(scenario, build, options).run().manifest
+        return strays.mark_strays(manifest, strays.strays(before))
+
+    where, manifest = slot.finish(run)
     return RunResult(where, manifest)
 
 

@@ -41,8 +41,13 @@ from xml.sax.saxutils import quoteattr
 
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.outputs.fcd import FCD_ATTRIBUTES
+from sumo_platoon.rundir import ENGINE_FILE_NAMES
 from sumo_platoon.scenario.model import OutputSpec, Scenario
-from sumo_platoon.sumo.additional_files import file_references, resolve_input
+from sumo_platoon.sumo.additional_files import (
+    CWD_RELATIVE_OUTPUTS,
+    file_references,
+    resolve_input,
+)
 from sumo_platoon.sumo.option_catalog import (
     is_true,
     option_catalog,
@@ -287,16 +292,23 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
     # outputs: everything into the staging area, each under its own name
     outputs: list[RedirectedOutput] = []
     # names the project writes itself (routes, detectors and their outputs, engine files)
-    taken: set[str] = {"routes.rou.xml", "detectors.add.xml", "manifest.json", "engine_log.csv",
-                       "moe.csv", "moe.json", REPLAY_CONFIG}
+    taken: set[str] = set(ENGINE_FILE_NAMES)
     if additional is not None:
         taken |= {el for el in _declared_files(Path(additional))}
+    prefix, suffix = _name_affixes(m, scenario)
+    _refuse_output_params(m, scenario)
 
     def stage(name: str, file_name: str, requested: str | None, source: str, why: str,
-              record_only: bool = False) -> str:
-        if file_name in taken:
-            stem = name.replace(" ", "-").replace("/", "-")
-            file_name = f"{stem}-{file_name}"
+              record_only: bool = False, own: bool = False) -> str:
+        """``own``: one of the engine's outputs (sumo.log, the FCD, ssm.xml), under its
+        reserved name; any other output is renamed off the engine's names."""
+        if requested is not None and not own:
+            file_name = _affixed(file_name, prefix, suffix)
+        if file_name in taken and not own:
+            reserved = file_name in ENGINE_FILE_NAMES
+            file_name = _free_output_name(name, file_name, taken)
+            if reserved:
+                why = f"{why}; renamed: the engine writes a file of the name it asked for"
         taken.add(file_name)
         if requested is not None and Path(requested).resolve() != (run_dir / file_name).resolve():
             m.warnings.append(f"{name} {requested!r} ({source}) written as {file_name} in the run "
@@ -308,11 +320,11 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
         return file_name
 
     stage("log", "sumo.log", m.user("log"), m.source.get("log", "project"),
-          "the project keeps every SUMO message there")
+          "the project keeps every SUMO message there", own=True)
     if scenario.outputs.fcd:
         fcd_name = "fcd.parquet" if scenario.outputs.fcd_format == "parquet" else "fcd.xml"
         stage("fcd-output", fcd_name, m.user("fcd-output"), m.source.get("fcd-output", "project"),
-              "the measures read it under this name (outputs.fcd_format)")
+              "the measures read it under this name (outputs.fcd_format)", own=True)
         theirs = [a for a in (m.user("fcd-output.attributes") or "").split(",") if a]
         m.values["fcd-output.attributes"] = ",".join(dict.fromkeys([*theirs, *FCD_ATTRIBUTES]))
         m.source["fcd-output.attributes"] = "project"
@@ -320,7 +332,8 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
             m.notes.append(f"fcd-output.attributes: yours ({','.join(theirs)}) and the project's")
     if scenario.outputs.ssm:
         stage("device.ssm.file", "ssm.xml", m.user("device.ssm.file"),
-              m.source.get("device.ssm.file", "project"), "the project reads it as ssm.xml")
+              m.source.get("device.ssm.file", "project"), "the project reads it as ssm.xml",
+              own=True)
         why = "SSM logs every following encounter's TTC (outputs.ssm)"
         m.require("device.ssm.measures", "TTC", why)
         m.require("device.ssm.thresholds", "1e6", why)
@@ -335,9 +348,13 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
     for name in list(m.values):
         info = catalog.options[name]
         if info.is_output and m.source[name] in ("sumocfg", "sumo_args") and name not in handled:
-            requested = m.values[name]
-            stage(name, Path(requested).name, requested, m.source[name],
-                  "every output goes into the run folder and its manifest")
+            requested, source = m.values[name], m.source[name]
+            parts = [v for v in requested.split(",") if v] if info.is_file else [requested]
+            names = [stage(name, Path(v).name, v, source,
+                           "every output goes into the run folder and its manifest",
+                           record_only=True) for v in parts]
+            m.values[name] = ",".join(str(staging / n) for n in names)
+    _stage_sumo_defaults(m, scenario, stage)
     for name in ("save-configuration", "save-template", "save-schema"):
         if m.values.pop(name, None) is not None:
             m.warnings.append(f"{name} ({m.source.pop(name)}) dropped: it makes SUMO write a file "
@@ -357,6 +374,156 @@ def plan_sumo_run(scenario: Scenario, files, routes: Path | None, additional: Pa
                        warnings=tuple(m.warnings), notes=tuple(m.notes), outputs=tuple(outputs),
                        begin_s=begin, end_s=end, seed=seed, gui_options=gui_options,
                        copies=tuple(copies))
+
+
+_STAMP_FORMAT = "%Y-%m-%d-%H-%M-%S"  # what SUMO puts for TIME in output-prefix/suffix
+
+
+def _name_affixes(m: _Merge, scenario: Scenario) -> tuple[str, str]:
+    """The user's output-prefix and output-suffix, taken out of SUMO's options: SUMO would
+    put them in front of every output path (``../../`` sends them all out of the run folder,
+    a suffix renames ``fcd.parquet``), so the run applies them itself to the names of the
+    user's outputs in the run folder. One holding a folder is refused, naming it."""
+    from datetime import datetime
+
+    out = []
+    for name in ("output-prefix", "output-suffix"):
+        value, source = m.user(name), m.source.get(name)
+        m.values.pop(name, None)
+        m.source.pop(name, None)
+        if not value:
+            out.append("")
+            continue
+        if "/" in value or "\\" in value or value.strip(".") == "":
+            file = str(scenario.sumocfg if source == "sumocfg" else scenario.source or "") or None
+            raise ScenarioError(
+                f"{name} {value!r} ({source}) names a folder: SUMO would write every output "
+                f"there, outside the run folder; every output of a run goes into its run folder, "
+                f"so give a {name.split('-')[1]} without '/' (the run applies it to the names of "
+                f"your outputs there) or none", file=file,
+                key=name if source == "sumocfg" else "sumo_args")
+        stamped = value.replace("TIME", datetime.now().strftime(_STAMP_FORMAT))
+        m.warnings.append(f"{name} {value!r} ({source}) applied by the run to the names of your "
+                          f"outputs in the run folder (SUMO is given none); the engine's own "
+                          f"files (sumo.log, fcd.parquet, ssm.xml) keep their names")
+        out.append(stamped)
+    return out[0], out[1]
+
+
+def _affixed(file_name: str, prefix: str, suffix: str) -> str:
+    """SUMO's placement: the prefix before the name, the suffix before its first dot."""
+    if suffix:
+        stem, dot, ext = file_name.partition(".")
+        file_name = f"{stem}{suffix}{dot}{ext}" if dot else f"{file_name}{suffix}"
+    return f"{prefix}{file_name}"
+
+
+def _free_output_name(option: str, file_name: str, taken: set[str]) -> str:
+    stem = option.replace(" ", "-").replace("/", "-")
+    candidate, k = f"{stem}-{file_name}", 2
+    while candidate in taken:
+        candidate, k = f"{stem}-{k}-{file_name}", k + 1
+    return candidate
+
+
+def _stage_sumo_defaults(m: _Merge, scenario: Scenario, stage) -> None:
+    """Outputs SUMO writes into its working directory unless told otherwise: the states of
+    ``save-state.times``/``period`` without ``save-state.files`` (``state_<time>.xml.gz``),
+    and the files of SSM devices a vType asks for (``has.ssm.device``: ``ssm_<vehicle>.xml``
+    each) when ``device.ssm.file`` is not set."""
+    saves = m.user("save-state.times") or m.user("save-state.period")
+    if saves and not m.user("save-state.files") and m.user("save-state.prefix") is None:
+        stage("save-state.prefix", "state", None, "project", "")
+        m.notes.append("save-state: no save-state.files: the states are written as "
+                       "state_<time>.xml.gz in the run folder (SUMO's default prefix names the "
+                       "working directory)")
+    suffix = m.user("save-state.suffix")
+    if suffix and ("/" in suffix or "\\" in suffix):
+        source = m.source["save-state.suffix"]
+        raise ScenarioError(
+            f"save-state.suffix {suffix!r} ({source}) names a folder: the states would be "
+            f"written outside the run folder; give a suffix without '/'",
+            file=str(scenario.sumocfg if source == "sumocfg" else scenario.source or "") or None,
+            key="save-state.suffix" if source == "sumocfg" else "sumo_args")
+    if m.values.get("device.ssm.file") in (None, ""):
+        stage("device.ssm.file", "ssm_devices.xml", None, "project", "")
+
+
+def _refuse_output_params(m: _Merge, scenario: Scenario) -> None:
+    """A ``<param key="device.ssm.file" value="...">`` (any key that is an output option of
+    SUMO) on a vType or vehicle of the user's files: SUMO writes that file where it says,
+    and the run does not rewrite route files, so it is refused, naming the file and key."""
+    from lxml import etree
+
+    catalog = option_catalog()
+    keys = {n for n, o in catalog.options.items() if o.is_output}
+    files = []
+    for name in ("route-files", "additional-files"):
+        if m.source.get(name) in ("sumocfg", "sumo_args") or name in m.values:
+            files += [Path(v) for v in (m.values.get(name) or "").split(",") if v]
+    for path in files:
+        if path.parent == m.staging or not path.is_file():
+            continue
+        try:
+            with open(path, "rb") as fh:
+                if b"device." not in fh.read():
+                    continue
+            root = etree.parse(str(path)).getroot()
+        except (OSError, etree.XMLSyntaxError):
+            continue  # SUMO says what is wrong with it
+        for el in root.iter("param"):
+            key = el.get("key") or ""
+            if key in keys and el.get("value"):
+                owner = el.getparent()
+                raise ScenarioError(
+                    f"<{owner.tag} id={owner.get('id')!r}> has <param key={key!r} "
+                    f"value={el.get('value')!r}>: an output file per vehicle, which SUMO writes "
+                    f"where it says, outside the run folder; remove the param and set the "
+                    f"option {key} for the whole run (sumo_args or the sumocfg), which the "
+                    f"run writes into its run folder", file=str(path), key=key)
+
+
+def watched_folders(scenario: Scenario) -> list[Path]:
+    """Where SUMO might write if an output escaped the plan: the working directory, the
+    folders of the scenario, the sumocfg and every user file it names (includes too).
+    Folders the tool made (a marker) are not watched: their files are the tool's."""
+    from sumo_platoon import rundir
+
+    folders = [Path.cwd()]
+    for path in (scenario.sumocfg, scenario.source):
+        if path is not None:
+            folders.append(Path(path).resolve().parent)
+    try:
+        names = [(n, v) for n, v, _ in _user_options(scenario)
+                 if n in ("route-files", "additional-files")]
+    except (ScenarioError, OSError):
+        names = []
+    for _, value in names:
+        for part in value.split(","):
+            if part:
+                folders += [f.parent for f in _with_includes(Path(part))]
+    out = []
+    for folder in dict.fromkeys(f.resolve() for f in folders):
+        if not any(rundir.is_marked(folder, mk) for mk in
+                   (rundir.RUN_MARKER, rundir.SWEEP_MARKER, rundir.EXPORT_MARKER)):
+            out.append(folder)
+    return out
+
+
+def _with_includes(path: Path, depth: int = 0) -> list[Path]:
+    from lxml import etree
+
+    out = [path]
+    if depth > 8 or not path.is_file():
+        return out
+    try:
+        root = etree.parse(str(path)).getroot()
+    except (OSError, etree.XMLSyntaxError):
+        return out
+    for el in root.iter("include"):
+        if el.get("href"):
+            out += _with_includes(Path(resolve_input(el.get("href"), path)), depth + 1)
+    return out
 
 
 def _declared_files(path: Path) -> set[str]:
@@ -380,7 +547,6 @@ def _stage_additional_outputs(m: _Merge, stage, taken: set[str]) -> list[tuple[s
     the copy, as SUMO would have found them from the original; a file that declares no
     output is used as is. The project's own detectors file names its outputs by bare name
     already and is used as is."""
-    from lxml import etree
 
     value = m.values.get("additional-files")
     if not value:
@@ -392,33 +558,52 @@ def _stage_additional_outputs(m: _Merge, stage, taken: set[str]) -> list[tuple[s
         if not path or not p.is_file() or p.parent == m.staging:
             paths.append(path)
             continue
-        try:
-            tree = etree.parse(str(p))
-        except etree.XMLSyntaxError:
-            paths.append(path)  # SUMO will say what is wrong with it
-            continue
-        outputs, inputs = file_references(tree.getroot())
-        if not outputs:
-            paths.append(path)
-            continue
-        for el, attr in outputs:
-            requested = str((p.parent / el.get(attr)).resolve())
-            name = stage(f"{el.tag} {el.get('id', '')} {attr}".replace("  ", " "),
-                         Path(requested).name, requested, f"additional file {p.name}",
-                         "every output goes into the run folder and its manifest", record_only=True)
-            el.set(attr, name)
-        for el, attr in inputs:  # read by SUMO from where the original file names them
-            el.set(attr, resolve_input(el.get(attr), p))
-        copy_name = f"user-{p.name}" if f"user-{p.name}" not in taken else f"user-{len(copies)}-{p.name}"
-        taken.add(copy_name)
-        copies.append((copy_name, etree.tostring(tree, encoding="unicode")))
-        paths.append(str(m.staging / copy_name))
-        m.notes.append(f"additional-files {p.name}: run from a copy ({copy_name}) whose output "
-                       f"file names point into the run folder"
-                       + (f" and whose {len(inputs)} input(s) are named by absolute path"
-                          if inputs else ""))
+        copy = _staged_copy(p, m, stage, taken, copies, depth=0)
+        paths.append(path if copy is None else copy)
     m.values["additional-files"] = ",".join(paths)
     return copies
+
+
+def _staged_copy(p: Path, m: _Merge, stage, taken: set[str], copies: list[tuple[str, str]],
+                 depth: int) -> str | None:
+    """The path SUMO is to load for the additional file ``p``: None (``p`` itself) if
+    neither it nor a file it includes declares an output, else a copy in the staging area
+    with its outputs by name in the run folder and its includes (copied the same way if
+    they declare outputs) and inputs by absolute path."""
+    from lxml import etree
+
+    try:
+        tree = etree.parse(str(p))
+    except (OSError, etree.XMLSyntaxError):
+        return None  # SUMO will say what is wrong with it
+    outputs, inputs = file_references(tree.getroot())
+    changed = bool(outputs)
+    for el, attr in outputs:
+        requested = str((p.parent / el.get(attr)).resolve())
+        name = stage(f"{el.tag} {el.get('id', '')} {attr}".replace("  ", " "),
+                     Path(requested).name, requested, f"additional file {p.name}",
+                     "every output goes into the run folder and its manifest", record_only=True)
+        el.set(attr, str(m.staging.resolve() / name) if (el.tag, attr) in CWD_RELATIVE_OUTPUTS
+               else name)
+    included = 0
+    for el, attr in inputs:  # read by SUMO from where the original file names them
+        resolved = resolve_input(el.get(attr), p)
+        if el.tag == "include" and depth < 8 and Path(resolved).is_file():
+            sub = _staged_copy(Path(resolved), m, stage, taken, copies, depth + 1)
+            if sub is not None:  # by name: SUMO resolves it beside the copy including it
+                resolved, changed, included = Path(sub).name, True, included + 1
+        el.set(attr, resolved)
+    if not changed:
+        return None
+    copy_name = f"user-{p.name}" if f"user-{p.name}" not in taken else f"user-{len(copies)}-{p.name}"
+    taken.add(copy_name)
+    copies.append((copy_name, etree.tostring(tree, encoding="unicode")))
+    m.notes.append(f"additional-files {p.name}: run from a copy ({copy_name}) whose output "
+                   f"file names point into the run folder"
+                   + (f" and whose {len(inputs) - included} input(s) are named by absolute path"
+                      if len(inputs) > included else "")
+                   + (f" ({included} included file(s) copied the same way)" if included else ""))
+    return str(m.staging.resolve() / copy_name)
 
 
 def write_run_files(plan: SumoRunPlan) -> Path:

@@ -1,0 +1,310 @@
+"""Nothing escapes the run folder, nothing stale is reused, numbers bounded (issue 25).
+
+Each case through the real command line (``python -m sumo_platoon`` in a subprocess: libsumo
+runs one simulation per process) on real files: the shipped user sumocfg example and the
+corridor. For every run, every file that appeared anywhere in the scratch folder outside
+the run folder is listed: the cases assert it is none. The table in docs/robustness.md
+("Escapes, links, stale points") is generated from ``ROWS`` here:
+
+    SUMO_PLATOON_REGENERATE_DOCS=1 python -m pytest tests/test_robustness_escapes.py
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+DOCS = ROOT / "docs" / "robustness.md"
+REGENERATE = os.environ.get("SUMO_PLATOON_REGENERATE_DOCS") == "1"
+_START, _END = "<!-- escapes-table:start -->", "<!-- escapes-table:end -->"
+EXAMPLE = ROOT / "scenarios" / "user_sumocfg_example"
+ROWS: dict[str, tuple[str, str, int, str]] = {}  # id -> (case, command, exit, message)
+CORRIDOR = """name = "esc"
+network = "corridor.net.xml"
+start_position_m = 500.0
+duration_s = 5.0
+
+[[platoon]]
+preset = "hybrid-5.2"
+
+[leader]
+kind = "profile"
+profile = { name = "scenario2" }
+"""
+
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
+    return env
+
+
+def cli(cwd: Path, *argv: str, code: str | None = None) -> tuple[int, str]:
+    """``sumo-platoon ARGV`` in ``cwd`` (or the Python ``code`` there); (exit, stderr)."""
+    cmd = [sys.executable, "-c", code, *argv] if code else [sys.executable, "-m", "sumo_platoon", *argv]
+    proc = subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True, timeout=300)
+    return proc.returncode, proc.stderr
+
+
+def files(root: Path) -> set[str]:
+    return {str(p.relative_to(root)) for p in root.rglob("*") if p.is_file()}
+
+
+def outside(root: Path, before: set[str], *run_dirs: str) -> list[str]:
+    """Files new under ``root`` that are not inside one of ``run_dirs``."""
+    return sorted(f for f in files(root) - before
+                  if not any(f == d or f.startswith(d.rstrip("/") + "/") for d in run_dirs))
+
+
+def last_line(err: str) -> str:
+    lines = [ln for ln in err.strip().splitlines() if not ln.startswith(("warning: ", "note: "))]
+    return lines[-1] if lines else ""
+
+
+def record(key: str, case: str, command: str, code: int, message: str, ws: Path) -> None:
+    ROWS[key] = (case, command, code, message.replace(str(ws) + "/", "").replace(str(ws), "."))
+
+
+@pytest.fixture()
+def ws(tmp_path) -> Path:
+    """cfg/ holds the example sumocfg's network and routes; cwd/ is where the user stands."""
+    cfg = tmp_path / "cfg"
+    cfg.mkdir()
+    for name in ("example.net.xml", "example.rou.xml"):
+        shutil.copy(EXAMPLE / name, cfg)
+    (tmp_path / "cwd").mkdir()
+    shutil.copy(ROOT / "networks" / "corridor.net.xml", tmp_path / "cwd")
+    (tmp_path / "cwd" / "esc.toml").write_text(CORRIDOR)
+    return tmp_path
+
+
+def sumocfg(ws: Path, inputs: str = "", outputs: str = "", end: float = 10.0) -> Path:
+    path = ws / "cfg" / "x.sumocfg"
+    path.write_text(
+        "<configuration>\n"
+        f' <input><net-file value="example.net.xml"/><route-files value="example.rou.xml"/>{inputs}</input>\n'
+        f" <output>{outputs}</output>\n"
+        f' <time><begin value="0"/><end value="{end:g}"/><step-length value="0.1"/></time>\n'
+        "</configuration>\n")
+    return path
+
+
+def with_ssm_vtype(ws: Path, extra: str = "") -> None:
+    rou = ws / "cfg" / "example.rou.xml"
+    rou.write_text(rou.read_text().replace(
+        '<vType id="car" vClass="passenger"/>',
+        f'<vType id="car" vClass="passenger"><param key="has.ssm.device" value="true"/>{extra}</vType>'))
+
+
+def run_ok(ws: Path, *argv: str) -> tuple[Path, dict, str]:
+    before = files(ws)
+    code, err = cli(ws / "cwd", "run", *argv, "--out", "run", "--quiet")
+    run = ws / "cwd" / "run"
+    assert code == 0, err
+    assert outside(ws, before, "cwd/run") == []
+    m = json.loads((run / "manifest.json").read_text())
+    assert m["status"] == "ok", m.get("reason")
+    assert (run / "moe.csv").is_file() and (run / "fcd.parquet").is_file()
+    return run, m, err
+
+
+def refused(ws: Path, *argv: str) -> tuple[int, str]:
+    before = files(ws)
+    code, err = cli(ws / "cwd", "run", *argv, "--out", "run", "--quiet")
+    assert code == 2, err
+    assert "Traceback" not in err
+    line = last_line(err)
+    assert line.startswith("sumo-platoon run: error: "), err
+    assert sorted(files(ws) - before) == []  # no run folder, no file anywhere
+    return code, line
+
+
+# --- item 1: every output in the run folder ------------------------------------------------
+
+def test_output_prefix_with_a_folder_in_a_sumocfg_is_refused_naming_it(ws):
+    sumocfg(ws, outputs='<output-prefix value="../../"/><tripinfo-output value="trips.xml"/>')
+    code, line = refused(ws, "../cfg/x.sumocfg")
+    assert "output-prefix '../../' (sumocfg) names a folder" in line and "x.sumocfg" in line
+    record("prefix", "`<output-prefix value=\"../../\"/>` in the sumocfg",
+           "run ../cfg/x.sumocfg --out run", code, line, ws)
+
+
+def test_output_prefix_in_sumo_args_is_refused_naming_it(ws, tmp_path):
+    target = tmp_path / "elsewhere"
+    code, line = refused(ws, "esc.toml", "--set", f'sumo_args=["--output-prefix", "{target}/"]')
+    assert "output-prefix" in line and "(sumo_args) names a folder" in line and "esc.toml" in line
+    assert not target.exists()
+    record("prefix args", "`sumo_args = [\"--output-prefix\", \"/any/dir/\"]`",
+           "run esc.toml --set sumo_args=[...]", code, line.replace(str(target), "/any/dir"), ws)
+
+
+def test_prefix_and_suffix_apply_to_the_users_outputs_inside_the_run_folder(ws):
+    sumocfg(ws, outputs='<output-prefix value="x_"/><output-suffix value=".bak"/>'
+                        '<tripinfo-output value="trips.xml"/>')
+    run, m, err = run_ok(ws, "../cfg/x.sumocfg")
+    assert (run / "x_trips.bak.xml").is_file()
+    assert {"sumo.log", "engine_log.csv", "platoons.csv"} <= set(m["files"])  # the engine's names
+    assert "output-prefix 'x_' (sumocfg) applied by the run" in err
+    record("affixes", "`output-prefix x_` with `output-suffix .bak`", "run ../cfg/x.sumocfg --out run",
+           0, "ok: x_trips.bak.xml, fcd.parquet, moe.csv in run", ws)
+
+
+def test_save_state_times_without_files_write_into_the_run_folder(ws):
+    sumocfg(ws, outputs='<save-state.times value="5"/>')
+    run, m, _ = run_ok(ws, "../cfg/x.sumocfg")
+    assert (run / "state_5.000.xml.gz").is_file(), m["files"]
+    record("save-state", "`<save-state.times value=\"5\"/>` without `save-state.files`",
+           "run ../cfg/x.sumocfg --out run", 0, "ok: state_5.000.xml.gz in run", ws)
+
+
+def test_a_vtypes_ssm_device_writes_into_the_run_folder(ws):
+    with_ssm_vtype(ws)
+    sumocfg(ws)
+    run, m, _ = run_ok(ws, "../cfg/x.sumocfg")
+    text = (run / "ssm_devices.xml").read_text()
+    assert "<SSMLog" in text and text.rstrip().endswith("</SSMLog>")  # the devices' one file
+    assert not any(n.startswith("ssm_cars") for n in m["files"])
+    record("ssm device", "a vType `<param key=\"has.ssm.device\" value=\"true\"/>`",
+           "run ../cfg/x.sumocfg --out run", 0, "ok: one ssm_devices.xml in run (SUMO: ssm_<vehicle>.xml "
+           "in the working directory)", ws)
+
+
+def test_a_vtypes_own_ssm_file_is_refused_naming_the_file_and_key(ws):
+    with_ssm_vtype(ws, f'<param key="device.ssm.file" value="{ws}/vt_ssm.xml"/>')
+    sumocfg(ws)
+    code, line = refused(ws, "../cfg/x.sumocfg")
+    assert "example.rou.xml: device.ssm.file: <vType id='car'>" in line
+    record("ssm param", "a vType `<param key=\"device.ssm.file\" value=\"/abs/x.xml\"/>`",
+           "run ../cfg/x.sumocfg --out run", code, line, ws)
+
+
+def test_a_calibrators_absolute_output_lands_in_the_run_folder(ws):
+    (ws / "cfg" / "cal.add.xml").write_text(
+        f'<additional>\n    <calibrator id="cal" edge="road" pos="10" output="{ws}/cal_abs.xml"/>\n'
+        "</additional>\n")
+    sumocfg(ws, inputs='<additional-files value="cal.add.xml"/>')
+    run, m, _ = run_ok(ws, "../cfg/x.sumocfg")
+    assert (run / "cal_abs.xml").is_file() and not (ws / "cal_abs.xml").exists()
+    record("calibrator", "`<calibrator ... output=\"/abs/x.xml\">`", "run ../cfg/x.sumocfg --out run",
+           0, "ok: cal_abs.xml in run (the copy names it by path: SUMO resolves a calibrator's "
+           "output against the working directory)", ws)
+
+
+def test_the_check_of_a_refused_configuration_writes_nothing(ws):
+    (ws / "cfg" / "cal.add.xml").write_text(
+        f'<additional>\n    <calibrator id="cal" edge="road" pos="10" output="{ws}/cal_abs.xml"/>\n'
+        "</additional>\n")
+    sumocfg(ws, inputs='<additional-files value="cal.add.xml"/>',
+            outputs='<collision.action value="explode"/>')
+    before = files(ws)
+    code, err = cli(ws / "cwd", "run", "../cfg/x.sumocfg", "--out", "run", "--quiet")
+    assert code == 2, err
+    assert sorted(files(ws) - before) == []
+
+
+def test_detectors_in_an_included_file_write_into_the_run_folder(ws):
+    (ws / "cfg" / "inc.add.xml").write_text('<additional>\n    <include href="sub/det.xml"/>\n</additional>\n')
+    (ws / "cfg" / "sub").mkdir()
+    (ws / "cfg" / "sub" / "det.xml").write_text(
+        '<additional>\n    <inductionLoop id="d1" lane="road_0" pos="50" period="5" file="d1.xml"/>\n'
+        f'    <edgeData id="ed" file="{ws}/ed_abs.xml"/>\n</additional>\n')
+    sumocfg(ws, inputs='<additional-files value="inc.add.xml"/>')
+    run, m, _ = run_ok(ws, "../cfg/x.sumocfg")
+    assert {"d1.xml", "ed_abs.xml", "user-inc.add.xml", "user-det.xml"} <= set(m["files"])
+    assert '<include href="user-det.xml"/>' in (run / "user-inc.add.xml").read_text()
+    record("include", "detectors in a file pulled in by `<include href=\"sub/det.xml\">`",
+           "run ../cfg/x.sumocfg --out run", 0, "ok: d1.xml, ed_abs.xml in run (the included file "
+           "copied too)", ws)
+
+
+def test_user_outputs_named_like_the_engines_files_are_renamed(ws):
+    (ws / "cfg" / "ed.add.xml").write_text(
+        '<additional>\n    <edgeData id="ed" file="platoons.csv" period="5"/>\n</additional>\n')
+    sumocfg(ws, inputs='<additional-files value="ed.add.xml"/>',
+            outputs='<tripinfo-output value="platoon_measures.json"/>')
+    run, m, err = run_ok(ws, "../cfg/x.sumocfg")
+    assert pd.read_csv(run / "platoons.csv").columns[0] == "time_s"  # the engine's
+    json.loads((run / "platoon_measures.json").read_text())  # the engine's, JSON
+    assert (run / "tripinfo-output-platoon_measures.json").read_text().lstrip().startswith("<")
+    assert (run / "edgeData-ed-file-platoons.csv").is_file()
+    assert "renamed: the engine writes a file of the name it asked for" in err
+    record("engine names", "`<edgeData file=\"platoons.csv\">`, `tripinfo-output = "
+           "platoon_measures.json`", "run ../cfg/x.sumocfg --out run", 0,
+           "ok: edgeData-ed-file-platoons.csv, tripinfo-output-platoon_measures.json beside the "
+           "engine's own", ws)
+
+
+STRAY = """import sys
+from sumo_platoon.sumo import options
+options._stage_sumo_defaults = lambda m, scenario, stage: None  # an output the plan misses
+from sumo_platoon.cli.main import main
+sys.exit(main(sys.argv[1:]))
+"""
+
+
+def test_a_file_written_outside_the_run_folder_fails_the_run_naming_it(ws):
+    with_ssm_vtype(ws)
+    sumocfg(ws)
+    code, err = cli(ws / "cwd", "run", "../cfg/x.sumocfg", "--out", "run", "--quiet", code=STRAY)
+    assert code == 1, err
+    m = json.loads((ws / "cwd" / "run" / "manifest.json").read_text())
+    assert m["status"] == "failed"
+    assert f"wrote outside the run folder: {ws}/cwd/ssm_cars.0.xml" in m["reason"]
+    assert sorted(Path(p).name for p in m["stray_files"]) == [
+        "ssm_cars.0.xml", "ssm_cars.1.xml", "ssm_cars.2.xml"]
+    line = next(ln for ln in err.splitlines() if "FAILED" in ln)
+    record("stray", "an output the plan misses (the SSM default removed from the plan)",
+           "run ../cfg/x.sumocfg --out run", code, line[:230] + " ...", ws)
+
+
+def test_the_scan_sees_new_and_changed_files_only(tmp_path):
+    from sumo_platoon.sumo import strays
+
+    (tmp_path / "keep.txt").write_text("a")
+    (tmp_path / "edit.txt").write_text("a")
+    before = strays.snapshot([tmp_path])
+    assert strays.strays(before) == []
+    (tmp_path / "new.xml").write_text("<a/>")
+    (tmp_path / ".lock").write_text("")  # the tool's dot files are not strays
+    (tmp_path / "sub").mkdir()
+    os.utime(tmp_path / "edit.txt", ns=(1, 1))
+    assert [p.name for p in strays.strays(before)] == ["edit.txt", "new.xml"]
+
+
+# --- the table ----------------------------------------------------------------------------
+
+ORDER = ["prefix", "prefix args", "affixes", "save-state", "ssm device", "ssm param",
+         "calibrator", "include", "engine names", "stray"]
+
+
+def render_table() -> str:
+    rows = ["| case | command | exit | message or outcome |", "|---|---|---|---|"]
+    for key in ORDER:
+        case, command, code, message = ROWS[key]
+        cells = [case, f"`sumo-platoon {command}`", str(code), f"`{message}`"]
+        rows.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
+    return "\n".join(rows)
+
+
+def test_docs_escapes_table_is_current():
+    missing = [k for k in ORDER if k not in ROWS]
+    if missing:
+        pytest.skip(f"rows not produced in this session (run the whole file): {missing}")
+    table = render_table()
+    text = DOCS.read_text()
+    head, rest = text.split(_START, 1)
+    block, tail = rest.split(_END, 1)
+    if REGENERATE:
+        DOCS.write_text(f"{head}{_START}\n{table}\n{_END}{tail}")
+        return
+    assert block.strip() == table, (
+        "docs/robustness.md is stale: SUMO_PLATOON_REGENERATE_DOCS=1 python -m pytest "
+        "tests/test_robustness_escapes.py")
