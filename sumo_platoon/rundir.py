@@ -292,9 +292,20 @@ def unfinished(run_dir: Path) -> str | None:
 
 
 def tool_written(folder: Path) -> set[str]:
+    """Names in ``folder`` the tool wrote: its manifest's list, the engine's own names, and
+    ``NAME.previous-run[-k]`` of one of those (an earlier version carried an engine file it
+    did not recognise over under that name, and every rerun added one more)."""
     m = _read_manifest(folder) or {}
     listed = m.get("files") if isinstance(m.get("files"), list) else []
-    return set(RUN_OWN_NAMES) | {str(n) for n in listed}
+    ours = set(ENGINE_FILE_NAMES) | {str(n) for n in listed}
+    if folder.is_dir():
+        for entry in folder.iterdir():
+            base = entry.name
+            while ".previous-run" in base:
+                base = base[:base.rindex(".previous-run")]
+            if base != entry.name and base in ours:
+                ours.add(entry.name)
+    return ours
 
 
 def carry_over(old: Path, new: Path) -> list[str]:
@@ -320,6 +331,7 @@ class RunSlot:
     build: Path
     lock: FolderLock
     notes: list[str] = field(default_factory=list)
+    given: Path | None = None  # --out as the user wrote it (final is its resolved path)
 
     @property
     def has_previous(self) -> bool:
@@ -350,9 +362,9 @@ class RunSlot:
                                       else self._short(f"{type(exc).__name__}: {_os_text(exc)}"))
             self._verify(manifest)
             where = self._commit(manifest)
-            exc.run_dir = where  # type: ignore[attr-defined] - for the command line's message
+            exc.run_dir = self.shown(where)  # type: ignore[attr-defined] - for the message
             if isinstance(exc, OSError):
-                return where, manifest  # a full disk is the run's failure, not a crash
+                return self.shown(where), manifest  # a full disk: the run's failure, not a crash
             raise
         self._verify(manifest)
         where = self._commit(manifest)
@@ -361,7 +373,19 @@ class RunSlot:
             manifest.setdefault("warnings", []).extend(self.notes)
         if moved or self.notes:
             _write_manifest(where, manifest)
-        return where, manifest
+        return self.shown(where), manifest
+
+    def shown(self, where: Path) -> Path:
+        """``where`` as the user spelt the run folder (``--out run``, not its resolved path),
+        where that names the same place."""
+        given = self.given
+        if given is None:
+            return where
+        if where == self.final:
+            return given
+        if where.parent == self.final.parent and os.path.realpath(given.parent) == str(where.parent):
+            return given.parent / where.name
+        return where
 
     def _relocated(self, manifest: dict, where: Path) -> bool:
         """Paths the run recorded inside its build folder (the replay command), now under
@@ -452,6 +476,8 @@ def _recover(final: Path) -> list[str]:
     notes = []
     parent = final.parent
     for old in sorted(parent.glob(f".{final.name}.old-*")):  # killed mid-swap
+        if not is_marked(old):
+            continue  # not ours after all: leave it alone
         if not final.exists():
             os.rename(old, final)
             notes.append(f"{final}: restored the earlier run a killed run had set aside")
@@ -482,19 +508,39 @@ def _recover(final: Path) -> list[str]:
     return notes
 
 
+def resolve_run_folder(run_dir: str | Path) -> Path:
+    """The folder a run into ``run_dir`` really writes, resolved once: symlinks followed
+    (``--out LINK`` and ``--out TARGET`` are one folder, one lock; the link stays a link),
+    ``RUN/sub/..`` is ``RUN``. Refused (``FolderError``, before anything is written): the
+    working directory or a folder holding it (the run folder is replaced as a whole at the
+    end, which would pull the working directory from under the shell), and a path with a
+    comma (SUMO's file lists are comma-separated: it would refuse its own files)."""
+    final = Path(os.path.realpath(run_dir))
+    cwd = Path.cwd().resolve()
+    if cwd == final or cwd.is_relative_to(final):
+        raise FolderError(f"{run_dir}: is the working directory or holds it ({final}); a run "
+                          f"folder is replaced as a whole when the run ends: choose a folder "
+                          f"inside it, e.g. --out {Path(run_dir) / 'run'}")
+    if "," in str(final):
+        raise FolderError(f"{run_dir}: the run folder's path has a comma ({final}); SUMO's file "
+                          f"lists are comma-separated, so it would refuse the run's own files: "
+                          f"choose a path without one")
+    return final
+
+
 def claim(run_dir: str | Path) -> RunSlot:
     """Lock ``run_dir``, check it is the tool's, clear up after dead runs, and make the
     build folder beside it. Raises before anything is written if it cannot."""
-    final = Path(run_dir)
+    final = resolve_run_folder(run_dir)
     if final.exists() and not final.is_dir():
-        raise OutputWriteError(f"{final}: cannot create the run folder: File exists", path=final)
+        raise OutputWriteError(f"{run_dir}: cannot create the run folder: File exists", path=final)
     try:
         final.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise OutputWriteError(f"{final}: cannot create the run folder: {exc.strerror}",
+        raise OutputWriteError(f"{run_dir}: cannot create the run folder: {exc.strerror}",
                                path=final) from exc
     lock = FolderLock.acquire(final.parent / f".{final.name}.lock",
-                              f"{final}: another run is writing into this folder")
+                              f"{run_dir}: another run is writing into this folder")
     try:
         check_owned(final)
         notes = stale_lock_note(final, lock) + _recover(final)
@@ -504,7 +550,7 @@ def claim(run_dir: str | Path) -> RunSlot:
     except BaseException:
         lock.release()
         raise
-    return RunSlot(final, build, lock, notes)
+    return RunSlot(final, build, lock, notes, given=Path(run_dir))
 
 
 def build_folders(run_dir: Path) -> list[Path]:

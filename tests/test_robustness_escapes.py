@@ -16,6 +16,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -279,10 +280,127 @@ def test_the_scan_sees_new_and_changed_files_only(tmp_path):
     assert [p.name for p in strays.strays(before)] == ["edit.txt", "new.xml"]
 
 
+# --- item 2: run folders through symlinks ------------------------------------------------
+
+SLOW = ("--set", "duration_s=3000", "--set", 'leader.profile={name="constant", speed=2.0}')
+
+
+def corridor_run(cwd: Path, out: str, *extra: str) -> tuple[int, str]:
+    return cli(cwd, "run", "esc.toml", "--out", out, "--quiet", *extra)
+
+
+def test_out_a_link_to_an_earlier_run_replaces_the_run_and_keeps_the_link(ws):
+    cwd = ws / "cwd"
+    assert corridor_run(cwd, "run")[0] == 0
+    (cwd / "run" / "notes.txt").write_text("mine\n")
+    (cwd / "LINK").symlink_to("run")
+    for duration in (6, 7):  # a second rerun through the link works as well
+        code, err = corridor_run(cwd, "LINK", "--set", f"duration_s={duration}")
+        assert code == 0, err
+        assert (cwd / "LINK").is_symlink() and os.readlink(cwd / "LINK") == "run"
+        m = json.loads((cwd / "run" / "manifest.json").read_text())
+        assert m["status"] == "ok" and m["steps"] == duration * 10
+        assert (cwd / "run" / "notes.txt").read_text() == "mine\n"
+    assert sorted(p.name for p in cwd.iterdir()) == ["LINK", "corridor.net.xml", "esc.toml", "run"]
+    assert not [n for n in os.listdir(cwd / "run") if ".previous-run" in n]
+    record("link", "`--out LINK`, LINK a symlink to an earlier run (holding the user's notes.txt)",
+           "run esc.toml --out LINK", 0, "ok: the run replaced in run, LINK still a link to it, "
+           "notes.txt kept", ws)
+
+
+def test_run_and_a_link_to_it_at_once_share_one_lock(ws):
+    cwd = ws / "cwd"
+    (cwd / "LINK").symlink_to("run")
+    first = subprocess.Popen([sys.executable, "-m", "sumo_platoon", "run", "esc.toml", "--out",
+                              "run", "--quiet", *SLOW], cwd=cwd, env=_env(),
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not list(cwd.glob(".run.build-*/.incomplete/fcd.parquet")):
+            assert first.poll() is None and time.monotonic() < deadline
+            time.sleep(0.05)
+        code, err = corridor_run(cwd, "LINK")
+        assert code == 2, err
+        line = last_line(err)
+        assert line.startswith("sumo-platoon run: error: LINK: another run is writing into this "
+                               f"folder (process {first.pid} on"), line
+    finally:
+        first.kill()
+        first.communicate()
+    record("link at once", "`run --out RUN` and `run --out LINK` (LINK -> RUN) at once",
+           "run esc.toml --out LINK", code, line.split(" (process")[0] + " (process <pid> ...)", ws)
+
+
+def test_out_a_link_to_an_empty_folder_runs_into_the_folder(ws):
+    cwd = ws / "cwd"
+    (cwd / "empty").mkdir()
+    (cwd / "LE").symlink_to("empty")
+    code, err = corridor_run(cwd, "LE")
+    assert code == 0, err
+    assert (cwd / "LE").is_symlink() and (cwd / "empty" / "manifest.json").is_file()
+    record("link empty", "`--out LE`, LE a symlink to an empty folder", "run esc.toml --out LE", 0,
+           "ok: the run in the folder, LE still a link to it", ws)
+
+
+def test_out_dot_is_refused_in_one_line(ws):
+    empty = ws / "cwd" / "e"
+    empty.mkdir()
+    shutil.copy(ws / "cwd" / "esc.toml", empty)
+    shutil.copy(ws / "cwd" / "corridor.net.xml", empty)
+    before = files(ws)
+    code, err = corridor_run(empty, ".")
+    assert code == 2, err
+    line = last_line(err)
+    assert "is the working directory or holds it" in line and "--out run" in line
+    assert files(ws) == before
+    record("dot", "`--out .` in a folder holding only the scenario", "run esc.toml --out .", code,
+           line, ws)
+
+
+def test_out_through_dot_dot_is_the_folder_itself(ws):
+    cwd = ws / "cwd"
+    assert corridor_run(cwd, "run")[0] == 0
+    (cwd / "run" / "sub").mkdir()
+    code, err = corridor_run(cwd, "run/sub/..", "--set", "duration_s=6")
+    assert code == 0, err
+    assert json.loads((cwd / "run" / "manifest.json").read_text())["steps"] == 60
+    assert (cwd / "run" / "sub").is_dir()  # the user's folder carried over, nothing hidden
+    assert sorted(p.name for p in cwd.iterdir()) == ["corridor.net.xml", "esc.toml", "run"]
+    record("dotdot", "`--out run/sub/..`", "run esc.toml --out run/sub/..", 0,
+           "ok: the run in run (the user's sub/ kept)", ws)
+
+
+def test_reruns_pile_up_no_previous_run_files(ws):
+    cwd = ws / "cwd"
+    assert corridor_run(cwd, "run")[0] == 0
+    # what earlier versions left: the engine's own files carried over, once per rerun
+    for name in ("platoon_episodes.csv.previous-run", "platoon_episodes.csv.previous-run.previous-run",
+                 "platoon_measures.json.previous-run-2"):
+        (cwd / "run" / name).write_text("old\n")
+    (cwd / "run" / "notes.txt.previous-run").write_text("the user's\n")
+    for _ in range(2):
+        code, err = corridor_run(cwd, "run")
+        assert code == 0, err
+    names = sorted(os.listdir(cwd / "run"))
+    assert [n for n in names if "previous-run" in n] == ["notes.txt.previous-run"], names
+    assert "platoon_episodes.csv" in names
+
+
+def test_a_comma_in_the_folder_name_is_refused_before_anything_is_made(ws):
+    before = files(ws)
+    code, err = corridor_run(ws / "cwd", "a,b")
+    assert code == 2, err
+    line = last_line(err)
+    assert "a,b: the run folder's path has a comma" in line
+    assert files(ws) == before and not (ws / "cwd" / "a,b").exists()
+    record("comma", "a comma in the folder name", "run esc.toml --out a,b", code, line, ws)
+
+
 # --- the table ----------------------------------------------------------------------------
 
 ORDER = ["prefix", "prefix args", "affixes", "save-state", "ssm device", "ssm param",
-         "calibrator", "include", "engine names", "stray"]
+         "calibrator", "include", "engine names", "stray", "link", "link at once", "link empty",
+         "dot", "dotdot", "comma"]
 
 
 def render_table() -> str:
