@@ -396,11 +396,78 @@ def test_a_comma_in_the_folder_name_is_refused_before_anything_is_made(ws):
     record("comma", "a comma in the folder name", "run esc.toml --out a,b", code, line, ws)
 
 
+# --- item 3: sweeps keyed by content ------------------------------------------------------
+
+def sweep(cwd: Path, name: str, grid: str, backend: str = "reference", *extra: str) -> tuple[int, str]:
+    (cwd / f"{name}.toml").write_text(f'base = "esc.toml"\nbackend = "{backend}"\n[grid]\n{grid}\n')
+    return cli(cwd, "sweep", f"{name}.toml", "--out", "out", "--no-plots", *extra)
+
+
+def results(cwd: Path) -> pd.DataFrame:
+    return pd.read_csv(cwd / "out" / "results.csv")
+
+
+@pytest.mark.parametrize("what", ["base", "network"])
+def test_a_resumed_sweep_whose_inputs_changed_computes_again_and_says_so(ws, what):
+    cwd = ws / "cwd"
+    code, err = sweep(cwd, "s", '"platoon.n" = [3, 4]')
+    assert code == 0, err
+    first = results(cwd)
+    code, err = sweep(cwd, "s", '"platoon.n" = [3, 4]')
+    assert code == 0 and "2 ok (2 from before)" in err, err  # unchanged: reused
+    if what == "base":
+        toml = cwd / "esc.toml"
+        toml.write_text(toml.read_text().replace("duration_s = 5.0", "duration_s = 6.0"))
+    else:  # the same network, other bytes: what the point computes may differ, so it runs again
+        net = cwd / "corridor.net.xml"
+        net.write_text(net.read_text() + "<!-- edited -->\n")
+    code, err = sweep(cwd, "s", '"platoon.n" = [3, 4]')
+    assert code == 0, err
+    assert "2 ok (0 from before)" in err, err
+    changed = "the scenario (esc.toml)" if what == "base" else "network (corridor.net.xml)"
+    assert f"2 point(s) that had finished here are computed again: their inputs changed since: {changed}" in err
+    again = results(cwd)
+    assert set(again["point_id"]).isdisjoint(first["point_id"])
+    if what == "base":
+        for run_dir in again["run_dir"]:  # the new numbers: 6 s runs, not the 5 s ones
+            assert json.loads((cwd / run_dir / "manifest.json").read_text())["duration_s"] == 6.0
+        line = next(ln for ln in err.splitlines() if "computed again" in ln)
+        record("resume", "a sweep resumed after `duration_s` in its base was edited",
+               "sweep s.toml --out out", code, line.split("warning: ")[-1], ws)
+
+
+def test_repeated_grid_values_are_one_point(ws):
+    cwd = ws / "cwd"
+    code, err = sweep(cwd, "s", '"platoon.n" = [3, 3, 4]', "sumo", "--jobs", "2")
+    assert code == 0, err
+    table = results(cwd)
+    assert sorted(table["platoon.n"]) == [3, 4] and (table["status"] == "ok").all()
+    assert "grid.platoon.n: 3 given more than once: one point each" in err
+    assert "2 ok (0 from before), 0 failed, of 2 points" in err
+    record("repeated", "a grid with a repeated value (`platoon.n = [3, 3, 4]`, `--jobs 2`)",
+           "sweep s.toml --out out --jobs 2", code,
+           "note: grid.platoon.n: 3 given more than once: one point each / "
+           "sweep s: 2 ok (0 from before), 0 failed, of 2 points ...", ws)
+
+
+def test_another_sweep_into_a_filled_folder_is_refused(ws):
+    cwd = ws / "cwd"
+    assert sweep(cwd, "s", '"platoon.n" = [3]')[0] == 0
+    before = (cwd / "out" / "results.csv").read_bytes()
+    code, err = sweep(cwd, "other", '"platoon.n" = [5]')
+    assert code == 2, err
+    line = last_line(err)
+    assert line.startswith("sumo-platoon sweep: error: out: holds the results of another sweep"), line
+    assert (cwd / "out" / "results.csv").read_bytes() == before
+    record("other sweep", "a different sweep into a folder holding a sweep's results",
+           "sweep other.toml --out out", code, line, ws)
+
+
 # --- the table ----------------------------------------------------------------------------
 
 ORDER = ["prefix", "prefix args", "affixes", "save-state", "ssm device", "ssm param",
          "calibrator", "include", "engine names", "stray", "link", "link at once", "link empty",
-         "dot", "dotdot", "comma"]
+         "dot", "dotdot", "comma", "resume", "repeated", "other sweep"]
 
 
 def render_table() -> str:

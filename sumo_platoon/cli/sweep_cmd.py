@@ -74,6 +74,8 @@ def run(args: argparse.Namespace) -> int:
     if args.conventions is not None:
         spec = replace(spec, fixed={"conventions": args.conventions, **spec.fixed})
     points = spec.points()
+    for note in spec.notes:
+        log.info(f"note: {note}")
     invalid = check_points(points)
     out = Path(args.out) if args.out else Path("results") / "sweeps" / spec.name
     bar = StudyBar(len(points), label=f"sweep {spec.name}", enabled=args.progress)
@@ -85,6 +87,8 @@ def run(args: argparse.Namespace) -> int:
                              fetch_runs=args.fetch_runs, ship_inputs=not args.shared_inputs)
     finally:
         bar.close()
+    for note in outcome.notes:
+        log.warning(f"sweep {spec.name}: {note}")
     log.info(f"sweep {spec.name}: {outcome.n_ok} ok ({outcome.n_reused} from before), "
              f"{outcome.n_failed} failed, of {outcome.n_points} points in {outcome.wall_s:.1f} s; "
              f"results in {out / 'results.csv'}")

@@ -21,6 +21,7 @@ read, not run.
 
 from __future__ import annotations
 
+import json
 import logging
 import signal
 import subprocess
@@ -67,6 +68,7 @@ class SweepOutcome:
     n_reused: int  # completed before this invocation
     interrupted: bool
     wall_s: float
+    notes: tuple[str, ...] = ()  # for the user: points computed again because their inputs changed
 
 
 def point_dir(out_dir: Path, point: SweepPoint) -> Path:
@@ -228,7 +230,8 @@ def prepare(out_dir: Path, points: Sequence[SweepPoint], invalid: dict[str, str]
             retry_failed: bool = True) -> tuple[list[SweepPoint], _Results, int]:
     """Write every point's folder and point.json; return the points still to run."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write_json(out_dir / "sweep.json", {"points": [p.to_json() for p in points]})
+    atomic_write_json(out_dir / "sweep.json", {"points": [p.to_json() for p in points],
+                                               "sweep_file": _sweep_file(points)})
     results = _Results(out_dir, points)
     todo, reused = [], 0
     for p in points:
@@ -552,6 +555,7 @@ def run_points(points: Sequence[SweepPoint], out_dir: str | Path, *, jobs: int =
         rundir.mark(out_dir, rundir.SWEEP_MARKER)
     lock = _lock(out_dir)
     try:
+        _check_same_sweep(out_dir, points)
         return _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed,
                                   invalid, dask_client, start_method, fetch_runs, ship_inputs,
                                   on_status)
@@ -574,9 +578,64 @@ def _lock(out_dir: Path):
     return handle
 
 
+def _sweep_file(points: Sequence[SweepPoint]) -> str | None:
+    files = {str(p.sweep_file.resolve()) for p in points if p.sweep_file is not None}
+    return files.pop() if len(files) == 1 else None
+
+
+def _check_same_sweep(out_dir: Path, points: Sequence[SweepPoint]) -> None:
+    """Refuse to write a sweep's results over those of another sweep (another sweep file)
+    in the same folder; the same sweep file again is a resume, however it was edited."""
+    old = _read_json(out_dir / "sweep.json")
+    if not old or not old.get("sweep_file"):
+        return
+    new = _sweep_file(points)
+    if new is not None and new != old["sweep_file"]:
+        raise rundir.FolderError(
+            f"{out_dir}: holds the results of another sweep ({old['sweep_file']}); this one "
+            f"({new}) would replace its results.csv: choose another --out (resuming is running "
+            f"the same sweep file into the same folder)")
+
+
+def changed_since(out_dir: Path, points: Sequence[SweepPoint]) -> list[str]:
+    """Notes on points that had finished in this folder under the same swept values but
+    whose scenario or input files changed since: they are computed again, not reused."""
+    old = _read_json(out_dir / "sweep.json")
+    if not old or not isinstance(old.get("points"), list):
+        return []
+    before = {}
+    for doc in old["points"]:
+        if isinstance(doc, dict) and isinstance(doc.get("point_id"), str):
+            key = json.dumps([doc.get("values"), doc.get("overrides")], sort_keys=True, default=str)
+            before[key] = doc
+    changed: dict[str, None] = {}
+    count = 0
+    for p in points:
+        doc = before.get(json.dumps([p.values, p.overrides], sort_keys=True, default=str))
+        if doc is None or doc["point_id"] == p.point_id:
+            continue
+        if not (_read_json(out_dir / "runs" / doc["point_id"] / DONE_JSON) or {}).get("status") == "ok":
+            continue
+        count += 1
+        was = doc.get("content") if isinstance(doc.get("content"), dict) else {}
+        if was.get("scenario_sha256") != p.content["scenario_sha256"]:
+            changed[f"the scenario ({p.base.name})"] = None
+        for key, f in p.content["files"].items():
+            old_f = (was.get("files") or {}).get(key) or {}
+            if old_f.get("sha256") != f["sha256"]:
+                changed[f"{key} ({Path(f['path']).name})"] = None
+        if not was:
+            changed["(recorded before points were keyed by content)"] = None
+    if not count:
+        return []
+    return [f"{count} point(s) that had finished here are computed again: their inputs changed "
+            f"since: {', '.join(changed) or 'the backend or measures'}"]
+
+
 def _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_failed, invalid,
                        dask_client, start_method, fetch_runs, ship_inputs,
                        on_status) -> SweepOutcome:
+    notes = tuple(changed_since(out_dir, points))  # said by the caller (the CLI: a warning)
     todo, results, reused = prepare(out_dir, points, invalid, retry_failed)
     results.write()
     results.on_status = on_status
@@ -599,4 +658,4 @@ def _run_points_locked(points, out_dir, t0, jobs, scheduler, progress, retry_fai
     n_failed = int((table["status"] == "failed").sum())
     return SweepOutcome(out_dir=out_dir, results=table, n_points=len(points), n_ok=ok + reused,
                         n_failed=n_failed, n_reused=reused, interrupted=interrupted,
-                        wall_s=time.perf_counter() - t0)
+                        wall_s=time.perf_counter() - t0, notes=notes)

@@ -96,25 +96,117 @@ class SweepPoint:
     sweep_file: Path | None = None
     origins: dict[str, str] = field(default_factory=dict)
 
-    @functools.cached_property  # a hash and a path resolve: 0.13 ms, asked per row write
+    @functools.cached_property
+    def content(self) -> dict[str, Any]:
+        """What the point computes, by content: the digest of its resolved scenario (the
+        base file with every override applied) and of the bytes of every file it names
+        (network, a CSV leader profile, files in sumo_args). A base that does not resolve
+        (an invalid point) is keyed by its path, bytes and overrides."""
+        try:
+            raw = apply_point(_read_base(self.base), self.overrides, file=str(self.base))
+        except (SumoPlatoonError, OSError, ValueError, RecursionError):
+            raw = {"base": str(self.base.resolve()), "base_sha256": file_digest(self.base),
+                   "overrides": self.overrides}
+        files = {key: {"path": str(path), "sha256": file_digest(path)}
+                 for key, path in scenario_input_files(raw, self.base.parent)}
+        text = json.dumps(raw, sort_keys=True, default=str)
+        return {"scenario_sha256": hashlib.sha256(text.encode()).hexdigest(), "files": files}
+
+    @functools.cached_property
     def point_id(self) -> str:
-        """A name that depends only on what the point computes, so a resumed sweep finds
-        the folders of the points it already ran even if the grid grew around them."""
-        doc = {"base": str(self.base.resolve()), "overrides": self.overrides,
-               "backend": self.backend, "measures": self.measures}
+        """A name that depends only on what the point computes (``content``), so a resumed
+        sweep finds the folders of the points it already ran even if the grid grew around
+        them, and computes again a point whose base or input files changed since."""
+        doc = {"content": self.content, "backend": self.backend, "measures": self.measures}
         digest = hashlib.sha1(json.dumps(doc, sort_keys=True, default=str).encode()).hexdigest()
         return f"pt-{digest[:12]}"
 
     def to_json(self) -> dict[str, Any]:
         return {"index": self.index, "point_id": self.point_id, "base": str(self.base.resolve()),
                 "values": self.values, "overrides": self.overrides, "backend": self.backend,
-                "measures": self.measures}
+                "measures": self.measures, "content": self.content,
+                "sweep_file": str(self.sweep_file.resolve()) if self.sweep_file else None}
 
     @classmethod
     def from_json(cls, doc: Mapping[str, Any]) -> SweepPoint:
-        return cls(index=int(doc["index"]), base=Path(doc["base"]), values=dict(doc["values"]),
-                   overrides=dict(doc["overrides"]), backend=str(doc["backend"]),
-                   measures=dict(doc.get("measures", {})))
+        point = cls(index=int(doc["index"]), base=Path(doc["base"]), values=dict(doc["values"]),
+                    overrides=dict(doc["overrides"]), backend=str(doc["backend"]),
+                    measures=dict(doc.get("measures", {})))
+        # the id the scheduler gave it (its folder's name), not one from files read again
+        if isinstance(doc.get("point_id"), str):
+            point.__dict__["point_id"] = doc["point_id"]
+        if isinstance(doc.get("content"), dict):
+            point.__dict__["content"] = doc["content"]
+        return point
+
+
+_DIGESTS: dict[tuple, str] = {}
+_BASES: dict[tuple, dict] = {}
+
+
+def _stat_key(path: Path) -> tuple | None:
+    try:
+        st = path.stat()
+    except OSError:
+        return None
+    return (str(path.resolve()), st.st_ino, st.st_size, st.st_mtime_ns)
+
+
+def file_digest(path: Path) -> str:
+    """SHA-256 of a file's bytes ("missing" if it cannot be read), cached by its stat: a
+    network shared by 1,000 points is read once."""
+    key = _stat_key(Path(path))
+    if key is None:
+        return "missing"
+    if key not in _DIGESTS:
+        h = hashlib.sha256()
+        try:
+            with open(path, "rb") as fh:
+                for block in iter(lambda: fh.read(1 << 20), b""):
+                    h.update(block)
+        except OSError:
+            return "missing"
+        _DIGESTS[key] = h.hexdigest()
+    return _DIGESTS[key]
+
+
+def _read_base(base: Path) -> dict:
+    from sumo_platoon.scenario.loader import read_toml
+
+    key = _stat_key(base)
+    if key is None or key not in _BASES:
+        raw = read_toml(base)
+        if key is None:
+            return raw
+        _BASES[key] = raw
+    return _BASES[key]
+
+
+def scenario_input_files(raw: Mapping[str, Any], base_dir: Path) -> list[tuple[str, Path]]:
+    """(key, absolute path) of every file a raw scenario names: its network, a CSV leader
+    profile, and the input files of its sumo_args (SUMO resolves those against the working
+    directory)."""
+    out: list[tuple[str, Path]] = []
+    if isinstance(raw.get("network"), str):
+        out.append(("network", (base_dir / raw["network"]).resolve()))
+    leader = raw.get("leader") if isinstance(raw.get("leader"), dict) else {}
+    profile = leader.get("profile")
+    if isinstance(profile, dict) and profile.get("name") == "csv" and isinstance(profile.get("path"), str):
+        out.append(("leader.profile.path", (base_dir / profile["path"]).resolve()))
+    args = raw.get("sumo_args")
+    if isinstance(args, list) and args:
+        try:
+            from sumo_platoon.sumo.option_catalog import option_catalog, parse_sumo_args
+
+            catalog = option_catalog()
+            for k, (name, value) in enumerate(parse_sumo_args([str(a) for a in args])):
+                info = catalog.options[name]
+                if info.is_file and not info.is_output:
+                    out += [(f"sumo_args[{k}]", (Path.cwd() / v).resolve())
+                            for v in value.split(",") if v]
+        except (SumoPlatoonError, ImportError, OSError):
+            pass  # the point's own validation says what is wrong with them
+    return out
 
 
 @dataclass(frozen=True)
@@ -127,6 +219,7 @@ class SweepSpec:
     grid: dict[str, list[Any]]
     cases: tuple[dict[str, Any], ...] = ()
     measures: dict[str, Any] = field(default_factory=dict)
+    notes: tuple[str, ...] = ()  # said to the user: repeated grid values folded into one
 
     def points(self) -> list[SweepPoint]:
         keys = list(self.grid)
@@ -139,7 +232,8 @@ class SweepSpec:
                 file=str(self.source) if self.source else None, key="grid")
         combos = list(itertools.product(*(self.grid[k] for k in keys))) if keys else [()]
         cases = self.cases or ({},)
-        points = []
+        points: list[SweepPoint] = []
+        seen: set[str] = set()
         for case_index, case in enumerate(cases):
             origins = {**{k: "fixed" for k in self.fixed},
                        **{k: f"case[{case_index}]" for k in case}, **{k: "grid" for k in keys}}
@@ -151,6 +245,10 @@ class SweepSpec:
                     base = Path(overrides.pop("base"))
                     if not base.is_absolute() and self.source is not None:
                         base = self.source.parent / base
+                same = json.dumps([str(base), overrides], sort_keys=True, default=str)
+                if same in seen:  # two cases that set the same: one point, one folder
+                    continue
+                seen.add(same)
                 points.append(SweepPoint(index=len(points), base=base, values=values,
                                          overrides=overrides, backend=self.backend,
                                          measures=dict(self.measures), sweep_file=self.source,
@@ -189,9 +287,16 @@ def sweep_from_dict(raw: Mapping[str, Any], source: Path | None = None) -> Sweep
             raise _fail(file, key, f"got {raw[key]!r}, expected a table [{key}]")
     fixed = _flatten(raw.get("fixed", {}))
     grid = _flatten(raw.get("grid", {}))
+    notes = []
     for key, values in grid.items():
         if not isinstance(values, list) or not values:
             raise _fail(file, f"grid.{key}", f"got {values!r}, expected a non-empty array of values")
+        keys = [_value_key(v) for v in values]
+        unique = [v for k, v in enumerate(values) if keys.index(keys[k]) == k]
+        if len(unique) < len(values):  # [3, 3, 4]: one point each, not two runs into one folder
+            repeated = sorted({toml_literal(v) for k, v in enumerate(values) if keys.count(keys[k]) > 1})
+            notes.append(f"grid.{key}: {', '.join(repeated)} given more than once: one point each")
+            grid[key] = unique
     cases_raw = raw.get("case", [])
     if not isinstance(cases_raw, list) or not all(isinstance(c, dict) for c in cases_raw):
         raise _fail(file, "case", "expected an array of tables [[case]]")
@@ -221,7 +326,11 @@ def sweep_from_dict(raw: Mapping[str, Any], source: Path | None = None) -> Sweep
     default_name = source.stem if source else "sweep"
     name = raw.get("name", default_name)
     return SweepSpec(name=str(name), source=source, base=base, backend=backend, fixed=fixed,
-                     grid=grid, cases=cases, measures=measures)
+                     grid=grid, cases=cases, measures=measures, notes=tuple(notes))
+
+
+def _value_key(value: Any) -> str:
+    return json.dumps([type(value).__name__, value], sort_keys=True, default=str)
 
 
 def load_sweep(path: str | Path) -> SweepSpec:
