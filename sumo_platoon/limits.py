@@ -73,6 +73,27 @@ MAX_DETECTORS = 1_000
 # a follower's catch-up allowance above its own limit x speedFactor (simpla's is 1.1)
 MAX_CATCH_UP_SPEED_FACTOR = 2.0
 
+# --- magnitudes of what enters the laws' matrices and sizes their buffers ----------------------
+# A gain (k_s, k_v, k_a, q1, q3, q4, lambda; the link's gap rates): it enters the transfer
+# functions and the laws' affine maps, where 1e308 overflowed (ValueError "not affine",
+# LinAlgError). 10^6 is far above any tuned gain (the paper's are below 1: an unstable
+# platoon of k_s = 10^6 is still a study) and far from overflow with states of 10^5 m.
+MAX_GAIN = 1e6
+# A time constant or delay (the actuation lag phi, time gaps, sensor, communication and
+# compensation delays, the link's latency, beacon, timeout, recovery and blend): each is
+# step counts (``int(x / step)``: OverflowError at 1e308) and buffer lengths, and phi and h
+# enter matrices. An hour is far above any physical one (phi ~ 0.5 s, h ~ 1.4 s).
+MAX_TIME_CONSTANT_S = 3_600.0
+# A length (vehicle length, standstill and safety gaps, the link's range): 10 km.
+MAX_LENGTH_M = 10_000.0
+# Accelerations, decelerations and jerks the link model plans with.
+MAX_ACCEL_MPS2 = 1_000.0
+# The state history holds every vehicle for the longest delayed look-up (n * g plus the
+# link's timeout) and the link ring every link for its latency: vehicle-steps held, ~48 B
+# each in the history (3 quantities, written twice). 2 * 10^7 is ~1 GB; a compensation
+# delay of 10^5 s asked for 17 GiB, a latency of 10^5 s for 5.7 GiB.
+MAX_HISTORY_CELLS = 20_000_000
+
 LIMITS = {name: value for name, value in dict(globals()).items()
           if name.startswith("MAX_") and isinstance(value, int | float)}
 
@@ -295,3 +316,38 @@ def csv_rows(data: bytes, path: Path, fail: Fail = _default_fail) -> tuple[list[
     finally:
         csv.field_size_limit(previous)
     return columns, rows
+
+
+def bound_of(name: str) -> str | None:
+    """The ``MAX_*`` constant that bounds a parameter named ``name`` (a field of the params
+    dataclasses or of ``CommParams``), by what its name says it is; None: unbounded here."""
+    if name in ("k_s", "k_v", "k_a", "q1", "q3", "q4", "lam") or name.endswith("_rate"):
+        return "MAX_GAIN"
+    if name.endswith("_s"):
+        return "MAX_TIME_CONSTANT_S"
+    if name.endswith("_m"):
+        return "MAX_LENGTH_M"
+    if name.endswith(("_mps2", "_mps3")):
+        return "MAX_ACCEL_MPS2"
+    return None
+
+
+def check_bounded(owner: str, name: str, value: Any) -> str | None:
+    """None if ``value`` is within its ``bound_of(name)`` (in magnitude), else the reason."""
+    limit = bound_of(name)
+    if limit is None or isinstance(value, bool) or not isinstance(value, int | float):
+        return None
+    if not math.isfinite(value) or abs(value) <= LIMITS[limit]:
+        return None
+    return (f"{owner}.{name} = {value!r}: expected |{name}| <= {_number(LIMITS[limit])} "
+            f"(limits.{limit})")
+
+
+def check_history(vehicles: int, steps: int, key: str | None, fail: Fail = _default_fail,
+                  what: str = "the state history", unit: str = "vehicles") -> None:
+    """Vehicles (or links) x steps a delay buffer holds, before it is allocated."""
+    cells = int(vehicles) * int(steps)
+    if cells > MAX_HISTORY_CELLS:
+        raise fail(key, f"{what} would hold {vehicles:,} {unit} x {steps:,} steps = {cells:,} "
+                   f"cells in memory; expected at most {MAX_HISTORY_CELLS:,} "
+                   f"(limits.MAX_HISTORY_CELLS): a shorter delay or a longer step")

@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass, field, fields, replace
 from typing import Literal
 
+from sumo_platoon import limits
 from sumo_platoon.errors import ParameterError
 
 System = Literal["hybrid", "ctg", "cs"]
@@ -19,11 +20,16 @@ CsLeader = Literal["exogenous", "first"]
 
 
 def _check_finite(obj: object) -> None:
+    """Every number finite and within its limit (``limits.bound_of``: a gain of 1e308
+    overflowed the laws' matrices, a lag of 1e308 the stability checks)."""
     for f in fields(obj):  # type: ignore[arg-type]
         value = getattr(obj, f.name)
         if isinstance(value, float | int) and not isinstance(value, bool):
             if not math.isfinite(value):
                 raise ParameterError(f"{type(obj).__name__}.{f.name} = {value!r}: must be finite")
+            reason = limits.check_bounded(type(obj).__name__, f.name, value)
+            if reason is not None:
+                raise ParameterError(reason)
 
 
 def _require(condition: bool, obj: object, name: str, rule: str) -> None:
@@ -187,6 +193,10 @@ class PlatoonParams:
                 math.isfinite(self.follower_time_gap_s) and self.follower_time_gap_s >= 0,
                 self, "follower_time_gap_s", "must be finite and >= 0",
             )
+            reason = limits.check_bounded("PlatoonParams", "follower_time_gap_s",
+                                          self.follower_time_gap_s)
+            if reason is not None:
+                raise ParameterError(reason)
         _require(self.cs_leader in ("exogenous", "first"), self, "cs_leader",
                  "must be 'exogenous' or 'first'")
 

@@ -463,11 +463,83 @@ def test_another_sweep_into_a_filled_folder_is_refused(ws):
            "sweep other.toml --out out", code, line, ws)
 
 
+# --- item 5: bounded numbers ---------------------------------------------------------------
+
+BOUNDS = [  # (row id, --set arguments, the key the line names, what it says)
+    ("gain", ["platoon.ctg.k_s=1e308"], "platoon[0].ctg.k_s",
+     "CTGGains.k_s = 1e+308: expected |k_s| <= 1,000,000 (limits.MAX_GAIN)"),
+    ("cs gain", ["platoon.preset=cs-5.2", "platoon.cs.q1=-1e308"], "platoon[0].cs.q1",
+     "expected |q1| <= 1,000,000 (limits.MAX_GAIN)"),
+    ("recovery", ["comm.recovery_s=1e308"], "comm.recovery_s",
+     "CommParams.recovery_s = 1e+308: expected |recovery_s| <= 3,600 (limits.MAX_TIME_CONSTANT_S)"),
+    ("timeout", ["comm.timeout_s=1e308"], "comm.timeout_s", "(limits.MAX_TIME_CONSTANT_S)"),
+    ("latency max", ["comm.latency_max_s=1e308"], "comm.latency_max_s", "(limits.MAX_TIME_CONSTANT_S)"),
+    ("beacon", ["comm.beacon_period_s=1e308"], "comm.beacon_period_s", "(limits.MAX_TIME_CONSTANT_S)"),
+    ("lag", ["platoon.vehicle.actuation_lag_s=1e308"], "platoon[0].vehicle.actuation_lag_s",
+     "expected |actuation_lag_s| <= 3,600 (limits.MAX_TIME_CONSTANT_S)"),
+    ("latency", ["comm.latency_max_s=1e5", "comm.timeout_s=1e5"], "comm.latency_max_s",
+     "CommParams.latency_max_s = 100000.0: expected |latency_max_s| <= 3,600"),
+    ("g", ["platoon.delays.compensation_delay_s=1e5"], "platoon[0].delays.compensation_delay_s",
+     "DelayParams.compensation_delay_s = 100000.0: expected |compensation_delay_s| <= 3,600"),
+    ("history", ["step_s=0.01", "platoon.delays.compensation_delay_s=3000"],
+     "platoon[0].delays.compensation_delay_s",
+     "the state history (look-ups of up to 15000 s) would hold 64 vehicles x 1,500,002 steps = "
+     "96,000,128 cells in memory; expected at most 20,000,000 (limits.MAX_HISTORY_CELLS)"),
+    ("ring", ["step_s=0.01", "platoon.delays.compensation_delay_s=0.1", "comm.latency_max_s=3000",
+              "comm.timeout_s=3600"], "comm.latency_max_s",
+     "the link model's ring of messages in flight would hold 128 links x 300,001 steps"),
+]
+
+
+@pytest.mark.parametrize("row", BOUNDS, ids=[b[0] for b in BOUNDS])
+def test_a_number_beyond_its_limit_is_one_line_naming_the_key(ws, row):
+    import contextlib
+    import io
+
+    from sumo_platoon.cli.main import main
+
+    key, sets, named, says = row
+    argv = ["run", str(ws / "cwd" / "esc.toml"), "--out", str(ws / "cwd" / "r"), "--quiet"]
+    for item in sets:
+        argv += ["--set", item]
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        code = main(argv)
+    assert code == 2, err.getvalue()
+    assert "Traceback" not in err.getvalue()
+    line = last_line(err.getvalue())
+    assert line.startswith(f"sumo-platoon run: error: {ws}/cwd/esc.toml: {named}: "), line
+    assert says in line, line
+    assert not (ws / "cwd" / "r").exists()
+    shown = " ".join(f"--set {x}" for x in sets)
+    record(f"bound {key}", f"`{' '.join(sets)}`", f"run esc.toml {shown}", code,
+           line.replace(f"{ws}/cwd/", ""), ws)
+
+
+def test_the_limits_are_inclusive_and_hold_for_the_python_api(ws):
+    from sumo_platoon.errors import ParameterError
+    from sumo_platoon.params import CTGGains, DelayParams, VehicleParams
+    from sumo_platoon.scenario.loader import load_scenario
+
+    # at the limit: loads (an unstable platoon is a study, not a typo)
+    sc = load_scenario(ws / "cwd" / "esc.toml", ["platoon.ctg.k_s=1e6",
+                                                   "platoon.vehicle.actuation_lag_s=3600"])
+    assert sc.platoons[0].params.ctg.k_s == 1e6
+    with pytest.raises(ParameterError, match=r"limits\.MAX_GAIN"):
+        CTGGains(k_v=-1.0000001e6)
+    assert CTGGains(k_v=-1e6).k_v == -1e6
+    with pytest.raises(ParameterError, match=r"limits\.MAX_TIME_CONSTANT_S"):
+        DelayParams(compensation_delay_s=3600.5)
+    with pytest.raises(ParameterError, match=r"limits\.MAX_LENGTH_M"):
+        VehicleParams(length_m=1e5)
+
+
 # --- the table ----------------------------------------------------------------------------
 
 ORDER = ["prefix", "prefix args", "affixes", "save-state", "ssm device", "ssm param",
          "calibrator", "include", "engine names", "stray", "link", "link at once", "link empty",
-         "dot", "dotdot", "comma", "resume", "repeated", "other sweep"]
+         "dot", "dotdot", "comma", "resume", "repeated", "other sweep",
+         *(f"bound {b[0]}" for b in BOUNDS)]
 
 
 def render_table() -> str:

@@ -14,6 +14,7 @@ import math
 from dataclasses import dataclass, fields
 from typing import Any
 
+from sumo_platoon import limits
 from sumo_platoon.errors import ParameterError
 
 LOSS_MODELS: tuple[str, ...] = ("none", "bernoulli", "gilbert_elliott")
@@ -143,6 +144,9 @@ class CommParams:
                 continue
             if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
                 self._fail(f.name, "must be a finite number")
+            reason = limits.check_bounded("CommParams", f.name, value)
+            if reason is not None:  # 1e308 s overflowed int(x / step)
+                raise ParameterError(reason)
         if self.loss_model not in LOSS_MODELS:
             self._fail("loss_model", f"must be one of {', '.join(LOSS_MODELS)}")
         if not (0.0 <= self.loss_probability < 1.0):

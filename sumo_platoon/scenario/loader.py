@@ -433,7 +433,7 @@ def comm_from_table(ck: Checker, table: Any, step_s: float,
         match = _COMM_ERROR_RE.search(str(exc))
         key = f"comm.{match.group(1)}" if match and match.group(1) in COMM_KEYS else "comm"
         message = str(exc).removeprefix("[comm]: ")
-        if key == "comm.beacon_period_s":  # a beacon between two steps: the step is wrong
+        if key == "comm.beacon_period_s" and "whole number" in message:  # between two steps
             step = suggested_step_s(float(table["beacon_period_s"]), step_s)
             message += (f"; the run's step is {step_s:g} s{step_source.where}: run at a step "
                         f"that divides it ({step_source.fix.format(step=f'{step:g}')})")
@@ -537,6 +537,10 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
     lag_method = ck.string("lag_method", raw.get("lag_method", d.lag_method), choices=("zoh", "euler"))
     _check_lag(ck, platoons, step_s, lag_method)
     leader, speed = _leader(ck, raw.get("leader", {}), base_dir, duration_s, step_s)
+    comm = comm_from_table(ck, raw.get("comm"), step_s)
+    leaders = 1 if chained else len(platoons)
+    check_delay_buffers(ck, [p.params for p in platoons], step_s, comm,
+                        sum(p.params.size for p in platoons) + leaders)
     start_m = ck.number("start_position_m", raw.get("start_position_m", d.start_position_m),
                         minimum=0)
     _check_start(ck, start_m, platoons, chained, speed if check_start else None, net)
@@ -567,8 +571,35 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
                               ck.number("formation_interval_s", raw["formation_interval_s"],
                                         minimum=0)),
         conventions=conventions,
-        comm=comm_from_table(ck, raw.get("comm"), step_s),
+        comm=comm,
     )
+
+
+FLEET_START_CAPACITY = 64  # core/fleet.py: the slots its history holds before it grows
+
+
+def check_delay_buffers(ck: Checker, params: list, step_s: float, comm: CommParams | None,
+                        vehicles: int) -> None:
+    """The state history (every vehicle for the longest delayed look-up, n * g, plus the
+    link's timeout) and the link ring (every link for its latency) within
+    ``limits.MAX_HISTORY_CELLS``, before either is allocated. The history is not cut to the
+    run's length: a look-up older than t = 0 reads the steady state extrapolated back."""
+    slots = max(FLEET_START_CAPACITY, int(vehicles))
+    worst_s, worst = max(((max(p.size, p.predecessors) * p.delays.g_s, k)
+                          for k, p in enumerate(params)), default=(0.0, 0))
+    steps = math.ceil(worst_s / step_s - 1e-9) + 2
+    extra = 0
+    if comm is not None:
+        link = comm.steps(step_s)
+        extra = link.timeout + 2
+        limits.check_history(2 * slots, link.latency_max + 1, "comm.latency_max_s", ck.fail,
+                             what="the link model's ring of messages in flight", unit="links")
+    key = ("comm.timeout_s" if extra > steps else
+           f"platoon[{worst}].delays.compensation_delay_s")
+    limits.check_history(slots, steps + extra, key, ck.fail,
+                         what=f"the state history (look-ups of up to {worst_s:g} s"
+                              + (f" plus the link's timeout, {comm.timeout_s:g} s" if comm else "")
+                              + ")")
 
 
 def _check_vehicles(ck: Checker, platoons: list[PlatoonSpec], chained: bool) -> None:

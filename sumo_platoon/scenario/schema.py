@@ -89,8 +89,10 @@ def _default(cls: type, name: str) -> Any:
 
 
 def _fields(cls: type) -> dict[str, Key]:
-    """The float fields of a params dataclass, each with its default and unit."""
-    return {f.name: Key("float", _default(cls, f.name), unit_of(f.name)) for f in dataclasses.fields(cls)}
+    """The float fields of a params dataclass, each with its default, unit and limit (the
+    dataclass refuses a value beyond it: ``limits.bound_of``)."""
+    return {f.name: Key("float", _default(cls, f.name), unit_of(f.name),
+                        maximum=limits.bound_of(f.name)) for f in dataclasses.fields(cls)}
 
 
 def _scenario(name: str, type_: str, **kw: Any) -> Key:
@@ -114,7 +116,7 @@ PLATOON_SCHEMA: dict[str, Any] = {
     "r": Key("int", _default(PlatoonParams, "predecessors"), minimum=1,
              maximum="MAX_PREDECESSORS", doc="2 for hybrid and CS; at most n for CTG"),
     "preset": Key("str", None, choices=tuple(sorted(PRESETS))),
-    "follower_time_gap_s": Key("float", None, "s", minimum=0,
+    "follower_time_gap_s": Key("float", None, "s", minimum=0, maximum="MAX_TIME_CONSTANT_S",
                                doc="h_follower; the CTG time gap h if not set"),
     "cs_leader": Key("str", _default(PlatoonParams, "cs_leader"), choices=("exogenous", "first")),
     "exogenous_acceleration_known": Key("bool", True),
@@ -198,7 +200,7 @@ def _comm_key(f: dataclasses.Field) -> Key:
     if f.name == "seed":
         return Key("int", f.default, minimum=0, doc="the link model's random stream")
     doc = 'unset or "none": see docs/communication.md' if f.default is None else ""
-    return Key("float", f.default, unit_of(f.name), doc=doc)
+    return Key("float", f.default, unit_of(f.name), maximum=limits.bound_of(f.name), doc=doc)
 
 
 SCHEMA["comm"] = {f.name: _comm_key(f) for f in dataclasses.fields(CommParams)}

@@ -34,7 +34,13 @@ from sumo_platoon.errors import ScenarioError
 from sumo_platoon.limits import MAX_CATCH_UP_SPEED_FACTOR, MAX_PLATOON_SIZE
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.loader import Checker, StepSource, _platoon, comm_from_table
+from sumo_platoon.scenario.loader import (
+    Checker,
+    StepSource,
+    _platoon,
+    check_delay_buffers,
+    comm_from_table,
+)
 from sumo_platoon.scenario.model import DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
 from sumo_platoon.scenario.schema import PLATOON_SCHEMA, did_you_mean
@@ -345,6 +351,7 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                                         maximum=MAX_CATCH_UP_SPEED_FACTOR),
         comm=comm_from_table(ck, raw.get("comm"), step_s, step_source),
     )
+    check_delay_buffers(ck, [s.params for s in specs], step_s, scenario.comm, 0)
     if end is None:
         scenario = replace(scenario, description=f"the configuration has no end: the run "
                            f"stops after {duration_s:g} s or when SUMO has no vehicle left")
