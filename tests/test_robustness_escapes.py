@@ -263,7 +263,8 @@ def test_a_file_written_outside_the_run_folder_fails_the_run_naming_it(ws):
         "ssm_cars.0.xml", "ssm_cars.1.xml", "ssm_cars.2.xml"]
     line = next(ln for ln in err.splitlines() if "FAILED" in ln)
     record("stray", "an output the plan misses (the SSM default removed from the plan)",
-           "run ../cfg/x.sumocfg --out run", code, line[:230] + " ...", ws)
+           "run ../cfg/x.sumocfg --out run", code,
+           line.replace(f"{ws}/", "").split(" and ")[0].split(", cwd/ssm_cars.2")[0] + " ...", ws)
 
 
 def test_the_scan_sees_new_and_changed_files_only(tmp_path):
@@ -433,7 +434,7 @@ def test_a_resumed_sweep_whose_inputs_changed_computes_again_and_says_so(ws, wha
             assert json.loads((cwd / run_dir / "manifest.json").read_text())["duration_s"] == 6.0
         line = next(ln for ln in err.splitlines() if "computed again" in ln)
         record("resume", "a sweep resumed after `duration_s` in its base was edited",
-               "sweep s.toml --out out", code, line.split("warning: ")[-1], ws)
+               "sweep s.toml --out out", code, line, ws)
 
 
 def test_repeated_grid_values_are_one_point(ws):
