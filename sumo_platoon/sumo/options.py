@@ -465,9 +465,8 @@ def _refuse_output_params(m: _Merge, scenario: Scenario) -> None:
         if path.parent == m.staging or not path.is_file():
             continue
         try:
-            with open(path, "rb") as fh:
-                if b"device." not in fh.read():
-                    continue
+            if not _contains(path, b"device."):  # a route file of millions of vehicles
+                continue
             root = etree.parse(str(path)).getroot()
         except (OSError, etree.XMLSyntaxError):
             continue  # SUMO says what is wrong with it
@@ -481,6 +480,17 @@ def _refuse_output_params(m: _Merge, scenario: Scenario) -> None:
                     f"where it says, outside the run folder; remove the param and set the "
                     f"option {key} for the whole run (sumo_args or the sumocfg), which the "
                     f"run writes into its run folder", file=str(path), key=key)
+
+
+def _contains(path: Path, needle: bytes, block: int = 1 << 20) -> bool:
+    """Whether the file holds ``needle``, read a block at a time (memory stays flat)."""
+    tail = b""
+    with open(path, "rb") as fh:
+        while chunk := fh.read(block):
+            if needle in tail + chunk:
+                return True
+            tail = chunk[-len(needle):]
+    return False
 
 
 def watched_folders(scenario: Scenario) -> list[Path]:
