@@ -86,8 +86,6 @@ MAX_GAIN = 1e6
 MAX_TIME_CONSTANT_S = 3_600.0
 # A length (vehicle length, standstill and safety gaps, the link's range): 10 km.
 MAX_LENGTH_M = 10_000.0
-# Accelerations, decelerations and jerks the link model plans with.
-MAX_ACCEL_MPS2 = 1_000.0
 # The state history holds every vehicle for the longest delayed look-up (n * g plus the
 # link's timeout) and the link ring every link for its latency: vehicle-steps held, ~48 B
 # each in the history (3 quantities, written twice). 2 * 10^7 is ~1 GB; a compensation
@@ -327,8 +325,8 @@ def bound_of(name: str) -> str | None:
         return "MAX_TIME_CONSTANT_S"
     if name.endswith("_m"):
         return "MAX_LENGTH_M"
-    if name.endswith(("_mps2", "_mps3")):
-        return "MAX_ACCEL_MPS2"
+    # accelerations and jerks size nothing and enter no matrix: a jerk of 10^6 is the tests'
+    # "a step change" (finite is enough)
     return None
 
 
