@@ -18,7 +18,7 @@ Road order is the order of ``vehicles`` (front first), as the run manifest lists
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -309,8 +309,22 @@ def compute_moe(
     groups = _groups(vehicles)
     if not groups:
         raise ParameterError("compute_moe: no platoon member (member >= 1) among the vehicles")
-    c = conventions
-    per_vehicle = _per_vehicle(speed, accel, closing_ttc, step_s, c)
+    per_vehicle = _per_vehicle(speed, accel, closing_ttc, step_s, conventions)
+
+    def dr_of(last: int, vehicle0: int) -> float:
+        return dampening_ratio(accel[:, last], accel[:, vehicle0])
+
+    return moe_rows(vehicles, groups, per_vehicle, passing_times_s, dr_of, step_s, conventions,
+                    actuation_lag_s, lag_method)
+
+
+def moe_rows(vehicles: Sequence[Mapping[str, Any]], groups: list[_Group],
+             per_vehicle: dict[str, np.ndarray], passing_times_s: Mapping[str, float] | None,
+             dr_of: Callable[[int, int], float], step_s: float, c: MoeConventions,
+             actuation_lag_s: Mapping[str, float] | None, lag_method: str | None) -> pd.DataFrame:
+    """The table from the per-vehicle pieces (``_per_vehicle``) and the DR of a pair of
+    columns (last, vehicle 0): shared by the whole-frame and the streamed computation."""
+    ids = [str(v["id"]) for v in vehicles]
     if c.jerk_reading == "lag":
         if actuation_lag_s is None or lag_method is None:
             raise ParameterError("jerk_reading 'lag' needs each vehicle's actuation_lag_s and "
@@ -330,7 +344,7 @@ def compute_moe(
         else:
             row["Q_vehps"] = np.nan
         if g.vehicle0 is not None and g.last is not None:
-            row["DR"] = dampening_ratio(accel[:, column_of[g.last]], accel[:, column_of[g.vehicle0]])
+            row["DR"] = dr_of(column_of[g.last], column_of[g.vehicle0])
         else:
             row["DR"] = np.nan
         tot = {s: float(np.sum(per_vehicle[s][m])) for s in SPECIES_COLUMNS}

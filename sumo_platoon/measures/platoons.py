@@ -178,19 +178,32 @@ def platoon_measures_for_run(run_dir: str | Path) -> dict | None:
     import json
 
     from sumo_platoon.atomic import write_text_atomic
+    from sumo_platoon.measures.platoons_stream import fcd_step_and_span, platoon_stats_chunked
+    from sumo_platoon.outputs.fcd import find_fcd, read_fcd
+    from sumo_platoon.outputs.fcd_chunks import iter_fcd_chunks
 
     d = Path(run_dir)
-    read = run_events_and_fcd(d)
-    if read is None:
+    if not (d / EVENTS_CSV).is_file():
         return None
-    events, fcd = read
-    samples = membership(events, fcd)
+    events = read_events(d / EVENTS_CSV)
+    if events.empty:
+        return None
+    path = find_fcd(d)
     overrules = (pd.read_csv(d / OVERRULES_CSV, dtype={"vehicle": str})
                  if (d / OVERRULES_CSV).is_file() else None)
-    episodes = episode_table(events, samples, overrules)
-    times = fcd["time_s"].to_numpy()
-    duration = float(times.max() - times.min()) if times.size else 0.0
-    corridor = corridor_measures(samples, duration)
+
+    def chunks(columns):
+        return iter_fcd_chunks(path, columns)
+
+    step_s, duration, ordered = fcd_step_and_span(chunks)
+    if ordered:  # streamed: a chunk's samples at a time, not the run's (platoons_stream.py)
+        episodes, corridor = platoon_stats_chunked(events, chunks, step_s, duration, overrules)
+    else:  # times out of order (not SUMO's): the whole frame, sorted by read_fcd
+        fcd = read_fcd(path)
+        samples = membership(events, fcd)
+        episodes = episode_table(events, samples, overrules)
+        times = fcd["time_s"].to_numpy()
+        corridor = corridor_measures(samples, float(times.max() - times.min()) if times.size else 0.0)
     corridor["episodes"] = int(len(episodes))
     corridor["events"] = {k: int(v) for k, v in events["event"].value_counts().items()}
     write_text_atomic(d / EPISODES_CSV, episodes.to_csv(index=False))

@@ -26,8 +26,10 @@ from sumo_platoon import limits
 from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.measures.moe import MoeConventions, compute_moe, moe_column
+from sumo_platoon.measures.moe_stream import compute_moe_chunked
 from sumo_platoon.outputs.detectors import passing_times_s, read_instant
 from sumo_platoon.outputs.fcd import find_fcd, read_fcd
+from sumo_platoon.outputs.fcd_chunks import file_columns, iter_fcd_chunks
 
 MOE_CSV = "moe.csv"
 MOE_JSON = "moe.json"
@@ -142,10 +144,14 @@ def run_inputs(run_dir: str | Path, measurement_position_m: float | None = None)
     ``step_s``, ``vehicle_length_m``): ``compute_moe(**inputs, conventions=...)`` for as
     many conventions as wanted. The outflow is measured at ``measurement_position_m`` (a
     detector position of the run, or any position: then from the FCD), by default at the
-    most downstream detector; if the platoon never got there, Q is NaN."""
+    most downstream detector; if the platoon never got there, Q is NaN. The whole FCD in
+    one frame: ``moe_table_for_run`` streams it instead."""
     d = Path(run_dir)
+    return {"fcd": read_fcd(find_fcd(d)), **_inputs_but_fcd(d, measurement_position_m)}
+
+
+def _inputs_but_fcd(d: Path, measurement_position_m: float | None) -> dict[str, Any]:
     manifest = read_manifest(d)
-    fcd = read_fcd(find_fcd(d))
     if measurement_position_m is None:
         downstream, instant = _downstream_detector(d, manifest)
     else:
@@ -155,7 +161,7 @@ def run_inputs(run_dir: str | Path, measurement_position_m: float | None = None)
     if instant is not None:
         passing = passing_times_s(read_instant(instant)).to_dict()
     return {
-        "fcd": fcd, "vehicles": manifest["vehicles"], "passing_times_s": passing,
+        "vehicles": manifest["vehicles"], "passing_times_s": passing,
         "detector_position_m": downstream, "step_s": _step_s(manifest),
         "vehicle_length_m": vehicle_lengths_m(manifest),
         "actuation_lag_s": vehicle_lags_s(manifest), "lag_method": run_lag_method(manifest),
@@ -179,7 +185,15 @@ def moe_table_for_run(run_dir: str | Path, measurement_position_m: float | None 
     """The MOE table of a run folder (see ``run_inputs``), without writing it; conventions
     not given come from the run's convention set (``sumo_platoon.conventions``)."""
     conv = MoeConventions(**_with_run_set(run_dir, conventions))
-    return compute_moe(**run_inputs(run_dir, measurement_position_m), conventions=conv)
+    d = Path(run_dir)
+    inputs = _inputs_but_fcd(d, measurement_position_m)
+    path = find_fcd(d)
+    # streamed: the peak is a chunk's, not the file's (measures/moe_stream.py)
+    table = compute_moe_chunked(lambda cols: iter_fcd_chunks(path, cols), file_columns(path),
+                                **inputs, conventions=conv)
+    if table is None:  # times out of order (not SUMO's): the whole frame, sorted
+        table = compute_moe(read_fcd(path), **inputs, conventions=conv)
+    return table
 
 
 def _jsonable(value: Any) -> Any:
