@@ -76,7 +76,11 @@ def run(
     ``SumoPlatoonError``; Ctrl-C raises ``KeyboardInterrupt`` after the outputs are kept.
     The pre-check's findings (``sumo_platoon.precheck``: violated stability conditions,
     unsafe starts) go into the manifest's ``warnings``; an unsafe start always refuses the
-    run, a violated condition only with ``strict`` (``StabilityPrecheckError``).
+    run, a violated condition only with ``strict`` (``StabilityPrecheckError``). A run in
+    which a CAV braked past its vType's emergencyDecel, left the network without arriving
+    or collided completes with status "incidents" (``result.status``, ``result.incidents``:
+    the counts and the first event; ``result.ok`` stays True, its data are valid); with
+    ``strict`` it fails.
     ``progress``: a callback ``(step, steps)``, or True for a tqdm bar (a widget in a
     notebook). The result's ``fcd()``, ``moe()``, ... read the run folder as DataFrames.
     """
@@ -100,7 +104,7 @@ def run(
     callback = bar if bar is not None else (progress or None)
     options = RunOptions(gui=gui, fail_on_collision=fail_on_collision, progress=callback,  # type: ignore[arg-type]
                          sense_method=sense_method, compute_moe=compute_moe,  # type: ignore[arg-type]
-                         warnings=tuple(warnings))
+                         warnings=tuple(warnings), strict=strict)
     logger.info("run %s into %s", scenario.name, run_dir)
     try:
         return run_any(scenario, run_dir, options)

@@ -45,6 +45,7 @@ from typing import Any
 from sumo_platoon import signals
 from sumo_platoon.atomic import ensure_dir, write_text_atomic
 from sumo_platoon.errors import OutputWriteError, SumoPlatoonError
+from sumo_platoon.sumo.run_status import COMPLETED
 
 RUN_MARKER = ".sumo-platoon-run"
 SWEEP_MARKER = ".sumo-platoon-sweep"
@@ -337,7 +338,7 @@ class RunSlot:
                 if isinstance(exc, OSError) and not isinstance(exc, SumoPlatoonError):
                     raise OutputWriteError(f"{self.final}: {_os_text(exc)}") from exc
                 raise
-            if manifest.get("status") in (None, "running", "ok"):
+            if manifest.get("status") in (None, "running", *COMPLETED):
                 manifest["status"] = "failed"
                 manifest["reason"] = (signals.describe(exc) if isinstance(exc, KeyboardInterrupt)
                                       else self._short(f"{type(exc).__name__}: {_os_text(exc)}"))
@@ -393,7 +394,7 @@ class RunSlot:
                   if (self.build / n).is_file() and n not in names]
         problems = check_run(self.build, names)
         short = [self._short(p) for p in problems]
-        if manifest.get("status") == "ok" and short:
+        if manifest.get("status") in COMPLETED and short:
             manifest["status"] = "failed"
             manifest["reason"] = "incomplete output: " + " | ".join(short)
         elif short:  # failed anyway: say which files are cut, the reason says why
@@ -410,7 +411,7 @@ class RunSlot:
 
     def _commit(self, manifest: dict) -> Path:
         with signals.deferred():
-            if manifest.get("status") == "ok" or not self.has_previous:
+            if manifest.get("status") in COMPLETED or not self.has_previous:
                 self._swap_in()
                 return self.final
             target = _free_name(self.final.parent, f"{self.final.name}.failed-{_stamp()}")
@@ -464,7 +465,7 @@ def _recover(final: Path) -> list[str]:
             manifest["reason"] = (f"stale run (process {proc.get('pid', '?')} on "
                                   f"{proc.get('host', '?')} gone): it never finished")
             _write_manifest(build, manifest)
-        if manifest.get("status") == "ok" and not final.exists():
+        if manifest.get("status") in COMPLETED and not final.exists():
             os.rename(build, final)
             notes.append(f"{final}: published a finished run whose process died before it could")
             continue

@@ -39,7 +39,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="stop the run at the first collision and mark it failed")
     p.add_argument("--strict", action="store_true",
                    help="refuse to run a platoon that violates a stability condition of section 4 "
-                   "(sumo_platoon.precheck lists which, per system)")
+                   "(sumo_platoon.precheck lists which, per system), and fail a run with "
+                   "incidents (a CAV braking past its vType's emergencyDecel, leaving the "
+                   "network without arriving, or colliding: exit 1)")
     p.add_argument("--no-moe", action="store_true",
                    help="skip the measures of effectiveness (moe.csv, moe.json) at the end")
     p.add_argument("--comm-outage", dest="comm_outages", action="append", default=[],
@@ -111,6 +113,7 @@ def main(args: argparse.Namespace) -> int:
         progress=bar, sense_method=args.sense,
         compute_moe=not args.no_moe, warnings=tuple(warnings),
         comm_outages=tuple(parse_outage(text) for text in args.comm_outages),
+        strict=args.strict,
     )
     try:
         result = run_any(scenario, run_dir, options)

@@ -85,6 +85,12 @@ def run(args: argparse.Namespace) -> int:
                              fetch_runs=args.fetch_runs, ship_inputs=not args.shared_inputs)
     finally:
         bar.close()
+    table = outcome.results
+    with_incidents = (int((table["run_status"] == "incidents").sum())
+                      if "run_status" in table else 0)
+    if with_incidents:  # computed, data valid, but a CAV did what no vehicle does
+        log.warning(f"sweep {spec.name}: {with_incidents} point(s) with incidents (results.csv: "
+                    f"run_status, incidents)")
     log.info(f"sweep {spec.name}: {outcome.n_ok} ok ({outcome.n_reused} from before), "
              f"{outcome.n_failed} failed, of {outcome.n_points} points in {outcome.wall_s:.1f} s; "
              f"results in {out / 'results.csv'}")

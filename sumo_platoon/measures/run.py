@@ -50,6 +50,11 @@ def read_manifest(run_dir: str | Path) -> dict[str, Any]:
     for k, v in enumerate(manifest["vehicles"]):
         if not isinstance(v, dict) or not {"id", "platoon", "member"} <= set(v):
             raise OutputReadError(f"{path}: vehicles[{k}] lacks id, platoon or member")
+        for key in ("platoon", "member"):  # int() of them below: a word gave a traceback
+            value = v[key]
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise OutputReadError(f"{path}: vehicles[{k}].{key} = {value!r}: expected an "
+                                      f"integer (the engine writes one)")
     return manifest
 
 

@@ -117,6 +117,17 @@ def settle(pdir: Path, returncode: int | None) -> dict[str, Any]:
     return doc
 
 
+def _run_status(pdir: Path) -> dict[str, Any]:
+    """``run_status`` (the run manifest's: ok or incidents) and ``incidents`` (the count and
+    first event, as the CLI says it; "" for none) of a computed point."""
+    from sumo_platoon.sumo.incidents import first_line
+
+    manifest = _read_json(pdir / "run" / "manifest.json") or {}
+    found = manifest.get("incidents")
+    return {"run_status": manifest.get("status"),
+            "incidents": first_line(found) if isinstance(found, dict) else ""}
+
+
 def _read_moe_tables(pdir: Path) -> tuple[pd.DataFrame | None, pd.DataFrame | None]:
     """(moe.csv, moe_paper.csv) of a point's run folder, None for one missing or unreadable."""
     out = []
@@ -178,6 +189,8 @@ class _Results:
                 "status": status.get("status"), "error": status.get("error", ""),
                 "wall_s": status.get("wall_s"), "run_dir": str(pdir / "run")}
         ok = status.get("status") == "ok"
+        if ok:  # the point computed; its run may still have incidents (sumo/incidents.py)
+            base.update(_run_status(pdir))
         tables = _read_moe_tables(pdir) if ok else (None, None)
         self.rows[point.point_id] = {**base, **(_measure_row(pdir, tables) if ok else {})}
         self.long[point.point_id] = _long_rows(pdir, base, tables[0]) if ok else [base]

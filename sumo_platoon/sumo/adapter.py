@@ -211,6 +211,19 @@ class SumoAdapter:
     def vehicle_ids(self) -> tuple[str, ...]:
         return tuple(self._t.vehicle.getIDList())
 
+    def gone_by_kind(self) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
+        """(arrived, started a teleport, parked) in the last step: ``left_and_entered``'s
+        first list by kind."""
+        arrived, teleported, parked = self._gone_lists
+        return tuple(arrived()), tuple(teleported()), tuple(parked())
+
+    def emergency_decel_mps2(self, vehicle_id: str) -> float:
+        """The emergencyDecel of the vehicle's vType (NaN if SUMO no longer has it)."""
+        try:
+            return float(self._t.vehicle.getEmergencyDecel(vehicle_id))
+        except self._errors:
+            return float("nan")
+
     def vehicles_expected(self) -> int:
         """Vehicles in the network or still to depart (0: SUMO's demand is exhausted)."""
         return int(self._t.simulation.getMinExpectedNumber())

@@ -51,6 +51,7 @@ from sumo_platoon.sumo.adapter import (
 )
 from sumo_platoon.sumo.csv_log import CsvLog
 from sumo_platoon.sumo.gap_opening import GapOpening
+from sumo_platoon.sumo.incidents import INCIDENTS, IncidentWatch, first_line
 from sumo_platoon.sumo.overrules import OVERRULES_CSV, OverruleLog
 from sumo_platoon.sumo.plan import (
     Plan,
@@ -60,7 +61,7 @@ from sumo_platoon.sumo.plan import (
     platoon_findings,
 )
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
-from sumo_platoon.sumo.run_status import status_notes
+from sumo_platoon.sumo.run_status import COMPLETED, status_notes
 
 ProgressFn = Callable[[int, int], None]
 LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
@@ -73,7 +74,19 @@ class RunResult(RunFrames):  # .fcd(), .engine_log(), .moe(), .detectors(), .pla
 
     @property
     def ok(self) -> bool:
-        return self.manifest.get("status") == "ok"
+        """The run completed and its data are valid: status "ok", or "incidents" (a CAV
+        braked past its emergencyDecel, left the network without arriving or collided;
+        sumo/incidents.py). ``status`` says which."""
+        return self.manifest.get("status") in COMPLETED
+
+    @property
+    def status(self) -> str:
+        return str(self.manifest.get("status"))
+
+    @property
+    def incidents(self) -> dict | None:
+        """Counts by kind and the first event (time, vehicle, what); None for none."""
+        return self.manifest.get("incidents")
 
     @property
     def collisions(self) -> list[dict]:
@@ -92,6 +105,7 @@ class RunOptions:
     # scripted V2V outages (needs a [comm] table): (vehicle id, start_s, end_s) during which
     # that vehicle sends nothing, SUMO time
     comm_outages: tuple[tuple[str, float, float], ...] = ()
+    strict: bool = False  # a run with incidents (sumo/incidents.py) is a failure
 
 
 class EngineLog:
@@ -332,6 +346,8 @@ class Engine(RoadRules):
         t0 = time.perf_counter()
         status, reason = "ok", None
         reraise: BaseException | None = None
+        watch = IncidentWatch()
+        self.observers.append(watch)
         try:
             self._start(state)
             for observer in self.observers:
@@ -361,9 +377,10 @@ class Engine(RoadRules):
         manifest["vehicles"] = self._vehicle_records(state)
         manifest["platoon_events"] = events.counts
         manifest.update(self._summary(state, status, reason, wall_s))
+        status = self._incidents(state, watch, manifest)  # "incidents" (sumo/incidents.py)
         manifest["status_notes"] = status_notes(sc, manifest)  # "ok", but ... (run_status.py)
         mf.write_manifest(self.files.run_dir, manifest)
-        if status == "ok" and self.options.compute_moe:
+        if status in COMPLETED and self.options.compute_moe:
             manifest.update(_compute_moe(self.files.run_dir))
             mf.write_manifest(self.files.run_dir, manifest)
         if reraise is not None:
@@ -721,6 +738,23 @@ class Engine(RoadRules):
         commanded, overruled, emergencies = state.fleet.authority_of(vid)
         return {"commanded_steps": commanded, "overruled_steps": overruled,
                 "emergency_steps": emergencies, "authority": share(commanded, overruled)}
+
+    def _incidents(self, state: _State, watch: IncidentWatch, manifest: dict) -> str:
+        """The run's status once its incidents are known: "incidents" for a completed run
+        with any, "failed" with any under ``strict``."""
+        self.observers.remove(watch)
+        cavs = {r["id"] for r in state.records.values() if r["kind"] == "cav"}
+        watch.add_collisions(state.collisions, cavs)
+        found = watch.summary()
+        if found is None or manifest["status"] != "ok":
+            return manifest["status"]
+        manifest["incidents"] = found
+        if self.options.strict:
+            manifest["status"] = "failed"
+            manifest["reason"] = f"--strict: {first_line(found)}"
+        else:
+            manifest["status"] = INCIDENTS
+        return manifest["status"]
 
     def _where(self, state: _State, what: str) -> str:
         t = state.start_time_s + state.steps_done * self.scenario.step_s

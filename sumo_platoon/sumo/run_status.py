@@ -19,6 +19,9 @@ from __future__ import annotations
 
 from sumo_platoon.errors import SumoPlatoonError
 
+# the statuses of a run that completed, its data valid ("incidents": sumo/incidents.py)
+COMPLETED = ("ok", "incidents")
+
 
 def stability_notes(scenario) -> list[dict]:
     """The pre-check's findings on the loop as run at the scenario's step, as notes."""
@@ -58,16 +61,21 @@ def no_cav_note(scenario, manifest: dict) -> list[dict]:
 
 
 def status_notes(scenario, manifest: dict) -> list[dict]:
-    """The notes of a finished "ok" run (empty for a failed one: its reason says it)."""
-    if manifest.get("status") != "ok":
+    """The notes of a completed run (empty for a failed one: its reason says it)."""
+    if manifest.get("status") not in COMPLETED:
         return []
     return [*stability_notes(scenario), *no_cav_note(scenario, manifest)]
 
 
 def status_line(manifest: dict) -> str:
-    """``ok``, or ``ok, but`` and each note's short form: the status the CLI prints."""
+    """``ok``, or ``ok, but`` and each note's short form: the status the CLI prints; a run
+    with incidents says ``incidents`` and the first one (sumo/incidents.py)."""
+    from sumo_platoon.sumo.incidents import first_line
+
     notes = manifest.get("status_notes") or []
     status = str(manifest.get("status"))
+    if status == "incidents" and isinstance(manifest.get("incidents"), dict):
+        status = first_line(manifest["incidents"])
     if not notes:
         return status
     return f"{status}, but " + "; ".join(n["short"] for n in notes)

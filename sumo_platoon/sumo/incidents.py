@@ -1,0 +1,140 @@
+"""Physics as status: a run whose CAVs did what no vehicle does completes as ``incidents``.
+
+Three kinds of event, on a CAV (a vehicle the engine drives):
+
+- ``emergency_decel``: it slowed by more than its vType's ``emergencyDecel`` over one step
+  (the speeds the engine senses, step after step). The engine writes the CAV vTypes of a
+  generated corridor with ``emergencyDecel`` = 1000 m/s^2 (sumo/outputs_setup.py: a value
+  no control law reaches, so sumo.log keeps only real problems); for those the bound is
+  the vType's physical ``decel``, 9 m/s^2, SUMO's default emergencyDecel of a car.
+- ``teleported`` / ``vanished``: it left the network other than by arriving (SUMO started a
+  teleport; or it is gone from SUMO's vehicles without arriving, parking or teleporting; or
+  SUMO says it arrived in a step it was told a speed beyond its acceleration, its vType's
+  accel or 9 m/s^2 where the engine bounds none: told 2.6e6 m/s, it is moved past the end
+  of its route in one step, which SUMO calls an arrival).
+- ``collision``: it was the collider or the victim of one of SUMO's collisions.
+
+The data of such a run are valid (an unstable platoon is a legitimate study), so it is not
+a failure: the manifest's status is ``incidents`` and ``incidents`` holds the counts and the
+first event (time, vehicle, what); ``--strict`` (RunOptions.strict) makes it a failure.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sumo_platoon.sumo.outputs_setup import CAV_DECEL_MPS2, CAV_EMERGENCY_DECEL_MPS2
+
+INCIDENTS = "incidents"
+KINDS = ("emergency_decel", "teleported", "vanished", "collision")
+
+
+def emergency_bound_mps2(emergency_decel_mps2: float) -> float:
+    """The deceleration past which a CAV's braking is an incident (see the docstring)."""
+    if not np.isfinite(emergency_decel_mps2) or emergency_decel_mps2 >= CAV_EMERGENCY_DECEL_MPS2:
+        return CAV_DECEL_MPS2
+    return float(emergency_decel_mps2)
+
+
+@dataclass
+class IncidentWatch:
+    """A step observer (engine.StepObserver's hooks) collecting the incidents of a run."""
+
+    counts: dict[str, int] = field(default_factory=lambda: dict.fromkeys(KINDS, 0))
+    first: dict | None = None
+    _bound: dict[str, float] = field(default_factory=dict)
+    _ids: list[str] | None = None
+    _speeds: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    _time_s: float = float("nan")
+
+    def _note(self, kind: str, time_s: float, vehicle: str, what: str) -> None:
+        self.counts[kind] += 1
+        if self.first is None or time_s < self.first["time_s"] - 1e-9:  # the earliest
+            self.first = {"time_s": round(float(time_s), 9), "vehicle": vehicle, "kind": kind,
+                          "what": what}
+
+    # -- StepObserver -------------------------------------------------------------------
+    def started(self, engine, state) -> None:
+        pass
+
+    def stepped(self, engine, state, step: int) -> None:
+        t_next = state.start_time_s + (step + 1) * engine.scenario.step_s
+        arrived, teleported, parked = engine.adapter.gone_by_kind()
+        if state.cav_ids:
+            present = set(engine.adapter.vehicle_ids())
+            fleet, dt = state.fleet, engine.scenario.step_s
+            for vid in state.cav_ids:
+                if vid in teleported:
+                    self._note("teleported", t_next, vid, "SUMO teleported it")
+                elif vid in arrived:
+                    slot = fleet.slot_of.get(vid)
+                    if slot is None:
+                        continue
+                    told, v = float(fleet.authority.told_mps[slot]), float(fleet.speed_mps[slot])
+                    bound = float(fleet.max_accel[slot])
+                    bound = bound if np.isfinite(bound) else CAV_DECEL_MPS2
+                    if np.isfinite(told) and told > v + bound * dt + 1e-6:
+                        # told 1e6 m/s, SUMO moves it past its route's end in one step and
+                        # calls that an arrival: it did not drive there
+                        self._note("vanished", t_next, vid,
+                                   f"SUMO took it off the network as arrived after it was told "
+                                   f"{told:.4g} m/s (from {v:.4g} m/s) for one step")
+                elif not (vid in present or vid in parked):
+                    self._note("vanished", t_next, vid,
+                               "it left SUMO's network without arriving")
+        self._sense(engine, state, state.start_time_s + step * engine.scenario.step_s)
+
+    def stopped(self, engine, state) -> None:
+        self._sense(engine, state, state.start_time_s + state.steps_done * engine.scenario.step_s)
+
+    def _sense(self, engine, state, time_s: float) -> None:
+        """Compare the CAV speeds the engine sensed at ``time_s`` with the step before."""
+        if time_s == self._time_s:
+            return
+        ids, speeds = state.cav_ids, state.fleet.speed_mps[state.cav_slots].copy()
+        if self._ids is not None and ids and not np.isnan(self._time_s):
+            dt = time_s - self._time_s
+            if ids is self._ids:
+                before = self._speeds
+            else:
+                old = dict(zip(self._ids, self._speeds.tolist(), strict=True))
+                before = np.array([old.get(v, np.nan) for v in ids])
+            with np.errstate(invalid="ignore"):
+                decel = (before - speeds) / dt
+            for j in np.flatnonzero(decel > 1.0):  # the few braking hard: look at their bound
+                vid = ids[j]
+                if vid not in self._bound:
+                    self._bound[vid] = emergency_bound_mps2(engine.adapter.emergency_decel_mps2(vid))
+                if decel[j] > self._bound[vid] + 1e-9:
+                    self._note("emergency_decel", time_s, vid,
+                               f"braked at {decel[j]:.4g} m/s^2 (from {before[j]:.4g} to "
+                               f"{speeds[j]:.4g} m/s in {dt:g} s), past its vType's "
+                               f"{self._bound[vid]:g} m/s^2")
+        self._ids, self._speeds, self._time_s = ids, speeds, time_s
+
+    def finished(self, engine, state) -> None:
+        pass
+
+    # -- the run's record ---------------------------------------------------------------
+    def add_collisions(self, collisions, cavs: set[str]) -> None:
+        for c in sorted(collisions, key=lambda c: c.time_s):
+            who = [v for v in (c.collider, c.victim) if v in cavs]
+            if who:
+                self._note("collision", c.time_s, who[0],
+                           f"{c.collider} ran into {c.victim} on {c.lane}")
+
+    def summary(self) -> dict | None:
+        """The manifest's ``incidents`` (None: none)."""
+        total = sum(self.counts.values())
+        if not total:
+            return None
+        return {"count": total, **{k: v for k, v in self.counts.items()}, "first": self.first}
+
+
+def first_line(incidents: dict) -> str:
+    """``incidents (N: first at t = .. s, vehicle: what)``: the status as the CLI says it."""
+    f = incidents["first"]
+    return (f"incidents ({incidents['count']}; first at t = {f['time_s']:g} s, {f['vehicle']}: "
+            f"{f['kind'].replace('_', ' ')}, {f['what']})")
