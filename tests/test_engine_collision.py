@@ -58,7 +58,10 @@ def test_collision_is_reported_at_the_step_it_happens(unsafe):
     path, d, first = unsafe
     run = run_engine(path, d / "warn")
     m = run.manifest
-    assert m["status"] == "ok" and m["steps"] == 150  # warn: the run goes on to its end
+    # warn: the run goes on to its end, its data valid, its status "incidents" (issue 25)
+    assert m["status"] == "incidents" and m["steps"] == 150
+    assert m["incidents"]["first"]["kind"] in ("collision", "emergency_decel")
+    assert m["incidents"]["collision"] == m["n_collisions"]
     assert m["n_collisions"] >= 1
     c = min(m["collisions"], key=lambda c: c["time_s"])
     assert c["time_s"] == pytest.approx(first["time_s"], abs=1e-9)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import json
 import os
 import shutil
 import subprocess
@@ -187,6 +188,8 @@ CASES: list[Case] = [
       ["r_inst/instant_600.xml", "truncated XML"]),
     C("manifest not JSON", "metrics r_man", ["r_man/manifest.json", "not valid JSON"]),
     C("manifest without its vehicles", "metrics r_list", ["r_list/manifest.json", "vehicles"]),
+    C("manifest with a word for a platoon", "metrics r_pword",
+      ["r_pword/manifest.json", "vehicles[0].platoon", "'x'", "expected an integer"]),
     C("Parquet file that is not FCD", "metrics r_schema",
       ["r_schema/fcd.parquet", "not an FCD Parquet file", "found a"]),
     C("missing run folder", "plot nowhere_dir", ["nowhere_dir/manifest.json", "does not exist"]),
@@ -312,6 +315,9 @@ def build_workspace(ws: Path) -> None:
     (_copy_run(ws, "run_ok", "r_inst") / "instant_600.xml").write_bytes(instant[:-200])
     (_copy_run(ws, "run_ok", "r_man") / "manifest.json").write_text('{"status": \n')
     (_copy_run(ws, "run_ok", "r_list") / "manifest.json").write_text("[]\n")
+    man = json.loads((ok / "manifest.json").read_text())
+    man["vehicles"][0]["platoon"] = "x"
+    (_copy_run(ws, "run_ok", "r_pword") / "manifest.json").write_text(json.dumps(man))
     pd.DataFrame({"a": [1, 2]}).to_parquet(_copy_run(ws, "run_ok", "r_schema") / "fcd.parquet")
     (_copy_run(ws, "run_ok", "r_log") / "engine_log.csv").write_text("garbage\n1\n")
     e1_lines = (ok / "e1_600.xml").read_text().splitlines(keepends=True)
