@@ -191,13 +191,17 @@ def moe_table_for_run(run_dir: str | Path, measurement_position_m: float | None 
     not given come from the run's convention set (``sumo_platoon.conventions``)."""
     conv = MoeConventions(**_with_run_set(run_dir, conventions))
     d = Path(run_dir)
-    inputs = _inputs_but_fcd(d, measurement_position_m)
-    path = find_fcd(d)
-    # streamed: the peak is a chunk's, not the file's (measures/moe_stream.py)
+    return streamed_moe(find_fcd(d), **_inputs_but_fcd(d, measurement_position_m), conventions=conv)
+
+
+def streamed_moe(path: Path, **inputs: Any) -> pd.DataFrame:
+    """``compute_moe(read_fcd(path), **inputs)`` with the FCD streamed: the peak is a
+    chunk's, not the file's (measures/moe_stream.py); a file whose times go back (not
+    SUMO's) is read whole and sorted."""
     table = compute_moe_chunked(lambda cols: iter_fcd_chunks(path, cols), file_columns(path),
-                                **inputs, conventions=conv)
-    if table is None:  # times out of order (not SUMO's): the whole frame, sorted
-        table = compute_moe(read_fcd(path), **inputs, conventions=conv)
+                                **inputs)
+    if table is None:
+        table = compute_moe(read_fcd(path), **inputs)
     return table
 
 

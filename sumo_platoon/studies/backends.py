@@ -109,20 +109,21 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
     """Both MOE tables of a SUMO run folder from one read of its outputs (what
     ``measures.run.moe_table_for_run`` does, once for two conventions)."""
     from sumo_platoon.conventions import measure_conventions
-    from sumo_platoon.measures.moe import compute_moe
+    from sumo_platoon.measures.moe import MoeConventions
     from sumo_platoon.measures.run import (
         detector_positions_m,
         read_manifest,
         run_lag_method,
+        streamed_moe,
         vehicle_lags_s,
     )
     from sumo_platoon.outputs.detectors import passing_times_s, read_instant
-    from sumo_platoon.outputs.fcd import find_fcd, read_fcd
+    from sumo_platoon.outputs.fcd import find_fcd
 
     manifest = read_manifest(run_dir)
     measures = {**measure_conventions(_manifest_conventions(manifest)), **measures}
     vehicles = manifest["vehicles"]
-    fcd = read_fcd(find_fcd(run_dir))
+    fcd = find_fcd(run_dir)  # streamed, once per convention (measures/moe_stream.py)
     positions = detector_positions_m(manifest)
     downstream = max(positions) if positions else None
     passing = None
@@ -139,8 +140,9 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
     kw = dict(passing_times_s=passing, detector_position_m=downstream, step_s=step_s,
               vehicle_length_m=lengths, actuation_lag_s=vehicle_lags_s(manifest),
               lag_method=run_lag_method(manifest))
-    return (compute_moe(fcd, vehicles, **kw, **measures),
-            compute_moe(fcd, vehicles, **kw, **_paper_conventions(measures)))
+    return (streamed_moe(fcd, vehicles=vehicles, **kw, conventions=MoeConventions(**measures)),
+            streamed_moe(fcd, vehicles=vehicles, **kw,
+                         conventions=MoeConventions(**_paper_conventions(measures))))
 
 
 def _manifest_conventions(manifest: dict[str, Any]) -> str:
