@@ -7,11 +7,12 @@ Three kinds of event, on a CAV (a vehicle the engine drives):
   generated corridor with ``emergencyDecel`` = 1000 m/s^2 (sumo/outputs_setup.py: a value
   no control law reaches, so sumo.log keeps only real problems); for those the bound is
   the vType's physical ``decel``, 9 m/s^2, SUMO's default emergencyDecel of a car.
-- ``teleported`` / ``vanished``: it left the network other than by arriving (SUMO started a
-  teleport; or it is gone from SUMO's vehicles without arriving, parking or teleporting; or
-  SUMO says it arrived in a step it was told a speed beyond its acceleration, its vType's
-  accel or 9 m/s^2 where the engine bounds none: told 2.6e6 m/s, it is moved past the end
-  of its route in one step, which SUMO calls an arrival).
+- ``teleported`` / ``vanished``: it left the network other than by arriving: SUMO started
+  a teleport, or SUMO says it arrived in a step it was told a speed beyond its acceleration
+  (its vType's accel where the engine bounds it, else 9 m/s^2): told 2.6e6 m/s, it is
+  moved past the end of its route in one step, which SUMO calls an arrival. (A CAV gone
+  from SUMO without being in any of its lists fails the run already: the engine cannot
+  sense it, docs/engine.md.)
 - ``collision``: it was the collider or the victim of one of SUMO's collisions.
 
 The data of such a run are valid (an unstable platoon is a legitimate study), so it is not
@@ -61,29 +62,26 @@ class IncidentWatch:
 
     def stepped(self, engine, state, step: int) -> None:
         t_next = state.start_time_s + (step + 1) * engine.scenario.step_s
-        arrived, teleported, parked = engine.adapter.gone_by_kind()
-        if state.cav_ids:
-            present = set(engine.adapter.vehicle_ids())
+        arrived, teleported, _parked = engine.adapter.gone_by_kind()
+        # SUMO's lists of the step are short (usually empty): no loop over the fleet
+        if teleported:
+            for vid in sorted(set(teleported) & set(state.cav_ids)):
+                self._note("teleported", t_next, vid, "SUMO teleported it")
+        if arrived:
             fleet, dt = state.fleet, engine.scenario.step_s
-            for vid in state.cav_ids:
-                if vid in teleported:
-                    self._note("teleported", t_next, vid, "SUMO teleported it")
-                elif vid in arrived:
-                    slot = fleet.slot_of.get(vid)
-                    if slot is None:
-                        continue
-                    told, v = float(fleet.authority.told_mps[slot]), float(fleet.speed_mps[slot])
-                    bound = float(fleet.max_accel[slot])
-                    bound = bound if np.isfinite(bound) else CAV_DECEL_MPS2
-                    if np.isfinite(told) and told > v + bound * dt + 1e-6:
-                        # told 1e6 m/s, SUMO moves it past its route's end in one step and
-                        # calls that an arrival: it did not drive there
-                        self._note("vanished", t_next, vid,
-                                   f"SUMO took it off the network as arrived after it was told "
-                                   f"{told:.4g} m/s (from {v:.4g} m/s) for one step")
-                elif not (vid in present or vid in parked):
+            for vid in sorted(set(arrived) & set(state.cav_ids)):
+                slot = fleet.slot_of.get(vid)
+                if slot is None:
+                    continue
+                told, v = float(fleet.authority.told_mps[slot]), float(fleet.speed_mps[slot])
+                bound = float(fleet.max_accel[slot])
+                bound = bound if np.isfinite(bound) else CAV_DECEL_MPS2
+                if np.isfinite(told) and told > v + bound * dt + 1e-6:
+                    # told 1e6 m/s, SUMO moves it past its route's end in one step and
+                    # calls that an arrival: it did not drive there
                     self._note("vanished", t_next, vid,
-                               "it left SUMO's network without arriving")
+                               f"SUMO took it off the network as arrived after it was told "
+                               f"{told:.4g} m/s (from {v:.4g} m/s) for one step")
         self._sense(engine, state, state.start_time_s + step * engine.scenario.step_s)
 
     def stopped(self, engine, state) -> None:
