@@ -100,15 +100,20 @@ def test_platoon_measures_equal_the_whole_frame_computation(flow_run):
     events = P.read_events(flow_run / P.EVENTS_CSV)
     fcd = read_fcd(flow_run / "fcd.parquet")
     samples = P.membership(events, fcd)
-    old_episodes = P.episode_table(events, samples)
+    overrules = pd.read_csv(flow_run / P.OVERRULES_CSV, dtype={"vehicle": str})
+    old_episodes = P.episode_table(events, samples, overrules)
     times = fcd["time_s"].to_numpy()
     old = P.corridor_measures(samples, float(times.max() - times.min()))
     assert len(old_episodes) >= 5 and old["platooned_share"] > 0.5
     chunks = _chunked(flow_run / "fcd.parquet", 1009)
     step_s, span, ordered = fcd_step_and_span(chunks)
     assert ordered and step_s == pytest.approx(0.1) and span == float(times.max() - times.min())
-    episodes, corridor = platoon_stats_chunked(events, chunks, step_s, span)
+    episodes, corridor = platoon_stats_chunked(events, chunks, step_s, span, overrules)
     _same(episodes, old_episodes)
+    assert old_episodes["authority"].between(0.0, 1.0).all()
+    # without overrules.csv: NaN on both sides
+    _same(platoon_stats_chunked(events, chunks, step_s, span)[0],
+          P.episode_table(events, samples))
     for key, value in old.items():
         if isinstance(value, dict):
             assert corridor[key].keys() == value.keys()

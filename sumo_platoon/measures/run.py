@@ -191,7 +191,8 @@ def moe_table_for_run(run_dir: str | Path, measurement_position_m: float | None 
     not given come from the run's convention set (``sumo_platoon.conventions``)."""
     conv = MoeConventions(**_with_run_set(run_dir, conventions))
     d = Path(run_dir)
-    return streamed_moe(find_fcd(d), **_inputs_but_fcd(d, measurement_position_m), conventions=conv)
+    inputs = _inputs_but_fcd(d, measurement_position_m)  # the manifest first: "not a run folder?"
+    return streamed_moe(find_fcd(d), **inputs, conventions=conv)
 
 
 def streamed_moe(path: Path, **inputs: Any) -> pd.DataFrame:
