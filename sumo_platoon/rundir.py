@@ -242,7 +242,7 @@ def _write_manifest(folder: Path, manifest: dict) -> bool:
     """Rewrite the manifest; on a full disk, overwrite the old one in place with the few
     keys that say how the run ended (no new block is needed for that). False if even
     that failed."""
-    from sumo_platoon.sumo.manifest import write_manifest
+    from sumo_platoon.manifest import write_manifest
 
     try:
         write_manifest(folder, manifest)

@@ -4,12 +4,8 @@ controller's gain layout against a direct evaluation of the laws on random histo
 import numpy as np
 import pytest
 
-from sumo_platoon.core.control import (
-    AffineTerms,
-    Controller,
-    _require_translation_invariance,
-    affine_coefficients,
-)
+from sumo_platoon.core.affine import AffineTerms, affine_coefficients
+from sumo_platoon.core.control import Controller, _require_translation_invariance
 from sumo_platoon.core.history import POSITION, StateHistory, delay_in_steps
 from sumo_platoon.core.integrator import integrate
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2

@@ -15,7 +15,7 @@ from conftest import run_engine, write_scenario
 
 from sumo_platoon.core.integrator import simulate
 from sumo_platoon.core.profiles import profile_from_dict
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 
 BODY = """
 network = "{networks}/short.net.xml"

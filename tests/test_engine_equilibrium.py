@@ -23,7 +23,7 @@ import pandas as pd
 from conftest import NETWORKS, fcd_positions, run_engine, write_scenario
 
 from sumo_platoon.core.topology import build_topology
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 
 PRECISION = 6
 STEPS = 600

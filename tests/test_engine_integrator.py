@@ -16,7 +16,7 @@ from conftest import fcd_positions, run_engine, write_scenario
 
 from sumo_platoon.core.integrator import simulate
 from sumo_platoon.core.profiles import profile_from_dict
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 
 BOUND_M = 1e-3
 

@@ -12,7 +12,7 @@ def test_traci_path_gives_the_libsumo_trajectories(tmp_path):
     overrides = ["duration_s=40"]
     out = tmp_path / "traci"
     code = f"""
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 from dataclasses import replace
 from sumo_platoon.sumo import engine, outputs_setup as setup
 gui_plan = setup.sumo_plan
@@ -44,7 +44,7 @@ def test_traci_path_on_a_user_sumocfg_with_free_road_cavs_and_colours(tmp_path):
     out = tmp_path / "traci"
     code = f"""
 from dataclasses import replace
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 from sumo_platoon.sumo import engine, outputs_setup as setup
 gui_plan = setup.sumo_plan
 setup.sumo_plan = lambda *a, **k: replace(gui_plan(*a, **k), binary="sumo", gui_options=())

@@ -12,11 +12,11 @@ import pytest
 from conftest import NETWORKS, write_scenario
 from lxml import etree
 
+from sumo_platoon.manifest import to_jsonable
 from sumo_platoon.progress import ProgressBar
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 from sumo_platoon.scenario.network_info import read_network
 from sumo_platoon.sumo import outputs_setup as setup
-from sumo_platoon.sumo.manifest import to_jsonable
 
 BODY = """
 network = "{networks}/short.net.xml"

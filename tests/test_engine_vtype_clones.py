@@ -14,9 +14,9 @@ import pytest
 from conftest import REPO, run_engine
 
 from sumo_platoon.outputs.fcd import read_fcd
+from sumo_platoon.outputs.vtype_clones import original_vtype
 from sumo_platoon.params import PlatoonParams
 from sumo_platoon.sumo.plan import Plan
-from sumo_platoon.sumo.vtype_clones import original_vtype
 
 CFG = REPO / "tests" / "data" / "cav_bus" / "cav_bus.sumocfg"
 

@@ -20,7 +20,7 @@ from sumo_platoon.measures.moe import MoeConventions, compute_moe
 from sumo_platoon.measures.outflow import crossing_times_s, quantised_rigid_outflow_vehps
 from sumo_platoon.params import DelayParams
 from sumo_platoon.presets import PRESETS, preset
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 from sumo_platoon.stability.discrete import LoopSetting, discrete_verdict, speed_ratios
 
 ROOT = Path(__file__).resolve().parents[1]

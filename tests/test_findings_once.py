@@ -7,7 +7,7 @@ from conftest import SCENARIOS
 
 from sumo_platoon.precheck import precheck, precheck_messages, precheck_platoons
 from sumo_platoon.presets import preset
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 
 
 def _unstable(n: int):

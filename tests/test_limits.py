@@ -342,7 +342,7 @@ def test_schema_and_overrides_import_neither_loader_nor_sumocfg():
                                                    "sumo_platoon.scenario.overrides"}
     assert not _imports(scenario / "overrides.py") & {loader, sumocfg}
     assert "sumo_platoon.scenario.schema" in _imports(scenario / "sumocfg.py")
-    stability = ROOT / "sumo_platoon" / "stability" / "overrides.py"
+    stability = scenario / "platoon_overrides.py"  # moved from stability/overrides.py
     assert "sumo_platoon.scenario.overrides" in _imports(stability)
     assert "tomllib" not in _imports(ROOT / "sumo_platoon" / "studies" / "sweep.py")
 

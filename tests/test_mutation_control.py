@@ -7,13 +7,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from sumo_platoon.core.affine import AffineTerms, affine_coefficients
+from sumo_platoon.core.affine import interpolated as _interpolated
 from sumo_platoon.core.control import (
-    AffineTerms,
     SlotController,
-    _interpolated,
     _rank_within_row,
     _require_translation_invariance,
-    affine_coefficients,
 )
 from sumo_platoon.core.history import ACCEL, POSITION, SPEED, StateHistory
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2

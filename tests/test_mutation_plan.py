@@ -17,7 +17,7 @@ from sumo_platoon.core.profiles import profile_from_dict
 from sumo_platoon.core.topology import build_topology
 from sumo_platoon.core.transition import TransitionParams
 from sumo_platoon.presets import preset
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 from sumo_platoon.sumo.outputs_setup import RunFiles
 from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
 

@@ -11,8 +11,8 @@ import pytest
 from sumo_platoon.cli.main import main
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.presets import preset
+from sumo_platoon.scenario.platoon_overrides import apply_overrides
 from sumo_platoon.stability.checks import CheckResult
-from sumo_platoon.stability.overrides import apply_overrides
 from sumo_platoon.stability.report import stability_report
 
 

@@ -14,7 +14,7 @@ from sumo_platoon.cli.main import main as cli
 from sumo_platoon.cli.reproduce_cmd import default_out, doc_target
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.measures.dampening import dampening_ratio
-from sumo_platoon.scenario.loader import load_scenario
+from sumo_platoon.scenario import load_scenario
 from sumo_platoon.sumo.display import display_problem
 from sumo_platoon.sumo.options import plan_sumo_run
 from sumo_platoon.sumo.outputs_setup import RunFiles

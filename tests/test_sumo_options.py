@@ -21,7 +21,7 @@ from lxml import etree
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.outputs.fcd import read_fcd
 from sumo_platoon.scenario.model import OutputSpec, Scenario
-from sumo_platoon.sumo.option_catalog import parse_sumo_args, read_config_options
+from sumo_platoon.scenario.option_catalog import parse_sumo_args, read_config_options
 from sumo_platoon.sumo.options import (
     dry_check_config,
     plan_sumo_run,

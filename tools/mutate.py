@@ -54,6 +54,8 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/core/vehicle.py": ["tests/test_mutation_vehicle.py", "tests/test_core_laws.py"],
     "sumo_platoon/core/control.py": ["tests/test_mutation_control.py", "tests/test_core_laws.py",
                                      "tests/test_core_equilibrium.py", "tests/test_core_fleet.py"],
+    "sumo_platoon/core/affine.py": ["tests/test_mutation_control.py", "tests/test_core_laws.py",
+                                    "tests/test_core_equilibrium.py", "tests/test_core_fleet.py"],
     "sumo_platoon/stability/checks.py": ["tests/test_mutation_checks.py",
                                          "tests/test_stability_section51.py",
                                          "tests/test_stability_transfer.py",

@@ -12,9 +12,9 @@ import sys
 from sumo_platoon import limits
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.presets import PRESETS, preset
+from sumo_platoon.scenario.platoon_overrides import apply_overrides
 from sumo_platoon.stability.checks import ALL_CHECKS
 from sumo_platoon.stability.grid import FrequencyGrid
-from sumo_platoon.stability.overrides import apply_overrides
 from sumo_platoon.stability.report import StabilityReport, stability_report
 
 CHECK_NAMES = tuple(fn.__name__ for fn in ALL_CHECKS)

@@ -16,126 +16,14 @@ a direct evaluation of each law on random states when it is built.
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, fields, replace
-
 import numpy as np
 
 from sumo_platoon.comm.surface import AgedLookups
-from sumo_platoon.core.history import (
-    ACCEL,
-    POSITION,
-    SPEED,
-    StateHistory,
-    delay_in_steps,
-    split_delay,
-)
+from sumo_platoon.core.affine import AffineTerms, interpolated, law_terms, states_of
+from sumo_platoon.core.history import POSITION, SPEED, StateHistory, delay_in_steps
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
 from sumo_platoon.core.topology import Topology
 from sumo_platoon.errors import ParameterError
-
-_AFFINE_CHECK_STATE = 1e3  # the random states of the check are of this order
-_AFFINE_CHECK_TOLERANCE = 1e-9  # relative to the state times the largest coefficient
-
-
-@dataclass(frozen=True)
-class StateInput:
-    """One state argument of a law: where each of its entries comes from in the history."""
-
-    name: str  # the law's keyword
-    vehicle: np.ndarray  # index of the vehicle looked at, shaped like the argument
-    quantity: int  # POSITION, SPEED or ACCEL
-    delay_steps: np.ndarray  # shaped like the argument (float: may be fractional)
-
-
-@dataclass(frozen=True)
-class AffineTerms:
-    """u[row] += command_weight * x and e[row] += error_weight * x, for each term's sample x
-    (the quantity of ``vehicle`` ``delay_steps`` steps ago); all arrays (k,)."""
-
-    row: np.ndarray
-    vehicle: np.ndarray
-    quantity: np.ndarray
-    delay_steps: np.ndarray
-    command_weight: np.ndarray
-    error_weight: np.ndarray
-
-    def _columns(self) -> tuple[np.ndarray, ...]:
-        return tuple(getattr(self, f.name) for f in fields(self))
-
-    @classmethod
-    def concatenate(cls, parts: list[AffineTerms]) -> AffineTerms:
-        return cls(*(np.concatenate(c) for c in zip(*(p._columns() for p in parts), strict=True)))
-
-    def select(self, mask: np.ndarray) -> AffineTerms:
-        return AffineTerms(*(c[mask] for c in self._columns()))
-
-
-def affine_coefficients(law: Callable, states: dict[str, tuple[int, ...]], parameters: dict):
-    """The constant and the coefficient of every state entry of a law affine in its states.
-
-    ``states`` maps each state keyword to its shape ((m,) or (m, R)); ``parameters`` holds
-    the other keywords. Returns ``(constant, coefficients)``: ``constant`` is the pair
-    (command, spacing error) at zero states, each (m,); ``coefficients[name]`` the pair of
-    arrays shaped like that state. Refuses a law that is not affine.
-    """
-    zeros = {name: np.zeros(shape) for name, shape in states.items()}
-    constant = np.array(law(**zeros, **parameters))
-    coefficients = {}
-    for name, shape in states.items():
-        pair = np.empty((2, *shape))
-        columns = pair.reshape(2, shape[0], -1)  # a view: (m,) states as one column
-        for column in range(columns.shape[2]):
-            unit = np.zeros(shape)
-            unit.reshape(shape[0], -1)[:, column] = 1.0  # one column of every row: rows do not mix
-            columns[:, :, column] = np.array(law(**{**zeros, name: unit}, **parameters)) - constant
-        coefficients[name] = pair
-    _check_affine(law, states, parameters, constant, coefficients)
-    return constant, coefficients
-
-
-def _check_affine(law, states, parameters, constant, coefficients) -> None:
-    rng = np.random.default_rng(0)
-    sample = {name: rng.uniform(-_AFFINE_CHECK_STATE, _AFFINE_CHECK_STATE, shape)
-              for name, shape in states.items()}
-    direct = np.array(law(**sample, **parameters))
-    rebuilt = constant.copy()
-    for name, values in sample.items():
-        pair = coefficients[name]
-        rebuilt += (pair * values).reshape(2, values.shape[0], -1).sum(axis=2)
-    largest = max((float(np.abs(c).max(initial=0.0)) for c in coefficients.values()), default=0.0)
-    tolerance = _AFFINE_CHECK_TOLERANCE * _AFFINE_CHECK_STATE * max(1.0, largest)
-    if not np.allclose(direct, rebuilt, rtol=0.0, atol=tolerance):
-        raise ValueError(f"{law.__name__} is not affine in its states {', '.join(states)}")
-
-
-def law_terms(law: Callable, rows: np.ndarray, inputs: list[StateInput], parameters: dict):
-    """The affine terms and the constant (2, m) of one law over the vehicles ``rows``."""
-    m = rows.size
-    states = {s.name: s.vehicle.shape for s in inputs}
-    constant, coefficients = affine_coefficients(law, states, parameters)
-    parts = []
-    for s in inputs:
-        pair = coefficients[s.name]
-        row_of_entry = rows.reshape(m, *([1] * (s.vehicle.ndim - 1)))
-        parts.append(AffineTerms(
-            row=np.broadcast_to(row_of_entry, s.vehicle.shape).ravel(),
-            vehicle=s.vehicle.ravel(),
-            quantity=np.full(s.vehicle.size, s.quantity),
-            delay_steps=np.broadcast_to(s.delay_steps, s.vehicle.shape).ravel(),
-            command_weight=pair[0].ravel(),
-            error_weight=pair[1].ravel(),
-        ))
-    return AffineTerms.concatenate(parts), constant
-
-
-_STATE_NAMES = {POSITION: "pos_m", SPEED: "speed_mps", ACCEL: "accel_mps2"}
-
-
-def _states_of(who: str, vehicle: np.ndarray, delay_steps: np.ndarray,
-               quantities: tuple[int, ...] = (POSITION, SPEED, ACCEL)) -> list[StateInput]:
-    """The law arguments ``{who}_pos_m``, ``{who}_speed_mps``, ... of ``vehicle``."""
-    return [StateInput(f"{who}_{_STATE_NAMES[q]}", vehicle, q, delay_steps) for q in quantities]
 
 
 def topology_terms(topology: Topology, step_s: float, interpolate: bool):
@@ -148,7 +36,7 @@ def topology_terms(topology: Topology, step_s: float, interpolate: bool):
         delay = delay_in_steps(ctg.delay_s, step_s, interpolate)
         own = np.zeros(ctg.vehicle.shape)
         t, c = law_terms(ctg_command_mps2, ctg.vehicle, [
-            *_states_of("pred", ctg.pred, delay), *_states_of("own", ctg.vehicle, own),
+            *states_of("pred", ctg.pred, delay), *states_of("own", ctg.vehicle, own),
         ], dict(spacing_m=ctg.spacing_m, time_gap_s=ctg.time_gap_s, accel_weight=ctg.accel_weight,
                 active=ctg.active, k_s=ctg.k_s, k_v=ctg.k_v, k_a=ctg.k_a))
         terms.append(t)
@@ -160,25 +48,13 @@ def topology_terms(topology: Topology, step_s: float, interpolate: bool):
         coefficients = cs_coefficients(cs.q1, cs.q3, cs.q4, cs.lam, cs.pred_accel_weight,
                                        cs.leader_accel_weight)
         t, c = law_terms(cs_command_mps2, cs.vehicle, [
-            *_states_of("pred", cs.pred, pred_delay), *_states_of("lead", cs.leader, lead_delay),
-            *_states_of("own", cs.vehicle, own, (POSITION, SPEED)),  # Eq. 10 has no own a_i
+            *states_of("pred", cs.pred, pred_delay), *states_of("lead", cs.leader, lead_delay),
+            *states_of("own", cs.vehicle, own, (POSITION, SPEED)),  # Eq. 10 has no own a_i
         ], dict(pred_spacing_m=cs.pred_spacing_m, lead_spacing_m=cs.leader_spacing_m,
                 coefficients=coefficients))
         terms.append(t)
         constant[:, cs.vehicle] = c
     return terms, constant
-
-
-def _interpolated(terms: AffineTerms) -> AffineTerms:
-    """Fractional delays as two whole-step terms: (1 - f) of the newer, f of the older."""
-    whole, fraction = split_delay(terms.delay_steps)
-    newer = replace(terms, delay_steps=whole.astype(float),
-                    command_weight=terms.command_weight * (1.0 - fraction),
-                    error_weight=terms.error_weight * (1.0 - fraction))
-    older = replace(terms, delay_steps=(whole + 1).astype(float),
-                    command_weight=terms.command_weight * fraction,
-                    error_weight=terms.error_weight * fraction)
-    return AffineTerms.concatenate([newer, older.select(fraction > 0)])
 
 
 class Controller:
@@ -191,7 +67,7 @@ class Controller:
         n = topology.n_vehicles
         terms = None
         if families:
-            terms = _interpolated(AffineTerms.concatenate(families))
+            terms = interpolated(AffineTerms.concatenate(families))
             terms = terms.select((terms.command_weight != 0) | (terms.error_weight != 0))
         self.terms = terms
         self._deepest = int(terms.delay_steps.max(initial=0)) if terms is not None else 0

@@ -8,7 +8,7 @@ each target's acceleration is received. It is everything but *which* slots the t
 so one layout serves every CAV of a vType in that place of a platoon.
 
 ``row_layout`` reads a role's affine terms off the pure laws of ``core/laws.py`` (through
-``control.law_terms``, the same path as the static corridor) and caches them: a membership
+``affine.law_terms``, the same path as the static corridor) and caches them: a membership
 change re-plans a column with dictionary look-ups, not law evaluations.
 """
 
@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sumo_platoon.core.affine import AffineTerms, interpolated, law_terms, states_of
 from sumo_platoon.core.history import POSITION, SPEED, delay_in_steps
 from sumo_platoon.core.laws import (
     cruise_command_mps2,
@@ -71,15 +72,13 @@ class RowLayout:
 
 
 def _law_of(spec: RowSpec, spacing_extra_m: np.ndarray):
-    """(law, inputs, parameters) of ``spec`` for ``control.law_terms`` on one row."""
-    from sumo_platoon.core.control import _states_of
-
+    """(law, inputs, parameters) of ``spec`` for ``affine.law_terms`` on one row."""
     delays = np.array(spec.delay_s, dtype=float)
     own = np.zeros(1, dtype=np.intp)
     if spec.law == "cruise":
         return cruise_command_mps2, (own,), dict(
             desired_speed_mps=np.array([spec.desired_speed_mps]),
-            k_v=np.array([spec.params.ctg.k_v])), _states_of
+            k_v=np.array([spec.params.ctg.k_v])), states_of
     if spec.law == "ctg":
         r = len(spec.delay_s)
         pred = np.arange(1, r + 1, dtype=np.intp)[None, :]
@@ -90,7 +89,7 @@ def _law_of(spec: RowSpec, spacing_extra_m: np.ndarray):
             accel_weight=np.array(spec.accel_weight)[None, :],
             active=np.ones((1, r), dtype=bool),
             k_s=np.array([gains.k_s]), k_v=np.array([gains.k_v]), k_a=np.array([gains.k_a]),
-        ), _states_of
+        ), states_of
     cs = spec.params.cs
     coefficients = cs_coefficients(np.array([cs.q1]), np.array([cs.q3]), np.array([cs.q4]),
                                    np.array([cs.lam]), np.array([spec.accel_weight[0]]),
@@ -99,13 +98,11 @@ def _law_of(spec: RowSpec, spacing_extra_m: np.ndarray):
         pred_spacing_m=np.array([spec.spacing_m[0] + spacing_extra_m[0]]),
         lead_spacing_m=np.array([spec.spacing_m[1] + spacing_extra_m[1]]),
         coefficients=coefficients,
-    ), _states_of
+    ), states_of
 
 
 @functools.lru_cache(maxsize=4096)
 def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
-    from sumo_platoon.core.control import AffineTerms, _interpolated, law_terms
-
     def law_inputs_parameters(extra_m: np.ndarray):
         law, targets, parameters, states_of = _law_of(spec, extra_m)
         rows = np.zeros(1, dtype=np.intp)
@@ -135,7 +132,7 @@ def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
     # the law is affine: a metre more desired spacing to target j moves only its constant
     sensitivity = np.array([command_at_zero_states(np.eye(n)[j]) - constant[0, 0]
                             for j in range(n)])
-    terms = _interpolated(terms)
+    terms = interpolated(terms)
     terms = terms.select((terms.command_weight != 0) | (terms.error_weight != 0))
     # positions first, as the controller's slots expect; the order is otherwise the law's
     order = np.argsort(terms.quantity != POSITION, kind="stable")

@@ -17,7 +17,7 @@ Other attributes are kept under their SUMO names.
 
 ``type`` is the vType the user wrote: where SUMO cloned a vehicle's vType (a per-vehicle
 setter such as the engine's ``setTau`` makes SUMO rename it ``<vType>@<vehicle>``, e.g.
-``BUS@bus`` or ``car@car.0``; sumo/vtype_clones.py) the reader strips the clone suffix, so
+``BUS@bus`` or ``car@car.0``; outputs/vtype_clones.py) the reader strips the clone suffix, so
 filtering by the vType of the route file finds every vehicle of it, CAVs included. The
 file itself keeps SUMO's names.
 """
@@ -33,8 +33,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from sumo_platoon.errors import OutputReadError
+from sumo_platoon.outputs.vtype_clones import original_vtype
 from sumo_platoon.outputs.xmlstream import PathLike, check_file, iter_groups
-from sumo_platoon.sumo.vtype_clones import original_vtype
 
 # SUMO attribute -> column name; the Parquet columns are "vehicle_" + attribute.
 FCD_COLUMNS: dict[str, str] = {

@@ -24,8 +24,8 @@ import pandas as pd
 from lxml import etree
 
 from sumo_platoon.errors import OutputReadError
+from sumo_platoon.outputs.vtype_clones import original_vtype
 from sumo_platoon.outputs.xmlstream import PathLike, check_file, iter_groups, iter_records
-from sumo_platoon.sumo.vtype_clones import original_vtype
 
 MeasurementKind = Literal["edgedata", "lanedata", "edge_emissions", "lane_emissions",
                           "tripinfo", "summary", "emission"]
@@ -232,7 +232,7 @@ def read_emission_output(path: PathLike) -> pd.DataFrame:
 
 def _original_types(rows: list[dict[str, str]], attr: str) -> None:
     """Each row's vType as the user wrote it: SUMO's clone ``<vType>@<vehicle>`` (any
-    per-vehicle vType setter makes one; sumo/vtype_clones.py) named by its vType."""
+    per-vehicle vType setter makes one; outputs/vtype_clones.py) named by its vType."""
     for row in rows:
         vtype = row.get(attr)
         if vtype and "@" in vtype:

@@ -1,6 +1,7 @@
 """Scenario files and user .sumocfg declarations, validated into a ``Scenario``."""
 
-from sumo_platoon.scenario.loader import load_scenario, scenario_from_dict
+from sumo_platoon.scenario.load import load_scenario
+from sumo_platoon.scenario.loader import scenario_from_dict
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.overrides import apply_overrides
 

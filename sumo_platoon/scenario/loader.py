@@ -34,7 +34,6 @@ from sumo_platoon.scenario.model import (
     Scenario,
 )
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
-from sumo_platoon.scenario.overrides import apply_overrides
 from sumo_platoon.scenario.schema import (  # noqa: F401 - FREE, PROFILE_NAMES re-exported
     CAR_FOLLOWING_MODELS,
     FREE,
@@ -450,7 +449,7 @@ def _sumo_args(ck: Checker, value: Any, file: str | None = None) -> tuple[str, .
             raise ck.fail(f"sumo_args[{k}]", f"got {a!r}: the scenario sets this option "
                           f"itself; use {OWNED_SUMO_OPTIONS[option]}")
     if args:  # SUMO's own option list: an unknown option or a bad value fails here, at load
-        from sumo_platoon.sumo.option_catalog import parse_sumo_args
+        from sumo_platoon.scenario.option_catalog import parse_sumo_args
 
         parse_sumo_args(args, file=file)
     return tuple(args)
@@ -613,27 +612,3 @@ def read_toml(path: Path, kind: str = "scenario file") -> dict:
         return limits.parse_toml_text(text, None, fail, digits=False)
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"not valid TOML: {exc}", file=str(path)) from exc
-
-
-def load_scenario(path: str | Path,
-                  overrides: Iterable[str] | Mapping[str, Any] = ()) -> Scenario:
-    """Load a scenario file (``.toml``, or a user's ``.sumocfg``), ``--set`` overrides applied.
-
-    ``overrides``: ``key=value`` texts (the command line's ``--set``) or a mapping of dotted
-    keys to values (``{"platoon.n": 7}``), applied by ``scenario.overrides.apply_overrides``."""
-    path = Path(path)
-    if path.suffix == ".sumocfg":
-        from sumo_platoon.scenario.sumocfg import load_sumocfg
-
-        # (key, value) pairs: the sumocfg reader takes a list, and a pair is not re-parsed
-        items = list(overrides.items()) if isinstance(overrides, Mapping) else list(overrides)
-        return load_sumocfg(path, items)
-    if path.suffix != ".toml":
-        raise ScenarioError(f"expected a .toml scenario or a .sumocfg, got a {path.suffix or 'file without suffix'!r}",
-                            file=str(path))
-    raw = apply_overrides(read_toml(path), _as_overrides(overrides), file=str(path))
-    return scenario_from_dict(raw, base_dir=path.parent, file=str(path), default_name=path.stem)
-
-
-def _as_overrides(overrides: Iterable[str] | Mapping[str, Any]) -> Any:
-    return overrides if isinstance(overrides, Mapping) else list(overrides)

@@ -13,6 +13,8 @@ from typing import Any, Literal
 from sumo_platoon.comm.params import CommParams
 from sumo_platoon.params import PlatoonParams
 
+DEFAULT_DURATION_S = 3600.0  # a user .sumocfg without <end> (its reader, sumo/options)
+
 
 @dataclass(frozen=True)
 class LeaderSpec:

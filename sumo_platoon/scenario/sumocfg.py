@@ -35,7 +35,7 @@ from sumo_platoon.limits import MAX_CATCH_UP_SPEED_FACTOR, MAX_PLATOON_SIZE
 from sumo_platoon.params import SYSTEMS
 from sumo_platoon.presets import PRESETS
 from sumo_platoon.scenario.loader import Checker, StepSource, _platoon, comm_from_table
-from sumo_platoon.scenario.model import DetectorSpec, LeaderSpec, Scenario
+from sumo_platoon.scenario.model import DEFAULT_DURATION_S, DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
 from sumo_platoon.scenario.schema import PLATOON_SCHEMA, did_you_mean
 
@@ -48,7 +48,6 @@ PARAM_KEYS: tuple[str, ...] = ("platoon.id", "platoon.role", "platoon.n") + tupl
     for sub in (v if isinstance(v, dict) else [None])
 )
 DEFAULT_MAX_SIZE = 10  # largest platoon a CAV heads unless its vType says platoon.n
-DEFAULT_DURATION_S = 3600.0  # a configuration without <end>
 
 
 @dataclass

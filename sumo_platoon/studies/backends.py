@@ -153,12 +153,12 @@ def _manifest_conventions(manifest: dict[str, Any]) -> str:
 def run_sumo(point: SweepPoint, run_dir: Path, scenario: Any = None,
              base_dir: Path | None = None) -> dict[str, Any]:
     """A real SUMO run through the engine API, then both MOE tables of its run folder."""
-    from sumo_platoon import api
     from sumo_platoon.errors import SimulationError
+    from sumo_platoon.sumo.run_entry import run
 
     del base_dir  # the scenario's paths are resolved already
     scenario = scenario or point_scenario(point)
-    result = api.run(scenario, run_dir, compute_moe=False)
+    result = run(scenario, run_dir, compute_moe=False)
     if not result.ok:
         raise SimulationError(f"the SUMO run failed: {result.manifest.get('reason')}")
     moe, moe_paper = _run_folder_moe(Path(result.run_dir), point.measures)

@@ -33,9 +33,7 @@ from __future__ import annotations
 import hashlib
 import io
 import os
-import socket
 import tarfile
-import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -111,7 +109,7 @@ def pack_point(point: SweepPoint, store: dict[str, bytes], *, ship_inputs: bool 
             "base_name": point.base.stem, "base_file": str(point.base)}
 
 
-def _write_inputs(pdir: Path, task: Mapping[str, Any], blobs: Mapping[str, bytes]) -> None:
+def write_inputs(pdir: Path, task: Mapping[str, Any], blobs: Mapping[str, bytes]) -> None:
     for item in task["inputs"]:
         if "sha256" not in item:
             continue
@@ -132,57 +130,6 @@ def missing_inputs(pdir: Path, task: Mapping[str, Any]) -> list[str]:
         if not os.access(path, os.R_OK):
             missing.append(f"{item['key']}: {path}")
     return missing
-
-
-def _tail(path: Path, lines: int = 20) -> str:
-    try:
-        return "\n".join(path.read_text(errors="replace").splitlines()[-lines:])
-    except OSError:
-        return ""
-
-
-def _archive(run_dir: Path) -> bytes:
-    buf = io.BytesIO()
-    with tarfile.open(fileobj=buf, mode="w:gz") as tar:
-        tar.add(run_dir, arcname=".")
-    return buf.getvalue()
-
-
-def run_packed(task: Mapping[str, Any], blobs: Mapping[str, bytes], fetch_run: bool = False) -> dict:
-    """Run one packed point where this process is (a Dask worker): in a temporary folder,
-    through the worker child process; return what the client writes. Never raises for a
-    failure of the point itself: the reply says ``failed`` and why."""
-    from sumo_platoon.studies.backends import atomic_write_json
-    from sumo_platoon.studies.runner import run_in_subprocess, settle
-    from sumo_platoon.studies.worker import POINT_JSON
-
-    host = socket.gethostname()
-    reply: dict[str, Any] = {"host": host, "pid": os.getpid()}
-    with tempfile.TemporaryDirectory(prefix="sumo-platoon-point-") as tmp:
-        pdir = Path(tmp)
-        try:
-            _write_inputs(pdir, task, blobs)
-        except OSError as exc:
-            return {**reply, "status": "failed",
-                    "error": f"input missing on worker {host}: {exc.filename}: {exc.strerror}"}
-        missing = missing_inputs(pdir, task)
-        if missing:
-            return {**reply, "status": "failed",
-                    "error": f"input missing on worker {host}: " + "; ".join(missing)}
-        atomic_write_json(pdir / POINT_JSON, {**task["point"], "scenario": task["scenario"],
-                                              "base_name": task["base_name"],
-                                              "base_file": task["base_file"]})
-        code = run_in_subprocess(str(pdir))
-        status = settle(pdir, code)
-        reply.update(status=status.get("status"), error=status.get("error", ""),
-                     wall_s=status.get("wall_s"), returncode=code,
-                     worker_log=_tail(pdir / "worker.log"))
-        run_dir = pdir / "run"
-        reply["files"] = {name: (run_dir / name).read_bytes()
-                          for name in MOE_FILES if (run_dir / name).is_file()}
-        if fetch_run and run_dir.is_dir():
-            reply["archive"] = _archive(run_dir)
-    return reply
 
 
 def unpack_reply(pdir: Path, reply: Mapping[str, Any]) -> dict[str, Any]:
@@ -213,13 +160,3 @@ def unpack_reply(pdir: Path, reply: Mapping[str, Any]) -> dict[str, Any]:
         doc = {"status": "failed", "error": reply.get("error", ""), **where}
         atomic_write_json(pdir / FAILED_JSON, doc)
     return doc
-
-
-def scenario_of_task(doc: Mapping[str, Any], pdir: Path):
-    """The Scenario a worker builds from a packed point's ``point.json`` (inputs relative to
-    the point folder)."""
-    from sumo_platoon.scenario.loader import scenario_from_dict
-
-    return scenario_from_dict(dict(doc["scenario"]), base_dir=pdir,
-                              file=f"{doc.get('base_file')} (sent to the worker)",
-                              default_name=doc.get("base_name") or "scenario")

@@ -21,12 +21,17 @@ read, not run.
 
 from __future__ import annotations
 
+import io
 import logging
+import os
 import signal
+import socket
 import subprocess
 import sys
+import tarfile
+import tempfile
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -43,7 +48,7 @@ from sumo_platoon.studies.backends import (
 )
 from sumo_platoon.studies.slots import WorkerSlot, wait_any
 from sumo_platoon.studies.sweep import SweepPoint
-from sumo_platoon.studies.worker import DONE_JSON, FAILED_JSON, POINT_JSON
+from sumo_platoon.studies.worker import DONE_JSON, FAILED_JSON, POINT_JSON, preload
 
 RESULTS_CSV = "results.csv"
 RESULTS_LONG_CSV = "results_long.csv"
@@ -308,43 +313,6 @@ def default_start_method() -> str:
     return "fork" if sys.platform.startswith("linux") else "spawn"
 
 
-# What every worker needs, imported before forking so each point starts warm: libsumo is
-# imported (its library loaded) but never started here, so every worker still starts its
-# own SUMO. Measured on the reproduction's points, a forked point paid 0.3-0.4 s of imports
-# (libsumo 0.21 s, the engine and api 0.1 s, the pre-check, pyarrow's dataset reader) when
-# only the first six were preloaded.
-PRELOAD_MODULES = ("sumo_platoon.core.integrator", "sumo_platoon.measures.moe",
-                   "sumo_platoon.outputs.detectors", "sumo_platoon.outputs.fcd",
-                   "sumo_platoon.scenario.loader", "sumo_platoon.studies.backends",
-                   "sumo_platoon.api", "sumo_platoon.sumo.engine", "sumo_platoon.precheck",
-                   "sumo_platoon.measures.run", "sumo_platoon.outputs.verify",
-                   "sumo_platoon.stability.discrete", "libsumo", "pyarrow.dataset",
-                   "pandas.io.formats.csvs", "numpy.polynomial")
-
-
-def preload() -> None:
-    """Import ``PRELOAD_MODULES`` and fill the caches every SUMO point reads (SUMO's option
-    list: a ``sumo --save-template`` process of ~50 ms per point otherwise; the VT-Micro
-    coefficients). A module or SUMO binary that is missing is left to the point to report."""
-    import importlib
-
-    for name in PRELOAD_MODULES:
-        try:
-            importlib.import_module(name)
-        except ModuleNotFoundError as exc:
-            logger.debug("preload: %s not imported (%s)", name, exc)
-    from sumo_platoon.errors import SumoPlatoonError
-    from sumo_platoon.measures.vtmicro import coefficients
-
-    coefficients()
-    try:
-        from sumo_platoon.sumo.option_catalog import option_catalog
-
-        option_catalog()
-    except (SumoPlatoonError, ImportError) as exc:  # no SUMO here: the reference backend
-        logger.debug("preload: no SUMO option list (%s)", exc)
-
-
 def _stop(procs: Sequence[Any]) -> None:
     for proc in procs:
         if proc.poll() is None:
@@ -461,6 +429,55 @@ def run_in_subprocess(pdir: str) -> int | None:
     return _Proc(Path(pdir), "spawn").wait()
 
 
+def _tail(path: Path, lines: int = 20) -> str:
+    try:
+        return "\n".join(path.read_text(errors="replace").splitlines()[-lines:])
+    except OSError:
+        return ""
+
+
+def _archive(run_dir: Path) -> bytes:
+    buf = io.BytesIO()
+    with tarfile.open(fileobj=buf, mode="w:gz") as tar:
+        tar.add(run_dir, arcname=".")
+    return buf.getvalue()
+
+
+def run_packed(task: Mapping[str, Any], blobs: Mapping[str, bytes], fetch_run: bool = False) -> dict:
+    """Run one packed point where this process is (a Dask worker): in a temporary folder,
+    through the worker child process; return what the client writes. Never raises for a
+    failure of the point itself: the reply says ``failed`` and why."""
+    from sumo_platoon.studies.bundle import MOE_FILES, missing_inputs, write_inputs
+
+    host = socket.gethostname()
+    reply: dict[str, Any] = {"host": host, "pid": os.getpid()}
+    with tempfile.TemporaryDirectory(prefix="sumo-platoon-point-") as tmp:
+        pdir = Path(tmp)
+        try:
+            write_inputs(pdir, task, blobs)
+        except OSError as exc:
+            return {**reply, "status": "failed",
+                    "error": f"input missing on worker {host}: {exc.filename}: {exc.strerror}"}
+        missing = missing_inputs(pdir, task)
+        if missing:
+            return {**reply, "status": "failed",
+                    "error": f"input missing on worker {host}: " + "; ".join(missing)}
+        atomic_write_json(pdir / POINT_JSON, {**task["point"], "scenario": task["scenario"],
+                                              "base_name": task["base_name"],
+                                              "base_file": task["base_file"]})
+        code = run_in_subprocess(str(pdir))
+        status = settle(pdir, code)
+        reply.update(status=status.get("status"), error=status.get("error", ""),
+                     wall_s=status.get("wall_s"), returncode=code,
+                     worker_log=_tail(pdir / "worker.log"))
+        run_dir = pdir / "run"
+        reply["files"] = {name: (run_dir / name).read_bytes()
+                          for name in MOE_FILES if (run_dir / name).is_file()}
+        if fetch_run and run_dir.is_dir():
+            reply["archive"] = _archive(run_dir)
+    return reply
+
+
 def _input_bytes(data: bytes) -> bytes:
     return data
 
@@ -479,7 +496,7 @@ def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _
 
     from dask.distributed import Client, as_completed
 
-    from sumo_platoon.studies.bundle import pack_point, run_packed, unpack_reply
+    from sumo_platoon.studies.bundle import pack_point, unpack_reply
 
     own = client is None
     client = client or Client(address)

@@ -30,6 +30,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import json
+import logging
 import os
 import shutil
 import signal
@@ -37,7 +38,9 @@ import sys
 import threading
 import time
 import traceback
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 POINT_JSON = "point.json"
 DONE_JSON = "done.json"
@@ -47,6 +50,7 @@ RUNS_LOG = "runs.log"  # one line per completed computation (tests: "run exactly
 # Test-only hook: the worker of the point with this index (or id) sleeps this long first,
 # so a test can kill it mid-point: SUMO_PLATOON_TEST_STALL="<index or id>:<seconds>".
 STALL_ENV = "SUMO_PLATOON_TEST_STALL"
+logger = logging.getLogger(__name__)
 
 
 def _watch_parent(parent_pid: int) -> None:
@@ -100,8 +104,6 @@ def run_one(point_dir: Path) -> int:
         if "scenario" not in doc:
             run_point(point, point_dir / "run")
         else:  # a packed point (studies/bundle.py): its inputs are in this folder
-            from sumo_platoon.studies.bundle import scenario_of_task
-
             run_point(point, point_dir / "run", scenario=scenario_of_task(doc, point_dir),
                       base_dir=point_dir)
     except KeyboardInterrupt as exc:  # SIGTERM from the scheduler: recorded, then die by it
@@ -213,6 +215,53 @@ def serve_points(conn, parent_pid: int) -> None:
             break
     _flush_all()
     os._exit(0)
+
+
+def scenario_of_task(doc: Mapping[str, Any], pdir: Path):
+    """The Scenario a worker builds from a packed point's ``point.json`` (inputs relative to
+    the point folder)."""
+    from sumo_platoon.scenario.loader import scenario_from_dict
+
+    return scenario_from_dict(dict(doc["scenario"]), base_dir=pdir,
+                              file=f"{doc.get('base_file')} (sent to the worker)",
+                              default_name=doc.get("base_name") or "scenario")
+
+
+# What every worker needs, imported before forking so each point starts warm: libsumo is
+# imported (its library loaded) but never started here, so every worker still starts its
+# own SUMO. Measured on the reproduction's points, a forked point paid 0.3-0.4 s of imports
+# (libsumo 0.21 s, the engine and api 0.1 s, the pre-check, pyarrow's dataset reader) when
+# only the first six were preloaded.
+PRELOAD_MODULES = ("sumo_platoon.core.integrator", "sumo_platoon.measures.moe",
+                   "sumo_platoon.outputs.detectors", "sumo_platoon.outputs.fcd",
+                   "sumo_platoon.scenario.loader", "sumo_platoon.studies.backends",
+                   "sumo_platoon.api", "sumo_platoon.sumo.engine", "sumo_platoon.precheck",
+                   "sumo_platoon.measures.run", "sumo_platoon.outputs.verify",
+                   "sumo_platoon.stability.discrete", "libsumo", "pyarrow.dataset",
+                   "pandas.io.formats.csvs", "numpy.polynomial")
+
+
+def preload() -> None:
+    """Import ``PRELOAD_MODULES`` and fill the caches every SUMO point reads (SUMO's option
+    list: a ``sumo --save-template`` process of ~50 ms per point otherwise; the VT-Micro
+    coefficients). A module or SUMO binary that is missing is left to the point to report."""
+    import importlib
+
+    for name in PRELOAD_MODULES:
+        try:
+            importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            logger.debug("preload: %s not imported (%s)", name, exc)
+    from sumo_platoon.errors import SumoPlatoonError
+    from sumo_platoon.measures.vtmicro import coefficients
+
+    coefficients()
+    try:
+        from sumo_platoon.scenario.option_catalog import option_catalog
+
+        option_catalog()
+    except (SumoPlatoonError, ImportError) as exc:  # no SUMO here: the reference backend
+        logger.debug("preload: no SUMO option list (%s)", exc)
 
 
 if __name__ == "__main__":

@@ -58,8 +58,7 @@ def _watch_parent(parent_pid: int) -> None:
 def serve() -> int:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     threading.Thread(target=_watch_parent, args=(os.getppid(),), daemon=True).start()
-    from sumo_platoon.studies.runner import preload
-    from sumo_platoon.studies.worker import forked_main
+    from sumo_platoon.studies.worker import forked_main, preload
 
     preload()
     out = sys.stdout

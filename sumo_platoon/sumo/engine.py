@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from sumo_platoon import manifest as mf
 from sumo_platoon import rundir, signals
 from sumo_platoon.core.authority import share
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
@@ -39,7 +40,6 @@ from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.results import RunFrames
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
-from sumo_platoon.sumo import manifest as mf
 from sumo_platoon.sumo import outputs_setup as setup
 from sumo_platoon.sumo.adapter import (
     LANE_CHANGE_MODE_NONE,

@@ -41,14 +41,15 @@ from xml.sax.saxutils import quoteattr
 
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.outputs.fcd import FCD_ATTRIBUTES
-from sumo_platoon.scenario.model import OutputSpec, Scenario
-from sumo_platoon.sumo.additional_files import file_references, resolve_input
-from sumo_platoon.sumo.option_catalog import (
+from sumo_platoon.run_files import RunFiles
+from sumo_platoon.scenario.model import DEFAULT_DURATION_S, OutputSpec, Scenario
+from sumo_platoon.scenario.option_catalog import (
     is_true,
     option_catalog,
     parse_sumo_args,
     read_config_options,
 )
+from sumo_platoon.sumo.additional_files import file_references, resolve_input
 
 REPLAY_CONFIG = "run.sumocfg"
 _BARE_ERRORS = frozenset({"Error: Process Error", "Error: Error: Process Error"})
@@ -449,8 +450,6 @@ def sumo_dry_check(scenario: Scenario, extra: Sequence[Path] = (), timeout_s: fl
     the folder is removed, so nothing is written anywhere else (outputs of the user's
     sumocfg included). ``extra``: files the project would add (routes, detectors), copied
     in. None if SUMO accepts, else its error lines."""
-    from sumo_platoon.sumo.outputs_setup import RunFiles
-
     tmp = Path(tempfile.mkdtemp(prefix="sumo-platoon-check-"))
     try:
         files = RunFiles(tmp / "run")
@@ -497,7 +496,6 @@ def dry_check_config(cfg: str | Path, sumo_args: Sequence[str] = (), timeout_s: 
     except ScenarioError as exc:
         return str(exc)
     net = options.get("net-file", "")
-    from sumo_platoon.scenario.sumocfg import DEFAULT_DURATION_S
 
     begin = float(options.get("begin", "0") or 0)
     # without an end the run lasts the loader's default (the plan's end then bounds the

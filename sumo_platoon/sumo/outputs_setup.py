@@ -12,10 +12,7 @@ The SUMO options (which are the user's, which the project's, and why) are merged
 
 from __future__ import annotations
 
-import json
 import math
-import os
-import shutil
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,12 +20,12 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from sumo_platoon.atomic import ensure_dir, write_text_atomic
+from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.errors import ScenarioError
+from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
 
-STAGING_DIR = ".incomplete"
 CAV_VCLASS = "custom1"
 CAV_MAX_SPEED_MPS = 60.0
 # Speed mode 32 ignores accel/decel, but SUMO still warns of "emergency braking" beyond
@@ -68,75 +65,6 @@ class Detector:
             "lane_position_m": self.lane_position_m, "e1": self.e1_file,
             "instant": self.instant_file,
         }
-
-
-@dataclass(frozen=True)
-class RunFiles:
-    run_dir: Path
-
-    @property
-    def staging(self) -> Path:
-        return self.run_dir / STAGING_DIR
-
-    def staged(self, name: str) -> Path:
-        return self.staging / name
-
-    def final(self, name: str) -> Path:
-        return self.run_dir / name
-
-    def prepare(self) -> None:
-        """Make the run folder (an OutputWriteError naming it if it cannot be made: a file
-        in the way, no such parent) and an empty staging folder in it. A non-empty folder
-        without the tool's marker is refused (``rundir.check_owned``). ``run_scenario``
-        gives the engine a fresh folder beside the run folder; this guards direct users."""
-        from sumo_platoon import rundir
-
-        rundir.check_owned(self.run_dir)  # never clear a folder another tool or a user made
-        ensure_dir(self.run_dir, "run folder")
-        if not rundir.is_marked(self.run_dir):
-            rundir.mark(self.run_dir)
-        self._clear_previous_run()
-        if self.staging.exists():
-            shutil.rmtree(self.staging)
-        self.staging.mkdir()
-
-    def _clear_previous_run(self) -> None:
-        """A run folder used again: drop the files the earlier run listed (and its MOE), so
-        none of them passes for an output of this run. Other files are left alone."""
-        manifest = self.run_dir / "manifest.json"
-        if not manifest.is_file():
-            return
-        try:
-            listed = json.loads(manifest.read_text(encoding="utf-8")).get("files") or []
-        except (OSError, ValueError, AttributeError):
-            listed = []
-        for name in [*listed, "moe.csv", "moe.json", "manifest.json"]:
-            path = self.run_dir / str(name)
-            if path.parent == self.run_dir and path.is_file():
-                path.unlink()
-
-    def discard(self, remove_run_dir: bool) -> None:
-        """Drop the staging folder, and the run folder too if that leaves it empty."""
-        from sumo_platoon.rundir import RUN_MARKER
-
-        shutil.rmtree(self.staging, ignore_errors=True)
-        if remove_run_dir and self.run_dir.is_dir():
-            if [p.name for p in self.run_dir.iterdir()] == [RUN_MARKER]:
-                (self.run_dir / RUN_MARKER).unlink()
-            if not any(self.run_dir.iterdir()):
-                self.run_dir.rmdir()
-
-    def publish(self) -> list[str]:
-        """Move every staged file into the run folder (one rename each); their names."""
-        names = []
-        if not self.staging.exists():
-            return names
-        for p in sorted(self.staging.iterdir()):
-            if p.is_file():
-                os.replace(p, self.final(p.name))
-                names.append(p.name)
-        shutil.rmtree(self.staging, ignore_errors=True)
-        return names
 
 
 # -- detectors --------------------------------------------------------------------------

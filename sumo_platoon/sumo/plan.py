@@ -22,6 +22,7 @@ import numpy as np
 
 from sumo_platoon.core.transition import TransitionParams
 from sumo_platoon.errors import ScenarioError
+from sumo_platoon.outputs.vtype_clones import original_vtype
 from sumo_platoon.params import PlatoonParams
 from sumo_platoon.scenario.corridor import corridor_of
 from sumo_platoon.scenario.junctions import yielding_of
@@ -31,7 +32,6 @@ from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.scenario.sumocfg import sumocfg_additional_files
 from sumo_platoon.sumo import outputs_setup as setup
 from sumo_platoon.sumo.options import write_run_files
-from sumo_platoon.sumo.vtype_clones import original_vtype
 
 DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and V2V range)
 # On the corridor the CAV lane is the CAVs' own and nobody changes lanes: only departures and
@@ -102,7 +102,7 @@ class Plan:
             if own is not None:
                 return own
         found = self.cav_types.get(vtype_id)
-        if found is None:  # SUMO's clone of the vType (sumo/vtype_clones.py), e.g. BUS@bus
+        if found is None:  # SUMO's clone of the vType (outputs/vtype_clones.py), e.g. BUS@bus
             found = self.cav_types.get(original_vtype(vtype_id, vehicle_id))
         return found
 

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from sumo_platoon import __version__
-from sumo_platoon.sumo.outputs_setup import write_atomic
+from sumo_platoon.atomic import write_text_atomic
 
 MANIFEST_NAME = "manifest.json"
 SCHEMA_VERSION = 1
@@ -79,7 +79,8 @@ def base_manifest(scenario: Any, sumo_version: str, command: list[str]) -> dict:
 
 def write_manifest(run_dir: Path, manifest: dict) -> Path:
     path = Path(run_dir) / MANIFEST_NAME
-    write_atomic(path, json.dumps(to_jsonable(manifest), indent=2, allow_nan=False) + "\n")
+    write_text_atomic(path, json.dumps(to_jsonable(manifest), indent=2, allow_nan=False) + "\n",
+                      make_parent=False)
     return path
 
 
