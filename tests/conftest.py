@@ -20,6 +20,42 @@ REPO = Path(__file__).resolve().parents[1]
 NETWORKS = REPO / "networks"
 SCENARIOS = REPO / "scenarios"
 
+# The files that take longest (module set-ups of several SUMO runs, sweeps, Dask clusters),
+# longest first (measured, --durations). They are marked ``slow`` (``-m "not slow"`` is the
+# quick loop; the default suite runs them), and under xdist (the README's ``-n 2 --dist
+# loadfile``: a file's tests, and so its module fixtures, stay on one worker) they are sent
+# out first, so that none of them starts last and ends the suite alone.
+SLOW_FILES = (
+    "test_safety_set.py", "test_engine_safety.py", "test_studies_dask.py",
+    "test_studies_sweep.py", "test_engine_run_status.py", "test_engine_integrator.py",
+    "test_engine_faults.py", "test_studies_backends.py", "test_robustness_rundir.py",
+    "test_engine_comm.py", "test_engine_dynamic.py", "test_robustness_limits.py",
+    "test_studies_reproduce.py", "test_api_notebook.py", "test_engine_traci.py",
+    "test_sumo_counts.py", "test_bench_smoke.py",
+)
+
+
+def _distributed(config) -> bool:
+    return getattr(config.option, "dist", "no") != "no" and bool(
+        getattr(config.option, "numprocesses", None) or getattr(config.option, "tx", None))
+
+
+def pytest_configure(config):
+    if _distributed(config):
+        if os.environ.get("SUMO_PLATOON_REGENERATE_DOCS") == "1":
+            # three files rewrite parts of docs/robustness.md: one process at a time
+            raise pytest.UsageError("SUMO_PLATOON_REGENERATE_DOCS=1: run without -n")
+        config.option.loadscopereorder = False  # keep the order below, not xdist's by count
+
+
+def pytest_collection_modifyitems(config, items):
+    rank = {name: k for k, name in enumerate(SLOW_FILES)}
+    for item in items:
+        if item.path.name in rank:
+            item.add_marker(pytest.mark.slow)
+    if _distributed(config):
+        items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable
+
 
 @dataclass
 class EngineRun:
