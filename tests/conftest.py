@@ -1,7 +1,8 @@
 """Shared fixtures: SUMO runs in subprocesses (libsumo runs one simulation per process).
 
-``run_engine`` runs ``python -m sumo_platoon run FILE --out DIR --quiet`` in a fresh
-process and returns its exit code, output and the run folder's manifest. Tests then read
+``run_engine`` runs ``python -m sumo_platoon run FILE --out DIR --quiet`` in a process of
+its own (``run_cli``: forked from a server that imported the CLI once) and returns its exit
+code, output and the run folder's manifest. Tests then read
 the run folder with their own code and compare with independent answers.
 """
 
@@ -98,12 +99,62 @@ def engine_command(scenario: Path, run_dir: Path, overrides=(), args=("--no-moe"
     return cmd
 
 
+# What a `sumo-platoon run` imports: loaded once in a fork server, so that each run's own
+# process (forked from it: libsumo is loaded there but never started) does not pay a fresh
+# interpreter's ~0.9 s of imports. The same as studies/zygote.py does for sweep points.
+_CLI_PRELOAD = ("sumo_platoon.cli.main", "sumo_platoon.cli.run_cmd", "sumo_platoon.sumo.engine",
+                "sumo_platoon.api", "sumo_platoon.precheck", "sumo_platoon.measures.run",
+                "sumo_platoon.outputs.verify", "sumo_platoon.outputs.fcd", "libsumo",
+                "pyarrow.parquet", "pandas", "conftest")
+_forkserver = None
+
+
+def _cli_in_child(argv: list[str], cwd: str, out: str, err: str) -> None:
+    """The body of ``python -m sumo_platoon ARGV`` in a process forked from the server."""
+    os.chdir(cwd)
+    for fd, path in ((1, out), (2, err)):
+        os.dup2(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644), fd)
+    from sumo_platoon.cli.main import main
+
+    try:
+        code = main(argv)
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
+def run_cli(argv: list[str], timeout_s: float = 120.0) -> subprocess.CompletedProcess:
+    """``python -m sumo_platoon ARGV`` (cwd: the repository) in a process of its own."""
+    global _forkserver
+    import multiprocessing
+    import tempfile
+
+    if _forkserver is None:
+        if str(REPO) not in sys.path:  # the server imports this checkout, as PYTHONPATH does
+            sys.path.insert(0, str(REPO))
+        _forkserver = multiprocessing.get_context("forkserver")
+        _forkserver.set_forkserver_preload(list(_CLI_PRELOAD))
+    with tempfile.TemporaryDirectory(prefix="sumo-platoon-cli-") as tmp:
+        out, err = os.path.join(tmp, "stdout"), os.path.join(tmp, "stderr")
+        proc = _forkserver.Process(target=_cli_in_child, args=(list(argv), str(REPO), out, err))
+        proc.start()
+        proc.join(timeout_s)
+        if proc.exitcode is None:
+            proc.kill()
+            proc.join()
+            raise subprocess.TimeoutExpired(["sumo-platoon", *argv], timeout_s)
+        with open(out, encoding="utf-8", errors="replace") as f_out, \
+                open(err, encoding="utf-8", errors="replace") as f_err:
+            return subprocess.CompletedProcess(argv, proc.exitcode, f_out.read(), f_err.read())
+
+
 def run_engine(scenario: Path, run_dir: Path, overrides=(), args=("--no-moe",),
                timeout_s: float = 120.0,
                check: bool = True) -> EngineRun:
     """One ``sumo-platoon run`` in its own process; ``check`` wants exit code 0."""
-    proc = subprocess.run(engine_command(scenario, run_dir, overrides, args), capture_output=True,
-                          text=True, timeout=timeout_s, env=_env(), cwd=str(REPO))
+    proc = run_cli(engine_command(scenario, run_dir, overrides, args)[3:], timeout_s=timeout_s)
     result = EngineRun(proc.returncode, proc.stdout, proc.stderr, Path(run_dir))
     if check and proc.returncode != 0:
         raise AssertionError(f"run failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
