@@ -110,6 +110,15 @@ def _targets(module: str, path: Path, node: ast.Import | ast.ImportFrom) -> list
     return out
 
 
+def _missing(module: str, path: Path, node: ast.Import | ast.ImportFrom) -> list[str]:
+    """The package modules ``node`` names that do not exist (a path left by a move)."""
+    if isinstance(node, ast.ImportFrom):
+        names = [node.module or ""] if not node.level else []
+    else:
+        names = [a.name for a in node.names]
+    return [n for n in names if n.split(".")[0] == "sumo_platoon" and n not in MODULES]
+
+
 def _graph() -> tuple[dict[str, set[str]], dict[tuple[str, str], int], dict[str, set[str]]]:
     """(module -> package modules it imports, (importer, imported) -> first line,
     module -> outside names it imports)."""
@@ -118,6 +127,8 @@ def _graph() -> tuple[dict[str, set[str]], dict[tuple[str, str], int], dict[str,
     outside: dict[str, set[str]] = {m: set() for m in MODULES}
     for module, path in MODULES.items():
         for node in _import_nodes(ast.parse(path.read_text(encoding="utf-8"))):
+            MISSING.extend(f"{module} (line {node.lineno}) imports {name}"
+                           for name in _missing(module, path, node))
             for target in _targets(module, path, node):
                 if target in MODULES:
                     if target != module:
@@ -128,6 +139,7 @@ def _graph() -> tuple[dict[str, set[str]], dict[tuple[str, str], int], dict[str,
     return edges, lines, outside
 
 
+MISSING: list[str] = []
 EDGES, LINES, OUTSIDE = _graph()
 
 
@@ -170,6 +182,13 @@ def test_the_graph_is_read_from_the_source():
     assert "sumo_platoon.sumo.engine" in EDGES["sumo_platoon.cli.run_cmd"]  # inside main()
     assert "libsumo" in OUTSIDE[ADAPTER]
     assert len(MODULES) > 100 and set(map(_layer, MODULES)) <= set(RANK)
+
+
+def test_every_import_of_the_package_names_one_of_its_modules():
+    assert MISSING == []
+    node = ast.parse("from sumo_platoon.sumo.option_catalog import option_catalog").body[0]
+    assert _missing("sumo_platoon.studies.sweep", PACKAGE / "studies" / "sweep.py", node) == [
+        "sumo_platoon.sumo.option_catalog"]  # moved to scenario/
 
 
 def test_cycle_finder_finds_a_circle_and_says_where():
