@@ -520,7 +520,7 @@ def test_a_number_beyond_its_limit_is_one_line_naming_the_key(ws, row):
 def test_the_limits_are_inclusive_and_hold_for_the_python_api(ws):
     from sumo_platoon.errors import ParameterError
     from sumo_platoon.params import CTGGains, DelayParams, VehicleParams
-    from sumo_platoon.scenario.loader import load_scenario
+    from sumo_platoon.scenario import load_scenario
 
     # at the limit: loads (an unstable platoon is a study, not a typo)
     sc = load_scenario(ws / "cwd" / "esc.toml", ["platoon.ctg.k_s=1e6",

@@ -41,7 +41,7 @@ from sumo_platoon.scenario.loader import (
     check_delay_buffers,
     comm_from_table,
 )
-from sumo_platoon.scenario.model import DetectorSpec, LeaderSpec, Scenario
+from sumo_platoon.scenario.model import DEFAULT_DURATION_S, DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
 from sumo_platoon.scenario.schema import PLATOON_SCHEMA, did_you_mean
 
@@ -54,7 +54,6 @@ PARAM_KEYS: tuple[str, ...] = ("platoon.id", "platoon.role", "platoon.n") + tupl
     for sub in (v if isinstance(v, dict) else [None])
 )
 DEFAULT_MAX_SIZE = 10  # largest platoon a CAV heads unless its vType says platoon.n
-DEFAULT_DURATION_S = 3600.0  # a configuration without <end>
 
 
 @dataclass

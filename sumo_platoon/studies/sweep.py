@@ -196,7 +196,7 @@ def scenario_input_files(raw: Mapping[str, Any], base_dir: Path) -> list[tuple[s
     args = raw.get("sumo_args")
     if isinstance(args, list) and args:
         try:
-            from sumo_platoon.sumo.option_catalog import option_catalog, parse_sumo_args
+            from sumo_platoon.scenario.option_catalog import option_catalog, parse_sumo_args
 
             catalog = option_catalog()
             for k, (name, value) in enumerate(parse_sumo_args([str(a) for a in args])):
