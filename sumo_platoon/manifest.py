@@ -25,6 +25,8 @@ from sumo_platoon import __version__
 from sumo_platoon.atomic import write_text_atomic
 
 MANIFEST_NAME = "manifest.json"
+# the statuses of a run that completed, its data valid ("incidents": sumo/incidents.py)
+COMPLETED = ("ok", "incidents")
 SCHEMA_VERSION = 1
 
 

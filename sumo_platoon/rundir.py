@@ -45,7 +45,7 @@ from typing import Any
 from sumo_platoon import signals
 from sumo_platoon.atomic import ensure_dir, write_text_atomic
 from sumo_platoon.errors import OutputWriteError, SumoPlatoonError
-from sumo_platoon.sumo.run_status import COMPLETED
+from sumo_platoon.manifest import COMPLETED
 
 RUN_MARKER = ".sumo-platoon-run"
 SWEEP_MARKER = ".sumo-platoon-sweep"

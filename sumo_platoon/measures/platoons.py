@@ -26,14 +26,15 @@ import pandas as pd
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.measures import vtmicro
 from sumo_platoon.measures.jerk import jerk_mps3
+from sumo_platoon.measures.platoon_columns import (
+    EPISODE_COLUMNS,
+    OVERRULES_CSV,
+    PLACE_EVENTS,
+    overruled_samples,
+)
 
 EVENTS_CSV = "platoons.csv"
 EPISODES_CSV = "platoon_episodes.csv"
-PLACE_EVENTS = ("form", "join", "split", "cut-in", "reindex", "exogenous", "leave")
-EPISODE_COLUMNS = ("platoon", "start_s", "end_s", "duration_s", "max_size", "mean_size",
-                   "vehicles", "member_km", "mean_speed_mps", "max_jerk_mps3", "fuel_L",
-                   "joins", "splits", "authority")
-OVERRULES_CSV = "overrules.csv"  # sumo/overrules.py: the vehicle-steps SUMO overruled
 
 
 def read_events(path: str | Path) -> pd.DataFrame:
@@ -79,25 +80,11 @@ def membership(events: pd.DataFrame, fcd: pd.DataFrame) -> pd.DataFrame:
     return joined.reset_index(drop=True)
 
 
-def _overruled(samples: pd.DataFrame, overrules: pd.DataFrame | None) -> np.ndarray | None:
-    """Per membership sample: was its state SUMO's, not the command (None: not known)."""
-    if overrules is None:
-        return None
-    key = ["vehicle", "t_us"]
-    left = pd.DataFrame({"vehicle": samples["vehicle"].astype(str).to_numpy(),
-                         "t_us": np.round(samples["time_s"].to_numpy() * 1e6).astype(np.int64)})
-    right = pd.DataFrame({"vehicle": overrules["vehicle"].astype(str).to_numpy(),
-                          "t_us": np.round(overrules["time_s"].to_numpy(dtype=float) * 1e6
-                                           ).astype(np.int64)}).drop_duplicates(key)
-    right["hit"] = True
-    return left.merge(right, on=key, how="left")["hit"].fillna(False).to_numpy(dtype=bool)
-
-
 def episode_table(events: pd.DataFrame, samples: pd.DataFrame,
                   overrules: pd.DataFrame | None = None) -> pd.DataFrame:
     """One row per platoon episode (columns ``EPISODE_COLUMNS``)."""
     step_s = samples.attrs.get("step_s", 1.0)  # membership's; 1 s for a frame built otherwise
-    hit = _overruled(samples, overrules)
+    hit = overruled_samples(samples, overrules)
     if hit is not None:
         samples = samples.assign(overruled=hit)
     rows = []

@@ -18,7 +18,11 @@ import numpy as np
 import pandas as pd
 
 from sumo_platoon.measures import vtmicro
-from sumo_platoon.measures.platoons import EPISODE_COLUMNS, PLACE_EVENTS, _overruled
+from sumo_platoon.measures.platoon_columns import (
+    EPISODE_COLUMNS,
+    PLACE_EVENTS,
+    overruled_samples,
+)
 
 Chunks = Callable[[Sequence[str]], Iterator[pd.DataFrame]]
 
@@ -107,7 +111,7 @@ def platoon_stats_chunked(events: pd.DataFrame, chunks: Chunks, step_s: float,
         for k, count in zip(*np.unique(size, return_counts=True), strict=True):
             size_counts[int(k)] = size_counts.get(int(k), 0) + int(count)
         joined["step_km"] = step_km
-        hit = _overruled(joined, overrules)
+        hit = overruled_samples(joined, overrules)
         joined["overruled"] = hit if hit is not None else False
         per_time = joined.groupby(["platoon", "time_s"]).size()
         for pid, counts in per_time.groupby(level=0):

@@ -18,9 +18,7 @@ fails the run; both are said.
 from __future__ import annotations
 
 from sumo_platoon.errors import SumoPlatoonError
-
-# the statuses of a run that completed, its data valid ("incidents": sumo/incidents.py)
-COMPLETED = ("ok", "incidents")
+from sumo_platoon.manifest import COMPLETED  # noqa: F401 - the engine's import of it
 
 
 def stability_notes(scenario) -> list[dict]:
