@@ -26,3 +26,19 @@ def overruled_samples(samples: pd.DataFrame, overrules: pd.DataFrame | None) -> 
                                            ).astype(np.int64)}).drop_duplicates(key)
     right["hit"] = True
     return left.merge(right, on=key, how="left")["hit"].fillna(False).to_numpy(dtype=bool)
+
+
+def placed_samples(cav: pd.DataFrame, places: pd.DataFrame) -> pd.DataFrame:
+    """The FCD samples of CAVs (``cav``: time_s, vehicle, speed_mps, accel_mps2) that had a
+    place in a platoon then, with that place (platoon, member, role as integers)."""
+    samples = cav[["time_s", "vehicle", "speed_mps", "accel_mps2"]].copy()
+    samples["vehicle"] = samples["vehicle"].astype(str)
+    samples = samples.sort_values("time_s", kind="stable")
+    # FCD labels the state after SUMO's step t; an event at t says the place from t on
+    joined = pd.merge_asof(samples, places[["time_s", "vehicle", "platoon", "member", "role"]],
+                           on="time_s", by="vehicle", direction="backward",
+                           tolerance=None, allow_exact_matches=True)
+    joined = joined[joined["platoon"].notna() & (joined["platoon"] >= 0)].copy()
+    joined["platoon"] = joined["platoon"].astype(int)
+    joined["member"] = joined["member"].astype(int)
+    return joined

@@ -31,6 +31,7 @@ from sumo_platoon.measures.platoon_columns import (
     OVERRULES_CSV,
     PLACE_EVENTS,
     overruled_samples,
+    placed_samples,
 )
 
 EVENTS_CSV = "platoons.csv"
@@ -64,16 +65,7 @@ def membership(events: pd.DataFrame, fcd: pd.DataFrame) -> pd.DataFrame:
                                      "speed_mps", "accel_mps2", "step_km"])
     step_s = float(np.median(np.diff(np.unique(fcd["time_s"].to_numpy())))) if \
         fcd["time_s"].nunique() > 1 else 1.0
-    samples = cav[["time_s", "vehicle", "speed_mps", "accel_mps2"]].copy()
-    samples["vehicle"] = samples["vehicle"].astype(str)
-    samples = samples.sort_values("time_s", kind="stable")
-    # FCD labels the state after SUMO's step t; an event at t says the place from t on
-    joined = pd.merge_asof(samples, places[["time_s", "vehicle", "platoon", "member", "role"]],
-                           on="time_s", by="vehicle", direction="backward",
-                           tolerance=None, allow_exact_matches=True)
-    joined = joined[joined["platoon"].notna() & (joined["platoon"] >= 0)].copy()
-    joined["platoon"] = joined["platoon"].astype(int)
-    joined["member"] = joined["member"].astype(int)
+    joined = placed_samples(cav, places)
     joined["size"] = joined.groupby(["time_s", "platoon"])["vehicle"].transform("size")
     joined["step_km"] = joined["speed_mps"] * step_s / 1000.0
     joined.attrs["step_s"] = step_s

@@ -22,6 +22,7 @@ from sumo_platoon.measures.platoon_columns import (
     EPISODE_COLUMNS,
     PLACE_EVENTS,
     overruled_samples,
+    placed_samples,
 )
 
 Chunks = Callable[[Sequence[str]], Iterator[pd.DataFrame]]
@@ -92,16 +93,9 @@ def platoon_stats_chunked(events: pd.DataFrame, chunks: Chunks, step_s: float,
         cav = chunk[chunk["vehicle"].isin(cavs)]
         if cav.empty:
             continue
-        samples = cav[["time_s", "vehicle", "speed_mps", "accel_mps2"]].copy()
-        samples["vehicle"] = samples["vehicle"].astype(str)
-        samples = samples.sort_values("time_s", kind="stable")
-        joined = pd.merge_asof(samples, places[["time_s", "vehicle", "platoon", "member", "role"]],
-                               on="time_s", by="vehicle", direction="backward",
-                               tolerance=None, allow_exact_matches=True)
-        joined = joined[joined["platoon"].notna() & (joined["platoon"] >= 0)].copy()
+        joined = placed_samples(cav, places)
         if joined.empty:
             continue
-        joined["platoon"] = joined["platoon"].astype(int)
         size = joined.groupby(["time_s", "platoon"])["vehicle"].transform("size").to_numpy()
         step_km = joined["speed_mps"].to_numpy() * step_s / 1000.0
         km_all += float(step_km.sum())
