@@ -35,6 +35,7 @@ class Authority:
         # this step's overruled slots: what each was told and the acceleration SUMO realised
         self.last_told_mps = np.zeros(0)
         self.last_accel_mps2 = np.zeros(0)
+        self.last_emergency = np.zeros(0, dtype=bool)
         self.total_commanded = 0
         self.total_overruled = 0
         self.total_emergencies = 0
@@ -76,7 +77,8 @@ class Authority:
         self.total_overruled += int(overruled.size)
         accel = (speed_mps[overruled] - previous_speed_mps[overruled]) / step_s
         self.last_told_mps, self.last_accel_mps2 = told[overruled], accel
-        hard = overruled[-accel > max_decel_mps2[overruled] + 1e-9]
+        self.last_emergency = -accel > max_decel_mps2[overruled] + 1e-9
+        hard = overruled[self.last_emergency]
         self.emergencies[hard] += 1
         self.total_emergencies += int(hard.size)
         return overruled

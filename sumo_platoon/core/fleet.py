@@ -62,10 +62,10 @@ STOP_DECEL_MPS2 = 1.5
 STOP_SHORT_M = 0.1
 STOP_TARGET_MOVED_M = 1.0  # a stop target this much farther than a step ago is a new one
 TOP_SPEED_TOLERANCE_MPS = 0.01  # a free-road speed that moves less is not a new one
-# A head on a free road (the cruise law, k_v (v_des - v)) changes its speed at most this
-# fast: a new, lower speed limit 11 m/s below would otherwise ask k_v x 11 m/s^2 at once.
+# A head on a free road (the cruise law, k_v (v_des - v)) slows at most this fast: a new,
+# lower speed limit 11 m/s below would otherwise ask k_v x 11 m/s^2 at once. It speeds up
+# as its law says, within its vType's accel, as SUMO's own drivers do.
 CRUISE_ACCEL_MPS2 = 1.5
-CRUISE_SPEED_UP_MPS2 = np.inf  # speeding up: the vType's accel, as SUMO's own drivers
 OVERSPEED_DECEL_MPS2 = 1.0
 # A CAV joins the platoon ahead only within d + JOIN_TIME_GAP_S x speed + JOIN_STANDSTILL_M
 # of its tail (bumper to bumper; d its own standstill gap); farther back it heads a platoon
@@ -676,7 +676,7 @@ class Fleet:
             self._new_roles = self._new_roles[:0]
         if self._cruising.size:  # the law's own pace on a free road; braking below stays free
             c = self._cruising
-            command[c] = np.minimum(np.maximum(command[c], -CRUISE_ACCEL_MPS2), CRUISE_SPEED_UP_MPS2)
+            command[c] = np.maximum(command[c], -CRUISE_ACCEL_MPS2)
         ceiling = None
         if self.comm is not None and np.count_nonzero(self.comm.effective):
             ceiling = self._braking_ceiling(command)

@@ -377,6 +377,10 @@ class SumoAdapter:
         except self._errors as exc:
             raise SimulationError(f"lane {lane_id!r} cannot be read: {exc}") from exc
 
+    def position_on_lane_m(self, vehicle_id: str) -> float:
+        """Where the vehicle's front bumper is on its lane (one call)."""
+        return float(self._t.vehicle.getLanePosition(vehicle_id))
+
     def lane_length_m(self, lane_id: str) -> float:
         return float(self._t.lane.getLength(lane_id))
 

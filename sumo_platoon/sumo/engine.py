@@ -299,9 +299,8 @@ class _State:
     membership_changed: bool = True
     outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
     checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
-    warned: set = field(default_factory=set)  # findings already in the warnings
     found: dict = field(default_factory=dict)  # finding -> FindingCount (its warning line)
-    stops: dict = field(default_factory=dict)  # CAV -> (edge, end position m) of its next stop
+    stops: dict = field(default_factory=dict)  # CAV -> (edge, end m, start m) of its next stop
     stopping: set = field(default_factory=set)  # CAVs handed to SUMO until their stop ends
 
 
@@ -471,9 +470,7 @@ class Engine(RoadRules):
                     events.add(t, fleet, fleet.comm_events)
                     fleet.comm_events.clear()
                 if result.overruled.size:
-                    self.overrules.add(t, fleet, result.overruled,
-                                       fleet.authority.last_told_mps,
-                                       fleet.authority.last_accel_mps2,
+                    self.overrules.add(t, fleet, result.overruled, fleet.authority,
                                        self.adapter.overrule_context)
                 self._refresh_controlled(state)  # a degradation may re-plan inside the step
                 ctrl = state.controlled_slots
@@ -802,8 +799,7 @@ class Engine(RoadRules):
                 "commanded_vehicle_steps": a.total_commanded,
                 "overruled_vehicle_steps": a.total_overruled,
                 "emergency_vehicle_steps": a.total_emergencies,
-                "first_emergency": getattr(self, "overrules", None)
-                and self.overrules.first_emergency}
+                "first_emergency": self.overrules.first_emergency}
 
     def _comm_summary(self, state: _State) -> dict:
         fleet = state.fleet

@@ -40,7 +40,7 @@ class GapOpening:
                 if length is None:
                     length = self._length[lane] = ad.lane_length_m(lane)
             for vid in vehicles:
-                if not anywhere and length - ad.lane_position(vid)[1] > MERGE_LOOKAHEAD_M:
+                if not anywhere and length - ad.position_on_lane_m(vid) > MERGE_LOOKAHEAD_M:
                     continue
                 direction = ad.strategic_wish(vid)
                 if direction == 0:

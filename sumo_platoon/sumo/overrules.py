@@ -24,16 +24,17 @@ class OverruleLog(CsvLog):
         super().__init__(path, COLUMNS)
         self.first_emergency: dict | None = None
 
-    def add(self, time_s: float, fleet, slots: np.ndarray, told_mps: np.ndarray,
-            accel_mps2: np.ndarray, context_of) -> None:
-        """The overruled ``slots`` of this step, what each was told at the last step and
-        the acceleration SUMO realised (``core.authority.Authority.compare``);
-        ``context_of(vehicle)`` describes an emergency's surroundings."""
-        for slot, told, accel in zip(slots.tolist(), told_mps.tolist(), accel_mps2.tolist(),
-                                     strict=True):
+    def add(self, time_s: float, fleet, slots: np.ndarray, authority, context_of) -> None:
+        """The overruled ``slots`` of this step, with what ``authority`` (core/authority.py)
+        found of each: what it was told at the last step, the acceleration SUMO realised,
+        whether that braked past its vType's decel; ``context_of(vehicle)`` describes an
+        emergency's surroundings."""
+        for slot, told, accel, emergency in zip(
+                slots.tolist(), authority.last_told_mps.tolist(),
+                authority.last_accel_mps2.tolist(), authority.last_emergency.tolist(),
+                strict=True):
             vid = fleet.ids[slot]
             platoon, member, _ = fleet.place_of(slot)
-            emergency = -accel > float(fleet.max_decel[slot]) + 1e-9
             context = context_of(vid) if emergency else ""
             if emergency and self.first_emergency is None:
                 self.first_emergency = {"time_s": time_s, "vehicle": vid,
