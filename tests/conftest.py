@@ -70,6 +70,23 @@ class EngineRun:
         return json.loads((self.run_dir / "manifest.json").read_text())
 
 
+REGENERATE_DOCS = os.environ.get("SUMO_PLATOON_REGENERATE_DOCS") == "1"
+
+
+def check_doc_block(doc: Path, start: str, end: str, table: str, test_file: str) -> None:
+    """The block of ``doc`` between the ``start`` and ``end`` markers is ``table``; with
+    SUMO_PLATOON_REGENERATE_DOCS=1 it is written there instead."""
+    text = doc.read_text()
+    head, rest = text.split(start, 1)
+    block, tail = rest.split(end, 1)
+    if REGENERATE_DOCS:
+        doc.write_text(f"{head}{start}\n{table}\n{end}{tail}")
+        return
+    assert block.strip() == table, (
+        f"docs/{doc.name} is stale: SUMO_PLATOON_REGENERATE_DOCS=1 python -m pytest "
+        f"{test_file}")
+
+
 def built_network(tmp_path: Path, name: str, *netconvert_args: str) -> Path:
     """A copy of tests/data/NAME with NAME.net.xml built there by netconvert from its plain
     XML (NAME.nod.xml, NAME.edg.xml; no turnarounds, plus ``netconvert_args``)."""

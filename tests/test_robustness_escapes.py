@@ -21,10 +21,10 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from conftest import check_doc_block
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs" / "robustness.md"
-REGENERATE = os.environ.get("SUMO_PLATOON_REGENERATE_DOCS") == "1"
 _START, _END = "<!-- escapes-table:start -->", "<!-- escapes-table:end -->"
 EXAMPLE = ROOT / "scenarios" / "user_sumocfg_example"
 ROWS: dict[str, tuple[str, str, int, str]] = {}  # id -> (case, command, exit, message)
@@ -557,12 +557,4 @@ def test_docs_escapes_table_is_current():
     if missing:
         pytest.skip(f"rows not produced in this session (run the whole file): {missing}")
     table = render_table()
-    text = DOCS.read_text()
-    head, rest = text.split(_START, 1)
-    block, tail = rest.split(_END, 1)
-    if REGENERATE:
-        DOCS.write_text(f"{head}{_START}\n{table}\n{_END}{tail}")
-        return
-    assert block.strip() == table, (
-        "docs/robustness.md is stale: SUMO_PLATOON_REGENERATE_DOCS=1 python -m pytest "
-        "tests/test_robustness_escapes.py")
+    check_doc_block(DOCS, _START, _END, table, "tests/test_robustness_escapes.py")

@@ -20,11 +20,11 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from conftest import check_doc_block
 from test_robustness_table import GOOD, C, Case, message_of, problems, run_in_process
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs" / "robustness.md"
-REGENERATE = os.environ.get("SUMO_PLATOON_REGENERATE_DOCS") == "1"
 _START, _END = "<!-- limits-table:start -->", "<!-- limits-table:end -->"
 BIG = "100000000000000000000000"  # 10^23, as an integer
 
@@ -197,12 +197,4 @@ def render_table(outcomes, ws: Path) -> str:
 
 def test_docs_table_is_current(outcomes, workspace):
     table = render_table(outcomes, workspace)
-    text = DOCS.read_text()
-    head, rest = text.split(_START, 1)
-    block, tail = rest.split(_END, 1)
-    if REGENERATE:
-        DOCS.write_text(f"{head}{_START}\n{table}\n{_END}{tail}")
-        return
-    assert block.strip() == table, (
-        "docs/robustness.md is stale: SUMO_PLATOON_REGENERATE_DOCS=1 python -m pytest "
-        "tests/test_robustness_limits.py")
+    check_doc_block(DOCS, _START, _END, table, "tests/test_robustness_limits.py")

@@ -28,12 +28,12 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import sumolib
+from conftest import check_doc_block
 
 from sumo_platoon.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs" / "robustness.md"
-REGENERATE = os.environ.get("SUMO_PLATOON_REGENERATE_DOCS") == "1"
 _START, _END = "<!-- robustness-table:start -->", "<!-- robustness-table:end -->"
 
 
@@ -451,12 +451,4 @@ def render_table(outcomes: dict[str, Outcome], ws: Path) -> str:
 
 def test_docs_table_is_current(outcomes, workspace):
     table = render_table(outcomes, workspace)
-    text = DOCS.read_text()
-    head, rest = text.split(_START, 1)
-    block, tail = rest.split(_END, 1)
-    if REGENERATE:
-        DOCS.write_text(f"{head}{_START}\n{table}\n{_END}{tail}")
-        return
-    assert block.strip() == table, (
-        "docs/robustness.md is stale: SUMO_PLATOON_REGENERATE_DOCS=1 python -m pytest "
-        "tests/test_robustness_table.py")
+    check_doc_block(DOCS, _START, _END, table, "tests/test_robustness_table.py")
