@@ -14,6 +14,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from conftest import REPO, SCENARIOS, _env, run_engine, run_python, write_scenario
+from test_engine_collision import BODY as COLLIDING_CS
 
 from sumo_platoon.sumo.incidents import IncidentWatch, emergency_bound_mps2
 
@@ -69,29 +70,8 @@ def test_the_shipped_scenario_stays_plain_ok(tmp_path):
     assert m["status"] == "ok" and "incidents" not in m and m["n_collisions"] == 0
 
 
-UNSAFE = """
-network = "{networks}/short.net.xml"
-duration_s = 15.0
-start_position_m = 300.0
-
-[[platoon]]
-system = "cs"
-preset = "cs-5.2"
-n = 4
-vehicle = { length_m = 5.0, standstill_gap_m = 1.0, actuation_lag_s = 1.0 }
-
-[leader]
-kind = "profile"
-
-[leader.profile]
-name = "scenario2"
-cruise_s = 3.0
-braking_mps2 = 6.0
-low_speed = 5.0
-
-[detectors]
-positions_m = [600.0]
-"""
+# a CS platoon that passes the pre-check and still collides: the collision test's scenario
+UNSAFE = COLLIDING_CS
 
 
 def test_strict_makes_incidents_a_failure(tmp_path):
