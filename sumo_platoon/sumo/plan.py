@@ -73,8 +73,9 @@ class Plan:
     lane_change_mode: int = 0
     speed_mode: int = 32  # of controlled CAVs: SUMO's checks off (25 keeps its safe speed)
     control_tau_s: float | None = None  # the reaction time SUMO's safe speed assumes for them
-    # SUMO's speed limit for them: a follower may drive 10 % above its own top speed (simpla's
-    # follower speedFactor) to close up behind a head at the limit; heads stay at theirs
+    # SUMO's speed limit for them: a follower may drive this much above its own top speed
+    # to close up behind a head at the limit where the scenario asks (catch_up_speed_factor,
+    # simpla's is 1.1); heads stay at theirs
     control_speed_factor_scale: float = 1.0
     transition: TransitionParams = field(default_factory=TransitionParams)
     saturate: bool = True  # commands within the vType's accel / decel
@@ -284,13 +285,13 @@ def _every_steps(sc: Scenario, default_s: float) -> int:
     return max(1, int(round(interval / sc.step_s)))
 
 
-@functools.lru_cache(maxsize=1024)
 def checked_size(params: PlatoonParams, size: int) -> int:
     """The size a formed platoon of ``size`` is checked at: a CTG law with r predecessors
     is judged on at least r + ... members (its rows exist only from there)."""
     return max(size, params.predecessors if params.system == "ctg" else 1)
 
 
+@functools.lru_cache(maxsize=1024)
 def platoon_findings(classes: tuple[PlatoonParams, ...], size: int) -> tuple[str, ...]:
     """The violated conditions (Props 1-5, as the pre-check chooses them per system) of a
     platoon of ``size`` built from each member parameter set in ``classes``; cached by
