@@ -33,7 +33,7 @@ class RunFiles:
     def prepare(self) -> None:
         """Make the run folder (an OutputWriteError naming it if it cannot be made: a file
         in the way, no such parent) and an empty staging folder in it. A non-empty folder
-        without the tool's marker is refused (``rundir.check_owned``). ``run_scenario``
+        without the tool's marker is refused (``rundir.check_owned``). ``run_entry.run_scenario``
         gives the engine a fresh folder beside the run folder; this guards direct users."""
         rundir.check_owned(self.run_dir)  # never clear a folder another tool or a user made
         ensure_dir(self.run_dir, "run folder")

@@ -14,7 +14,7 @@ def test_traci_path_gives_the_libsumo_trajectories(tmp_path):
     code = f"""
 from sumo_platoon.scenario import load_scenario
 from dataclasses import replace
-from sumo_platoon.sumo import engine, outputs_setup as setup
+from sumo_platoon.sumo import engine, run_entry, outputs_setup as setup
 gui_plan = setup.sumo_plan
 def headless(*args, **kwargs):  # what --gui starts, with sumo in place of sumo-gui
     plan = gui_plan(*args, **kwargs)
@@ -22,7 +22,7 @@ def headless(*args, **kwargs):  # what --gui starts, with sumo in place of sumo-
     return replace(plan, binary="sumo", gui_options=())
 setup.sumo_plan = headless
 sc = load_scenario({str(scenario)!r}, {overrides!r})
-result = engine.run_scenario(sc, {str(out)!r}, engine.RunOptions(gui=True, compute_moe=False))
+result = run_entry.run_scenario(sc, {str(out)!r}, engine.RunOptions(gui=True, compute_moe=False))
 print(result.manifest["status"], result.manifest["reason"])
 """
     proc = run_python(code)

@@ -179,7 +179,7 @@ def _show(cycle: list[str]) -> str:
 def test_the_graph_is_read_from_the_source():
     # both kinds of statement, relative or not, lazy or not, are seen: a few known edges
     assert "sumo_platoon.core.history" in EDGES["sumo_platoon.core.control"]
-    assert "sumo_platoon.sumo.engine" in EDGES["sumo_platoon.cli.run_cmd"]  # inside main()
+    assert "sumo_platoon.sumo.run_entry" in EDGES["sumo_platoon.cli.run_cmd"]  # inside main()
     assert "libsumo" in OUTSIDE[ADAPTER]
     assert len(MODULES) > 100 and set(map(_layer, MODULES)) <= set(RANK)
 

@@ -46,14 +46,14 @@ def test_gui_without_display_exits_2_at_once_naming_it(tmp_path, monkeypatch, ca
 
 # --- exit 2 for every ScenarioError ------------------------------------------------------------
 def test_a_run_failed_by_a_scenario_error_exits_2(monkeypatch, tmp_path, capsys):
-    from sumo_platoon.sumo import engine
+    from sumo_platoon.sumo import run_entry
 
     class Result:
         ok, run_dir = False, tmp_path
         manifest = {"reason": "ScenarioError: x.sumocfg: vehicle a: length 4 m, platoon says 5 m",
                     "collisions": []}
 
-    monkeypatch.setattr(engine, "run_any", lambda *a, **k: Result())
+    monkeypatch.setattr(run_entry, "run_scenario", lambda *a, **k: Result())
     args = build_parser().parse_args(["run", str(HYBRID), "--quiet", "--out", str(tmp_path)])
     assert run_cmd.main(args) == 2
     Result.manifest = {"reason": "SimulationError: vehicle p0.v0 left", "collisions": []}

@@ -86,44 +86,32 @@ def counts_line(manifest: dict) -> str:
 
 
 def main(args: argparse.Namespace) -> int:
-    from sumo_platoon.api import default_run_dir, load_scenario
-    from sumo_platoon.precheck import check_before_run, precheck_messages
-    from sumo_platoon.progress import StepBar
-    from sumo_platoon.sumo.engine import RunOptions, run_any
+    from sumo_platoon.sumo.run_entry import run
     from sumo_platoon.sumo.run_status import status_line
 
-    if args.gui:  # before anything starts: no minute of TraCI retries against no display
-        from sumo_platoon.sumo.display import check_display
-
-        check_display()
     overrides = list(args.overrides)
     if args.conventions is not None:
         overrides.insert(0, f"conventions={args.conventions}")
-    scenario = load_scenario(args.scenario, overrides)
-    # prints each finding, then raises StabilityPrecheckError (exit 2) if the run is refused
-    findings = check_before_run(
-        scenario, strict=args.strict, warn=lambda line: print(line, file=sys.stderr)
-    )
-    warnings = precheck_messages(findings)
-    run_dir = args.out if args.out is not None else default_run_dir(scenario)
-    # -q (global, or after the subcommand) turns the bar off
-    bar = StepBar(int(round(scenario.duration_s / scenario.step_s)), label=scenario.name)
-    options = RunOptions(
-        gui=args.gui, fail_on_collision=args.fail_on_collision,
-        progress=bar, sense_method=args.sense,
-        compute_moe=not args.no_moe, warnings=tuple(warnings),
-        comm_outages=tuple(parse_outage(text) for text in args.comm_outages),
-        strict=args.strict,
-    )
+    warnings: list[str] = []  # the pre-check's lines, printed before the run
+
+    def warn(line: str) -> None:
+        warnings.append(line)
+        print(line, file=sys.stderr)
+
     try:
-        result = run_any(scenario, run_dir, options)
+        # prints each finding, then raises StabilityPrecheckError (exit 2) if the run is
+        # refused; the outages are read after that (a generator); -q (global, or after the
+        # subcommand) turns the bar off; the folder stays as typed, as the messages name it
+        result = run(args.scenario, args.out, overrides=overrides, gui=args.gui,
+                     fail_on_collision=args.fail_on_collision, progress="auto",
+                     sense_method=args.sense, compute_moe=not args.no_moe, strict=args.strict,
+                     comm_outages=(parse_outage(text) for text in args.comm_outages),
+                     warn=warn, absolute=False)
     except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM, SIGHUP: say where the attempt is
         where = getattr(exc, "run_dir", None)
         if where is not None:
             print(f"sumo-platoon run: partial outputs kept in {where}", file=sys.stderr)
         raise
-    finally:
-        bar.close()
     m = result.manifest
     notes = set(m.get("sumo_option_notes", []))  # choices made where the user said nothing
     notes.update((m.get("formation") or {}).get("notes", []))
@@ -139,15 +127,16 @@ def main(args: argparse.Namespace) -> int:
     if not result.ok:
         print(f"sumo-platoon run: FAILED: {m.get('reason')}", file=sys.stderr)
         print(f"partial outputs kept in {result.run_dir}", file=sys.stderr)
-        if Path(result.run_dir) != Path(run_dir):
-            print(f"the earlier run in {run_dir} is unchanged", file=sys.stderr)
+        # a default folder is a new one: only a rerun into --out has an earlier run
+        if args.out is not None and Path(result.run_dir) != Path(args.out):
+            print(f"the earlier run in {args.out} is unchanged", file=sys.stderr)
         # a scenario the engine could only refuse once SUMO had started (e.g. a sumocfg's
         # vehicle that does not fit its platoon) is still bad input: exit 2, as at load
         return 2 if str(m.get("reason") or "").startswith("ScenarioError") else 1
     for note in m.get("status_notes") or []:
         if note["kind"] != "stability":  # the pre-check's warnings said that one already
             print(f"note: {note['message']}", file=sys.stderr)
-    print(f"{scenario.name}: {status_line(m)}: {m['steps']} steps ({m['simulated_s']:g} s "
+    print(f"{m['scenario_name']}: {status_line(m)}: {m['steps']} steps ({m['simulated_s']:g} s "
           f"simulated) in {m['wall_time_s']:.2f} s; {counts_line(m)} -> {result.run_dir}")
     return 0
 

@@ -7,6 +7,7 @@
 - ``tables``, ``ranking``: the paper's Tables 2-7 and rankings beside ours
 - ``reproduce``: ``sumo-platoon reproduce``; ``conventions``: open conventions tested
 
-No module here imports libsumo; the SUMO backend reaches it through ``sumo_platoon.sumo.run_entry`` (``api.run``)
-inside a worker process. See docs/studies.md.
+No module here imports libsumo; the SUMO backend reaches it through
+``sumo_platoon.sumo.run_entry.run`` (the entry ``api.run`` and the CLI use) inside a worker
+process. See docs/studies.md.
 """

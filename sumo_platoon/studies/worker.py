@@ -231,11 +231,13 @@ def scenario_of_task(doc: Mapping[str, Any], pdir: Path):
 # imported (its library loaded) but never started here, so every worker still starts its
 # own SUMO. Measured on the reproduction's points, a forked point paid 0.3-0.4 s of imports
 # (libsumo 0.21 s, the engine and api 0.1 s, the pre-check, pyarrow's dataset reader) when
-# only the first six were preloaded.
+# only the first six were preloaded; the SUMO backend now enters through sumo/run_entry,
+# not the api.
 PRELOAD_MODULES = ("sumo_platoon.core.integrator", "sumo_platoon.measures.moe",
                    "sumo_platoon.outputs.detectors", "sumo_platoon.outputs.fcd",
                    "sumo_platoon.scenario.loader", "sumo_platoon.studies.backends",
-                   "sumo_platoon.api", "sumo_platoon.sumo.engine", "sumo_platoon.precheck",
+                   "sumo_platoon.sumo.run_entry", "sumo_platoon.sumo.engine",
+                   "sumo_platoon.precheck",
                    "sumo_platoon.measures.run", "sumo_platoon.outputs.verify",
                    "sumo_platoon.stability.discrete", "libsumo", "pyarrow.dataset",
                    "pandas.io.formats.csvs", "numpy.polynomial")

@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from sumo_platoon import manifest as mf
-from sumo_platoon import rundir, signals
+from sumo_platoon import signals
 from sumo_platoon.core.authority import share
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
@@ -848,26 +848,3 @@ def _compute_moe(run_dir: Path) -> dict:
     except Exception as exc:  # noqa: BLE001 - a failing measure must not fail the run
         return {**out, "moe_error": f"{type(exc).__name__}: {exc}"}
     return {**out, "moe": "moe.json"}
-
-
-def run_scenario(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:
-    """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process),
-    built beside it and swapped in when it succeeded (sumo_platoon/rundir.py)."""
-    from sumo_platoon.sumo import strays
-    from sumo_platoon.sumo.options import watched_folders
-
-    slot = rundir.claim(run_dir)
-    before = strays.snapshot(watched_folders(scenario))  # nothing may appear there (strays.py)
-
-    def run(build: Path) -> dict:
-        manifest = Engine(scenario, build, options).run().manifest
-        return strays.mark_strays(manifest, strays.strays(before))
-
-    where, manifest = slot.finish(run)
-    return RunResult(where, manifest)
-
-
-
-def run_any(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:
-    """A TOML scenario or a user's sumocfg, whichever ``scenario`` is."""
-    return run_scenario(scenario, run_dir, options)
