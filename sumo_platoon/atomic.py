@@ -13,10 +13,12 @@ asked for (not the temporary one) and the system's reason.
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 from sumo_platoon.errors import OutputWriteError
 
@@ -94,3 +96,9 @@ def write_text_atomic(path: str | Path, text: str, *, make_parent: bool = True) 
         fh.write(text)
         fh.flush()
         os.fsync(fh.fileno())
+
+
+def write_json_atomic(path: str | Path, doc: Any) -> None:
+    """``doc`` as indented JSON (anything else by its ``str``), written like
+    ``write_text_atomic``: the studies' point, status and summary files."""
+    write_text_atomic(path, json.dumps(doc, indent=2, default=str) + "\n")

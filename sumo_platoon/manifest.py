@@ -5,6 +5,10 @@ is killed leaves a manifest that says it never finished) and once more at the en
 "ok" or "failed" and the reason. Both writes are atomic (temporary file, then rename).
 It names the process and host that write it, so that a "running" manifest whose process
 is gone is recognised as a stale run (``rundir.unfinished``).
+
+Its file name is ``MANIFEST_NAME``, here only; the run folder's other names are rundir's.
+The measures' reader, which also checks the vehicles they need, is
+``measures.run.read_manifest``.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ import numpy as np
 
 from sumo_platoon import __version__
 from sumo_platoon.atomic import write_text_atomic
+from sumo_platoon.errors import SumoPlatoonError
 
 MANIFEST_NAME = "manifest.json"
 # the statuses of a run that completed, its data valid ("incidents": sumo/incidents.py)
@@ -86,5 +91,40 @@ def write_manifest(run_dir: Path, manifest: dict) -> Path:
     return path
 
 
-def read_manifest(run_dir: Path) -> dict:
-    return json.loads((Path(run_dir) / MANIFEST_NAME).read_text(encoding="utf-8"))
+def read_manifest_or_none(folder: Path) -> dict | None:
+    """The manifest if it is a readable JSON object within the limits, else None (the
+    command that reads the folder then says what is wrong with it, in its own words)."""
+    from sumo_platoon.limits import read_json_file
+
+    try:
+        doc = read_json_file(Path(folder) / MANIFEST_NAME)
+    except (OSError, ValueError, RecursionError, SumoPlatoonError):
+        return None
+    return doc if isinstance(doc, dict) else None
+
+
+def write_manifest_or_summary(folder: Path, manifest: dict) -> bool:
+    """Rewrite the manifest; on a full disk, overwrite the old one in place with the few
+    keys that say how the run ended (no new block is needed for that). False if even
+    that failed."""
+    try:
+        write_manifest(folder, manifest)
+        return True
+    except OSError:
+        pass
+    path = Path(folder) / MANIFEST_NAME
+    short = {k: manifest.get(k) for k in ("schema", "status", "reason", "scenario_name",
+                                           "process", "started_utc", "incomplete_files")}
+    short["note"] = "the full manifest could not be written (see reason); this is its summary"
+    try:
+        data = json.dumps(short, default=str).encode()
+        size = path.stat().st_size
+        if len(data) > size:
+            return False
+        with open(path, "r+b") as fh:
+            fh.write(data + b" " * (size - len(data) - 1) + b"\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+    except OSError:
+        return False
+    return True

@@ -16,10 +16,10 @@ from typing import Any
 import pandas as pd
 
 from sumo_platoon.errors import OutputReadError
+from sumo_platoon.rundir import MOE_CSV
 
 ENGINE_LOG_CSV = "engine_log.csv"
 PLATOONS_CSV = "platoons.csv"
-MOE_CSV = "moe.csv"
 # platoons.csv (dynamic platoon formation): one row per membership event of a vehicle
 PLATOON_COLUMNS = ("time_s", "vehicle", "platoon", "role", "member", "event")
 # files of a run folder that are SUMO inputs or logs, not detector outputs

@@ -6,7 +6,6 @@ Below the SUMO options and the generated files, which both name the run's paths 
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 from dataclasses import dataclass
@@ -14,6 +13,7 @@ from pathlib import Path
 
 from sumo_platoon import rundir
 from sumo_platoon.atomic import ensure_dir
+from sumo_platoon.manifest import MANIFEST_NAME, read_manifest_or_none
 
 
 @dataclass(frozen=True)
@@ -47,14 +47,10 @@ class RunFiles:
     def _clear_previous_run(self) -> None:
         """A run folder used again: drop the files the earlier run listed (and its MOE), so
         none of them passes for an output of this run. Other files are left alone."""
-        manifest = self.run_dir / "manifest.json"
-        if not manifest.is_file():
+        if not (self.run_dir / MANIFEST_NAME).is_file():
             return
-        try:
-            listed = json.loads(manifest.read_text(encoding="utf-8")).get("files") or []
-        except (OSError, ValueError, AttributeError):
-            listed = []
-        for name in [*listed, "moe.csv", "moe.json", "manifest.json"]:
+        listed = (read_manifest_or_none(self.run_dir) or {}).get("files") or []
+        for name in [*listed, rundir.MOE_CSV, rundir.MOE_JSON, MANIFEST_NAME]:
             path = self.run_dir / str(name)
             if path.parent == self.run_dir and path.is_file():
                 path.unlink()

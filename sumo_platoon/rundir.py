@@ -45,22 +45,33 @@ from typing import Any
 from sumo_platoon import signals
 from sumo_platoon.atomic import ensure_dir, write_text_atomic
 from sumo_platoon.errors import OutputWriteError, SumoPlatoonError
-from sumo_platoon.manifest import COMPLETED
+from sumo_platoon.manifest import (
+    COMPLETED,
+    MANIFEST_NAME,
+    read_manifest_or_none,
+    write_manifest_or_summary,
+)
 
 RUN_MARKER = ".sumo-platoon-run"
 SWEEP_MARKER = ".sumo-platoon-sweep"
 EXPORT_MARKER = ".sumo-platoon-export"
-MANIFEST = "manifest.json"
 STAGING = ".incomplete"
+# the names of a run folder's files, declared here for every module that writes or reads
+# them (the manifest's own: manifest.MANIFEST_NAME)
+MOE_CSV = "moe.csv"
+MOE_JSON = "moe.json"
+MOE_PAPER_CSV = "moe_paper.csv"  # a sweep point's MOE under the paper's VT-Micro convention
+TRACE_PARQUET = "trace.parquet"  # reference backend: spacing error and acceleration per vehicle
+UNVERIFIED_MANIFEST = "manifest.unverified.json"  # an "ok" that could not be rewritten
 # written by the run (or by `metrics` into it), whatever the manifest's file list says
-RUN_OWN_NAMES = frozenset({MANIFEST, "moe.csv", "moe.json", RUN_MARKER, STAGING})
+RUN_OWN_NAMES = frozenset({MANIFEST_NAME, MOE_CSV, MOE_JSON, RUN_MARKER, STAGING})
 # every name the engine, `metrics`, a sweep's backend or `export-detectors` may write into a
 # run folder: a user's SUMO output is never given one of these (sumo/options.py renames it)
 ENGINE_FILE_NAMES = RUN_OWN_NAMES | frozenset({
-    "manifest.unverified.json", "moe_paper.csv", "engine_log.csv", "platoons.csv",
+    UNVERIFIED_MANIFEST, MOE_PAPER_CSV, "engine_log.csv", "platoons.csv",
     "platoon_episodes.csv", "platoon_measures.json", "overrules.csv", "sumo.log",
     "run.sumocfg", "routes.rou.xml", "detectors.add.xml", "fcd.parquet", "fcd.xml", "ssm.xml",
-    "trace.parquet", "detectors_csv", "worker.log"})
+    TRACE_PARQUET, "detectors_csv", "worker.log"})
 
 
 class FolderError(SumoPlatoonError):
@@ -234,51 +245,10 @@ def _free_name(parent: Path, name: str) -> Path:
     return path
 
 
-def _read_manifest(folder: Path) -> dict | None:
-    """The manifest if it is a readable JSON object within the limits, else None (the
-    command that reads the folder then says what is wrong with it, in its own words)."""
-    from sumo_platoon.limits import read_json_file
-
-    try:
-        doc = read_json_file(folder / MANIFEST)
-    except (OSError, ValueError, RecursionError, SumoPlatoonError):
-        return None
-    return doc if isinstance(doc, dict) else None
-
-
-def _write_manifest(folder: Path, manifest: dict) -> bool:
-    """Rewrite the manifest; on a full disk, overwrite the old one in place with the few
-    keys that say how the run ended (no new block is needed for that). False if even
-    that failed."""
-    from sumo_platoon.manifest import write_manifest
-
-    try:
-        write_manifest(folder, manifest)
-        return True
-    except OSError:
-        pass
-    path = folder / MANIFEST
-    short = {k: manifest.get(k) for k in ("schema", "status", "reason", "scenario_name",
-                                           "process", "started_utc", "incomplete_files")}
-    short["note"] = "the full manifest could not be written (see reason); this is its summary"
-    try:
-        data = json.dumps(short, default=str).encode()
-        size = path.stat().st_size
-        if len(data) > size:
-            return False
-        with open(path, "r+b") as fh:
-            fh.write(data + b" " * (size - len(data) - 1) + b"\n")
-            fh.flush()
-            os.fsync(fh.fileno())
-    except OSError:
-        return False
-    return True
-
-
 def unfinished(run_dir: Path) -> str | None:
     """A sentence if ``run_dir``'s manifest says "running": still under way, or a stale run
     whose process is gone; None otherwise."""
-    m = _read_manifest(Path(run_dir))
+    m = read_manifest_or_none(Path(run_dir))
     if not m or m.get("status") != "running":
         return None
     proc = m.get("process") or {}
@@ -296,7 +266,7 @@ def tool_written(folder: Path) -> set[str]:
     """Names in ``folder`` the tool wrote: its manifest's list, the engine's own names, and
     ``NAME.previous-run[-k]`` of one of those (an earlier version carried an engine file it
     did not recognise over under that name, and every rerun added one more)."""
-    m = _read_manifest(folder) or {}
+    m = read_manifest_or_none(folder) or {}
     listed = m.get("files") if isinstance(m.get("files"), list) else []
     ours = set(ENGINE_FILE_NAMES) | {str(n) for n in listed}
     if folder.is_dir():
@@ -351,7 +321,7 @@ class RunSlot:
         try:
             manifest = run(self.build)
         except BaseException as exc:
-            manifest = _read_manifest(self.build)
+            manifest = read_manifest_or_none(self.build)
             if manifest is None:  # refused before it began: nothing to keep
                 shutil.rmtree(self.build, ignore_errors=True)
                 if isinstance(exc, OSError) and not isinstance(exc, SumoPlatoonError):
@@ -373,7 +343,7 @@ class RunSlot:
         if self.notes:  # stale runs cleared, files carried over: on record, and shown
             manifest.setdefault("warnings", []).extend(self.notes)
         if moved or self.notes:
-            _write_manifest(where, manifest)
+            write_manifest_or_summary(where, manifest)
         return self.shown(where), manifest
 
     def shown(self, where: Path) -> Path:
@@ -420,8 +390,8 @@ class RunSlot:
         names = [n for n in manifest.get("files") or [] if isinstance(n, str)]
         if not names:  # the run ended before it could list its files: take what is there
             names = sorted(p.name for p in self.build.iterdir() if p.is_file()
-                           and not p.name.startswith(".") and p.name != MANIFEST)
-        names += [n for n in ("moe.csv", "moe.json")
+                           and not p.name.startswith(".") and p.name != MANIFEST_NAME)
+        names += [n for n in (MOE_CSV, MOE_JSON)
                   if (self.build / n).is_file() and n not in names]
         problems = check_run(self.build, names)
         short = [self._short(p) for p in problems]
@@ -433,12 +403,12 @@ class RunSlot:
             manifest["reason"] = f"{manifest.get('reason')} | incomplete: {', '.join(cut)}"
         if short:
             manifest["incomplete_files"] = short
-        if _read_manifest(self.build) == manifest:
+        if read_manifest_or_none(self.build) == manifest:
             return
-        if not _write_manifest(self.build, manifest):
+        if not write_manifest_or_summary(self.build, manifest):
             # a manifest saying "ok" must not stay: set it aside under a name no reader takes
             with contextlib.suppress(OSError):
-                os.replace(self.build / MANIFEST, self.build / "manifest.unverified.json")
+                os.replace(self.build / MANIFEST_NAME, self.build / UNVERIFIED_MANIFEST)
 
     def _commit(self, manifest: dict) -> Path:
         with signals.deferred():
@@ -488,7 +458,7 @@ def _recover(final: Path) -> list[str]:
     for build in sorted(parent.glob(f".{final.name}.build-*")):
         if not is_marked(build):
             continue  # not ours after all: leave it alone
-        manifest = _read_manifest(build)
+        manifest = read_manifest_or_none(build)
         if manifest is None:  # died before its manifest: nothing but generated inputs
             shutil.rmtree(build)
             continue
@@ -497,7 +467,7 @@ def _recover(final: Path) -> list[str]:
             manifest["status"] = "failed"
             manifest["reason"] = (f"stale run (process {proc.get('pid', '?')} on "
                                   f"{proc.get('host', '?')} gone): it never finished")
-            _write_manifest(build, manifest)
+            write_manifest_or_summary(build, manifest)
         if manifest.get("status") in COMPLETED and not final.exists():
             os.rename(build, final)
             notes.append(f"{final}: published a finished run whose process died before it could")
@@ -568,7 +538,7 @@ def check_finished(run_dir: str | Path) -> None:
     message = unfinished(run_dir)
     if message is None and not run_dir.exists():
         for build in build_folders(run_dir):
-            proc = (_read_manifest(build) or {}).get("process") or {}
+            proc = (read_manifest_or_none(build) or {}).get("process") or {}
             state = process_state(proc.get("pid"), proc.get("host"))
             if state == "alive":
                 message = (f"{run_dir}: no run folder yet: a run into it is under way "

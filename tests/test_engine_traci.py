@@ -14,13 +14,13 @@ def test_traci_path_gives_the_libsumo_trajectories(tmp_path):
     code = f"""
 from sumo_platoon.scenario import load_scenario
 from dataclasses import replace
-from sumo_platoon.sumo import engine, run_entry, outputs_setup as setup
-gui_plan = setup.sumo_plan
+from sumo_platoon.sumo import engine, run_entry, options
+gui_plan = options.plan_sumo_run
 def headless(*args, **kwargs):  # what --gui starts, with sumo in place of sumo-gui
     plan = gui_plan(*args, **kwargs)
     assert dict(plan.gui_options) == {{"start": "true", "quit-on-end": "true"}}
     return replace(plan, binary="sumo", gui_options=())
-setup.sumo_plan = headless
+options.plan_sumo_run = headless
 sc = load_scenario({str(scenario)!r}, {overrides!r})
 result = run_entry.run_scenario(sc, {str(out)!r}, engine.RunOptions(gui=True, compute_moe=False))
 print(result.manifest["status"], result.manifest["reason"])
@@ -45,9 +45,9 @@ def test_traci_path_on_a_user_sumocfg_with_free_road_cavs_and_colours(tmp_path):
     code = f"""
 from dataclasses import replace
 from sumo_platoon.scenario import load_scenario
-from sumo_platoon.sumo import engine, outputs_setup as setup
-gui_plan = setup.sumo_plan
-setup.sumo_plan = lambda *a, **k: replace(gui_plan(*a, **k), binary="sumo", gui_options=())
+from sumo_platoon.sumo import engine, options
+gui_plan = options.plan_sumo_run
+options.plan_sumo_run = lambda *a, **k: replace(gui_plan(*a, **k), binary="sumo", gui_options=())
 sc = load_scenario({str(cfg)!r}, ["duration_s=30"])
 e = engine.Engine(sc, {str(out)!r}, engine.RunOptions(gui=True, compute_moe=False))
 print(type(e.observers[-1]).__name__)

@@ -12,11 +12,14 @@ import pytest
 from conftest import NETWORKS, write_scenario
 from lxml import etree
 
+from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.manifest import to_jsonable
 from sumo_platoon.progress import ProgressBar
+from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario import load_scenario
 from sumo_platoon.scenario.network_info import read_network
 from sumo_platoon.sumo import outputs_setup as setup
+from sumo_platoon.sumo.options import plan_sumo_run
 
 BODY = """
 network = "{networks}/short.net.xml"
@@ -36,8 +39,8 @@ positions_m = [500.0, 1250.5]
 
 def test_write_atomic_replaces_whole_file_and_leaves_no_temp(tmp_path):
     target = tmp_path / "m.json"
-    setup.write_atomic(target, "old")
-    setup.write_atomic(target, "new")
+    write_text_atomic(target, "old")
+    write_text_atomic(target, "new")
     assert target.read_text() == "new"
     assert [p.name for p in tmp_path.iterdir()] == ["m.json"]
     assert target.stat().st_mode & 0o044  # readable by others, like any result file
@@ -97,8 +100,8 @@ def test_speed_factor_only_above_the_lane_limit():
 @pytest.mark.parametrize("method", ["ballistic", "euler"])
 def test_command_line_sets_what_the_model_needs(tmp_path, method):
     sc = load_scenario(write_scenario(tmp_path, "c", BODY % method))
-    files = setup.RunFiles(tmp_path / "run")
-    cmd = setup.sumo_command(sc, files, tmp_path / "r.xml", tmp_path / "a.xml")
+    files = RunFiles(tmp_path / "run")
+    cmd = plan_sumo_run(sc, files, tmp_path / "r.xml", tmp_path / "a.xml").command
     pairs = dict(zip(cmd[1::2], cmd[2::2], strict=False))
     assert cmd[0] == "sumo"
     assert ("--step-method.ballistic" in cmd) == (method == "ballistic")
@@ -109,7 +112,7 @@ def test_command_line_sets_what_the_model_needs(tmp_path, method):
 
 
 def test_publish_moves_staged_files(tmp_path):
-    files = setup.RunFiles(tmp_path / "run")
+    files = RunFiles(tmp_path / "run")
     files.prepare()
     files.staged("fcd.parquet").write_bytes(b"x")
     assert files.publish() == ["fcd.parquet"]
@@ -144,9 +147,9 @@ def test_reused_run_folder_drops_the_earlier_runs_files_only(tmp_path):
 
     before = sorted(p.name for p in run.iterdir())
     with pytest.raises(FolderError, match="no .sumo-platoon-run marker"):
-        setup.RunFiles(run).prepare()
+        RunFiles(run).prepare()
     assert sorted(p.name for p in run.iterdir()) == before
     (run / RUN_MARKER).write_text("{}\n")
-    setup.RunFiles(run).prepare()
+    RunFiles(run).prepare()
     assert sorted(p.name for p in run.iterdir()) == [".incomplete", RUN_MARKER, "notes.txt"]
     assert (tmp_path / "outside.txt").exists()

@@ -17,8 +17,8 @@ from sumo_platoon.core.profiles import profile_from_dict
 from sumo_platoon.core.topology import build_topology
 from sumo_platoon.core.transition import TransitionParams
 from sumo_platoon.presets import preset
+from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario import load_scenario
-from sumo_platoon.sumo.outputs_setup import RunFiles
 from sumo_platoon.sumo.plan import Plan, compile_corridor, compile_sumocfg, platoon_findings
 
 ROOT = Path(__file__).resolve().parents[1]

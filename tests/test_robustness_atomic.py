@@ -25,10 +25,10 @@ import pyarrow.parquet as pq
 import pytest
 from lxml import etree
 
+from sumo_platoon.atomic import write_text_atomic as write_atomic
 from sumo_platoon.cli.main import main
 from sumo_platoon.manifest import write_manifest
 from sumo_platoon.rundir import STAGING as STAGING_DIR
-from sumo_platoon.sumo.outputs_setup import write_atomic
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIO = """name = "atomic"

@@ -14,10 +14,10 @@ from sumo_platoon.cli.main import main as cli
 from sumo_platoon.cli.reproduce_cmd import default_out, doc_target
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.measures.dampening import dampening_ratio
+from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario import load_scenario
 from sumo_platoon.sumo.display import display_problem
 from sumo_platoon.sumo.options import plan_sumo_run
-from sumo_platoon.sumo.outputs_setup import RunFiles
 
 ROOT = Path(__file__).resolve().parent.parent
 HYBRID = ROOT / "scenarios" / "scenario2-hybrid.toml"

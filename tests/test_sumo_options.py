@@ -20,6 +20,7 @@ from lxml import etree
 
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.outputs.fcd import read_fcd
+from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario.model import OutputSpec, Scenario
 from sumo_platoon.scenario.option_catalog import parse_sumo_args, read_config_options
 from sumo_platoon.sumo.options import (
@@ -28,7 +29,6 @@ from sumo_platoon.sumo.options import (
     sumo_dry_check,
     write_run_files,
 )
-from sumo_platoon.sumo.outputs_setup import RunFiles
 
 DATA = Path(__file__).resolve().parent / "data" / "sumocfg_options"
 NET = Path(__file__).resolve().parent.parent / "networks" / "short.net.xml"

@@ -62,11 +62,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from sumo_platoon.atomic import write_text_atomic  # noqa: E402
 from sumo_platoon.core.integrator import integrate  # noqa: E402
 from sumo_platoon.core.loop import ControlLoop  # noqa: E402
 from sumo_platoon.core.profiles import ConstantSpeed  # noqa: E402
 from sumo_platoon.core.topology import build_topology  # noqa: E402
 from sumo_platoon.presets import preset  # noqa: E402
+from sumo_platoon.run_files import RunFiles  # noqa: E402
 from sumo_platoon.scenario.model import (  # noqa: E402
     DetectorSpec,
     LeaderSpec,
@@ -79,6 +81,7 @@ from sumo_platoon.sumo import outputs_setup as setup  # noqa: E402
 from sumo_platoon.sumo.adapter import SumoAdapter, sumo_version  # noqa: E402
 from sumo_platoon.sumo.engine import Engine, RunOptions, StepObserver  # noqa: E402
 from sumo_platoon.sumo.fast_io import SENSE_PATTERNS, SensingAdapter  # noqa: E402
+from sumo_platoon.sumo.options import plan_sumo_run  # noqa: E402
 
 ADAPTER_PATTERN = "builtins-map"  # what SumoAdapter.sense does
 
@@ -306,15 +309,16 @@ def run_native(size: Size, work: Path) -> dict:
     deps = [setup.Departure(vid, "cacc", float(pos[k]), size.speed_mps)
             for k, vid in enumerate(topo.vehicle_ids)]
     run_dir = Path(tempfile.mkdtemp(dir=work, prefix="native-"))
-    files = setup.RunFiles(run_dir)
+    files = RunFiles(run_dir)
     files.prepare()
     # vehicle 0 cruises: a CACC with no leader keeps its desired speed, here the profile's
     leader_type = CACC_VTYPE.replace('id="cacc"', 'id="cacc_leader"').replace(
         'maxSpeed="60"', f'maxSpeed="{size.speed_mps!r}"')
     deps[0] = replace(deps[0], vtype="cacc_leader")
     routes = files.staged("routes.rou.xml")
-    setup.write_atomic(routes, setup.routes_xml(sc, net, deps, [CACC_VTYPE, leader_type]))
-    command = setup.sumo_command(sc, files, routes, None)
+    write_text_atomic(routes, setup.routes_xml(sc, net, deps, [CACC_VTYPE, leader_type]),
+                      make_parent=False)
+    command = plan_sumo_run(sc, files, routes, None).command
     ad = SumoAdapter()
     t_start = time.perf_counter()
     ad.start(command, STEP_S)
@@ -478,16 +482,16 @@ def bench_sensing(size: Size, steps: int, repeats: int, work: Path,
             if pattern in failed:
                 continue
             run_dir = Path(tempfile.mkdtemp(dir=work, prefix="sense-"))
-            files = setup.RunFiles(run_dir)
+            files = RunFiles(run_dir)
             files.prepare()
             factor = 1.0
             vt = setup.cav_vtype("cav", 5.0, factor, False)
             deps = [setup.Departure(vid, "cav", float(pos[k]), size.speed_mps)
                     for k, vid in enumerate(topo.vehicle_ids)]
             routes = files.staged("routes.rou.xml")
-            setup.write_atomic(routes, setup.routes_xml(sc, net, deps, [vt]))
+            write_text_atomic(routes, setup.routes_xml(sc, net, deps, [vt]), make_parent=False)
             ad = SensingAdapter()
-            ad.start(setup.sumo_command(sc, files, routes, None), STEP_S)
+            ad.start(plan_sumo_run(sc, files, routes, None).command, STEP_S)
             try:
                 ad.step()
                 ids = list(topo.vehicle_ids)

@@ -19,10 +19,12 @@ COLUMNS = ["label", "comm.loss_probability", "DR", "Q_vehps", "fuel_L", "Jmax_mp
 
 
 def summary(sweep_dir: Path) -> pd.DataFrame:
+    from sumo_platoon.manifest import MANIFEST_NAME
+
     results = pd.read_csv(sweep_dir / "results.csv")
     rows = []
     for _, r in results.iterrows():
-        manifest = json.loads((Path(r["run_dir"]) / "manifest.json").read_text())
+        manifest = json.loads((Path(r["run_dir"]) / MANIFEST_NAME).read_text())
         comm = manifest.get("comm", {})
         rows.append({**{k: r[k] for k in COLUMNS[:7]}, "n_collisions": manifest["n_collisions"],
                      "share_degraded": comm.get("share_degraded"),

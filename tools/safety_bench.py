@@ -319,9 +319,10 @@ def authority_of(manifest: dict) -> float | None:
 
 
 def measure_plugin(run_dir: Path, cav_types: dict[str, int], dt_s: float) -> Side:
+    from sumo_platoon.manifest import MANIFEST_NAME
     from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 
-    manifest = json.loads((run_dir / "manifest.json").read_text())
+    manifest = json.loads((run_dir / MANIFEST_NAME).read_text())
     fcd = read_fcd(find_fcd(run_dir), columns=["type", "speed_mps"])
     engine_log = pd.read_csv(run_dir / "engine_log.csv", usecols=["time_s", "vehicle"])
     types = set(cav_types)

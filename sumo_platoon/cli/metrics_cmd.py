@@ -44,8 +44,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def main(args: argparse.Namespace) -> int:
     from sumo_platoon.errors import ParameterError
     from sumo_platoon.measures.moe import moe_column
-    from sumo_platoon.measures.run import MOE_CSV, MOE_JSON, MoeConventions, moe_for_run
-    from sumo_platoon.rundir import check_finished
+    from sumo_platoon.measures.run import MoeConventions, moe_for_run
+    from sumo_platoon.rundir import MOE_CSV, MOE_JSON, check_finished
 
     check_finished(args.run_dir)  # a run under way or a stale one: say so, read nothing
 

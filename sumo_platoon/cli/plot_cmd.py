@@ -32,8 +32,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
+    from sumo_platoon.manifest import MANIFEST_NAME
+
     d = args.run_dir
-    if (d / "manifest.json").exists() or not ((d / "results.csv").exists()
+    if (d / MANIFEST_NAME).exists() or not ((d / "results.csv").exists()
                                               or (d / "comparison.csv").exists()):
         from sumo_platoon.plotting.platoon_plots import plot_platoons
         from sumo_platoon.plotting.run_plots import plot_run

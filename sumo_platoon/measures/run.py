@@ -25,19 +25,19 @@ import pandas as pd
 from sumo_platoon import limits
 from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.errors import OutputReadError
+from sumo_platoon.manifest import MANIFEST_NAME
 from sumo_platoon.measures.moe import MoeConventions, compute_moe, moe_column
 from sumo_platoon.measures.moe_stream import compute_moe_chunked
 from sumo_platoon.outputs.detectors import passing_times_s, read_instant
 from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 from sumo_platoon.outputs.fcd_chunks import file_columns, iter_fcd_chunks
+from sumo_platoon.rundir import MOE_CSV, MOE_JSON
 
-MOE_CSV = "moe.csv"
-MOE_JSON = "moe.json"
 _NUMBER = re.compile(r"[-+]?\d+(?:\.\d*)?")
 
 
 def read_manifest(run_dir: str | Path) -> dict[str, Any]:
-    path = Path(run_dir) / "manifest.json"
+    path = Path(run_dir) / MANIFEST_NAME
     if not path.exists():
         raise OutputReadError(f"{path}: file does not exist (not a run folder?)")
     try:

@@ -158,8 +158,10 @@ def run_end_of(folder: Path) -> float | None:
     None for a folder that is not a finished run's."""
     import json
 
+    from sumo_platoon.manifest import MANIFEST_NAME
+
     try:
-        m = json.loads((folder / "manifest.json").read_text(encoding="utf-8"))
+        m = json.loads((folder / MANIFEST_NAME).read_text(encoding="utf-8"))
         return float(m["control_start_s"]) + float(m["simulated_s"])
     except (OSError, ValueError, KeyError, TypeError):
         return None

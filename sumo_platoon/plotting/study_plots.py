@@ -20,9 +20,11 @@ def run_traces(run_dir: str | Path) -> pd.DataFrame:
     """time_s, vehicle, member, accel_mps2, spacing_error_m of a run folder: a SUMO run's
     FCD (acceleration as SUMO reports it) and engine log (spacing error), or the
     reference backend's trace.parquet."""
+    from sumo_platoon.rundir import TRACE_PARQUET
+
     d = Path(run_dir)
-    if (d / "trace.parquet").exists():
-        t = pd.read_parquet(d / "trace.parquet")
+    if (d / TRACE_PARQUET).exists():
+        t = pd.read_parquet(d / TRACE_PARQUET)
         return t[["time_s", "vehicle", "member", "accel_mps2", "spacing_error_m"]]
     from sumo_platoon.measures.run import read_manifest
     from sumo_platoon.outputs.fcd import find_fcd, read_fcd

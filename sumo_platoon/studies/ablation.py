@@ -29,8 +29,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from sumo_platoon.atomic import write_json_atomic, write_text_atomic
 from sumo_platoon.conventions import CONVENTION_SETS, OPTIONS
-from sumo_platoon.studies.backends import atomic_write_json, atomic_write_text
 from sumo_platoon.studies.reproduce import PAPER_DETECTORS_M, SYSTEM_CASES, study_points
 from sumo_platoon.studies.tables import KEYS, comparison
 
@@ -392,10 +392,10 @@ def run_ablation(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo",
                   "runs": outcome.n_points, "ok": outcome.n_ok, "failed": outcome.n_failed,
                   "reused": outcome.n_reused, "sweep_wall_s": sweep_s,
                   "wall_s": time.perf_counter() - t0, "backend": backend, "jobs": jobs}
-    atomic_write_text(out_dir / "cells.csv", cells.to_csv(index=False, float_format="%.9g"))
-    atomic_write_json(out_dir / "ablation.json", doc)
+    write_text_atomic(out_dir / "cells.csv", cells.to_csv(index=False, float_format="%.9g"))
+    write_json_atomic(out_dir / "ablation.json", doc)
     md = ablation_markdown(doc)
-    atomic_write_text(out_dir / "ablation.md", md)
+    write_text_atomic(out_dir / "ablation.md", md)
     return Ablation(out_dir=out_dir, cells=cells, doc=doc, markdown=md)
 
 

@@ -9,7 +9,6 @@ point to see the other convention.
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 from typing import Any
@@ -17,23 +16,11 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from sumo_platoon.atomic import atomic_path, write_text_atomic
+from sumo_platoon.atomic import atomic_path, write_json_atomic, write_text_atomic
 from sumo_platoon.errors import ScenarioError
+from sumo_platoon.manifest import MANIFEST_NAME
+from sumo_platoon.rundir import MOE_CSV, MOE_PAPER_CSV, TRACE_PARQUET
 from sumo_platoon.studies.sweep import SweepPoint, point_scenario
-
-MOE_CSV = "moe.csv"
-MOE_PAPER_CSV = "moe_paper.csv"
-TRACE_PARQUET = "trace.parquet"  # reference backend: spacing error and acceleration per vehicle
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    """Write through a temporary file in the same folder and rename it over ``path``, so a
-    reader never sees a half-written file (``sumo_platoon.atomic``)."""
-    write_text_atomic(path, text)
-
-
-def atomic_write_json(path: Path, doc: Any) -> None:
-    atomic_write_text(path, json.dumps(doc, indent=2, default=str) + "\n")
 
 
 def _paper_conventions(measures: dict[str, Any]) -> dict[str, Any]:
@@ -93,9 +80,9 @@ def run_reference(point: SweepPoint, run_dir: Path, scenario: Any = None,
     out = reference_moe(scenario, point.measures, base_dir=base_dir or point.base.parent)
     with atomic_path(run_dir / TRACE_PARQUET) as tmp:
         out["trace"].to_parquet(tmp, index=False)
-    atomic_write_text(run_dir / MOE_CSV, out["moe"].to_csv(index=False))
-    atomic_write_text(run_dir / MOE_PAPER_CSV, out["moe_paper"].to_csv(index=False))
-    atomic_write_json(run_dir / "manifest.json", {
+    write_text_atomic(run_dir / MOE_CSV, out["moe"].to_csv(index=False))
+    write_text_atomic(run_dir / MOE_PAPER_CSV, out["moe_paper"].to_csv(index=False))
+    write_json_atomic(run_dir / MANIFEST_NAME, {
         "backend": "reference", "status": "ok", "scenario": scenario.name,
         "vehicles": out["vehicles"], "step_s": scenario.step_s,
         "duration_s": scenario.duration_s,
@@ -164,8 +151,8 @@ def run_sumo(point: SweepPoint, run_dir: Path, scenario: Any = None,
     if not result.ok:
         raise SimulationError(f"the SUMO run failed: {result.manifest.get('reason')}")
     moe, moe_paper = _run_folder_moe(Path(result.run_dir), point.measures)
-    atomic_write_text(Path(result.run_dir) / MOE_CSV, moe.to_csv(index=False))
-    atomic_write_text(Path(result.run_dir) / MOE_PAPER_CSV, moe_paper.to_csv(index=False))
+    write_text_atomic(Path(result.run_dir) / MOE_CSV, moe.to_csv(index=False))
+    write_text_atomic(Path(result.run_dir) / MOE_PAPER_CSV, moe_paper.to_csv(index=False))
     return {"moe": moe, "moe_paper": moe_paper}
 
 

@@ -40,10 +40,12 @@ from pathlib import Path
 from typing import Any
 
 from sumo_platoon.errors import ScenarioError
+from sumo_platoon.manifest import MANIFEST_NAME
+from sumo_platoon.rundir import MOE_CSV, MOE_PAPER_CSV
 from sumo_platoon.studies.sweep import SweepPoint, apply_point
 
 INPUTS_DIR = "inputs"
-MOE_FILES = ("moe.csv", "moe_paper.csv", "manifest.json")
+MOE_FILES = (MOE_CSV, MOE_PAPER_CSV, MANIFEST_NAME)
 
 
 @dataclass(frozen=True)
@@ -134,8 +136,7 @@ def missing_inputs(pdir: Path, task: Mapping[str, Any]) -> list[str]:
 
 def unpack_reply(pdir: Path, reply: Mapping[str, Any]) -> dict[str, Any]:
     """Write a reply into the client's point folder; return the point's status document."""
-    from sumo_platoon.atomic import write_bytes_atomic
-    from sumo_platoon.studies.backends import atomic_write_json, atomic_write_text
+    from sumo_platoon.atomic import write_bytes_atomic, write_json_atomic, write_text_atomic
     from sumo_platoon.studies.worker import DONE_JSON, FAILED_JSON
 
     run_dir = pdir / "run"
@@ -150,13 +151,13 @@ def unpack_reply(pdir: Path, reply: Mapping[str, Any]) -> dict[str, Any]:
         run_dir.mkdir(parents=True, exist_ok=True)
         write_bytes_atomic(run_dir / name, data)
     if reply.get("worker_log"):
-        atomic_write_text(pdir / "worker.log", reply["worker_log"] + "\n")
+        write_text_atomic(pdir / "worker.log", reply["worker_log"] + "\n")
     where = {"host": reply.get("host"), "pid": reply.get("pid")}
     if reply.get("status") == "ok":
         doc = {"status": "ok", "wall_s": reply.get("wall_s"), **where}
         (pdir / FAILED_JSON).unlink(missing_ok=True)
-        atomic_write_json(pdir / DONE_JSON, doc)
+        write_json_atomic(pdir / DONE_JSON, doc)
     else:
         doc = {"status": "failed", "error": reply.get("error", ""), **where}
-        atomic_write_json(pdir / FAILED_JSON, doc)
+        write_json_atomic(pdir / FAILED_JSON, doc)
     return doc

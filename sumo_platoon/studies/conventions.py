@@ -161,10 +161,10 @@ def convention_markdown(table: pd.DataFrame, measures: Sequence[str] = ("Q", "DR
 
 
 def write_convention_study(out_dir: Path, jobs: int = 2) -> tuple[pd.DataFrame, str]:
-    from sumo_platoon.studies.backends import atomic_write_text
+    from sumo_platoon.atomic import write_text_atomic
 
     table = run_convention_study(jobs=jobs)
-    atomic_write_text(Path(out_dir) / "conventions.csv", table.to_csv(index=False))
+    write_text_atomic(Path(out_dir) / "conventions.csv", table.to_csv(index=False))
     md = convention_markdown(table)
-    atomic_write_text(Path(out_dir) / "conventions.md", md)
+    write_text_atomic(Path(out_dir) / "conventions.md", md)
     return table, md

@@ -31,8 +31,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from sumo_platoon.atomic import write_json_atomic, write_text_atomic
 from sumo_platoon.errors import ScenarioError
-from sumo_platoon.studies.backends import atomic_write_json, atomic_write_text
 from sumo_platoon.studies.ranking import ranking_markdown, ranking_table
 from sumo_platoon.studies.runner import SweepOutcome, run_points
 from sumo_platoon.studies.sweep import SweepPoint
@@ -130,9 +130,9 @@ def write_tables(comp: pd.DataFrame, out_dir: Path, tables: Sequence[int] = tupl
         if frame.empty:
             continue
         files[f"table{t}.csv"] = tdir / f"table{t}.csv"
-        atomic_write_text(tdir / f"table{t}.csv", frame.to_csv(index=False))
+        write_text_atomic(tdir / f"table{t}.csv", frame.to_csv(index=False))
         files[f"table{t}.md"] = tdir / f"table{t}.md"
-        atomic_write_text(tdir / f"table{t}.md", table_markdown(comp, t))
+        write_text_atomic(tdir / f"table{t}.md", table_markdown(comp, t))
     return files
 
 
@@ -173,7 +173,7 @@ def _figure3(res: pd.DataFrame, out_dir: Path) -> dict[str, Path]:
     if not {"stable", "unstable"} <= set(runs):
         return {}
     stats = {k: figure3_stats(v) for k, v in runs.items()}
-    atomic_write_json(out_dir / "figure3_stats.json", stats)
+    write_json_atomic(out_dir / "figure3_stats.json", stats)
     return {"figure3.png": plot_figure3(
         [("hybrid string stable (lambda 0.1)", runs["stable"]),
          ("hybrid string unstable (lambda 0.3)", runs["unstable"])],
@@ -243,11 +243,11 @@ def run_reproduction(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo
     comp = comparison(tables_results, vtmicro=vtmicro)
     comp_phys = comparison(tables_results, vtmicro="physical")
     files = write_tables(comp, out_dir)
-    atomic_write_text(out_dir / "comparison.csv", comp.to_csv(index=False))
-    atomic_write_text(out_dir / "comparison_physical.csv", comp_phys.to_csv(index=False))
+    write_text_atomic(out_dir / "comparison.csv", comp.to_csv(index=False))
+    write_text_atomic(out_dir / "comparison_physical.csv", comp_phys.to_csv(index=False))
     rank = ranking_table(comp[np.isfinite(comp["ours"])])
-    atomic_write_text(out_dir / "ranking.csv", rank.to_csv(index=False))
-    atomic_write_text(out_dir / "ranking.md", ranking_markdown(rank))
+    write_text_atomic(out_dir / "ranking.csv", rank.to_csv(index=False))
+    write_text_atomic(out_dir / "ranking.md", ranking_markdown(rank))
     files.update(_figures(outcome, comp, out_dir, jobs if scheduler is None else 1))
     wall_s = time.perf_counter() - t0
     cpu_s = _cpu_s() - cpu0
@@ -258,12 +258,12 @@ def run_reproduction(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo
             "interrupted": outcome.interrupted, "cpus": os.cpu_count(),
             "machine": f"{platform.system()} {platform.machine()}, Python {platform.python_version()}",
             "vtmicro_convention": vtmicro, "conventions": conventions}
-    atomic_write_json(out_dir / "timing.json", info)
+    write_json_atomic(out_dir / "timing.json", info)
     if outcome.n_reused == 0 and not outcome.interrupted and outcome.n_failed == 0:
-        atomic_write_json(out_dir / "timing_fresh.json", info)
+        write_json_atomic(out_dir / "timing_fresh.json", info)
     rep = Reproduction(out_dir=out_dir, outcome=outcome, comparison=comp, ranking=rank,
                        wall_s=wall_s, files=files)
-    atomic_write_text(out_dir / "reproduction.md", generated_markdown(rep, info, comp_phys))
+    write_text_atomic(out_dir / "reproduction.md", generated_markdown(rep, info, comp_phys))
     return rep
 
 
@@ -438,4 +438,4 @@ def splice(doc_path: Path, generated: str, skeleton: str = "", begin: str = BEGI
         text = head + block + tail
     else:
         text = text.rstrip() + "\n\n" + block + "\n"
-    atomic_write_text(doc_path, text)
+    write_text_atomic(doc_path, text)

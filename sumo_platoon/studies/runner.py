@@ -40,13 +40,10 @@ from typing import Any
 import pandas as pd
 
 from sumo_platoon import limits, rundir
+from sumo_platoon.atomic import write_json_atomic, write_text_atomic
 from sumo_platoon.errors import SimulationError
-from sumo_platoon.studies.backends import (
-    MOE_CSV,
-    MOE_PAPER_CSV,
-    atomic_write_json,
-    atomic_write_text,
-)
+from sumo_platoon.manifest import MANIFEST_NAME
+from sumo_platoon.rundir import MOE_CSV, MOE_PAPER_CSV
 from sumo_platoon.studies.slots import WorkerSlot, wait_any
 from sumo_platoon.studies.sweep import SweepPoint
 from sumo_platoon.studies.worker import DONE_JSON, FAILED_JSON, POINT_JSON, preload
@@ -120,7 +117,7 @@ def settle(pdir: Path, returncode: int | None) -> dict[str, Any]:
     tail = _log_tail(pdir / "worker.log")
     doc = {"status": "failed", "error": why + (f" ({tail})" if tail else ""),
            "returncode": returncode}
-    atomic_write_json(pdir / FAILED_JSON, doc)
+    write_json_atomic(pdir / FAILED_JSON, doc)
     return doc
 
 
@@ -129,7 +126,7 @@ def _run_status(pdir: Path) -> dict[str, Any]:
     first event, as the CLI says it; "" for none) of a computed point."""
     from sumo_platoon.sumo.incidents import first_line
 
-    manifest = _read_json(pdir / "run" / "manifest.json") or {}
+    manifest = _read_json(pdir / "run" / MANIFEST_NAME) or {}
     found = manifest.get("incidents")
     return {"run_status": manifest.get("status"),
             "incidents": first_line(found) if isinstance(found, dict) else ""}
@@ -238,9 +235,9 @@ class _Results:
 
     def _write(self) -> pd.DataFrame:
         table = self.frame()
-        atomic_write_text(self.out_dir / RESULTS_CSV, table.to_csv(index=False))
+        write_text_atomic(self.out_dir / RESULTS_CSV, table.to_csv(index=False))
         long_rows = [r for p in self.points for r in self.long.get(p.point_id, [])]
-        atomic_write_text(self.out_dir / RESULTS_LONG_CSV, pd.DataFrame(long_rows).to_csv(index=False))
+        write_text_atomic(self.out_dir / RESULTS_LONG_CSV, pd.DataFrame(long_rows).to_csv(index=False))
         return table
 
 
@@ -248,7 +245,7 @@ def prepare(out_dir: Path, points: Sequence[SweepPoint], invalid: dict[str, str]
             retry_failed: bool = True) -> tuple[list[SweepPoint], _Results, int]:
     """Write every point's folder and point.json; return the points still to run."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write_json(out_dir / "sweep.json", {"points": [p.to_json() for p in points],
+    write_json_atomic(out_dir / "sweep.json", {"points": [p.to_json() for p in points],
                                                "sweep_file": _sweep_file(points)})
     results = _Results(out_dir, points)
     todo, reused = [], 0
@@ -262,7 +259,7 @@ def prepare(out_dir: Path, points: Sequence[SweepPoint], invalid: dict[str, str]
             continue
         if invalid and p.point_id in invalid:
             doc = {"status": "failed", "error": invalid[p.point_id]}
-            atomic_write_json(pdir / FAILED_JSON, doc)
+            write_json_atomic(pdir / FAILED_JSON, doc)
             results.record(p, doc)
             continue
         failed = _read_json(pdir / FAILED_JSON)
@@ -271,7 +268,7 @@ def prepare(out_dir: Path, points: Sequence[SweepPoint], invalid: dict[str, str]
             continue
         (pdir / FAILED_JSON).unlink(missing_ok=True)  # stale: this point runs again
         (pdir / DONE_JSON).unlink(missing_ok=True)
-        atomic_write_json(pdir / POINT_JSON, p.to_json())
+        write_json_atomic(pdir / POINT_JSON, p.to_json())
         todo.append(p)
     return todo, results, reused
 
@@ -478,7 +475,7 @@ def run_packed(task: Mapping[str, Any], blobs: Mapping[str, bytes], fetch_run: b
         if missing:
             return {**reply, "status": "failed",
                     "error": f"input missing on worker {host}: " + "; ".join(missing)}
-        atomic_write_json(pdir / POINT_JSON, {**task["point"], "scenario": task["scenario"],
+        write_json_atomic(pdir / POINT_JSON, {**task["point"], "scenario": task["scenario"],
                                               "base_name": task["base_name"],
                                               "base_file": task["base_file"]})
         code = run_in_subprocess(str(pdir))
@@ -543,9 +540,9 @@ def run_dask(address: str, out_dir: Path, todo: Sequence[SweepPoint], results: _
                 status = unpack_reply(pdir, fut.result())
             except Exception as exc:  # not the point's failure: Dask's (workers lost too
                 # often, a worker without sumo_platoon or with another version of it)
-                atomic_write_json(pdir / "dask_error.json", {"error": repr(exc)})
+                write_json_atomic(pdir / "dask_error.json", {"error": repr(exc)})
                 status = {"status": "failed", "error": f"the Dask task failed: {exc!r}"}
-                atomic_write_json(pdir / FAILED_JSON, status)
+                write_json_atomic(pdir / FAILED_JSON, status)
             ok += status.get("status") == "ok"
             failed += status.get("status") != "ok"
             results.record(p, status)

@@ -92,7 +92,8 @@ def run_one(point_dir: Path) -> int:
     _stall_if_asked(doc)
 
     from sumo_platoon import signals
-    from sumo_platoon.studies.backends import atomic_write_json, run_point
+    from sumo_platoon.atomic import write_json_atomic
+    from sumo_platoon.studies.backends import run_point
     from sumo_platoon.studies.sweep import SweepPoint
 
     point = SweepPoint.from_json(doc)
@@ -107,13 +108,13 @@ def run_one(point_dir: Path) -> int:
             run_point(point, point_dir / "run", scenario=scenario_of_task(doc, point_dir),
                       base_dir=point_dir)
     except KeyboardInterrupt as exc:  # SIGTERM from the scheduler: recorded, then die by it
-        atomic_write_json(point_dir / FAILED_JSON, {
+        write_json_atomic(point_dir / FAILED_JSON, {
             "status": "failed", "error": f"interrupted ({exc})", "pid": os.getpid()})
         if isinstance(exc, signals.Interrupted):
             signals.die_by(exc)
         raise
     except Exception as exc:  # every failure becomes the point's recorded error
-        atomic_write_json(point_dir / FAILED_JSON, {
+        write_json_atomic(point_dir / FAILED_JSON, {
             "status": "failed", "error": f"{type(exc).__name__}: {exc}",
             "traceback": traceback.format_exc(limit=8), "pid": os.getpid(),
         })
@@ -127,7 +128,7 @@ def run_one(point_dir: Path) -> int:
         with open(point_dir / RUNS_LOG, "a", encoding="utf-8") as fh:
             fh.write(f"{time.time():.3f} pid {os.getpid()} {wall_s:.3f} s\n")
         (point_dir / FAILED_JSON).unlink(missing_ok=True)
-        atomic_write_json(point_dir / DONE_JSON, {"status": "ok", "wall_s": wall_s,
+        write_json_atomic(point_dir / DONE_JSON, {"status": "ok", "wall_s": wall_s,
                                                   "pid": os.getpid(), "backend": point.backend})
     return 0
 

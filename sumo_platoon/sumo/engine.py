@@ -37,7 +37,9 @@ from sumo_platoon import signals
 from sumo_platoon.core.authority import share
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
+from sumo_platoon.manifest import COMPLETED
 from sumo_platoon.results import RunFrames
+from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
 from sumo_platoon.sumo import outputs_setup as setup
@@ -61,7 +63,7 @@ from sumo_platoon.sumo.plan import (
     platoon_findings,
 )
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
-from sumo_platoon.sumo.run_status import COMPLETED, status_notes
+from sumo_platoon.sumo.run_status import status_notes
 
 ProgressFn = Callable[[int, int], None]
 LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
@@ -308,7 +310,7 @@ class Engine(RoadRules):
     def __init__(self, scenario: Scenario, run_dir: Path, options: RunOptions | None = None,
                  observers: Sequence[StepObserver] = ()):
         self.scenario = scenario
-        self.files = setup.RunFiles(Path(run_dir))
+        self.files = RunFiles(Path(run_dir))
         self.options = options or RunOptions()
         self.adapter = SumoAdapter(gui=self.options.gui, sense_method=self.options.sense_method)
         self.profile_description: dict | None = None  # the leader's profile, every parameter

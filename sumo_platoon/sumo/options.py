@@ -636,9 +636,6 @@ def write_run_files(plan: SumoRunPlan) -> Path:
     return path
 
 
-write_replay_config = write_run_files
-
-
 def sumo_dry_check(scenario: Scenario, extra: Sequence[Path] = (), timeout_s: float = 60.0) -> str | None:
     """SUMO's own verdict on the run's options, before any run folder exists: the plan is
     built for a throw-away folder, SUMO loads it and runs one step, and
@@ -658,7 +655,7 @@ def sumo_dry_check(scenario: Scenario, extra: Sequence[Path] = (), timeout_s: fl
             else:
                 additional = copy
         plan = plan_sumo_run(scenario, files, routes, additional)
-        config = write_replay_config(plan)
+        config = write_run_files(plan)
         from sumo_platoon.sumo.adapter import sumo_one_step
 
         # one step with the run's own options, its end included: an --end here would change
@@ -715,4 +712,4 @@ def check_before_run(scenario: Scenario) -> None:
 
 
 __all__ = ["REPLAY_CONFIG", "RedirectedOutput", "SumoRunPlan", "check_before_run", "dry_check_config",
-           "plan_sumo_run", "sumo_dry_check", "write_replay_config", "write_run_files"]
+           "plan_sumo_run", "sumo_dry_check", "write_run_files"]

@@ -6,8 +6,8 @@ run that is killed never leaves a truncated ``fcd.parquet`` that looks complete.
 detector file names its outputs by bare file name: SUMO resolves them next to the
 additional file, so the same ``detectors.add.xml`` is valid in both places.
 
-The SUMO options (which are the user's, which the project's, and why) are merged by
-``sumo/options.py``; ``sumo_plan`` / ``sumo_command`` here are the engine's entry to it.
+The SUMO options and command line (which are the user's, which the project's, and why)
+are ``sumo/options.plan_sumo_run``; the run folder's paths, ``run_files.RunFiles``.
 """
 
 from __future__ import annotations
@@ -15,14 +15,11 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.errors import ScenarioError
-from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
 
@@ -34,12 +31,6 @@ CAV_MAX_SPEED_MPS = 60.0
 CAV_ACCEL_MPS2 = 100.0
 CAV_DECEL_MPS2 = 9.0
 CAV_EMERGENCY_DECEL_MPS2 = 1000.0
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder and a rename
-    (``sumo_platoon.atomic``; kept under this name for the engine and the manifest)."""
-    write_text_atomic(path, text, make_parent=False)
 
 
 def position_label(position_m: float) -> str:
@@ -194,23 +185,6 @@ def routes_xml(
             )
     lines.append("</routes>")
     return "\n".join(lines) + "\n"
-
-
-# -- command line -----------------------------------------------------------------------
-def sumo_plan(scenario: Scenario, files: RunFiles, routes: Path | None, additional: Path | None,
-              gui: bool = False):
-    """The run's SUMO options, warnings, notes and redirected outputs (sumo/options.py)."""
-    from sumo_platoon.sumo.options import plan_sumo_run
-
-    return plan_sumo_run(scenario, files, routes, additional, gui=gui)
-
-
-def sumo_command(
-    scenario: Scenario, files: RunFiles, routes: Path | None, additional: Path | None,
-    gui: bool = False,
-) -> list[str]:
-    """The command SUMO is started with; ``sumo_plan(...)`` also says what it changed and why."""
-    return sumo_plan(scenario, files, routes, additional, gui=gui).command
 
 
 def check_finite_positions(departures: Sequence[Departure]) -> None:

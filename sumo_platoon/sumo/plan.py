@@ -20,18 +20,20 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.core.transition import TransitionParams
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.outputs.vtype_clones import original_vtype
 from sumo_platoon.params import PlatoonParams
+from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario.corridor import corridor_of
 from sumo_platoon.scenario.junctions import yielding_of
 from sumo_platoon.scenario.merge_lanes import merge_lanes_of
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo, read_network
 from sumo_platoon.scenario.sumocfg import sumocfg_additional_files
+from sumo_platoon.sumo import options
 from sumo_platoon.sumo import outputs_setup as setup
-from sumo_platoon.sumo.options import write_run_files
 
 DEFAULT_RANGE_M = 150.0  # how far a CAV looks for the vehicle ahead (radar and V2V range)
 # On the corridor the CAV lane is the CAVs' own and nobody changes lanes: only departures and
@@ -127,7 +129,7 @@ class Plan:
                 "cav_types": sorted(self.cav_types), "cav_vehicles": sorted(self.cav_vehicles)}
 
 
-def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
+def compile_corridor(sc: Scenario, files: RunFiles, gui: bool = False):
     """The paper's corridor: platoons inserted in formation behind their leaders at t = 0."""
     if not sc.platoons:
         raise ScenarioError("the scenario has no platoon", key="platoons")
@@ -181,10 +183,11 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
                 vtypes.append(setup.cav_vtype(f"profile_p{p}", length, factor, sc.outputs.ssm,
                                               action_step_s=sc.step_s))
     routes = files.staged("routes.rou.xml")
-    setup.write_atomic(routes, setup.routes_xml(sc, net, deps, vtypes))
+    write_text_atomic(routes, setup.routes_xml(sc, net, deps, vtypes), make_parent=False)
     detectors = setup.plan_detectors(sc, net)
     add = files.staged("detectors.add.xml")
-    setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
+    write_text_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s),
+                      make_parent=False)
     warnings = []
     if factor != 1.0:
         warnings.append(
@@ -200,8 +203,8 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
                         "member": int(topo.member[k]), "role": role,
                         "start_position_m": float(positions[k]), "start_speed_mps": float(v0)})
     widest = float(np.nanmax(topo.equilibrium_gaps_m(max(v0, 40.0)), initial=0.0))
-    sumo = setup.sumo_plan(sc, files, routes, add, gui=gui)
-    write_run_files(sumo)
+    sumo = options.plan_sumo_run(sc, files, routes, add, gui=gui)
+    options.write_run_files(sumo)
     plan = Plan(
         command=sumo.command,
         sumo=sumo,
@@ -223,7 +226,7 @@ def compile_corridor(sc: Scenario, files: setup.RunFiles, gui: bool = False):
     return plan, net, detectors
 
 
-def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
+def compile_sumocfg(sc: Scenario, files: RunFiles, gui: bool = False):
     """A user's configuration: SUMO's demand, the CAVs recognised by their params."""
     net: NetworkInfo | None = None
     detectors: list[setup.Detector] = []
@@ -232,11 +235,12 @@ def compile_sumocfg(sc: Scenario, files: setup.RunFiles, gui: bool = False):
         net = read_network(sc.network, sc.route_edges)
         detectors = setup.plan_detectors(sc, net)
         add = files.staged("detectors.add.xml")
-        setup.write_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s))
+        write_text_atomic(add, setup.detectors_xml(detectors, sc.detectors.interval_s),
+                      make_parent=False)
     speed_mode, why = _user_speed_mode(sc)
     lights = sc.network is not None and yielding_of(sc.network).traffic_lights > 0
-    sumo = setup.sumo_plan(sc, files, None, add, gui=gui)
-    write_run_files(sumo)
+    sumo = options.plan_sumo_run(sc, files, None, add, gui=gui)
+    options.write_run_files(sumo)
     plan = Plan(
         command=sumo.command,
         sumo=sumo,

@@ -18,7 +18,7 @@ fails the run; both are said.
 from __future__ import annotations
 
 from sumo_platoon.errors import SumoPlatoonError
-from sumo_platoon.manifest import COMPLETED  # noqa: F401 - the engine's import of it
+from sumo_platoon.manifest import COMPLETED
 
 
 def stability_notes(scenario) -> list[dict]:
