@@ -92,7 +92,8 @@ def run_one(point_dir: Path) -> int:
     _stall_if_asked(doc)
 
     from sumo_platoon import signals
-    from sumo_platoon.studies.backends import atomic_write_json, run_point
+    from sumo_platoon.atomic import write_json_atomic
+    from sumo_platoon.studies.backends import run_point
     from sumo_platoon.studies.sweep import SweepPoint
 
     point = SweepPoint.from_json(doc)
@@ -107,13 +108,13 @@ def run_one(point_dir: Path) -> int:
             run_point(point, point_dir / "run", scenario=scenario_of_task(doc, point_dir),
                       base_dir=point_dir)
     except KeyboardInterrupt as exc:  # SIGTERM from the scheduler: recorded, then die by it
-        atomic_write_json(point_dir / FAILED_JSON, {
+        write_json_atomic(point_dir / FAILED_JSON, {
             "status": "failed", "error": f"interrupted ({exc})", "pid": os.getpid()})
         if isinstance(exc, signals.Interrupted):
             signals.die_by(exc)
         raise
     except Exception as exc:  # every failure becomes the point's recorded error
-        atomic_write_json(point_dir / FAILED_JSON, {
+        write_json_atomic(point_dir / FAILED_JSON, {
             "status": "failed", "error": f"{type(exc).__name__}: {exc}",
             "traceback": traceback.format_exc(limit=8), "pid": os.getpid(),
         })
@@ -127,7 +128,7 @@ def run_one(point_dir: Path) -> int:
         with open(point_dir / RUNS_LOG, "a", encoding="utf-8") as fh:
             fh.write(f"{time.time():.3f} pid {os.getpid()} {wall_s:.3f} s\n")
         (point_dir / FAILED_JSON).unlink(missing_ok=True)
-        atomic_write_json(point_dir / DONE_JSON, {"status": "ok", "wall_s": wall_s,
+        write_json_atomic(point_dir / DONE_JSON, {"status": "ok", "wall_s": wall_s,
                                                   "pid": os.getpid(), "backend": point.backend})
     return 0
 
@@ -231,11 +232,13 @@ def scenario_of_task(doc: Mapping[str, Any], pdir: Path):
 # imported (its library loaded) but never started here, so every worker still starts its
 # own SUMO. Measured on the reproduction's points, a forked point paid 0.3-0.4 s of imports
 # (libsumo 0.21 s, the engine and api 0.1 s, the pre-check, pyarrow's dataset reader) when
-# only the first six were preloaded.
+# only the first six were preloaded; the SUMO backend now enters through sumo/run_entry,
+# not the api.
 PRELOAD_MODULES = ("sumo_platoon.core.integrator", "sumo_platoon.measures.moe",
                    "sumo_platoon.outputs.detectors", "sumo_platoon.outputs.fcd",
                    "sumo_platoon.scenario.loader", "sumo_platoon.studies.backends",
-                   "sumo_platoon.api", "sumo_platoon.sumo.engine", "sumo_platoon.precheck",
+                   "sumo_platoon.sumo.run_entry", "sumo_platoon.sumo.engine",
+                   "sumo_platoon.precheck",
                    "sumo_platoon.measures.run", "sumo_platoon.outputs.verify",
                    "sumo_platoon.stability.discrete", "libsumo", "pyarrow.dataset",
                    "pandas.io.formats.csvs", "numpy.polynomial")

@@ -33,11 +33,13 @@ from pathlib import Path
 import numpy as np
 
 from sumo_platoon import manifest as mf
-from sumo_platoon import rundir, signals
+from sumo_platoon import signals
 from sumo_platoon.core.authority import share
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
+from sumo_platoon.manifest import COMPLETED
 from sumo_platoon.results import RunFrames
+from sumo_platoon.run_files import RunFiles
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.scenario.network_info import NetworkInfo
 from sumo_platoon.sumo import outputs_setup as setup
@@ -61,7 +63,7 @@ from sumo_platoon.sumo.plan import (
     platoon_findings,
 )
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
-from sumo_platoon.sumo.run_status import COMPLETED, status_notes
+from sumo_platoon.sumo.run_status import status_notes
 
 ProgressFn = Callable[[int, int], None]
 LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
@@ -308,7 +310,7 @@ class Engine(RoadRules):
     def __init__(self, scenario: Scenario, run_dir: Path, options: RunOptions | None = None,
                  observers: Sequence[StepObserver] = ()):
         self.scenario = scenario
-        self.files = setup.RunFiles(Path(run_dir))
+        self.files = RunFiles(Path(run_dir))
         self.options = options or RunOptions()
         self.adapter = SumoAdapter(gui=self.options.gui, sense_method=self.options.sense_method)
         self.profile_description: dict | None = None  # the leader's profile, every parameter
@@ -848,26 +850,3 @@ def _compute_moe(run_dir: Path) -> dict:
     except Exception as exc:  # noqa: BLE001 - a failing measure must not fail the run
         return {**out, "moe_error": f"{type(exc).__name__}: {exc}"}
     return {**out, "moe": "moe.json"}
-
-
-def run_scenario(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:
-    """Run one scenario in SUMO into ``run_dir`` (one libsumo simulation per process),
-    built beside it and swapped in when it succeeded (sumo_platoon/rundir.py)."""
-    from sumo_platoon.sumo import strays
-    from sumo_platoon.sumo.options import watched_folders
-
-    slot = rundir.claim(run_dir)
-    before = strays.snapshot(watched_folders(scenario))  # nothing may appear there (strays.py)
-
-    def run(build: Path) -> dict:
-        manifest = Engine(scenario, build, options).run().manifest
-        return strays.mark_strays(manifest, strays.strays(before))
-
-    where, manifest = slot.finish(run)
-    return RunResult(where, manifest)
-
-
-
-def run_any(scenario: Scenario, run_dir: Path, options: RunOptions | None = None) -> RunResult:
-    """A TOML scenario or a user's sumocfg, whichever ``scenario`` is."""
-    return run_scenario(scenario, run_dir, options)
