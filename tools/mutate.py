@@ -4,6 +4,7 @@
     python tools/mutate.py core/vehicle.py --tests tests/test_core_laws.py tests/x.py::test_y
     python tools/mutate.py measures/ttc.py --list                # the mutants only, no runs
     python tools/mutate.py measures/ttc.py --line 40 -- -k closing   # after --: pytest args
+    python tools/mutate.py --check-equivalents                   # stale equivalent entries
 
 Each mutant changes one thing in the module's source (see ``OPERATORS`` and ``_sites``):
 an arithmetic operator (+ - * /, also in +=), a comparison (< <= > >= == !=), a number
@@ -21,15 +22,20 @@ of the module on import. So no mutated file can be left behind, whatever stops t
 hash is checked after every run anyway.
 
 Equivalent mutants (no test can tell them from the original) are listed in
-``tools/mutate_equivalent.toml`` as [[equivalent]] tables with ``module``, ``line``,
-``mutation`` (as printed by ``--list``) and ``reason``, and are left out of the score.
-An entry that matches no mutant is reported as stale.
+``tools/mutate_equivalent.toml`` as [[equivalent]] tables with ``module``, ``function``
+(the qualified name of the innermost def or class around the change, "<module>" outside
+any), ``code`` (the changed line's stripped source), ``mutation`` (all three as printed by
+``--list``) and ``reason``, and are left out of the score. The key holds while lines
+above it move; an entry that matches no mutant (its line edited, or moved to another
+function) is reported as stale, by every run, by ``--list`` and by
+``--check-equivalents`` (every module at once; tests/test_mutate_tool.py runs it).
 """
 
 from __future__ import annotations
 
 import argparse
 import ast
+import bisect
 import difflib
 import hashlib
 import json
@@ -135,9 +141,18 @@ class Mutant:
     start: int  # byte offsets into the source of the text replaced
     end: int
     replacement: bytes
+    # where it is, in words that survive edits elsewhere in the file (the equivalent
+    # file's key with ``mutation``): the qualified name of the innermost def or class
+    # around the changed text ("<module>" outside any) and its line's stripped source
+    function: str = "<module>"
+    code: str = ""
 
     def apply(self, source: bytes) -> bytes:
         return source[:self.start] + self.replacement + source[self.end:]
+
+    @property
+    def key(self) -> tuple[str, str, str]:
+        return (self.function, self.code, self.mutation)
 
 
 class _Offsets:
@@ -157,6 +172,9 @@ class _Offsets:
 
     def end(self, node: ast.AST) -> int:
         return self(node.end_lineno, node.end_col_offset)
+
+    def line_of(self, offset: int) -> int:
+        return bisect.bisect_right(self.starts, offset)
 
 
 def _docstring_nodes(tree: ast.AST) -> set[int]:
@@ -256,13 +274,44 @@ def mutants(source: bytes) -> list[Mutant]:
             if not (isinstance(node.value, ast.Constant) and node.value.value is None):
                 add(node, "return value -> None", at.start(node.value), at.end(node.value), b"None")
     out.sort(key=lambda m: (m.start, m.mutation))
-    # the same mutation twice on a line: number them, so that each has its own name
-    seen: dict[tuple[int, str], int] = {}
+    scopes = _scopes(tree)
+    lines = source.decode().splitlines()
+    # the same mutation twice on one line of code in one function (the same line, or two
+    # lines that read alike): number them in source order, so that each has its own key
+    seen: dict[tuple[str, str, str], int] = {}
     named = []
     for m in out:
-        k = seen[(m.line, m.mutation)] = seen.get((m.line, m.mutation), 0) + 1
-        named.append(m if k == 1 else replace(m, mutation=f"{m.mutation} #{k}"))
+        line = at.line_of(m.start)
+        site = replace(m, function=_scope_at(scopes, line), code=lines[line - 1].strip())
+        k = seen[site.key] = seen.get(site.key, 0) + 1
+        named.append(site if k == 1 else replace(site, mutation=f"{m.mutation} #{k}"))
     return named
+
+
+def _scopes(tree: ast.AST) -> list[tuple[int, int, str]]:
+    """(first line, last line, qualified name) of every def and class, outer ones first."""
+    out: list[tuple[int, int, str]] = []
+
+    def visit(node: ast.AST, prefix: str) -> None:
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
+                name = f"{prefix}{child.name}"
+                out.append((child.lineno, child.end_lineno, name))
+                visit(child, name + ".")
+            else:
+                visit(child, prefix)
+
+    visit(tree, "")
+    return out
+
+
+def _scope_at(scopes: list[tuple[int, int, str]], line: int) -> str:
+    """The innermost def or class holding ``line`` (its decorators are outside it)."""
+    name = "<module>"
+    for first, last, qualified in scopes:  # outer before inner: the last hit is innermost
+        if first <= line <= last:
+            name = qualified
+    return name
 
 
 _NEGATED_CACHE: dict[int, set[int]] = {}
@@ -528,22 +577,60 @@ def _module_path(name: str) -> Path:
     raise SystemExit(f"mutate: module {name!r}: no such file (tried {', '.join(map(str, candidates))})")
 
 
-def _equivalents(rel: str) -> tuple[dict[tuple[int, str], str], list[dict]]:
-    if not EQUIVALENT_FILE.exists():
-        return {}, []
+KEY_FIELDS = ("module", "function", "code", "mutation")
+
+
+def load_equivalents(path: Path = EQUIVALENT_FILE) -> list[dict]:
+    """The [[equivalent]] entries of ``path``, each checked to have its key and reason."""
+    if not path.exists():
+        return []
     try:
-        doc = tomllib.loads(EQUIVALENT_FILE.read_text())
+        doc = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
-        raise SystemExit(f"mutate: {EQUIVALENT_FILE}: not valid TOML ({exc})") from None
-    entries = [e for e in doc.get("equivalent", []) if e.get("module") == rel]
-    out = {}
+        raise SystemExit(f"mutate: {path}: not valid TOML ({exc})") from None
+    entries = doc.get("equivalent", [])
     for k, e in enumerate(entries):
-        missing = {"module", "line", "mutation", "reason"} - set(e)
-        if missing:
-            raise SystemExit(f"mutate: {EQUIVALENT_FILE}: equivalent entry {k} for {rel} "
-                             f"lacks {', '.join(sorted(missing))}")
-        out[(int(e["line"]), str(e["mutation"]))] = str(e["reason"])
-    return out, entries
+        missing = {*KEY_FIELDS, "reason"} - set(e)
+        unknown = set(e) - {*KEY_FIELDS, "reason"}
+        if missing or unknown:
+            what = "; ".join(filter(None, [
+                missing and f"lacks {', '.join(sorted(missing))}",
+                # a line number does not say which mutant once the file is edited
+                unknown and f"has unknown {', '.join(sorted(unknown))}"]))
+            raise SystemExit(f"mutate: {path}: equivalent entry {k} ({e.get('module', '?')}) {what}"
+                             f" (keys: {', '.join(KEY_FIELDS)}, reason)")
+    return entries
+
+
+def entry_key(entry: dict) -> tuple[str, str, str]:
+    return (str(entry["function"]), str(entry["code"]), str(entry["mutation"]))
+
+
+def equivalent_keys(entries: list[dict], rel: str) -> dict[tuple[str, str, str], str]:
+    """(function, code, mutation) -> reason, for the entries of module ``rel``."""
+    return {entry_key(e): str(e["reason"]) for e in entries if e["module"] == rel}
+
+
+def stale_entries(entries: list[dict], rel: str, every: list[Mutant]) -> list[dict]:
+    """The entries of module ``rel`` that name no mutant of its source (``every``: all of
+    them, not a --line selection)."""
+    keys = {m.key for m in every}
+    return [e for e in entries if e["module"] == rel and entry_key(e) not in keys]
+
+
+def _stale_lines(stale: list[dict]) -> list[str]:
+    return [f"stale equivalent entry (no such mutant): {e['module']}: {e['function']}: "
+            f"{e['mutation']}: {e['code']}" for e in stale]
+
+
+def check_equivalents(entries: list[dict]) -> list[str]:
+    """The stale entries of every module the file names (a missing module: all of its)."""
+    out: list[str] = []
+    for rel in sorted({e["module"] for e in entries}):
+        path = REPO / rel
+        every = mutants(path.read_bytes()) if path.is_file() else []
+        out += _stale_lines(stale_entries(entries, rel, every))
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -554,35 +641,45 @@ def main(argv: list[str] | None = None) -> int:
         argv, extra = argv[:k], argv[k + 1:]
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("module", help="path or dotted name, e.g. core/laws.py or core.laws")
+    ap.add_argument("module", nargs="?", help="path or dotted name, e.g. core/laws.py or core.laws")
     ap.add_argument("--tests", nargs="+", help="test files or node ids (default: the mapping in TESTS)")
     ap.add_argument("--timeout", type=float, help="per-mutant timeout in s "
                     "(default: 3 x the unmutated run + 10 s)")
     ap.add_argument("--line", type=int, nargs="+", help="only the mutants on these lines")
     ap.add_argument("--list", action="store_true", help="list the mutants and stop")
+    ap.add_argument("--check-equivalents", action="store_true",
+                    help="report the equivalent file's stale entries (all modules) and stop")
     ap.add_argument("-v", "--verbose", action="store_true", help="the diff of every mutant, killed too")
     ap.add_argument("--no-fork", action="store_true",
                     help="one python -m pytest per mutant instead of the fork server")
     args = ap.parse_args(argv)
 
+    entries = load_equivalents()
+    if args.check_equivalents:
+        stale = check_equivalents(entries)
+        print("\n".join(stale) if stale else f"{EQUIVALENT_FILE.name}: {len(entries)} entries, none stale")
+        return 1 if stale else 0
+    if args.module is None:
+        ap.error("a module is needed (or --check-equivalents)")
     path = _module_path(args.module)
     rel = path.relative_to(REPO).as_posix()
     dotted = rel[:-3].replace("/", ".")
     tests = args.tests or TESTS.get(rel)
-    if not tests:
+    if not tests and not args.list:
         print(f"mutate: no tests mapped to {rel}; pass --tests", file=sys.stderr)
         return 2
-    tests = [t for t in tests if (REPO / t.split("::")[0]).exists()] if not args.tests else tests
+    if not args.tests:
+        tests = [t for t in tests or [] if (REPO / t.split("::")[0]).exists()]
     source = path.read_bytes()
-    every = mutants(source)
-    if args.line:
-        every = [m for m in every if m.line in set(args.line)]
-    equivalent, entries = _equivalents(rel)
+    everywhere = mutants(source)
+    every = [m for m in everywhere if m.line in set(args.line)] if args.line else everywhere
+    equivalent = equivalent_keys(entries, rel)
+    stale = stale_entries(entries, rel, everywhere)
     if args.list:
         for m in every:
-            tag = "  [equivalent]" if (m.line, m.mutation) in equivalent else ""
-            print(f"{rel}:{m.line}: {m.mutation}{tag}")
-        print(f"{len(every)} mutants")
+            tag = "  [equivalent]" if m.key in equivalent else ""
+            print(f"{rel}:{m.line}: {m.function}: {m.mutation}{tag}\n    {m.code}")
+        print(f"{len(every)} mutants", *_stale_lines(stale), sep="\n")
         return 0
 
     digest = _digest(path)
@@ -613,7 +710,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{rel}: {len(every)} mutants; tests {' '.join(tests)} {' '.join(extra)}: "
               f"{base_s:.1f} s unmutated, timeout {timeout_s:.0f} s", flush=True)
         for k, m in enumerate(every, 1):
-            if (m.line, m.mutation) in equivalent:
+            if m.key in equivalent:
                 results.append((m, "equivalent", 0.0))
                 continue
             mutated = m.apply(source)
@@ -642,23 +739,21 @@ def main(argv: list[str] | None = None) -> int:
         shutil.rmtree(tmp, ignore_errors=True)
         assert _digest(path) == digest, f"{rel} changed on disk"
 
-    _report(rel, source, results, equivalent, entries, every)
+    _report(rel, source, results, stale)
     return 0
 
 
-def _report(rel, source, results, equivalent, entries, every) -> None:
+def _report(rel, source, results, stale) -> None:
     count = {v: sum(1 for _, r, _ in results if r == v)
              for v in ("killed", "survived", "timeout", "equivalent", "invalid")}
     survivors = [m for m, r, _ in results if r == "survived"]
     if survivors:
         print(f"\n=== {len(survivors)} survivors ===")
         for m in survivors:
-            print(f"--- {rel}:{m.line}: {m.mutation}")
+            print(f"--- {rel}:{m.line}: {m.function}: {m.mutation}")
             print(unified_diff(rel, source, m))
-    used = {(m.line, m.mutation) for m in every}
-    for e in entries:
-        if (int(e["line"]), str(e["mutation"])) not in used:
-            print(f"stale equivalent entry (no such mutant): line {e['line']}: {e['mutation']}")
+    for line in _stale_lines(stale):
+        print(line)
     scored = count["killed"] + count["timeout"] + count["survived"]
     score = 100.0 * (count["killed"] + count["timeout"]) / scored if scored else float("nan")
     print(f"\n{rel}: killed {count['killed']}, timeout {count['timeout']}, "

@@ -1,0 +1,121 @@
+"""tools/mutate.py's keys for equivalent mutants: where a mutant is, in words that survive
+edits elsewhere in the file (function and code text, not line numbers), and stale entries
+reported rather than silently matching another mutant or none."""
+
+import importlib.util
+import sys
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _load_tool():
+    spec = importlib.util.spec_from_file_location("mutate_tool", REPO / "tools" / "mutate.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up by name
+    spec.loader.exec_module(module)
+    return module
+
+
+mutate = _load_tool()
+
+SAMPLE = b'''\
+LIMIT_M = 2.0
+
+
+def gap_m(x, y):
+    return x - y
+
+
+class Fleet:
+    @staticmethod
+    def close(a, b):
+        if a < b:
+            return a * 2
+        return b
+
+
+    def step(self, v):
+        def inner(u):
+            return u + 1
+        w = v - 1
+        w = v - 1
+        return inner(w)
+'''
+
+
+def _entry(module, function, code, mutation):
+    return {"module": module, "function": function, "code": code, "mutation": mutation,
+            "reason": "a sample"}
+
+
+def _by_key(source):
+    return {m.key: m for m in mutate.mutants(source)}
+
+
+def test_a_mutant_is_named_by_its_innermost_def_or_class_and_its_lines_stripped_source():
+    keys = _by_key(SAMPLE)
+    assert keys[("<module>", "LIMIT_M = 2.0", "`2.0` -> `2.02`")].line == 1
+    assert keys[("gap_m", "return x - y", "`-` -> `+`")].line == 5
+    assert keys[("Fleet.close", "if a < b:", "`<` -> `<=`")].line == 11
+    assert keys[("Fleet.close", "return a * 2", "`2` -> `3`")].line == 12
+    # a def inside a method: qualified by both
+    assert keys[("Fleet.step.inner", "return u + 1", "`+` -> `-`")].line == 18
+    assert keys[("Fleet.step", "return inner(w)", "return value -> None")].line == 21
+
+
+def test_two_lines_that_read_alike_in_one_function_are_numbered_in_source_order():
+    keys = _by_key(SAMPLE)
+    assert keys[("Fleet.step", "w = v - 1", "`-` -> `+`")].line == 19
+    assert keys[("Fleet.step", "w = v - 1", "`-` -> `+` #2")].line == 20
+    assert ("Fleet.step", "w = v - 1", "`-` -> `+` #3") not in keys
+    every = mutate.mutants(SAMPLE)
+    assert len({m.key for m in every}) == len(every)  # each mutant its own key
+
+
+def test_a_key_still_matches_its_mutant_after_the_lines_above_it_move():
+    entries = [_entry("m.py", "Fleet.close", "if a < b:", "`<` -> `<=`"),
+               _entry("m.py", "Fleet.step", "w = v - 1", "`-` -> `+` #2")]
+    shifted = b"import math\n\n\n" + SAMPLE.replace(b"    def step", b"    # why\n    def step")
+    for source, lines in ((SAMPLE, (11, 20)), (shifted, (14, 24))):
+        every = mutate.mutants(source)
+        assert mutate.stale_entries(entries, "m.py", every) == []
+        equivalent = mutate.equivalent_keys(entries, "m.py")
+        assert sorted(m.line for m in every if m.key in equivalent) == list(lines)
+
+
+def test_an_entry_whose_line_was_edited_or_moved_to_another_function_is_stale():
+    entries = [_entry("m.py", "Fleet.close", "if a < b:", "`<` -> `<=`"),
+               _entry("m.py", "gap_m", "return x - y", "`-` -> `+`"),
+               _entry("other.py", "gap_m", "return x + y", "`+` -> `-`")]  # another module's
+    edited = SAMPLE.replace(b"if a < b:", b"if a < b - 0.5:")
+    stale = mutate.stale_entries(entries, "m.py", mutate.mutants(edited))
+    assert stale == [entries[0]]
+    moved = SAMPLE.replace(b"def gap_m(x, y)", b"def gap_of_m(x, y)")
+    assert mutate.stale_entries(entries, "m.py", mutate.mutants(moved)) == [entries[1]]
+    assert mutate.stale_entries(entries, "m.py", mutate.mutants(SAMPLE)) == []
+    assert "Fleet.close: `<` -> `<=`: if a < b:" in mutate._stale_lines(stale)[0]
+
+
+def test_an_entry_keyed_by_line_number_is_refused_with_its_module(tmp_path):
+    path = tmp_path / "eq.toml"
+    path.write_text('[[equivalent]]\nmodule = "m.py"\nline = 11\nmutation = "`<` -> `<=`"\n'
+                    'reason = "old form"\n')
+    with pytest.raises(SystemExit, match=r"entry 0 \(m.py\) lacks code, function; "
+                                         r"has unknown line"):
+        mutate.load_equivalents(path)
+    path.write_text('[[equivalent]]\nmodule = "m.py"\nfunction = "f"\ncode = "x"\n'
+                    'mutation = "`<` -> `<=`"\nreason = "a sample"\n')
+    assert mutate.entry_key(mutate.load_equivalents(path)[0]) == ("f", "x", "`<` -> `<=`")
+
+
+def test_every_entry_of_the_equivalent_file_names_one_mutant_of_todays_code():
+    entries = mutate.load_equivalents()
+    assert len(entries) >= 150
+    assert mutate.check_equivalents(entries) == []
+    twice = [k for k, n in Counter((e["module"], *mutate.entry_key(e)) for e in entries).items()
+             if n > 1]
+    assert twice == []
