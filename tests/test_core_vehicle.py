@@ -1,9 +1,6 @@
 """The vehicle model (Eq. 1-3 discretised) against hand computations: the two lag
-factors, the step response of each, the two position rules, and the refusals.
-
-Written to kill the mutants of core/vehicle.py that survived the earlier tests
-(docs/testing.md): the forward-Euler lag was never simulated, and step 0, lag 0 and
-non-finite steps were never refused in a test."""
+factors, the step response of each (the forward-Euler lag simulated too), the two
+position rules, and the refusals of step 0, lag 0 and non-finite steps."""
 
 import math
 

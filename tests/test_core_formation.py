@@ -1,5 +1,5 @@
 """core/formation.py on hand-built chains: join, split at the maximum size, merge only when
-both platoons fit, cut-in, leave, dissolve, a head that leaves, rings (issue 17).
+both platoons fit, cut-in, leave, dissolve, a head that leaves, rings.
 
 Slots below 50 are CAVs, 100 and up are human drivers."""
 
