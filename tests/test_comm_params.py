@@ -1,7 +1,7 @@
 """comm/params.py by hand: every default against docs/communication.md's key table, every
 rule of CommParams and GilbertElliott on both sides of its bound, Gilbert's chain from a
 loss and a burst length, its stationary values, and the conversion to whole steps at the
-1e-9 tolerances. Written to kill the mutants of comm/params.py (docs/testing.md)."""
+1e-9 tolerances."""
 
 from __future__ import annotations
 
