@@ -3,6 +3,7 @@ reading that reproduces Table 2 at equilibrium."""
 
 from __future__ import annotations
 
+import math
 from importlib import resources
 
 import numpy as np
@@ -10,12 +11,15 @@ import pandas as pd
 import pytest
 
 from sumo_platoon.errors import ParameterError
+from sumo_platoon.measures import outflow
 from sumo_platoon.measures.outflow import (
     OUTFLOW_READINGS,
     crossing_times_s,
     equilibrium_outflow_vehps,
     outflow_vehps,
 )
+
+NAN = math.nan
 
 # vehicle 0 at 10 s, members 1..4 at 12, 13, 14, 15 s
 TIMES = np.array([10.0, 12.0, 13.0, 14.0, 15.0])
@@ -123,3 +127,53 @@ def test_the_step_reading_takes_the_first_sample_beyond_even_between_samples():
     x = np.array([0.0, 1.0, 2.0, 3.0])
     assert crossing_times_s(t, x, 1.5, "step") == pytest.approx(0.2)
     assert crossing_times_s(t, x, 1.5, "interpolated") == pytest.approx(0.15)
+
+
+# Passings and the four outflow readings by hand, a vehicle moving less than 1 m per sample.
+
+
+def test_crossing_is_interpolated_when_moving_less_than_a_metre_per_sample():
+    t = np.array([0.0, 0.1, 0.2, 0.3])
+    x = np.array([99.0, 99.5, 100.0, 100.5])  # 0.5 m per sample
+    assert outflow.crossing_times_s(t, x, 99.8) == pytest.approx(0.16, rel=1e-12)
+    assert outflow.crossing_times_s(t, x, 100.0) == pytest.approx(0.2, rel=1e-12)  # on a sample
+    assert outflow.crossing_times_s(t, x, 99.25) == pytest.approx(0.05, rel=1e-12)
+    # samples out of order and a NaN sample are sorted out first
+    order = [2, 0, 3, 1]
+    xs = x[order].copy()
+    assert outflow.crossing_times_s(np.r_[t[order], 0.35], np.r_[xs, NAN], 99.8) == \
+        pytest.approx(0.16, rel=1e-12)
+    assert math.isnan(outflow.crossing_times_s(t, x, 101.0))  # never gets there
+    assert math.isnan(outflow.crossing_times_s(t, x, 98.0))  # already beyond at the start
+    assert outflow.crossing_times_s(t, x, 99.0) == 0.0  # exactly there at the first sample
+    assert math.isnan(outflow.crossing_times_s(np.array([NAN]), np.array([1.0]), 0.0))
+    # a single sample passes only if it is exactly at the position
+    assert outflow.crossing_times_s(np.array([5.0]), np.array([10.0]), 10.0) == 5.0
+    assert math.isnan(outflow.crossing_times_s(np.array([5.0]), np.array([10.0]), 9.0))
+
+
+def test_outflow_readings_by_hand():
+    times = np.array([10.0, 12.0, 13.5, 15.0])  # vehicle 0, then members 1..3
+    assert outflow.outflow_vehps(times) == pytest.approx(3 / 5.0, rel=1e-15)  # exogenous
+    assert outflow.outflow_vehps(times, "paper") == pytest.approx(3 / 3.0, rel=1e-15)
+    assert outflow.outflow_vehps(times, "gaps") == pytest.approx(2 / 3.0, rel=1e-15)
+    assert outflow.outflow_vehps(times, "inclusive") == pytest.approx(4 / 5.0, rel=1e-15)
+    # one member: "paper" and "gaps" have no interval (t_1 - t_1 = 0) or no count
+    assert outflow.outflow_vehps(np.array([1.0, 3.0])) == pytest.approx(0.5, rel=1e-15)
+    assert outflow.outflow_vehps(np.array([1.0, 3.0]), "inclusive") == pytest.approx(1.0, rel=1e-15)
+    assert math.isnan(outflow.outflow_vehps(np.array([1.0, 3.0]), "paper"))
+    assert math.isnan(outflow.outflow_vehps(np.array([1.0, 3.0]), "gaps"))
+    assert math.isnan(outflow.outflow_vehps(np.array([1.0])))  # no member
+    for reading in outflow.OUTFLOW_READINGS:  # whatever the reading: no t_1 to read
+        assert math.isnan(outflow.outflow_vehps(np.array([1.0]), reading))
+    # an interval under 1 s: 2 members in 0.8 s
+    assert outflow.outflow_vehps(np.array([0.0, 0.4, 0.8])) == pytest.approx(2.5, rel=1e-15)
+    assert math.isnan(outflow.outflow_vehps(np.array([1.0, NAN])))  # did not pass
+    assert math.isnan(outflow.outflow_vehps(np.array([3.0, 3.0])))  # interval 0
+    assert math.isnan(outflow.outflow_vehps(np.array([3.0, 2.0])))  # interval < 0
+    # headways 2, 1.5, 1.5 s give the same passings from 0
+    assert outflow.equilibrium_outflow_vehps(np.array([2.0, 1.5, 1.5])) == pytest.approx(0.6, rel=1e-15)
+    assert outflow.equilibrium_outflow_vehps(np.array([2.0, 1.5, 1.5]), "paper") == \
+        pytest.approx(1.0, rel=1e-15)
+    with pytest.raises(ParameterError, match="outflow reading 'last'"):
+        outflow.outflow_vehps(times, "last")

@@ -3,12 +3,16 @@ conventions and the paper's Table 4 magnitudes."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.measures import vtmicro
 from sumo_platoon.measures.vtmicro import rate_from_model_units, rates, totals
+
+NAN, INF = math.nan, math.inf
 
 
 @pytest.mark.parametrize(
@@ -163,3 +167,88 @@ def test_rounding_noise_of_a_steady_speed_is_cruising_and_a_real_deceleration_is
     # the paper convention (m/s taken as km/h) uses the same SI threshold
     paper = totals(np.array([v]), np.array([-1e-13]), 0.1, convention="paper")["fuel"]
     assert paper == pytest.approx(np.exp(_ln_rate_by_hand("fuel", "L", 25.0, 0.0)), rel=1e-12)
+
+
+# VT-Micro per-column totals from the coefficient table by hand, in small chunks, at the
+# power bound.
+
+
+def _rate_by_hand(species, v_kmh, a_kmhps):
+    from sumo_platoon.measures import vtmicro
+
+    e = vtmicro.coefficients()[(species, "L" if a_kmhps >= 0 else "M")]
+    return math.exp(sum(e[i, j] * v_kmh ** i * a_kmhps ** j for i in range(4) for j in range(4)))
+
+
+@pytest.mark.parametrize("convention", ["physical", "paper"])
+def test_vtmicro_totals_and_clamped_counts_by_column_by_hand(convention):
+    from sumo_platoon.measures import vtmicro
+
+    # column 0: cruising, braking, accelerating; column 1: a NaN sample, a sample braking
+    # beyond -1.5 m/s^2 (clamped in either convention: -9 < -5.4), one at rest
+    v = np.array([[20.0, NAN], [15.0, 10.0], [16.0, 0.0]])
+    a = np.array([[0.0, 0.0], [-1.0, -9.0], [1.0, 0.0]])
+    f = 3.6 if convention == "physical" else 1.0
+    step = 0.1 if convention == "physical" else 1.0  # the paper convention sums rates
+    tot = vtmicro.totals_by_column(v, a, 0.1, convention)
+    for s in vtmicro.SPECIES:
+        unit = 1.0 if s == "fuel" else 1e-3
+        col0 = sum(_rate_by_hand(s, v[k, 0] * f, a[k, 0] * f) for k in range(3)) * step * unit
+        col1 = (_rate_by_hand(s, 10.0 * f, -5.4) + _rate_by_hand(s, 0.0, 0.0)) * step * unit
+        np.testing.assert_allclose(tot[s], [col0, col1], rtol=1e-12, err_msg=s)
+    clamped, finite = vtmicro.clamped_counts_by_column(v, a, convention)
+    np.testing.assert_array_equal(clamped, [0, 1])
+    np.testing.assert_array_equal(finite, [3, 2])
+    with pytest.raises(ParameterError, match="step_s"):
+        vtmicro.totals_by_column(v, a, 0.0, convention)
+    with pytest.raises(ParameterError, match="convention"):
+        vtmicro.totals_by_column(v, a, 0.1, "metric")
+
+
+@pytest.mark.parametrize("n_cols", [1, 3, 5])
+def test_vtmicro_column_passes_in_small_chunks(monkeypatch, n_cols):
+    """Chunks of 4 samples (instead of 2^20): every row is counted once, whatever the
+    number of columns (5 columns: fewer than one row per chunk, still one row a chunk)."""
+    from sumo_platoon.measures import vtmicro
+
+    monkeypatch.setattr(vtmicro, "_CHUNK_SAMPLES", 4)
+    rng = np.random.default_rng(3)
+    v = rng.uniform(5.0, 25.0, (7, n_cols))
+    a = rng.uniform(-1.0, 1.0, (7, n_cols))
+    a[2, 0] = -9.0  # one clamped sample
+    tot = vtmicro.totals_by_column(v, a, 0.1)
+    clamped, finite = vtmicro.clamped_counts_by_column(v, a)
+    for c in range(n_cols):
+        fuel = sum(_rate_by_hand("fuel", v[k, c] * 3.6, max(a[k, c] * 3.6, -5.4)) for k in range(7))
+        assert tot["fuel"][c] == pytest.approx(fuel * 0.1, rel=1e-12)
+        assert finite[c] == 7 and clamped[c] == (1 if c == 0 else 0)
+
+
+def test_vtmicro_clamped_share_at_the_power_bound():
+    from sumo_platoon.measures import vtmicro
+
+    # paper convention (numbers put in as km/h and km/h/s): at 100 km/h the bound is
+    # 50 * 3.6^2 / 100 = 6.48 km/h/s: 6.0 is inside, 6.6 outside; 121 km/h is outside
+    assert vtmicro.clamped_share(np.array([100.0, 100.0]), np.array([6.0, 6.6]), "paper") == 0.5
+    assert vtmicro.clamped_share(np.array([119.0, 121.0]), np.array([0.0, 0.0]), "paper") == 0.5
+    # physical: 30 m/s = 108 km/h, bound 6 km/h/s = 1.667 m/s^2
+    assert vtmicro.clamped_share(np.array([30.0, 30.0]), np.array([1.6, 1.7])) == 0.5
+
+
+def test_vtmicro_small_accelerations_zero_columns_and_bad_steps():
+    from sumo_platoon.measures import vtmicro
+
+    # 0 < a < 1 km/h/s is the L set at that acceleration (not at 0)
+    for a in (0.3, 0.9):
+        assert vtmicro.rate_from_model_units("fuel", 50.0, a) == pytest.approx(
+            _rate_by_hand("fuel", 50.0, a), rel=1e-12)
+        assert vtmicro.rate_from_model_units("fuel", 50.0, a) != vtmicro.rate_from_model_units(
+            "fuel", 50.0, 0.0)
+    # no vehicle at all: empty columns, no division by zero
+    tot = vtmicro.totals_by_column(np.zeros((3, 0)), np.zeros((3, 0)), 0.1)
+    assert all(tot[s].shape == (0,) for s in vtmicro.SPECIES)
+    clamped, finite = vtmicro.clamped_counts_by_column(np.zeros((3, 0)), np.zeros((3, 0)))
+    assert clamped.shape == finite.shape == (0,)
+    for bad in (0.0, -0.1, NAN, INF):
+        with pytest.raises(ParameterError, match="step_s"):
+            vtmicro.totals(np.ones(3), np.zeros(3), bad)

@@ -1,7 +1,6 @@
 """What measures/run.py reads from a run folder, piece by piece, against hand-written
 manifests: every form the detector list may take, the step, the vehicle lengths, which
-instantInductionLoop file belongs to which position, and how the JSON is written. Written to
-kill the mutants of measures/run.py that the whole-folder tests let through (docs/testing.md)."""
+instantInductionLoop file belongs to which position, and how the JSON is written."""
 
 from __future__ import annotations
 
