@@ -1,5 +1,7 @@
 """One compile of a corridor scenario, shared by the plan, the pre-check and the studies."""
 
+from __future__ import annotations
+
 from dataclasses import replace
 from pathlib import Path
 
@@ -61,3 +63,17 @@ def test_no_declared_platoons_no_topology_and_the_cache_forgets_dead_scenarios(t
 
     gc.collect()
     assert key not in _compiled
+
+
+# scenario/corridor.py: a SUMO-driven leader has no profile, whatever its (default)
+# profile table says.
+
+
+def test_a_sumo_driven_leader_has_no_profile():
+    sc = load_scenario(ROOT / "scenarios" / "scenario2-hybrid.toml", ["duration_s=10"])
+    assert sc.leader.kind == "profile" and corridor_of(sc).profile is not None
+    sumo = replace(sc, leader=replace(sc.leader, kind="sumo"))
+    assert sumo.leader.profile  # the default profile table is still there
+    corridor = corridor_of(sumo)
+    assert corridor.profile is None
+    assert corridor.topology.n_vehicles == corridor_of(sc).topology.n_vehicles

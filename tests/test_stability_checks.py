@@ -4,8 +4,7 @@ Independent answers: the polynomials of Eq. 20, 21 and 24 written out here and e
 with numpy.polyval on a dense grid; the Routh-Hurwitz inequalities of Eq. 11 and 12 by
 hand; the poles by numpy.roots. Every check is run on a platoon where it must hold and on
 one where it must fail, and a margin is asserted as a number (1 - the ratio's maximum),
-not only its sign. Written to kill the mutants of stability/checks.py that survived the
-earlier tests (docs/testing.md)."""
+not only its sign."""
 
 from __future__ import annotations
 
