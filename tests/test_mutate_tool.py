@@ -119,3 +119,21 @@ def test_every_entry_of_the_equivalent_file_names_one_mutant_of_todays_code():
     twice = [k for k, n in Counter((e["module"], *mutate.entry_key(e)) for e in entries).items()
              if n > 1]
     assert twice == []
+
+
+def test_a_mutant_runs_the_tests_of_its_lines_fastest_first_and_everything_for_an_import_line():
+    doc = {"lines": {"": [1, 2], "t.py::slow": [5, 6, 7], "t.py::quick": [6], "t.py::mid": [7, 9]},
+           "seconds": {"t.py::slow": 9.0, "t.py::quick": 0.1, "t.py::mid": 1.0}}
+    at_import, by_line, rank = mutate.line_index(doc)
+    assert at_import == {1, 2}
+    assert by_line == {5: ["t.py::slow"], 6: ["t.py::quick", "t.py::slow"],
+                       7: ["t.py::mid", "t.py::slow"], 9: ["t.py::mid"]}
+    runner = mutate.Runner(["t.py"], [], {}, fork=False, trace_path=Path("unused"))
+    runner.at_import, runner.by_line, runner.rank = at_import, by_line, rank
+    assert runner.selection(6, 7) == ["t.py::quick", "t.py::mid", "t.py::slow"]
+    assert runner.selection(9, 9) == ["t.py::mid"]
+    assert runner.selection(2, 5) is None  # a line run at import: every test
+    assert runner.selection(11, 12) is None  # run by no test: every test
+    # equal times keep the order the tests ran in
+    tie = {"lines": {"t.py::b": [3], "t.py::a": [3]}, "seconds": {"t.py::b": 1.0, "t.py::a": 1.0}}
+    assert mutate.line_index(tie)[1][3] == ["t.py::b", "t.py::a"]

@@ -372,7 +372,8 @@ PRELOAD = ("numpy", "pandas", "pytest", "pyarrow.parquet", "lxml.etree")
 
 def _trace_plugin(target: str, out_path: str):
     """A pytest plugin recording, per test, the lines of ``target`` it runs (settrace, only
-    in ``target``'s frames); lines run outside any test (the import) go under ""."""
+    in ``target``'s frames; lines run outside any test, the import, go under "") and its
+    time."""
     import threading
 
     import pytest
@@ -394,17 +395,22 @@ def _trace_plugin(target: str, out_path: str):
     sys.settrace(calls)
     threading.settrace(calls)
 
+    seconds: dict[str, float] = {}
+
     class Trace:
         @pytest.hookimpl(hookwrapper=True)
         def pytest_runtest_protocol(self, item, nextitem):
             current[0] = item.nodeid
+            t0 = time.perf_counter()
             yield
+            seconds[item.nodeid] = time.perf_counter() - t0
             current[0] = ""
 
         def pytest_sessionfinish(self, session):
             sys.settrace(None)
             with open(out_path, "w") as f:
-                json.dump({k: sorted(v) for k, v in lines.items()}, f)
+                json.dump({"lines": {k: sorted(v) for k, v in lines.items()},
+                           "seconds": seconds}, f)
 
     return Trace()
 
@@ -454,13 +460,31 @@ def _zygote() -> None:
         out.flush()
 
 
+def line_index(doc: dict) -> tuple[set[int], dict[int, list[str]], dict[str, tuple]]:
+    """From the trace of the unmutated run: the lines run at import, the tests that run
+    each line, and each test's rank, fastest first (so that -x stops a killed mutant early
+    wherever a test sits in its file; a module's hand-computed tests may follow its longer
+    runs), ties in the order they ran."""
+    lines_of, seconds = doc["lines"], doc["seconds"]
+    run = {node: k for k, node in enumerate(lines_of)}
+    rank = {node: (seconds.get(node, 0.0), run[node]) for node in lines_of}
+    by_line: dict[int, list[str]] = {}
+    for node, lines in lines_of.items():
+        if node:
+            for ln in lines:
+                by_line.setdefault(ln, []).append(node)
+    return set(lines_of.get("", [])), {ln: sorted(nodes, key=rank.get)
+                                       for ln, nodes in by_line.items()}, rank
+
+
 class Runner:
     """Runs the tests against whatever ``MUTATE_SOURCE`` holds: through the fork server
     (default), or one ``python -m pytest`` per run (``fork=False``, or where fork is missing).
 
     With the fork server the unmutated run also records which tests run which lines of
-    the module; a mutant then runs only the tests that run its lines (all of them for a
-    line run at import, or run by no test), and a survivor is confirmed on all the tests."""
+    the module, and how long each takes; a mutant then runs only the tests that run its
+    lines, fastest first (all of them, in file order, for a line run at import or by no
+    test), and a survivor is confirmed on all the tests."""
 
     def __init__(self, tests: list[str], extra: list[str], env: dict[str, str], fork: bool,
                  trace_path: Path) -> None:
@@ -480,15 +504,8 @@ class Runner:
             return self._subprocess(self.args, 3600)
         status, secs = self._ask(self.args, 3600, trace=str(self.trace_path))
         if status == "passed" and self.trace_path.exists():
-            doc = json.loads(self.trace_path.read_text())
-            order = {node: k for k, node in enumerate(doc)}
-            by_line: dict[int, list[str]] = {}
-            for node, lines in doc.items():
-                for ln in lines:
-                    by_line.setdefault(ln, []).append(node)
-            self.at_import = set(doc.get("", []))
-            self.by_line = {ln: sorted(set(nodes) - {""}, key=order.get)
-                            for ln, nodes in by_line.items()}
+            self.at_import, self.by_line, self.rank = line_index(
+                json.loads(self.trace_path.read_text()))
         return status, secs
 
     def selection(self, first: int, last: int) -> list[str] | None:
@@ -498,10 +515,8 @@ class Runner:
         lines = range(first, last + 1)
         if any(ln in self.at_import for ln in lines):
             return None
-        nodes: list[str] = []
-        for ln in lines:
-            nodes += [n for n in self.by_line.get(ln, []) if n not in nodes]
-        return nodes or None
+        nodes = {n for ln in lines for n in self.by_line.get(ln, [])}
+        return sorted(nodes, key=self.rank.get) or None
 
     def run(self, timeout_s: float, nodes: list[str] | None = None) -> tuple[str, float]:
         args = self.args if nodes is None else [*PYTEST_ARGS, *nodes]
