@@ -98,6 +98,14 @@ def test_an_entry_whose_line_was_edited_or_moved_to_another_function_is_stale():
     assert mutate.stale_entries(entries, "m.py", mutate.mutants(moved)) == [entries[1]]
     assert mutate.stale_entries(entries, "m.py", mutate.mutants(SAMPLE)) == []
     assert "Fleet.close: `<` -> `<=`: if a < b:" in mutate._stale_lines(stale)[0]
+    # a hint to re-key by hand: the edited line's nearest code, the moved line's new function
+    hint = mutate._stale_lines(stale, mutate.mutants(edited))
+    assert hint[1] == "    nearest today (line 11): Fleet.close: `<` -> `<=`: if a < b - 0.5:"
+    hint = mutate._stale_lines([entries[1]], mutate.mutants(moved))
+    assert hint[1] == "    nearest today (line 5): gap_of_m: `-` -> `+`: return x - y"
+    gone = _entry("m.py", "Fleet.close", "return a - b", "`-` -> `+`")  # no such code left
+    assert mutate._stale_lines([gone], mutate.mutants(SAMPLE)) == [
+        "stale equivalent entry (no such mutant): m.py: Fleet.close: `-` -> `+`: return a - b"]
 
 
 def test_an_entry_keyed_by_line_number_is_refused_with_its_module(tmp_path):
@@ -137,3 +145,17 @@ def test_a_mutant_runs_the_tests_of_its_lines_fastest_first_and_everything_for_a
     # equal times keep the order the tests ran in
     tie = {"lines": {"t.py::b": [3], "t.py::a": [3]}, "seconds": {"t.py::b": 1.0, "t.py::a": 1.0}}
     assert mutate.line_index(tie)[1][3] == ["t.py::b", "t.py::a"]
+
+
+def test_the_check_names_the_module_a_stale_entrys_code_moved_to(tmp_path):
+    package = tmp_path / "sumo_platoon"
+    package.mkdir()
+    (package / "fleet.py").write_text("def step(v):\n    return v\n")
+    (package / "slots.py").write_bytes(SAMPLE)  # Fleet.close moved here
+    entries = [_entry("sumo_platoon/fleet.py", "Fleet.close", "if a < b:", "`<` -> `<=`"),
+               _entry("sumo_platoon/slots.py", "gap_m", "return x - y", "`-` -> `+`")]
+    assert mutate.check_equivalents(entries, tmp_path) == [
+        "stale equivalent entry (no such mutant): sumo_platoon/fleet.py: Fleet.close: "
+        "`<` -> `<=`: if a < b:",
+        "    moved to sumo_platoon/slots.py (line 11): Fleet.close: `<` -> `<=`: if a < b:"]
+    assert mutate.check_equivalents(entries[1:], tmp_path) == []

@@ -625,18 +625,55 @@ def stale_entries(entries: list[dict], rel: str, every: list[Mutant]) -> list[di
     return [e for e in entries if e["module"] == rel and entry_key(e) not in keys]
 
 
-def _stale_lines(stale: list[dict]) -> list[str]:
-    return [f"stale equivalent entry (no such mutant): {e['module']}: {e['function']}: "
-            f"{e['mutation']}: {e['code']}" for e in stale]
+def nearest_site(entry: dict, every: list[Mutant]) -> Mutant | None:
+    """The mutant a stale entry most likely meant, to re-key it by hand (never used to
+    score): the same mutation on the same code in another function (a move or a rename),
+    else the closest code with that mutation in the same function (an edited line)."""
+    same = [m for m in every if m.mutation == entry["mutation"]]
+    moved = [m for m in same if m.code == entry["code"]]
+    if moved:
+        return moved[0]
+    near = difflib.get_close_matches(entry["code"], [m.code for m in same
+                                                     if m.function == entry["function"]],
+                                     n=1, cutoff=0.6)
+    return next(m for m in same if m.function == entry["function"] and m.code == near[0]) \
+        if near else None
 
 
-def check_equivalents(entries: list[dict]) -> list[str]:
-    """The stale entries of every module the file names (a missing module: all of its)."""
+def _stale_lines(stale: list[dict], every: list[Mutant] | None = None) -> list[str]:
+    out = []
+    for e in stale:
+        out.append(f"stale equivalent entry (no such mutant): {e['module']}: {e['function']}: "
+                   f"{e['mutation']}: {e['code']}")
+        m = nearest_site(e, every or [])
+        if m is not None:
+            out.append(f"    nearest today (line {m.line}): {m.function}: {m.mutation}: {m.code}")
+    return out
+
+
+def check_equivalents(entries: list[dict], root: Path = REPO) -> list[str]:
+    """The stale entries of every module the file names (a missing module: all of its),
+    each with the nearest site in its module, or else the module it moved to (the same
+    code and mutation elsewhere in the package)."""
     out: list[str] = []
+    package: dict[str, list[Mutant]] | None = None
     for rel in sorted({e["module"] for e in entries}):
-        path = REPO / rel
+        path = root / rel
         every = mutants(path.read_bytes()) if path.is_file() else []
-        out += _stale_lines(stale_entries(entries, rel, every))
+        for e in stale_entries(entries, rel, every):
+            out += _stale_lines([e], every)
+            if nearest_site(e, every) is not None:
+                continue
+            if package is None:  # parsed only once something is stale
+                package = {p.relative_to(root).as_posix(): mutants(p.read_bytes())
+                           for p in sorted((root / "sumo_platoon").rglob("*.py"))}
+            for other, its in package.items():
+                m = next((m for m in its if (m.code, m.mutation) == (e["code"], e["mutation"])),
+                         None)
+                if other != rel and m is not None:
+                    out.append(f"    moved to {other} (line {m.line}): {m.function}: "
+                               f"{m.mutation}: {m.code}")
+                    break
     return out
 
 
@@ -686,7 +723,7 @@ def main(argv: list[str] | None = None) -> int:
         for m in every:
             tag = "  [equivalent]" if m.key in equivalent else ""
             print(f"{rel}:{m.line}: {m.function}: {m.mutation}{tag}\n    {m.code}")
-        print(f"{len(every)} mutants", *_stale_lines(stale), sep="\n")
+        print(f"{len(every)} mutants", *_stale_lines(stale, everywhere), sep="\n")
         return 0
 
     digest = _digest(path)
@@ -746,7 +783,7 @@ def main(argv: list[str] | None = None) -> int:
         shutil.rmtree(tmp, ignore_errors=True)
         assert _digest(path) == digest, f"{rel} changed on disk"
 
-    _report(rel, source, results, stale)
+    _report(rel, source, results, _stale_lines(stale, everywhere))
     return 0
 
 
@@ -759,7 +796,7 @@ def _report(rel, source, results, stale) -> None:
         for m in survivors:
             print(f"--- {rel}:{m.line}: {m.function}: {m.mutation}")
             print(unified_diff(rel, source, m))
-    for line in _stale_lines(stale):
+    for line in stale:
         print(line)
     scored = count["killed"] + count["timeout"] + count["survived"]
     score = 100.0 * (count["killed"] + count["timeout"]) / scored if scored else float("nan")
