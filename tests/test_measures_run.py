@@ -38,6 +38,16 @@ def test_read_manifest_refuses_what_is_not_a_run_manifest(tmp_path):
     assert _manifest(tmp_path, {"vehicles": bare})["vehicles"] == bare
 
 
+@pytest.mark.parametrize("key, value", [("platoon", "x"), ("member", 1.0), ("member", True),
+                                        ("platoon", None)])
+def test_read_manifest_refuses_a_platoon_or_member_that_is_not_an_integer(tmp_path, key, value):
+    # a bool is an int to Python, but not a platoon number the engine writes
+    vehicles = [dict(VEHICLES[0]), dict(VEHICLES[1], **{key: value})]
+    with pytest.raises(OutputReadError, match=rf"vehicles\[1\]\.{key} = {value!r}: expected an "
+                                              r"integer \(the engine writes one\)"):
+        _manifest(tmp_path, {"vehicles": vehicles})
+
+
 @pytest.mark.parametrize("detectors, positions", [
     ([100, 250.5], [100.0, 250.5]),
     ([{"position_m": 100}, {"pos_m": 200}, {"position": 300}, {"name": "x"}], [100.0, 200.0, 300.0]),
