@@ -159,3 +159,26 @@ def test_the_check_names_the_module_a_stale_entrys_code_moved_to(tmp_path):
         "`<` -> `<=`: if a < b:",
         "    moved to sumo_platoon/slots.py (line 11): Fleet.close: `<` -> `<=`: if a < b:"]
     assert mutate.check_equivalents(entries[1:], tmp_path) == []
+
+
+def test_an_entry_from_before_the_rekey_is_rewritten_from_its_line_and_the_rest_kept(tmp_path):
+    (tmp_path / "m.py").write_bytes(SAMPLE)
+    path = tmp_path / "eq.toml"
+    path.write_text(
+        "# a comment kept\n\n"
+        '[[equivalent]]\nmodule = "m.py"\nline = 20\nmutation = "`-` -> `+`"\nreason = "old"\n\n'
+        '[[equivalent]]\nmodule = "m.py"\nfunction = "gap_m"\ncode = "return x - y"\n'
+        'mutation = "`-` -> `+`"\nreason = "new"\n')
+    done = mutate.rekey_line_entries(path, tmp_path)
+    # line 20's own first `-` is the second of two lines that read alike in Fleet.step
+    assert done == ["m.py:20: `-` -> `+` -> Fleet.step: `-` -> `+` #2: w = v - 1"]
+    entries = mutate.load_equivalents(path)
+    assert [mutate.entry_key(e) for e in entries] == [
+        ("Fleet.step", "w = v - 1", "`-` -> `+` #2"), ("gap_m", "return x - y", "`-` -> `+`")]
+    assert [e["reason"] for e in entries] == ["old", "new"]
+    assert path.read_text().startswith("# a comment kept\n")
+    assert mutate.rekey_line_entries(path, tmp_path) == []  # nothing left to do
+    path.write_text('[[equivalent]]\nmodule = "m.py"\nline = 3\nmutation = "`<` -> `<=`"\n'
+                    'reason = "no such mutant on line 3"\n')
+    with pytest.raises(SystemExit, match=r"m.py line 3: no mutant '`<` -> `<=`' there"):
+        mutate.rekey_line_entries(path, tmp_path)

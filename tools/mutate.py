@@ -5,6 +5,7 @@
     python tools/mutate.py measures/ttc.py --list                # the mutants only, no runs
     python tools/mutate.py measures/ttc.py --line 40 -- -k closing   # after --: pytest args
     python tools/mutate.py --check-equivalents                   # stale equivalent entries
+    python tools/mutate.py --rekey-line-entries                  # entries still keyed by line
 
 Each mutant changes one thing in the module's source (see ``OPERATORS`` and ``_sites``):
 an arithmetic operator (+ - * /, also in +=), a comparison (< <= > >= == !=), a number
@@ -677,6 +678,51 @@ def check_equivalents(entries: list[dict], root: Path = REPO) -> list[str]:
     return out
 
 
+def _old_names(every: list[Mutant]) -> dict[tuple[int, str], Mutant]:
+    """(line, mutation) -> mutant, the mutations numbered per line (the equivalent file's
+    key before issue 23), to convert an entry still keyed by line number."""
+    out: dict[tuple[int, str], Mutant] = {}
+    seen: dict[tuple[int, str], int] = {}
+    for m in every:
+        base = re.sub(r" #\d+$", "", m.mutation)
+        k = seen[(m.line, base)] = seen.get((m.line, base), 0) + 1
+        out[(m.line, base if k == 1 else f"{base} #{k}")] = m
+    return out
+
+
+def rekey_line_entries(path: Path = EQUIVALENT_FILE, root: Path = REPO) -> list[str]:
+    """Rewrite the entries of ``path`` still keyed by ``line`` (a branch written before
+    the re-key) to function and code, read from today's source of their module, which
+    must be the source their line numbers were written for. Returns what it did."""
+    text = path.read_text()
+    entries = tomllib.loads(text).get("equivalent", [])
+    blocks = re.split(r"(?m)^(?=\[\[equivalent\]\]\s*$)", text)
+    if len(blocks) - 1 != len(entries):
+        raise SystemExit(f"mutate: {path}: cannot pair its [[equivalent]] headers with its entries")
+    done: list[str] = []
+    for k, (block, e) in enumerate(zip(blocks[1:], entries, strict=True), start=1):
+        if "line" not in e:
+            continue
+        source = root / e["module"]
+        m = _old_names(mutants(source.read_bytes())).get((int(e["line"]), e["mutation"])) \
+            if source.is_file() else None
+        if m is None:
+            raise SystemExit(f"mutate: {path}: {e['module']} line {e['line']}: no mutant "
+                             f"{e['mutation']!r} there; convert this entry by hand")
+        keyed = (f"function = {json.dumps(m.function, ensure_ascii=False)}\n"
+                 f"code = {json.dumps(m.code, ensure_ascii=False)}\n")
+        named = f"mutation = {json.dumps(m.mutation, ensure_ascii=False)}"
+        # (functions, not replacement strings: code may hold backslashes)
+        block = re.sub(r"(?m)^line = \d+\n", lambda _, text=keyed: text, block, count=1)
+        block = re.sub(r"(?m)^mutation = .*$", lambda _, text=named: text, block, count=1)
+        blocks[k] = block
+        done.append(f"{e['module']}:{e['line']}: {e['mutation']} -> {m.function}: "
+                    f"{m.mutation}: {m.code}")
+    if done:
+        path.write_text("".join(blocks))
+    return done
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     extra: list[str] = []
@@ -693,11 +739,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--list", action="store_true", help="list the mutants and stop")
     ap.add_argument("--check-equivalents", action="store_true",
                     help="report the equivalent file's stale entries (all modules) and stop")
+    ap.add_argument("--rekey-line-entries", action="store_true",
+                    help="rewrite equivalent entries still keyed by line number (from a branch "
+                    "written before the re-key) to function and code, from today's source")
     ap.add_argument("-v", "--verbose", action="store_true", help="the diff of every mutant, killed too")
     ap.add_argument("--no-fork", action="store_true",
                     help="one python -m pytest per mutant instead of the fork server")
     args = ap.parse_args(argv)
 
+    if args.rekey_line_entries:
+        done = rekey_line_entries()
+        print("\n".join(done) if done else "no entry keyed by line number")
+        return 0
     entries = load_equivalents()
     if args.check_equivalents:
         stale = check_equivalents(entries)
