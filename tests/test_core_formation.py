@@ -197,3 +197,25 @@ def test_platoon_ids_count_from_0_in_the_order_platoons_form_and_are_never_reuse
     assert _kinds(f.remove(4)) == [(4, "dissolve"), (4, "leave")]  # platoon 2 is gone
     f.update({5: 3})  # a new CAV behind the full platoon 1: a new id, 3, not 2 again
     assert f.place[5].platoon == 3 and f.members == {0: {0, 1}, 1: {2, 3}, 3: {5}}
+
+
+def test_a_cav_behind_the_same_vehicle_in_another_platoon_leaves_the_place_behind_it_free():
+    # CAV 1 may not follow CAV 0 (it heads a platoon of its own behind it); CAV 2, which
+    # also has 0 ahead (a merging lane), finds the place behind 0 in 0's platoon free
+    f = _formation(max_size=10, incompatible={(1, 0)})
+    f.update({0: HUMAN, 1: 0})
+    assert f.place[1].platoon != f.place[0].platoon and f.place[1].member == 1
+    f.update({2: 0})
+    assert (f.place[2].platoon, f.place[2].member) == (f.place[0].platoon, 2)
+
+
+@pytest.mark.parametrize("order", [(1, 2), (2, 1)])
+def test_two_new_cavs_behind_one_vehicle_in_one_update_one_joins_and_one_heads(order):
+    # the first settled finds the other not yet placed: the place behind 0 is free for it
+    f = _formation(max_size=10)
+    f.update({0: HUMAN, **{slot: 0 for slot in order}})
+    joined = [s for s in order if (f.place[s].platoon, f.place[s].member) == (f.place[0].platoon, 2)]
+    assert len(joined) == 1
+    (heads,) = set(order) - set(joined)
+    assert f.place[heads].platoon != f.place[0].platoon
+    assert (f.place[heads].member, f.place[heads].head, f.place[heads].exogenous) == (1, heads, 0)
