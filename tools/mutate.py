@@ -214,6 +214,7 @@ def mutants(source: bytes) -> list[Mutant]:
     tree = ast.parse(source)
     at = _Offsets(source)
     docstrings = _docstring_nodes(tree)
+    negated = _negated_constants(tree)
     # before 3.12 the positions of nodes inside f-strings are not reliable: leave them
     in_fstring = {id(n) for f in ast.walk(tree) if isinstance(f, ast.JoinedStr)
                   for n in ast.walk(f)}
@@ -259,10 +260,12 @@ def mutants(source: bytes) -> list[Mutant]:
             if k is not None:
                 add(node, "unary `-` removed", k, k + 1, b"")
         elif isinstance(node, ast.Constant) and id(node) not in docstrings:
-            if _is_negated(tree, node):
+            if id(node) in negated:
                 continue
             for text, _ in _number_mutations(node.value):
-                add(node, f"`{ast.get_source_segment(source.decode(), node)}` -> `{text}`",
+                # the literal as written (the AST's offsets are UTF-8 bytes); not
+                # ast.get_source_segment, which splits the whole file again for each
+                add(node, f"`{source[at.start(node):at.end(node)].decode()}` -> `{text}`",
                     at.start(node), at.end(node), text.encode())
         elif isinstance(node, ast.Return) and node.value is not None:
             if not (isinstance(node.value, ast.Constant) and node.value.value is None):
@@ -308,17 +311,13 @@ def _scope_at(scopes: list[tuple[int, int, str]], line: int) -> str:
     return name
 
 
-_NEGATED_CACHE: dict[int, set[int]] = {}
-
-
-def _is_negated(tree: ast.AST, node: ast.Constant) -> bool:
-    """Is ``node`` the operand of a unary minus (mutated there as one number)?"""
-    key = id(tree)
-    if key not in _NEGATED_CACHE:
-        _NEGATED_CACHE[key] = {id(n.operand) for n in ast.walk(tree)
-                               if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub)
-                               and isinstance(n.operand, ast.Constant)}
-    return id(node) in _NEGATED_CACHE[key]
+def _negated_constants(tree: ast.AST) -> set[int]:
+    """The constants that are the operand of a unary minus (mutated there as one number).
+    Computed per tree: a cache keyed by id(tree) handed a freed tree's set to the next
+    tree given its id, when one process listed the mutants of several modules."""
+    return {id(n.operand) for n in ast.walk(tree)
+            if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub)
+            and isinstance(n.operand, ast.Constant)}
 
 
 def unified_diff(path: str, source: bytes, mutant: Mutant) -> str:
