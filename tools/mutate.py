@@ -4,6 +4,8 @@
     python tools/mutate.py core/vehicle.py --tests tests/test_core_laws.py tests/x.py::test_y
     python tools/mutate.py measures/ttc.py --list                # the mutants only, no runs
     python tools/mutate.py measures/ttc.py --line 40 -- -k closing   # after --: pytest args
+    python tools/mutate.py --check-equivalents                   # stale equivalent entries
+    python tools/mutate.py --rekey-line-entries                  # entries still keyed by line
 
 Each mutant changes one thing in the module's source (see ``OPERATORS`` and ``_sites``):
 an arithmetic operator (+ - * /, also in +=), a comparison (< <= > >= == !=), a number
@@ -21,15 +23,20 @@ of the module on import. So no mutated file can be left behind, whatever stops t
 hash is checked after every run anyway.
 
 Equivalent mutants (no test can tell them from the original) are listed in
-``tools/mutate_equivalent.toml`` as [[equivalent]] tables with ``module``, ``line``,
-``mutation`` (as printed by ``--list``) and ``reason``, and are left out of the score.
-An entry that matches no mutant is reported as stale.
+``tools/mutate_equivalent.toml`` as [[equivalent]] tables with ``module``, ``function``
+(the qualified name of the innermost def or class around the change, "<module>" outside
+any), ``code`` (the changed line's stripped source), ``mutation`` (all three as printed by
+``--list``) and ``reason``, and are left out of the score. The key holds while lines
+above it move; an entry that matches no mutant (its line edited, or moved to another
+function) is reported as stale, by every run, by ``--list`` and by
+``--check-equivalents`` (every module at once; tests/test_mutate_tool.py runs it).
 """
 
 from __future__ import annotations
 
 import argparse
 import ast
+import bisect
 import difflib
 import hashlib
 import json
@@ -50,67 +57,60 @@ EQUIVALENT_FILE = REPO / "tools" / "mutate_equivalent.toml"
 
 # the tests that guard each module: fast ones (no SUMO) unless a module has no other guard
 TESTS: dict[str, list[str]] = {
-    "sumo_platoon/core/laws.py": ["tests/test_mutation_laws.py", "tests/test_core_laws.py"],
-    "sumo_platoon/core/vehicle.py": ["tests/test_mutation_vehicle.py", "tests/test_core_laws.py"],
-    "sumo_platoon/core/control.py": ["tests/test_mutation_control.py", "tests/test_core_laws.py",
+    "sumo_platoon/core/laws.py": ["tests/test_core_laws.py"],
+    "sumo_platoon/core/vehicle.py": ["tests/test_core_vehicle.py", "tests/test_core_laws.py"],
+    "sumo_platoon/core/control.py": ["tests/test_core_control.py", "tests/test_core_laws.py",
                                      "tests/test_core_equilibrium.py", "tests/test_core_fleet.py"],
-    "sumo_platoon/core/affine.py": ["tests/test_mutation_control.py", "tests/test_core_laws.py",
-                                    "tests/test_core_equilibrium.py", "tests/test_core_fleet.py"],
-    "sumo_platoon/stability/checks.py": ["tests/test_mutation_checks.py",
+    "sumo_platoon/core/affine.py": ["tests/test_core_affine.py", "tests/test_core_control.py",
+                                    "tests/test_core_laws.py", "tests/test_core_equilibrium.py",
+                                    "tests/test_core_fleet.py"],
+    "sumo_platoon/stability/checks.py": ["tests/test_stability_checks.py",
                                          "tests/test_stability_section51.py",
                                          "tests/test_stability_transfer.py",
                                          "tests/test_stability_local.py"],
     "sumo_platoon/stability/transfer.py": ["tests/test_stability_transfer.py",
                                            "tests/test_core_transfer.py",
                                            "tests/test_stability_section51.py",
-                                           "tests/test_mutation_checks.py"],
+                                           "tests/test_stability_checks.py"],
     "sumo_platoon/measures/dampening.py": ["tests/test_measures_dampening.py",
-                                           "tests/test_mutation_measures.py",
                                            "tests/test_measures_properties.py"],
-    "sumo_platoon/measures/jerk.py": ["tests/test_mutation_measures.py", "tests/test_measures_jerk.py",
+    "sumo_platoon/measures/jerk.py": ["tests/test_measures_jerk.py",
                                       "tests/test_measures_properties.py"],
-    "sumo_platoon/measures/outflow.py": ["tests/test_mutation_measures.py",
-                                         "tests/test_measures_outflow.py",
+    "sumo_platoon/measures/outflow.py": ["tests/test_measures_outflow.py",
                                          "tests/test_measures_properties.py"],
-    "sumo_platoon/measures/ttc.py": ["tests/test_mutation_measures.py", "tests/test_measures_ttc.py",
+    "sumo_platoon/measures/ttc.py": ["tests/test_measures_ttc.py",
                                      "tests/test_measures_properties.py"],
     "sumo_platoon/measures/vtmicro.py": ["tests/test_measures_vtmicro.py",
-                                         "tests/test_mutation_measures.py",
                                          "tests/test_measures_properties.py"],
-    "sumo_platoon/measures/moe.py": ["tests/test_mutation_moe_conventions.py",
-                                     "tests/test_measures_moe.py", "tests/test_mutation_moe.py",
-                                     "tests/test_measures_fast.py"],
-    "sumo_platoon/measures/run.py": ["tests/test_mutation_run.py", "tests/test_measures_moe.py"],
-    "sumo_platoon/core/transition.py": ["tests/test_mutation_transition.py",
-                                        "tests/test_mutation_transition_done.py",
+    "sumo_platoon/measures/moe.py": ["tests/test_measures_moe.py", "tests/test_measures_fast.py"],
+    "sumo_platoon/measures/run.py": ["tests/test_measures_run.py", "tests/test_measures_moe.py"],
+    "sumo_platoon/core/transition.py": ["tests/test_core_transition.py",
                                         "tests/test_core_fleet.py"],
-    "sumo_platoon/core/formation.py": ["tests/test_mutation_formation.py"],
+    "sumo_platoon/core/formation.py": ["tests/test_core_formation.py",
+                                       "tests/test_core_formation_merge.py"],
     "sumo_platoon/measures/platoons.py": ["tests/test_measures_platoons.py"],
-    "sumo_platoon/measures/route_position.py": ["tests/test_mutation_route_position.py"],
-    "sumo_platoon/sumo/plan.py": ["tests/test_mutation_plan.py", "tests/test_scenario_junctions.py"],
-    "sumo_platoon/comm/links.py": ["tests/test_mutation_links.py", "tests/test_comm_links.py"],
-    "sumo_platoon/comm/surface.py": ["tests/test_mutation_surface.py", "tests/test_comm_surface.py"],
-    "sumo_platoon/comm/fallback.py": ["tests/test_mutation_fallback.py", "tests/test_comm_sim.py",
+    "sumo_platoon/measures/route_position.py": ["tests/test_measures_route_position.py"],
+    "sumo_platoon/sumo/plan.py": ["tests/test_sumo_plan.py", "tests/test_scenario_junctions.py"],
+    "sumo_platoon/comm/links.py": ["tests/test_comm_links.py"],
+    "sumo_platoon/comm/surface.py": ["tests/test_comm_surface.py"],
+    "sumo_platoon/comm/fallback.py": ["tests/test_comm_fallback.py", "tests/test_comm_sim.py",
                                       "tests/test_comm_fleet.py"],
-    "sumo_platoon/comm/fleet_links.py": ["tests/test_mutation_fleet_links.py", "tests/test_comm_fleet.py",
-                                         "tests/test_core_fleet.py"],
-    "sumo_platoon/comm/degrade.py": ["tests/test_mutation_degrade.py", "tests/test_comm_sim.py",
+    "sumo_platoon/comm/fleet_links.py": ["tests/test_comm_fleet_links.py",
+                                         "tests/test_comm_fleet.py", "tests/test_core_fleet.py"],
+    "sumo_platoon/comm/degrade.py": ["tests/test_comm_degrade.py", "tests/test_comm_sim.py",
                                      "tests/test_comm_fleet.py"],
-    "sumo_platoon/comm/params.py": ["tests/test_mutation_comm_params.py", "tests/test_comm_links.py"],
-    "sumo_platoon/comm/sim.py": ["tests/test_mutation_comm_sim.py", "tests/test_comm_sim.py"],
-    "sumo_platoon/scenario/junctions.py": ["tests/test_mutation_junctions.py",
-                                          "tests/test_scenario_junctions.py"],
-    "sumo_platoon/scenario/corridor.py": ["tests/test_mutation_corridor.py", "tests/test_scenario_corridor.py"],
-    "sumo_platoon/core/history.py": ["tests/test_mutation_history.py", "tests/test_core_history.py",
-                                     "tests/test_mutation_control.py"],
-    "sumo_platoon/core/fleet.py": ["tests/test_mutation_fleet.py", "tests/test_core_fleet.py",
+    "sumo_platoon/comm/params.py": ["tests/test_comm_params.py", "tests/test_comm_links.py"],
+    "sumo_platoon/comm/sim.py": ["tests/test_comm_sim.py"],
+    "sumo_platoon/scenario/junctions.py": ["tests/test_scenario_junctions.py"],
+    "sumo_platoon/scenario/corridor.py": ["tests/test_scenario_corridor.py"],
+    "sumo_platoon/core/history.py": ["tests/test_core_history.py", "tests/test_core_control.py"],
+    "sumo_platoon/core/fleet.py": ["tests/test_core_fleet.py",
                                    "tests/test_core_fleet_closing_plan.py",
                                    "tests/test_comm_fleet.py"],
-    "sumo_platoon/sumo/road_rules.py": ["tests/test_mutation_road_rules.py",
-                                        "tests/test_engine_stops.py",
-                                        "tests/test_engine_lights.py",
+    "sumo_platoon/sumo/road_rules.py": ["tests/test_sumo_road_rules.py",
+                                        "tests/test_engine_stops.py", "tests/test_engine_lights.py",
                                         "tests/test_engine_limits.py"],
-    "sumo_platoon/core/roles.py": ["tests/test_mutation_roles.py", "tests/test_mutation_control.py",
+    "sumo_platoon/core/roles.py": ["tests/test_core_roles.py", "tests/test_core_control.py",
                                    "tests/test_comm_surface.py", "tests/test_core_fleet.py"],
 }
 
@@ -135,9 +135,18 @@ class Mutant:
     start: int  # byte offsets into the source of the text replaced
     end: int
     replacement: bytes
+    # where it is, in words that survive edits elsewhere in the file (the equivalent
+    # file's key with ``mutation``): the qualified name of the innermost def or class
+    # around the changed text ("<module>" outside any) and its line's stripped source
+    function: str = "<module>"
+    code: str = ""
 
     def apply(self, source: bytes) -> bytes:
         return source[:self.start] + self.replacement + source[self.end:]
+
+    @property
+    def key(self) -> tuple[str, str, str]:
+        return (self.function, self.code, self.mutation)
 
 
 class _Offsets:
@@ -157,6 +166,9 @@ class _Offsets:
 
     def end(self, node: ast.AST) -> int:
         return self(node.end_lineno, node.end_col_offset)
+
+    def line_of(self, offset: int) -> int:
+        return bisect.bisect_right(self.starts, offset)
 
 
 def _docstring_nodes(tree: ast.AST) -> set[int]:
@@ -202,6 +214,7 @@ def mutants(source: bytes) -> list[Mutant]:
     tree = ast.parse(source)
     at = _Offsets(source)
     docstrings = _docstring_nodes(tree)
+    negated = _negated_constants(tree)
     # before 3.12 the positions of nodes inside f-strings are not reliable: leave them
     in_fstring = {id(n) for f in ast.walk(tree) if isinstance(f, ast.JoinedStr)
                   for n in ast.walk(f)}
@@ -247,35 +260,64 @@ def mutants(source: bytes) -> list[Mutant]:
             if k is not None:
                 add(node, "unary `-` removed", k, k + 1, b"")
         elif isinstance(node, ast.Constant) and id(node) not in docstrings:
-            if _is_negated(tree, node):
+            if id(node) in negated:
                 continue
             for text, _ in _number_mutations(node.value):
-                add(node, f"`{ast.get_source_segment(source.decode(), node)}` -> `{text}`",
+                # the literal as written (the AST's offsets are UTF-8 bytes); not
+                # ast.get_source_segment, which splits the whole file again for each
+                add(node, f"`{source[at.start(node):at.end(node)].decode()}` -> `{text}`",
                     at.start(node), at.end(node), text.encode())
         elif isinstance(node, ast.Return) and node.value is not None:
             if not (isinstance(node.value, ast.Constant) and node.value.value is None):
                 add(node, "return value -> None", at.start(node.value), at.end(node.value), b"None")
     out.sort(key=lambda m: (m.start, m.mutation))
-    # the same mutation twice on a line: number them, so that each has its own name
-    seen: dict[tuple[int, str], int] = {}
+    scopes = _scopes(tree)
+    lines = source.decode().splitlines()
+    # the same mutation twice on one line of code in one function (the same line, or two
+    # lines that read alike): number them in source order, so that each has its own key
+    seen: dict[tuple[str, str, str], int] = {}
     named = []
     for m in out:
-        k = seen[(m.line, m.mutation)] = seen.get((m.line, m.mutation), 0) + 1
-        named.append(m if k == 1 else replace(m, mutation=f"{m.mutation} #{k}"))
+        line = at.line_of(m.start)
+        site = replace(m, function=_scope_at(scopes, line), code=lines[line - 1].strip())
+        k = seen[site.key] = seen.get(site.key, 0) + 1
+        named.append(site if k == 1 else replace(site, mutation=f"{m.mutation} #{k}"))
     return named
 
 
-_NEGATED_CACHE: dict[int, set[int]] = {}
+def _scopes(tree: ast.AST) -> list[tuple[int, int, str]]:
+    """(first line, last line, qualified name) of every def and class, outer ones first."""
+    out: list[tuple[int, int, str]] = []
+
+    def visit(node: ast.AST, prefix: str) -> None:
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
+                name = f"{prefix}{child.name}"
+                out.append((child.lineno, child.end_lineno, name))
+                visit(child, name + ".")
+            else:
+                visit(child, prefix)
+
+    visit(tree, "")
+    return out
 
 
-def _is_negated(tree: ast.AST, node: ast.Constant) -> bool:
-    """Is ``node`` the operand of a unary minus (mutated there as one number)?"""
-    key = id(tree)
-    if key not in _NEGATED_CACHE:
-        _NEGATED_CACHE[key] = {id(n.operand) for n in ast.walk(tree)
-                               if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub)
-                               and isinstance(n.operand, ast.Constant)}
-    return id(node) in _NEGATED_CACHE[key]
+def _scope_at(scopes: list[tuple[int, int, str]], line: int) -> str:
+    """The innermost def or class holding ``line`` (its decorators are outside it)."""
+    name = "<module>"
+    for first, last, qualified in scopes:  # outer before inner: the last hit is innermost
+        if first <= line <= last:
+            name = qualified
+    return name
+
+
+def _negated_constants(tree: ast.AST) -> set[int]:
+    """The constants that are the operand of a unary minus (mutated there as one number).
+    Computed per tree: a cache keyed by id(tree) handed a freed tree's set to the next
+    tree given its id, when one process listed the mutants of several modules."""
+    return {id(n.operand) for n in ast.walk(tree)
+            if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub)
+            and isinstance(n.operand, ast.Constant)}
 
 
 def unified_diff(path: str, source: bytes, mutant: Mutant) -> str:
@@ -331,7 +373,8 @@ PRELOAD = ("numpy", "pandas", "pytest", "pyarrow.parquet", "lxml.etree")
 
 def _trace_plugin(target: str, out_path: str):
     """A pytest plugin recording, per test, the lines of ``target`` it runs (settrace, only
-    in ``target``'s frames); lines run outside any test (the import) go under ""."""
+    in ``target``'s frames; lines run outside any test, the import, go under "") and its
+    time."""
     import threading
 
     import pytest
@@ -353,17 +396,22 @@ def _trace_plugin(target: str, out_path: str):
     sys.settrace(calls)
     threading.settrace(calls)
 
+    seconds: dict[str, float] = {}
+
     class Trace:
         @pytest.hookimpl(hookwrapper=True)
         def pytest_runtest_protocol(self, item, nextitem):
             current[0] = item.nodeid
+            t0 = time.perf_counter()
             yield
+            seconds[item.nodeid] = time.perf_counter() - t0
             current[0] = ""
 
         def pytest_sessionfinish(self, session):
             sys.settrace(None)
             with open(out_path, "w") as f:
-                json.dump({k: sorted(v) for k, v in lines.items()}, f)
+                json.dump({"lines": {k: sorted(v) for k, v in lines.items()},
+                           "seconds": seconds}, f)
 
     return Trace()
 
@@ -413,13 +461,31 @@ def _zygote() -> None:
         out.flush()
 
 
+def line_index(doc: dict) -> tuple[set[int], dict[int, list[str]], dict[str, tuple]]:
+    """From the trace of the unmutated run: the lines run at import, the tests that run
+    each line, and each test's rank, fastest first (so that -x stops a killed mutant early
+    wherever a test sits in its file; a module's hand-computed tests may follow its longer
+    runs), ties in the order they ran."""
+    lines_of, seconds = doc["lines"], doc["seconds"]
+    run = {node: k for k, node in enumerate(lines_of)}
+    rank = {node: (seconds.get(node, 0.0), run[node]) for node in lines_of}
+    by_line: dict[int, list[str]] = {}
+    for node, lines in lines_of.items():
+        if node:
+            for ln in lines:
+                by_line.setdefault(ln, []).append(node)
+    return set(lines_of.get("", [])), {ln: sorted(nodes, key=rank.get)
+                                       for ln, nodes in by_line.items()}, rank
+
+
 class Runner:
     """Runs the tests against whatever ``MUTATE_SOURCE`` holds: through the fork server
     (default), or one ``python -m pytest`` per run (``fork=False``, or where fork is missing).
 
     With the fork server the unmutated run also records which tests run which lines of
-    the module; a mutant then runs only the tests that run its lines (all of them for a
-    line run at import, or run by no test), and a survivor is confirmed on all the tests."""
+    the module, and how long each takes; a mutant then runs only the tests that run its
+    lines, fastest first (all of them, in file order, for a line run at import or by no
+    test), and a survivor is confirmed on all the tests."""
 
     def __init__(self, tests: list[str], extra: list[str], env: dict[str, str], fork: bool,
                  trace_path: Path) -> None:
@@ -439,15 +505,8 @@ class Runner:
             return self._subprocess(self.args, 3600)
         status, secs = self._ask(self.args, 3600, trace=str(self.trace_path))
         if status == "passed" and self.trace_path.exists():
-            doc = json.loads(self.trace_path.read_text())
-            order = {node: k for k, node in enumerate(doc)}
-            by_line: dict[int, list[str]] = {}
-            for node, lines in doc.items():
-                for ln in lines:
-                    by_line.setdefault(ln, []).append(node)
-            self.at_import = set(doc.get("", []))
-            self.by_line = {ln: sorted(set(nodes) - {""}, key=order.get)
-                            for ln, nodes in by_line.items()}
+            self.at_import, self.by_line, self.rank = line_index(
+                json.loads(self.trace_path.read_text()))
         return status, secs
 
     def selection(self, first: int, last: int) -> list[str] | None:
@@ -457,10 +516,8 @@ class Runner:
         lines = range(first, last + 1)
         if any(ln in self.at_import for ln in lines):
             return None
-        nodes: list[str] = []
-        for ln in lines:
-            nodes += [n for n in self.by_line.get(ln, []) if n not in nodes]
-        return nodes or None
+        nodes = {n for ln in lines for n in self.by_line.get(ln, [])}
+        return sorted(nodes, key=self.rank.get) or None
 
     def run(self, timeout_s: float, nodes: list[str] | None = None) -> tuple[str, float]:
         args = self.args if nodes is None else [*PYTEST_ARGS, *nodes]
@@ -528,22 +585,142 @@ def _module_path(name: str) -> Path:
     raise SystemExit(f"mutate: module {name!r}: no such file (tried {', '.join(map(str, candidates))})")
 
 
-def _equivalents(rel: str) -> tuple[dict[tuple[int, str], str], list[dict]]:
-    if not EQUIVALENT_FILE.exists():
-        return {}, []
+KEY_FIELDS = ("module", "function", "code", "mutation")
+
+
+def load_equivalents(path: Path = EQUIVALENT_FILE) -> list[dict]:
+    """The [[equivalent]] entries of ``path``, each checked to have its key and reason."""
+    if not path.exists():
+        return []
     try:
-        doc = tomllib.loads(EQUIVALENT_FILE.read_text())
+        doc = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
-        raise SystemExit(f"mutate: {EQUIVALENT_FILE}: not valid TOML ({exc})") from None
-    entries = [e for e in doc.get("equivalent", []) if e.get("module") == rel]
-    out = {}
+        raise SystemExit(f"mutate: {path}: not valid TOML ({exc})") from None
+    entries = doc.get("equivalent", [])
     for k, e in enumerate(entries):
-        missing = {"module", "line", "mutation", "reason"} - set(e)
-        if missing:
-            raise SystemExit(f"mutate: {EQUIVALENT_FILE}: equivalent entry {k} for {rel} "
-                             f"lacks {', '.join(sorted(missing))}")
-        out[(int(e["line"]), str(e["mutation"]))] = str(e["reason"])
-    return out, entries
+        missing = {*KEY_FIELDS, "reason"} - set(e)
+        unknown = set(e) - {*KEY_FIELDS, "reason"}
+        if missing or unknown:
+            what = "; ".join(filter(None, [
+                missing and f"lacks {', '.join(sorted(missing))}",
+                # a line number does not say which mutant once the file is edited
+                unknown and f"has unknown {', '.join(sorted(unknown))}"]))
+            raise SystemExit(f"mutate: {path}: equivalent entry {k} ({e.get('module', '?')}) {what}"
+                             f" (keys: {', '.join(KEY_FIELDS)}, reason)")
+    return entries
+
+
+def entry_key(entry: dict) -> tuple[str, str, str]:
+    return (str(entry["function"]), str(entry["code"]), str(entry["mutation"]))
+
+
+def equivalent_keys(entries: list[dict], rel: str) -> dict[tuple[str, str, str], str]:
+    """(function, code, mutation) -> reason, for the entries of module ``rel``."""
+    return {entry_key(e): str(e["reason"]) for e in entries if e["module"] == rel}
+
+
+def stale_entries(entries: list[dict], rel: str, every: list[Mutant]) -> list[dict]:
+    """The entries of module ``rel`` that name no mutant of its source (``every``: all of
+    them, not a --line selection)."""
+    keys = {m.key for m in every}
+    return [e for e in entries if e["module"] == rel and entry_key(e) not in keys]
+
+
+def nearest_site(entry: dict, every: list[Mutant]) -> Mutant | None:
+    """The mutant a stale entry most likely meant, to re-key it by hand (never used to
+    score): the same mutation on the same code in another function (a move or a rename),
+    else the closest code with that mutation in the same function (an edited line)."""
+    same = [m for m in every if m.mutation == entry["mutation"]]
+    moved = [m for m in same if m.code == entry["code"]]
+    if moved:
+        return moved[0]
+    near = difflib.get_close_matches(entry["code"], [m.code for m in same
+                                                     if m.function == entry["function"]],
+                                     n=1, cutoff=0.6)
+    return next(m for m in same if m.function == entry["function"] and m.code == near[0]) \
+        if near else None
+
+
+def _stale_lines(stale: list[dict], every: list[Mutant] | None = None) -> list[str]:
+    out = []
+    for e in stale:
+        out.append(f"stale equivalent entry (no such mutant): {e['module']}: {e['function']}: "
+                   f"{e['mutation']}: {e['code']}")
+        m = nearest_site(e, every or [])
+        if m is not None:
+            out.append(f"    nearest today (line {m.line}): {m.function}: {m.mutation}: {m.code}")
+    return out
+
+
+def check_equivalents(entries: list[dict], root: Path = REPO) -> list[str]:
+    """The stale entries of every module the file names (a missing module: all of its),
+    each with the nearest site in its module, or else the module it moved to (the same
+    code and mutation elsewhere in the package)."""
+    out: list[str] = []
+    package: dict[str, list[Mutant]] | None = None
+    for rel in sorted({e["module"] for e in entries}):
+        path = root / rel
+        every = mutants(path.read_bytes()) if path.is_file() else []
+        for e in stale_entries(entries, rel, every):
+            out += _stale_lines([e], every)
+            if nearest_site(e, every) is not None:
+                continue
+            if package is None:  # parsed only once something is stale
+                package = {p.relative_to(root).as_posix(): mutants(p.read_bytes())
+                           for p in sorted((root / "sumo_platoon").rglob("*.py"))}
+            for other, its in package.items():
+                m = next((m for m in its if (m.code, m.mutation) == (e["code"], e["mutation"])),
+                         None)
+                if other != rel and m is not None:
+                    out.append(f"    moved to {other} (line {m.line}): {m.function}: "
+                               f"{m.mutation}: {m.code}")
+                    break
+    return out
+
+
+def _old_names(every: list[Mutant]) -> dict[tuple[int, str], Mutant]:
+    """(line, mutation) -> mutant, the mutations numbered per line (the equivalent file's
+    key before issue 23), to convert an entry still keyed by line number."""
+    out: dict[tuple[int, str], Mutant] = {}
+    seen: dict[tuple[int, str], int] = {}
+    for m in every:
+        base = re.sub(r" #\d+$", "", m.mutation)
+        k = seen[(m.line, base)] = seen.get((m.line, base), 0) + 1
+        out[(m.line, base if k == 1 else f"{base} #{k}")] = m
+    return out
+
+
+def rekey_line_entries(path: Path = EQUIVALENT_FILE, root: Path = REPO) -> list[str]:
+    """Rewrite the entries of ``path`` still keyed by ``line`` (a branch written before
+    the re-key) to function and code, read from today's source of their module, which
+    must be the source their line numbers were written for. Returns what it did."""
+    text = path.read_text()
+    entries = tomllib.loads(text).get("equivalent", [])
+    blocks = re.split(r"(?m)^(?=\[\[equivalent\]\]\s*$)", text)
+    if len(blocks) - 1 != len(entries):
+        raise SystemExit(f"mutate: {path}: cannot pair its [[equivalent]] headers with its entries")
+    done: list[str] = []
+    for k, (block, e) in enumerate(zip(blocks[1:], entries, strict=True), start=1):
+        if "line" not in e:
+            continue
+        source = root / e["module"]
+        m = _old_names(mutants(source.read_bytes())).get((int(e["line"]), e["mutation"])) \
+            if source.is_file() else None
+        if m is None:
+            raise SystemExit(f"mutate: {path}: {e['module']} line {e['line']}: no mutant "
+                             f"{e['mutation']!r} there; convert this entry by hand")
+        keyed = (f"function = {json.dumps(m.function, ensure_ascii=False)}\n"
+                 f"code = {json.dumps(m.code, ensure_ascii=False)}\n")
+        named = f"mutation = {json.dumps(m.mutation, ensure_ascii=False)}"
+        # (functions, not replacement strings: code may hold backslashes)
+        block = re.sub(r"(?m)^line = \d+\n", lambda _, text=keyed: text, block, count=1)
+        block = re.sub(r"(?m)^mutation = .*$", lambda _, text=named: text, block, count=1)
+        blocks[k] = block
+        done.append(f"{e['module']}:{e['line']}: {e['mutation']} -> {m.function}: "
+                    f"{m.mutation}: {m.code}")
+    if done:
+        path.write_text("".join(blocks))
+    return done
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -554,35 +731,52 @@ def main(argv: list[str] | None = None) -> int:
         argv, extra = argv[:k], argv[k + 1:]
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("module", help="path or dotted name, e.g. core/laws.py or core.laws")
+    ap.add_argument("module", nargs="?", help="path or dotted name, e.g. core/laws.py or core.laws")
     ap.add_argument("--tests", nargs="+", help="test files or node ids (default: the mapping in TESTS)")
     ap.add_argument("--timeout", type=float, help="per-mutant timeout in s "
                     "(default: 3 x the unmutated run + 10 s)")
     ap.add_argument("--line", type=int, nargs="+", help="only the mutants on these lines")
     ap.add_argument("--list", action="store_true", help="list the mutants and stop")
+    ap.add_argument("--check-equivalents", action="store_true",
+                    help="report the equivalent file's stale entries (all modules) and stop")
+    ap.add_argument("--rekey-line-entries", action="store_true",
+                    help="rewrite equivalent entries still keyed by line number (from a branch "
+                    "written before the re-key) to function and code, from today's source")
     ap.add_argument("-v", "--verbose", action="store_true", help="the diff of every mutant, killed too")
     ap.add_argument("--no-fork", action="store_true",
                     help="one python -m pytest per mutant instead of the fork server")
     args = ap.parse_args(argv)
 
+    if args.rekey_line_entries:
+        done = rekey_line_entries()
+        print("\n".join(done) if done else "no entry keyed by line number")
+        return 0
+    entries = load_equivalents()
+    if args.check_equivalents:
+        stale = check_equivalents(entries)
+        print("\n".join(stale) if stale else f"{EQUIVALENT_FILE.name}: {len(entries)} entries, none stale")
+        return 1 if stale else 0
+    if args.module is None:
+        ap.error("a module is needed (or --check-equivalents)")
     path = _module_path(args.module)
     rel = path.relative_to(REPO).as_posix()
     dotted = rel[:-3].replace("/", ".")
     tests = args.tests or TESTS.get(rel)
-    if not tests:
+    if not tests and not args.list:
         print(f"mutate: no tests mapped to {rel}; pass --tests", file=sys.stderr)
         return 2
-    tests = [t for t in tests if (REPO / t.split("::")[0]).exists()] if not args.tests else tests
+    if not args.tests:
+        tests = [t for t in tests or [] if (REPO / t.split("::")[0]).exists()]
     source = path.read_bytes()
-    every = mutants(source)
-    if args.line:
-        every = [m for m in every if m.line in set(args.line)]
-    equivalent, entries = _equivalents(rel)
+    everywhere = mutants(source)
+    every = [m for m in everywhere if m.line in set(args.line)] if args.line else everywhere
+    equivalent = equivalent_keys(entries, rel)
+    stale = stale_entries(entries, rel, everywhere)
     if args.list:
         for m in every:
-            tag = "  [equivalent]" if (m.line, m.mutation) in equivalent else ""
-            print(f"{rel}:{m.line}: {m.mutation}{tag}")
-        print(f"{len(every)} mutants")
+            tag = "  [equivalent]" if m.key in equivalent else ""
+            print(f"{rel}:{m.line}: {m.function}: {m.mutation}{tag}\n    {m.code}")
+        print(f"{len(every)} mutants", *_stale_lines(stale, everywhere), sep="\n")
         return 0
 
     digest = _digest(path)
@@ -613,7 +807,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{rel}: {len(every)} mutants; tests {' '.join(tests)} {' '.join(extra)}: "
               f"{base_s:.1f} s unmutated, timeout {timeout_s:.0f} s", flush=True)
         for k, m in enumerate(every, 1):
-            if (m.line, m.mutation) in equivalent:
+            if m.key in equivalent:
                 results.append((m, "equivalent", 0.0))
                 continue
             mutated = m.apply(source)
@@ -642,23 +836,21 @@ def main(argv: list[str] | None = None) -> int:
         shutil.rmtree(tmp, ignore_errors=True)
         assert _digest(path) == digest, f"{rel} changed on disk"
 
-    _report(rel, source, results, equivalent, entries, every)
+    _report(rel, source, results, _stale_lines(stale, everywhere))
     return 0
 
 
-def _report(rel, source, results, equivalent, entries, every) -> None:
+def _report(rel, source, results, stale) -> None:
     count = {v: sum(1 for _, r, _ in results if r == v)
              for v in ("killed", "survived", "timeout", "equivalent", "invalid")}
     survivors = [m for m, r, _ in results if r == "survived"]
     if survivors:
         print(f"\n=== {len(survivors)} survivors ===")
         for m in survivors:
-            print(f"--- {rel}:{m.line}: {m.mutation}")
+            print(f"--- {rel}:{m.line}: {m.function}: {m.mutation}")
             print(unified_diff(rel, source, m))
-    used = {(m.line, m.mutation) for m in every}
-    for e in entries:
-        if (int(e["line"]), str(e["mutation"])) not in used:
-            print(f"stale equivalent entry (no such mutant): line {e['line']}: {e['mutation']}")
+    for line in stale:
+        print(line)
     scored = count["killed"] + count["timeout"] + count["survived"]
     score = 100.0 * (count["killed"] + count["timeout"]) / scored if scored else float("nan")
     print(f"\n{rel}: killed {count['killed']}, timeout {count['timeout']}, "

@@ -1,7 +1,6 @@
 """What measures/run.py reads from a run folder, piece by piece, against hand-written
 manifests: every form the detector list may take, the step, the vehicle lengths, which
-instantInductionLoop file belongs to which position, and how the JSON is written. Written to
-kill the mutants of measures/run.py that the whole-folder tests let through (docs/testing.md)."""
+instantInductionLoop file belongs to which position, and how the JSON is written."""
 
 from __future__ import annotations
 
@@ -37,6 +36,16 @@ def test_read_manifest_refuses_what_is_not_a_run_manifest(tmp_path):
     assert _manifest(tmp_path, {"vehicles": VEHICLES})["vehicles"][2]["id"] == "p0.v2"
     bare = [{"id": "a", "platoon": 0, "member": 1}]  # exactly the keys needed
     assert _manifest(tmp_path, {"vehicles": bare})["vehicles"] == bare
+
+
+@pytest.mark.parametrize("key, value", [("platoon", "x"), ("member", 1.0), ("member", True),
+                                        ("platoon", None)])
+def test_read_manifest_refuses_a_platoon_or_member_that_is_not_an_integer(tmp_path, key, value):
+    # a bool is an int to Python, but not a platoon number the engine writes
+    vehicles = [dict(VEHICLES[0]), dict(VEHICLES[1], **{key: value})]
+    with pytest.raises(OutputReadError, match=rf"vehicles\[1\]\.{key} = {value!r}: expected an "
+                                              r"integer \(the engine writes one\)"):
+        _manifest(tmp_path, {"vehicles": vehicles})
 
 
 @pytest.mark.parametrize("detectors, positions", [
