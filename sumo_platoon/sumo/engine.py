@@ -302,6 +302,9 @@ class _State:
     found: dict = field(default_factory=dict)  # finding -> FindingCount (its warning line)
     stops: dict = field(default_factory=dict)  # CAV -> (edge, end m, start m) of its next stop
     stopping: set = field(default_factory=set)  # CAVs handed to SUMO until their stop ends
+    # CAV -> the vehicle standing in that CAV's own stop ahead of it: the end of its stop,
+    # not a leader for its laws (road_rules._approach_stops)
+    stop_leaders: dict = field(default_factory=dict)
 
 
 class Engine(RoadRules):
@@ -646,6 +649,8 @@ class Engine(RoadRules):
         gaps = np.array(gap_list, dtype=float)
         ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
         ahead[gaps > plan.range_m] = -1
+        if state.stop_leaders:
+            self._mask_stop_leaders(state, leader_ids, ahead)
         # no leader (''), or one not tracked yet; .nonzero(): np.flatnonzero's wrapper
         # costs more than the test on ~100 CAVs
         unknown = (ahead == -2).nonzero()[0].tolist()

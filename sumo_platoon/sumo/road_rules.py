@@ -42,6 +42,7 @@ class RoadRules:
             for vid in self.adapter.stop_ending_ids():
                 if vid in state.stopping:
                     self._resume_after_stop(state, vid, events, t)
+        state.stop_leaders.clear()
         slots, distances = self._approach_stops(state, events, t) if state.stops else ([], [])
         if state.plan.brake_for_lights:
             slots, distances = self._red_lights(state, slots, distances)
@@ -82,6 +83,9 @@ class RoadRules:
             # with a bus ahead in it: SUMO stops a vehicle at its last free place, so the
             # second bus need not wait for the first to leave)
             within = max(STOP_HANDOVER_M, position_m - start_m)
+            place = None if vid in started else self._last_free_place(vid, distance, within)
+            if place is not None:
+                state.stop_leaders[vid] = place[0]
             if vid in started or (fleet.speed_mps[slot] <= STOP_STANDING_MPS
                                   and distance <= within):  # at its stop, or just short
                 if fleet.is_controlled[slot]:
@@ -92,8 +96,35 @@ class RoadRules:
                 state.stopping.add(vid)
                 continue
             slots.append(slot)
-            distances.append(distance)
+            distances.append(distance if place is None else place[1])
         return slots, distances
+
+    def _last_free_place(self, vid: str, distance_m: float,
+                         stretch_m: float) -> tuple[str, float] | None:
+        """(id, distance in m) of the vehicle standing in the CAV's own stop ahead of it
+        and of the place behind it, its minGap short (SUMO's getLeader gap), where SUMO
+        holds a second vehicle at a bus stop (its last free place); None if there is none.
+        The CAV brakes for that place as for its stop, and its laws do not follow the
+        standing vehicle (``_mask_stop_leaders``): followed, the CTG law crept up to it
+        (measured: a bus 7.5 m short of its place still at 0.5 m/s after 15 s, its stop
+        made only after the first bus had left, 21 s later than SUMO's own bus)."""
+        if stretch_m <= STOP_HANDOVER_M:  # a plain stop: one vehicle's place
+            return None
+        leader, gap_m = self.adapter.leaders([vid], distance_m)[0]
+        if not leader or not (distance_m - stretch_m <= gap_m < distance_m):
+            return None  # none ahead in the stop, or its place is short of the stretch
+        if self.adapter.speed_and_length(leader)[0] > STOP_STANDING_MPS:
+            return None  # still moving: followed by the laws as any vehicle
+        return leader, gap_m
+
+    def _mask_stop_leaders(self, state, leader_ids: tuple, ahead: np.ndarray) -> None:
+        """No vehicle ahead (-1 in ``ahead``, SUMO's leaders of ``state.cav_ids``) of a
+        CAV whose leader stands in its stop (``_last_free_place``): a free head that
+        brakes for the place behind it."""
+        index = {vid: j for j, vid in enumerate(state.cav_ids) if vid in state.stop_leaders}
+        for vid, j in index.items():
+            if vid in state.stops and leader_ids[j] == state.stop_leaders[vid]:
+                ahead[j] = -1
 
     def _red_lights(self, state, slots: list, distances: list) -> tuple[list, list]:
         """Controlled CAVs facing a red light (or a yellow one they can stop for at
