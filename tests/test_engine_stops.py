@@ -5,11 +5,16 @@ followers' laws follow it down; standing inside the stop, SUMO registers the sto
 it for its duration; then the engine takes it back. Without this, under speed mode 32, it
 drove past its stop to the end of the edge and its followers ran into it. A human bus with a
 stop ahead of two CAVs: SUMO stops the bus, the CAVs behind it brake and nobody collides.
+Two CAV buses at one bus stop (tests/data/busstop_queue): the second arrives while the first
+stands there and makes its stop at once behind it (SUMO's last free place), as SUMO's own
+CACC buses do on the same files; it used to creep up to the first under its CTG law and make
+its stop only once the first had left, 21 s late.
 """
 
 from __future__ import annotations
 
 import json
+import subprocess
 from pathlib import Path
 
 import pandas as pd
@@ -17,6 +22,7 @@ import pytest
 from conftest import run_engine
 
 CFG = Path(__file__).resolve().parent / "data" / "stops" / "stops.sumocfg"
+QUEUE = Path(__file__).resolve().parent / "data" / "busstop_queue"
 
 
 @pytest.fixture(scope="module")
@@ -76,3 +82,73 @@ def test_cavs_behind_a_human_bus_at_its_stop(stops):
         assert _track(fcd, vid)["vehicle_speed"].min() < 10.0  # they slowed for it
     manifest = json.loads((run.run_dir / "manifest.json").read_text())
     assert manifest["n_collisions"] == 0
+
+
+def _standing(track) -> list[tuple[float, float, float]]:
+    """(first, last time, position) of each spell standing (speed < 0.01 m/s)."""
+    still = track[track["vehicle_speed"] < 0.01]
+    spells: list[list[float]] = []
+    for t, pos in zip(still.index, still["vehicle_pos"], strict=True):
+        if not spells or t - spells[-1][1] > 0.15:
+            spells.append([t, t, pos])
+        spells[-1][1] = t
+    return [tuple(spell) for spell in spells]
+
+
+@pytest.fixture(scope="module")
+def bus_queue(tmp_path_factory):
+    """The two-bus stop with the plugin, and with plain SUMO, the buses on its CACC model
+    (the safety bench's baseline, tools/safety_bench.py)."""
+    import sumolib
+    from test_safety_set import bench
+
+    out = tmp_path_factory.mktemp("bus_queue")
+    run = run_engine(QUEUE / "busstop_queue.sumocfg", out / "run")
+    assert run.manifest["status"] == "ok"
+    routes = out / "cacc.rou.xml"
+    assert bench.write_cacc_copy(QUEUE / "busstop_queue.rou.xml", routes, {"bus"}) == 1
+    subprocess.run([sumolib.checkBinary("sumo"), "-c", str(QUEUE / "busstop_queue.sumocfg"),
+                    "--route-files", str(routes), *bench.BASELINE_OPTIONS,
+                    "--fcd-output", str(out / "cacc-fcd.parquet")], check=True,
+                   capture_output=True)
+    cacc = pd.read_parquet(out / "cacc-fcd.parquet")
+    fcd = pd.read_parquet(run.run_dir / "fcd.parquet")
+    engine_log = pd.read_csv(run.run_dir / "engine_log.csv")
+    events = pd.read_csv(run.run_dir / "platoons.csv")
+    return run, fcd, engine_log, events, cacc
+
+
+def test_a_second_bus_stops_behind_the_first_while_it_stands(bus_queue):
+    run, fcd, _, events, _ = bus_queue
+    assert run.manifest["n_collisions"] == 0
+    (b1_from, b1_to, b1_pos), = _standing(_track(fcd, "b1"))
+    (b2_from, b2_to, b2_pos), = _standing(_track(fcd, "b2"))
+    # the first at the stop's end (no one ahead), as before: SUMO's window [599.8, 600]
+    assert 599.8 - 1e-6 <= b1_pos <= 600.0 + 1e-6
+    assert b1_to - b1_from == pytest.approx(30.0, abs=0.25)
+    # the second at the last free place, 600 - 12 m (the first) - 3 m (its minGap) = 585,
+    # from while the first still stands, for its own 10 s
+    assert 584.5 <= b2_pos <= 585.0
+    assert b1_from < b2_from < b1_to - 15.0
+    assert b2_to - b2_from == pytest.approx(10.0, abs=0.25)
+    leave = events[(events["vehicle"] == "b2") & (events["event"] == "leave")].iloc[0]
+    assert leave["detail"] == "stop at hw_a 600 m: SUMO holds it there"
+    assert leave["time_s"] == pytest.approx(b2_from, abs=0.15)
+
+
+def test_the_second_bus_brakes_gently_is_driven_and_stops_when_sumos_cacc_bus_does(bus_queue):
+    _, fcd, engine_log, _, cacc = bus_queue
+    b2 = _track(fcd, "b2")
+    (b2_from, _, _), = _standing(b2)
+    approach = b2.loc[:b2_from]
+    # within the service braking of the stop rule and well inside the vType's decel (4)
+    assert approach["vehicle_acceleration"].min() > -2.2
+    # the engine drove it at every moving step up to its stop (no hand-over while moving)
+    moving = approach[approach["vehicle_speed"] > 0.1].index
+    driven = set(engine_log.loc[engine_log["vehicle"] == "b2", "time_s"].round(1))
+    assert set(moving.round(1)) <= driven
+    # SUMO's own CACC bus on the same files stands there at 48.7 s (the plugin: 49.7 s;
+    # before, creeping behind the first: 70.0 s)
+    (cacc_from, _, cacc_pos), = _standing(_track(cacc, "b2"))
+    assert cacc_pos == pytest.approx(b2.loc[b2_from, "vehicle_pos"], abs=0.5)
+    assert abs(b2_from - cacc_from) <= 1.5
