@@ -26,9 +26,17 @@ from sumo_platoon.sumo.road_rules import (
 
 
 class FakeAdapter:
-    def __init__(self, lights=(), distances=None, starting=()):
+    def __init__(self, lights=(), distances=None, starting=(), leader=("", -1.0),
+                 leader_speed_mps=0.0):
         self.lights, self.distances, self.starting = list(lights), distances or {}, starting
+        self.leader, self.leader_speed_mps = leader, leader_speed_mps
         self.released = []
+
+    def leaders(self, vehicle_ids, range_m):
+        return [self.leader for _ in vehicle_ids]
+
+    def speed_and_length(self, vehicle_id):
+        return self.leader_speed_mps, 12.0
 
     def next_lights(self, vehicle_ids):
         return self.lights
@@ -109,7 +117,7 @@ def _stop_state(speed_mps, vids=("c",), start_m=299.8):
                             is_controlled=np.array([True]),
                             speed_mps=np.array([speed_mps]))
     return SimpleNamespace(fleet=fleet, stops={v: ("e", 300.0, start_m) for v in vids},
-                           warnings=[], stopping=set())
+                           warnings=[], stopping=set(), stop_leaders={})
 
 
 @pytest.mark.parametrize("speed_mps, distance_m, handed", [
@@ -157,3 +165,49 @@ def test_a_stop_sumo_has_begun_is_handed_over_and_one_off_the_route_is_dropped()
     assert host._approach_stops(state, None, 7.5) == ([], [])
     assert state.stops == {} and state.warnings == [
         "t = 7.5 s: c did not stop at e 300 m (its route no longer reaches it)"]
+
+
+@pytest.mark.parametrize("gap_m, leader_speed_mps, place", [
+    (40.0, 0.0, 40.0),     # the place 40 m ahead, at 285 m: inside the stop
+    (25.0, 0.0, 25.0),     # at the stretch's start (270 m): still inside
+    (24.99, 0.0, None),    # short of the stretch: a queue behind the stop, not a place in it
+    (55.0, 0.0, None),     # at the stop's end (300 m) or beyond: not one in the stop
+    (40.0, 0.1, 40.0),     # 0.1 m/s is standing
+    (40.0, 0.1001, None),  # still moving: the laws follow it
+])
+def test_the_last_free_place_behind_a_bus_standing_in_the_stop(gap_m, leader_speed_mps, place):
+    # the CAV 55 m short of the end of a bus stop from 270 to 300 m (its stretch starts
+    # 25 m ahead), getLeader's gap to a bus ahead (bumper to bumper minus the CAV's minGap)
+    ad = FakeAdapter(distances={"c": 55.0}, leader=("bus", gap_m),
+                     leader_speed_mps=leader_speed_mps)
+    host = Host(ad)
+    state = _stop_state(10.0, start_m=270.0)
+    slots, distances = host._approach_stops(state, None, 10.0)
+    assert slots == [0] and ad.released == []
+    if place is None:
+        assert distances == [55.0] and state.stop_leaders == {}
+    else:
+        assert distances == [place] and state.stop_leaders == {"c": "bus"}
+
+
+def test_no_last_free_place_at_a_plain_stop_or_with_no_one_ahead():
+    host = Host(FakeAdapter(distances={"c": 55.0}, leader=("bus", 40.0)))
+    state = _stop_state(10.0)  # a plain stop: SUMO's 0.2 m window
+    assert host._approach_stops(state, None, 10.0) == ([0], [55.0])
+    host = Host(FakeAdapter(distances={"c": 55.0}))  # ('', -1): no leader
+    state = _stop_state(10.0, start_m=270.0)
+    assert host._approach_stops(state, None, 10.0) == ([0], [55.0])
+    assert state.stop_leaders == {}
+
+
+def test_a_cav_behind_the_bus_in_its_stop_has_no_vehicle_ahead_for_its_laws():
+    host = Host(FakeAdapter())
+    state = SimpleNamespace(cav_ids=["a", "c", "d"], stops={"c": ("e", 300.0, 270.0)},
+                            stop_leaders={"c": "bus", "d": "bus"})
+    ahead = np.array([5, 7, 7])
+    host._mask_stop_leaders(state, ("x", "bus", "bus"), ahead)
+    # c: masked; d: no stop ahead any more (made, or dropped); a: not behind a bus
+    assert ahead.tolist() == [5, -1, 7]
+    ahead = np.array([5, 7, 7])
+    host._mask_stop_leaders(state, ("x", "car", "bus"), ahead)  # another leader now
+    assert ahead.tolist() == [5, 7, 7]
