@@ -42,8 +42,10 @@ class RoadRules:
             for vid in self.adapter.stop_ending_ids():
                 if vid in state.stopping:
                     self._resume_after_stop(state, vid, events, t)
-        state.stop_leaders.clear()
+        before, state.stop_leaders = state.stop_leaders, {}
         slots, distances = self._approach_stops(state, events, t) if state.stops else ([], [])
+        if state.stop_leaders != before:  # re-formed this step, whatever the formation interval
+            state.membership_changed = True
         if state.plan.brake_for_lights:
             slots, distances = self._red_lights(state, slots, distances)
         state.fleet.set_stop_distances(np.array(slots, dtype=np.intp), np.array(distances))
@@ -83,9 +85,6 @@ class RoadRules:
             # with a bus ahead in it: SUMO stops a vehicle at its last free place, so the
             # second bus need not wait for the first to leave)
             within = max(STOP_HANDOVER_M, position_m - start_m)
-            place = None if vid in started else self._last_free_place(vid, distance, within)
-            if place is not None:
-                state.stop_leaders[vid] = place[0]
             if vid in started or (fleet.speed_mps[slot] <= STOP_STANDING_MPS
                                   and distance <= within):  # at its stop, or just short
                 if fleet.is_controlled[slot]:
@@ -95,8 +94,11 @@ class RoadRules:
                 del state.stops[vid]
                 state.stopping.add(vid)
                 continue
+            place = self._last_free_place(vid, distance, within)
+            if place is not None:  # the place behind the vehicle standing in its stop
+                state.stop_leaders[vid], distance = place
             slots.append(slot)
-            distances.append(distance if place is None else place[1])
+            distances.append(distance)
         return slots, distances
 
     def _last_free_place(self, vid: str, distance_m: float,
