@@ -42,9 +42,11 @@ build_networks = _tool("build_networks")
 # tools/safety_bench.py; p = plugin, b = baseline, SUMO's CACC). Every other target holds on
 # every scenario, unmarked.
 TRIP_TIME_FAILS = {
-    "busstops": "trip time ratio 1.097 (70.2 s vs 64.0 s): the CAV buses approach each stop at "
-                "1.5 m/s^2 and a few seconds' lag then misses a green further on (bus 1: "
-                "+6 s at the first stop, +21 s at the second)",
+    # within 5 % now, but without a margin: kept until it has one (docs/engine.md)
+    "busstops": "trip time ratio 1.046 (66.9 s vs 64.0 s; seeds 1-7 and 100: 1.045-1.050, "
+                "step 0.05 s: 1.037): bus 2 reaches the light at n11 after its left turn's "
+                "green has ended (+80 s); SUMO's CACC bus 2 crosses 0.4 s before it ends, "
+                "plain SUMO's Krauss bus 2 misses it as the plugin's does",
 }
 SAFETY_TARGETS = ("collisions", "emergency", "driven", "platoons")
 NAMES = bench.scenario_names()
