@@ -41,13 +41,9 @@ build_networks = _tool("build_networks")
 # The trip-time target, where the engine misses it (measured on this session's engine,
 # tools/safety_bench.py; p = plugin, b = baseline, SUMO's CACC). Every other target holds on
 # every scenario, unmarked.
-TRIP_TIME_FAILS = {
-    # within 5 % now, but without a margin: kept until it has one (docs/engine.md)
-    "busstops": "trip time ratio 1.046 (66.9 s vs 64.0 s; seeds 1-7 and 100: 1.045-1.050, "
-                "step 0.05 s: 1.037): bus 2 reaches the light at n11 after its left turn's "
-                "green has ended (+80 s); SUMO's CACC bus 2 crosses 0.4 s before it ends, "
-                "plain SUMO's Krauss bus 2 misses it as the plugin's does",
-}
+# scenarios whose trip-time target is known to fail, with why (none today: busstops holds at
+# 1.046, seeds 1-7 and 100 give 1.045-1.0499; its thin margin and cause are in docs/engine.md)
+TRIP_TIME_FAILS: dict[str, str] = {}
 SAFETY_TARGETS = ("collisions", "emergency", "driven", "platoons")
 NAMES = bench.scenario_names()
 SHARED_RUN_TESTS = ("test_safety_targets", "test_trip_time_within_5_percent_of_sumos_cacc",
