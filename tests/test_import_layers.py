@@ -46,12 +46,7 @@ ALLOWED_UP: dict[tuple[str, str], str] = {
         "belongs to the run layer, but moving it changes when load_sumocfg fails, which "
         "its tests rely on (issue 23, item 5: the scenario checks).",
 }
-ALLOWED_CIRCLE_EDGES: dict[tuple[str, str], str] = {
-    ("sumo_platoon.sumo.gui_colours", "sumo_platoon.sumo.engine"):
-        "PlatoonColours subclasses engine.StepObserver, which engine.py defines and imports "
-        "PlatoonColours for --gui. The fix is StepObserver in a module of its own, an edit "
-        "of engine.py's body, which another session is rewriting (issue 23, item 2).",
-}
+ALLOWED_CIRCLE_EDGES: dict[tuple[str, str], str] = {}
 
 SUMO_BINDINGS = ("libsumo", "traci")
 ADAPTER = "sumo_platoon.sumo.adapter"

@@ -23,10 +23,9 @@ what was written, and the manifest says "failed" and why.
 
 from __future__ import annotations
 
-import contextlib
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from itertools import repeat
 from pathlib import Path
 
@@ -39,19 +38,17 @@ from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.results import RunFrames
 from sumo_platoon.scenario.model import Scenario
-from sumo_platoon.scenario.network_info import NetworkInfo
 from sumo_platoon.sumo import outputs_setup as setup
 from sumo_platoon.sumo.adapter import (
     LANE_CHANGE_MODE_NONE,
-    Collision,
     SenseMethod,
     SumoAdapter,
     error_messages,
     sumo_version,
 )
-from sumo_platoon.sumo.csv_log import CsvLog
 from sumo_platoon.sumo.gap_opening import GapOpening
 from sumo_platoon.sumo.incidents import INCIDENTS, IncidentWatch, first_line
+from sumo_platoon.sumo.observers import StepObserver
 from sumo_platoon.sumo.overrules import OVERRULES_CSV, OverruleLog
 from sumo_platoon.sumo.plan import (
     Plan,
@@ -61,10 +58,12 @@ from sumo_platoon.sumo.plan import (
     platoon_findings,
 )
 from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
+from sumo_platoon.sumo.run_logs import EngineLog, PlatoonEventLog
+from sumo_platoon.sumo.run_state import RunState
 from sumo_platoon.sumo.run_status import COMPLETED, status_notes
+from sumo_platoon.sumo.run_summary import FindingCount
 
 ProgressFn = Callable[[int, int], None]
-LOG_CHUNK_VALUES = 500_000  # per buffer: 4 MB, whatever the number of vehicles
 
 
 @dataclass(frozen=True)
@@ -108,200 +107,10 @@ class RunOptions:
     strict: bool = False  # a run with incidents (sumo/incidents.py) is a failure
 
 
-class EngineLog:
-    """engine_log.csv (time, vehicle, command, spacing error of every controlled vehicle),
-    written in chunks so memory does not grow with the run.
-
-    pyarrow's CSV writer formats the floats in C++ (shortest round-trip repr); pandas'
-    ``to_csv`` spent more time on it than SUMO on the run.
-    """
-
-    def __init__(self, path: Path, enabled: bool):
-        self.enabled = enabled
-        self.path = path
-        self._parts: list[tuple] = []  # (time, Arrow ids, commands, errors) per step
-        self._ids_of: list[str] | None = None
-        self._ids_arrow = None
-        self._values = 0
-        self._writer = None
-        self.error: OSError | None = None
-        if enabled:
-            import pyarrow as pa
-            import pyarrow.csv as pacsv
-
-            self._pa = pa
-            self._schema = pa.schema([("time_s", pa.float64()), ("vehicle", pa.string()),
-                                      ("command_mps2", pa.float64()),
-                                      ("spacing_error_m", pa.float64())])
-            self._fh = open(path, "wb")  # noqa: SIM115 - closed in close()
-            self._fh.write(b"time_s,vehicle,command_mps2,spacing_error_m\n")
-            options = pacsv.WriteOptions(include_header=False, quoting_style="none")
-            self._writer = pacsv.CSVWriter(self._fh, self._schema, write_options=options)
-
-    def add(self, time_s: float, vehicles: list[str], command: np.ndarray,
-            spacing_error: np.ndarray) -> None:
-        """One step; ``vehicles`` is the engine's list of controlled ids, a new list object
-        whenever that set changes, so its Arrow copy is made once per change, not per step."""
-        if not self.enabled:
-            return
-        if vehicles is not self._ids_of:
-            self._ids_of, self._ids_arrow = vehicles, self._pa.array(vehicles, self._pa.string())
-        self._parts.append((time_s, self._ids_arrow, command.copy(), spacing_error.copy()))
-        self._values += command.size
-        if self._values >= LOG_CHUNK_VALUES:
-            self.flush()
-
-    def flush(self) -> None:
-        if self._writer is None or not self._parts:
-            return
-        try:
-            self._write_parts()
-        except OSError as exc:  # a full disk or the file-size limit: stop logging, keep
-            self.error, self._writer = exc, None  # running; outputs/verify.py reports it
-            self.enabled, self._parts, self._values = False, [], 0
-            with contextlib.suppress(OSError):  # its buffer cannot be written either
-                self._fh.close()
-
-    def _write_parts(self) -> None:
-        pa = self._pa
-        times = np.concatenate([np.full(len(p[1]), p[0]) for p in self._parts])
-        vehicles = pa.concat_arrays([p[1] for p in self._parts])
-        table = pa.Table.from_arrays(
-            [pa.array(times), vehicles,
-             pa.array(np.concatenate([p[2] for p in self._parts])),
-             pa.array(np.concatenate([p[3] for p in self._parts]))],
-            schema=self._schema,
-        )
-        self._writer.write_table(table)
-        self._parts, self._values = [], 0
-
-    def close(self) -> None:
-        if self._writer is not None:
-            self.flush()
-        if self._writer is not None:
-            try:
-                self._writer.close()
-                self._fh.close()
-            except OSError as exc:
-                self.error = exc
-                with contextlib.suppress(OSError):
-                    self._fh.close()
-            self._writer = None
-
-
-class PlatoonEventLog(CsvLog):
-    """platoons.csv: one row per formation event (docs/engine.md lists the events)."""
-
-    COLUMNS = ("time_s", "vehicle", "platoon", "role", "member", "event", "detail")
-
-    def __init__(self, path: Path):
-        super().__init__(path, self.COLUMNS)
-        self.counts: dict[str, int] = {}
-
-    def add(self, time_s: float, fleet: Fleet, events, names: dict | None = None,
-            details: dict | None = None) -> None:
-        """``names``/``details``: slot -> vehicle id / detail, for slots already freed."""
-        for e in events:
-            vid = fleet.ids[e.slot] if 0 <= e.slot < len(fleet.ids) else None
-            if names and e.slot in names:
-                vid = names[e.slot]
-            detail = getattr(e, "detail", "") or (details or {}).get(e.slot, "")
-            self._row((f"{time_s:.6g}", vid or "", e.platoon, e.role, e.member, e.event,
-                       detail))
-            self.counts[e.event] = self.counts.get(e.event, 0) + 1
-
-    def add_check(self, time_s: float, vehicle: str, platoon: int, size: int, finding) -> None:
-        self._row((f"{time_s:.6g}", vehicle, platoon, "leader", size, "unstable", finding))
-        self.counts["unstable"] = self.counts.get("unstable", 0) + 1
-
-
-class StepObserver:
-    """A hook into the step loop (timing, tracing, probes): override what you need."""
-
-    def started(self, engine: Engine, state: _State) -> None:  # after SUMO's first step
-        pass
-
-    def stepped(self, engine: Engine, state: _State, step: int) -> None:  # after each step
-        pass
-
-    def stopped(self, engine: Engine, state: _State) -> None:  # the loop ended, SUMO open
-        pass
-
-    def finished(self, engine: Engine, state: _State) -> None:  # SUMO closed
-        pass
-
-
 def _first_places(fleet: Fleet, events):
     for e in events:
         if e.event in ("form", "join") and e.slot >= 0 and fleet.ids[e.slot] is not None:
             yield e.slot, e.platoon, e.member
-
-
-def _ranges(values: list[int]) -> str:
-    """[2, 3, 4, 7] -> "2-4, 7"."""
-    runs: list[list[int]] = []
-    for v in values:
-        if runs and v == runs[-1][-1] + 1:
-            runs[-1].append(v)
-        else:
-            runs.append([v])
-    return ", ".join(f"{r[0]}-{r[-1]}" if len(r) > 2 else ", ".join(map(str, r)) for r in runs)
-
-
-@dataclass
-class FindingCount:
-    """One stability finding of the platoons formed: where its warning line is, the first
-    platoon found so, and every platoon and size (as checked) it concerns."""
-
-    index: int  # in the run's warnings
-    first_time_s: float
-    first_platoon: int
-    platoons: set = field(default_factory=set)
-    sizes: set = field(default_factory=set)
-
-    def message(self, finding: str) -> str:
-        k = len(self.platoons)
-        n = f"n = {_ranges(sorted(self.sizes))}"
-        return (f"{finding}: {k} platoon{'s' if k > 1 else ''} formed so ({n} as checked), "
-                f"the first, platoon {self.first_platoon}, at t = {self.first_time_s:g} s "
-                f"(platoons.csv has an 'unstable' row for each)")
-
-
-@dataclass
-class _State:
-    """What the engine holds while a run is under way (the compiled plan and the fleet)."""
-
-    plan: Plan
-    net: NetworkInfo | None
-    fleet: Fleet
-    n_steps: int
-    detectors: list[setup.Detector]
-    command: list[str] = field(default_factory=list)
-    start_time_s: float = 0.0  # SUMO time of loop step 0
-    timing_s: dict[str, float] = field(default_factory=lambda: dict.fromkeys(
-        ("sense", "form", "decide", "actuate", "sumo_step", "after_step"), 0.0))
-    collisions: list[Collision] = field(default_factory=list)
-    warnings: list[str] = field(default_factory=list)
-    steps_done: int = 0
-    records: dict[str, dict] = field(default_factory=dict)  # every vehicle the engine drove
-    # cached views of the fleet, rebuilt when its membership changes
-    sense_ids: list[str] = field(default_factory=list)
-    sense_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
-    sense_slots_contiguous: bool = True  # sorted distinct slots ending at n - 1: 0..n-1
-    cav_ids: list[str] = field(default_factory=list)
-    cav_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
-    controlled_ids: list[str] = field(default_factory=list)
-    controlled_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
-    actor_ids: list[str] = field(default_factory=list)  # profile-driven vehicles present
-    actor_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
-    actor_speeds_mps: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
-    actor_accels_mps2: np.ndarray | None = None
-    membership_changed: bool = True
-    outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
-    checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
-    found: dict = field(default_factory=dict)  # finding -> FindingCount (its warning line)
-    stops: dict = field(default_factory=dict)  # CAV -> (edge, end m, start m) of its next stop
-    stopping: set = field(default_factory=set)  # CAVs handed to SUMO until their stop ends
 
 
 class Engine(RoadRules):
@@ -386,7 +195,7 @@ class Engine(RoadRules):
             raise reraise
         return RunResult(self.files.run_dir, manifest)
 
-    def _prepare(self) -> _State:
+    def _prepare(self) -> RunState:
         sc = self.scenario
         if sc.sumocfg is not None:
             plan, net, detectors = compile_sumocfg(sc, self.files, gui=self.options.gui)
@@ -404,12 +213,12 @@ class Engine(RoadRules):
         fleet = Fleet(sc.step_s, sc.lag_method, sc.interpolate_delays, plan.max_delay_s,
                       plan.transition, free_road=plan.free_road, comm=sc.comm,
                       collision_braking=plan.saturate)
-        state = _State(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
+        state = RunState(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
                        detectors=detectors, command=plan.command)
         state.warnings.extend(plan.warnings)
         return state
 
-    def _start(self, state: _State) -> None:
+    def _start(self, state: RunState) -> None:
         plan, ad = state.plan, self.adapter
         ad.start(state.command, self.scenario.step_s)
         ad.step()  # the first step inserts the vehicles departing at the start
@@ -420,7 +229,7 @@ class Engine(RoadRules):
                 raise SimulationError(f"SUMO did not insert {', '.join(missing[:5])} at t = 0")
         state.start_time_s = ad.time_s()
 
-    def _loop(self, state: _State, log: EngineLog, events: PlatoonEventLog) -> None:
+    def _loop(self, state: RunState, log: EngineLog, events: PlatoonEventLog) -> None:
         sc, ad, fleet = self.scenario, self.adapter, state.fleet
         progress = self.options.progress
         io_only = self.options.io_only
@@ -505,7 +314,7 @@ class Engine(RoadRules):
                                       f"before the planned {state.n_steps} steps")
                 break
 
-    def _mute(self, state: _State, outages, t: float) -> None:
+    def _mute(self, state: RunState, outages, t: float) -> None:
         """The senders of the scripted outages that are silent at ``t`` (a few per run)."""
         comm, slot_of = state.fleet.comm, state.fleet.slot_of
         comm.muted[:] = False
@@ -514,7 +323,7 @@ class Engine(RoadRules):
                 comm.muted[slot_of[vid]] = True
 
     # -- membership: who is in the fleet ------------------------------------------------
-    def _membership(self, state: _State, events: PlatoonEventLog, t: float) -> bool:
+    def _membership(self, state: RunState, events: PlatoonEventLog, t: float) -> bool:
         """Departures and arrivals of the last step; True if the fleet changed."""
         ad, plan, fleet = self.adapter, state.plan, state.fleet
         gone, came = ad.left_and_entered()
@@ -542,7 +351,7 @@ class Engine(RoadRules):
             self._refresh_views(state)
         return changed
 
-    def _admit(self, state: _State, vid: str, params, communicates: bool = False) -> int:
+    def _admit(self, state: RunState, vid: str, params, communicates: bool = False) -> int:
         ad, fleet = self.adapter, state.fleet
         length, min_gap, accel, decel = ad.vehicle_geometry(vid)
         odo, spd = np.zeros(1), np.zeros(1)
@@ -572,7 +381,7 @@ class Engine(RoadRules):
         state.membership_changed = True
         return slot
 
-    def _release(self, state: _State, vid: str, events: PlatoonEventLog, t: float,
+    def _release(self, state: RunState, vid: str, events: PlatoonEventLog, t: float,
                  detail: str = "") -> None:
         fleet = state.fleet
         slot = fleet.slot_of[vid]
@@ -582,14 +391,14 @@ class Engine(RoadRules):
         self.adapter.forget(vid)
         state.membership_changed = True
 
-    def _refresh_controlled(self, state: _State) -> None:
+    def _refresh_controlled(self, state: RunState) -> None:
         fleet = state.fleet
         if fleet.controlled_changed:
             state.controlled_slots = fleet.controlled_slots.copy()
             state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
             fleet.controlled_changed = False
 
-    def _refresh_views(self, state: _State) -> None:
+    def _refresh_views(self, state: RunState) -> None:
         fleet = state.fleet
         state.sense_ids, state.sense_slots = fleet.tracked()
         n = state.sense_slots.size
@@ -606,7 +415,7 @@ class Engine(RoadRules):
         state.membership_changed = False
 
     # -- formation: who follows whom ----------------------------------------------------
-    def _keep_to_controlled_lanes(self, state: _State, events: PlatoonEventLog, t: float) -> None:
+    def _keep_to_controlled_lanes(self, state: RunState, events: PlatoonEventLog, t: float) -> None:
         """``control_lanes``: a CAV is the engine's only on those lanes (or edges); off them
         it is released to SUMO ("leave") and taken over again when it comes back. On a
         junction's internal lane it keeps what it was."""
@@ -632,7 +441,7 @@ class Engine(RoadRules):
         if state.membership_changed:
             self._refresh_views(state)
 
-    def _form(self, state: _State, events: PlatoonEventLog, t: float) -> None:
+    def _form(self, state: RunState, events: PlatoonEventLog, t: float) -> None:
         ad, fleet, plan = self.adapter, state.fleet, state.plan
         if plan.control_lanes:
             self._keep_to_controlled_lanes(state, events, t)
@@ -685,7 +494,7 @@ class Engine(RoadRules):
                 state.records.get(fleet.ids[slot], {}).setdefault("member", member)
             self._check_platoons(state, new_events, events, t)
 
-    def _check_platoons(self, state: _State, new_events, events: PlatoonEventLog,
+    def _check_platoons(self, state: RunState, new_events, events: PlatoonEventLog,
                         t: float) -> None:
         """Props 1-5 of every platoon whose composition changed (cached by composition)."""
         if not state.plan.check_stability:
@@ -709,7 +518,7 @@ class Engine(RoadRules):
                 seen.sizes.add(checked_n)
                 state.warnings[seen.index] = seen.message(finding)
 
-    def _after_step(self, state: _State) -> None:
+    def _after_step(self, state: RunState) -> None:
         new = self.adapter.new_collisions()
         if new:
             state.collisions.extend(new)
@@ -720,7 +529,7 @@ class Engine(RoadRules):
                     f"{c.lane} at {c.position_m:.2f} m (--fail-on-collision)")
 
     # -- records ----------------------------------------------------------------------
-    def _vehicle_records(self, state: _State) -> list[dict]:
+    def _vehicle_records(self, state: RunState) -> list[dict]:
         """The declared vehicles (p{platoon}.v{member}) of a corridor scenario, else every
         vehicle the engine drove or looked at, with its first platoon and place."""
         if state.plan.declared_records:
@@ -731,12 +540,12 @@ class Engine(RoadRules):
                 for r in state.records.values()]
 
     @staticmethod
-    def _authority_record(state: _State, vid: str) -> dict:
+    def _authority_record(state: RunState, vid: str) -> dict:
         commanded, overruled, emergencies = state.fleet.authority_of(vid)
         return {"commanded_steps": commanded, "overruled_steps": overruled,
                 "emergency_steps": emergencies, "authority": share(commanded, overruled)}
 
-    def _incidents(self, state: _State, watch: IncidentWatch, manifest: dict) -> str:
+    def _incidents(self, state: RunState, watch: IncidentWatch, manifest: dict) -> str:
         """The run's status once its incidents are known: "incidents" for a completed run
         with any, "failed" with any under ``strict``."""
         self.observers.remove(watch)
@@ -753,11 +562,11 @@ class Engine(RoadRules):
             manifest["status"] = INCIDENTS
         return manifest["status"]
 
-    def _where(self, state: _State, what: str) -> str:
+    def _where(self, state: RunState, what: str) -> str:
         t = state.start_time_s + state.steps_done * self.scenario.step_s
         return f"{what} at step {state.steps_done} (t = {t:g} s)"
 
-    def _summary(self, state: _State, status: str, reason: str | None, wall_s: float) -> dict:
+    def _summary(self, state: RunState, status: str, reason: str | None, wall_s: float) -> dict:
         steps = state.steps_done
         n = max(len(state.controlled_ids), 1)
         return {
@@ -787,7 +596,7 @@ class Engine(RoadRules):
             **({"comm": self._comm_summary(state)} if state.fleet.comm is not None else {}),
         }
 
-    def _authority_summary(self, state: _State) -> dict:
+    def _authority_summary(self, state: RunState) -> dict:
         """The share of the run's driven vehicle-steps whose command SUMO applied, the
         lowest of any vehicle, and SUMO's emergency brakings (overrules.csv has each)."""
         a = state.fleet.authority
@@ -801,7 +610,7 @@ class Engine(RoadRules):
                 "emergency_vehicle_steps": a.total_emergencies,
                 "first_emergency": self.overrules.first_emergency}
 
-    def _comm_summary(self, state: _State) -> dict:
+    def _comm_summary(self, state: RunState) -> dict:
         fleet = state.fleet
         driven = max(fleet.controlled_steps, 1)
         return {"params": {k: v for k, v in fleet.comm.params.__dict__.items()},

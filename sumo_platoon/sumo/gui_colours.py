@@ -23,7 +23,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from sumo_platoon.sumo.engine import StepObserver
+from sumo_platoon.sumo.observers import StepObserver
 
 Colour = tuple[int, int, int, int]
 # matplotlib's tab10 without its grey and pink (too near the role colours)
