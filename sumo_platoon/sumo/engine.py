@@ -33,7 +33,6 @@ import numpy as np
 
 from sumo_platoon import manifest as mf
 from sumo_platoon import rundir, signals
-from sumo_platoon.core.authority import share
 from sumo_platoon.core.fleet import Fleet, VehicleInfo
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.results import RunFrames
@@ -61,7 +60,7 @@ from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
 from sumo_platoon.sumo.run_logs import EngineLog, PlatoonEventLog
 from sumo_platoon.sumo.run_state import RunState
 from sumo_platoon.sumo.run_status import COMPLETED, status_notes
-from sumo_platoon.sumo.run_summary import FindingCount
+from sumo_platoon.sumo.run_summary import FindingCount, run_summary, vehicle_records
 
 ProgressFn = Callable[[int, int], None]
 
@@ -141,7 +140,7 @@ class Engine(RoadRules):
         manifest = mf.base_manifest(sc, sumo_version(), state.command)
         if state.plan.sumo is not None:  # sumo_command: the replay (run.sumocfg), final paths
             manifest.update(state.plan.sumo.manifest_entries())
-        manifest["vehicles"] = self._vehicle_records(state)
+        manifest["vehicles"] = vehicle_records(state)
         manifest["leader_profile"] = self.profile_description
         manifest["detectors"] = [d.as_dict() for d in state.detectors]
         manifest["formation"] = state.plan.describe()
@@ -182,9 +181,12 @@ class Engine(RoadRules):
             reason = f"{reason} | sumo.log: {' / '.join(sumo_errors[-3:])}"
         manifest["files"] = self.files.publish()
         manifest["sumo_counts"] = _sumo_counts(state.plan, self.files.run_dir)
-        manifest["vehicles"] = self._vehicle_records(state)
+        manifest["vehicles"] = vehicle_records(state)
         manifest["platoon_events"] = events.counts
-        manifest.update(self._summary(state, status, reason, wall_s))
+        manifest.update(run_summary(state, status, reason, wall_s, step_s=sc.step_s,
+                                    options=self.options, gaps=self.gaps,
+                                    first_emergency=self.overrules.first_emergency,
+                                    timing_s=state.timing_s))
         status = self._incidents(state, watch, manifest)  # "incidents" (sumo/incidents.py)
         manifest["status_notes"] = status_notes(sc, manifest)  # "ok", but ... (run_status.py)
         mf.write_manifest(self.files.run_dir, manifest)
@@ -528,23 +530,6 @@ class Engine(RoadRules):
                     f"collision at t = {c.time_s:g} s: {c.collider} ran into {c.victim} on "
                     f"{c.lane} at {c.position_m:.2f} m (--fail-on-collision)")
 
-    # -- records ----------------------------------------------------------------------
-    def _vehicle_records(self, state: RunState) -> list[dict]:
-        """The declared vehicles (p{platoon}.v{member}) of a corridor scenario, else every
-        vehicle the engine drove or looked at, with its first platoon and place."""
-        if state.plan.declared_records:
-            return [{**r, **(self._authority_record(state, r["id"]) if r["role"] == "member"
-                             else {})} for r in state.plan.declared_records]
-        return [{"platoon": -1, "member": 0, **r,
-                 **(self._authority_record(state, r["id"]) if r["kind"] == "cav" else {})}
-                for r in state.records.values()]
-
-    @staticmethod
-    def _authority_record(state: RunState, vid: str) -> dict:
-        commanded, overruled, emergencies = state.fleet.authority_of(vid)
-        return {"commanded_steps": commanded, "overruled_steps": overruled,
-                "emergency_steps": emergencies, "authority": share(commanded, overruled)}
-
     def _incidents(self, state: RunState, watch: IncidentWatch, manifest: dict) -> str:
         """The run's status once its incidents are known: "incidents" for a completed run
         with any, "failed" with any under ``strict``."""
@@ -565,60 +550,6 @@ class Engine(RoadRules):
     def _where(self, state: RunState, what: str) -> str:
         t = state.start_time_s + state.steps_done * self.scenario.step_s
         return f"{what} at step {state.steps_done} (t = {t:g} s)"
-
-    def _summary(self, state: RunState, status: str, reason: str | None, wall_s: float) -> dict:
-        steps = state.steps_done
-        n = max(len(state.controlled_ids), 1)
-        return {
-            "status": status,
-            "reason": reason,
-            "finished_utc": mf.now_iso(),
-            "wall_time_s": wall_s,
-            "steps": steps,
-            "steps_planned": state.n_steps,
-            "simulated_s": steps * self.scenario.step_s,
-            "control_start_s": state.start_time_s,
-            "vehicles_driven": sum(1 for r in state.records.values() if r["kind"] == "cav"),
-            "collision_braking_vehicle_steps": state.fleet.collision_brakings,
-            "authority": self._authority_summary(state),
-            "gap_opening": {"vehicle_steps": self.gaps.yield_steps,
-                            "mergers_helped": len(self.gaps.mergers_helped)},
-            "us_per_vehicle_step": 1e6 * wall_s / max(steps * n, 1),
-            "sense_method": self.options.sense_method,
-            "io_only": self.options.io_only,
-            # seconds spent in each stage of the step loop, and per vehicle-step in us
-            "timing_s": dict(state.timing_s),
-            "timing_us_per_vehicle_step": {
-                key: 1e6 * value / max(steps * n, 1) for key, value in state.timing_s.items()},
-            "collisions": [c.__dict__ for c in state.collisions],
-            "n_collisions": len(state.collisions),
-            "warnings": state.warnings,
-            **({"comm": self._comm_summary(state)} if state.fleet.comm is not None else {}),
-        }
-
-    def _authority_summary(self, state: RunState) -> dict:
-        """The share of the run's driven vehicle-steps whose command SUMO applied, the
-        lowest of any vehicle, and SUMO's emergency brakings (overrules.csv has each)."""
-        a = state.fleet.authority
-        per_vehicle = [share(*state.fleet.authority_of(r["id"])[:2])
-                       for r in state.records.values() if r["kind"] == "cav"]
-        per_vehicle = [x for x in per_vehicle if x == x]
-        return {"run": share(a.total_commanded, a.total_overruled),
-                "lowest_vehicle": min(per_vehicle) if per_vehicle else float("nan"),
-                "commanded_vehicle_steps": a.total_commanded,
-                "overruled_vehicle_steps": a.total_overruled,
-                "emergency_vehicle_steps": a.total_emergencies,
-                "first_emergency": self.overrules.first_emergency}
-
-    def _comm_summary(self, state: RunState) -> dict:
-        fleet = state.fleet
-        driven = max(fleet.controlled_steps, 1)
-        return {"params": {k: v for k, v in fleet.comm.params.__dict__.items()},
-                "degraded_vehicle_steps": fleet.degraded_steps,
-                "floored_vehicle_steps": fleet.floored_steps,
-                "controlled_vehicle_steps": driven,
-                "share_degraded": fleet.degraded_steps / driven,
-                "outages": [list(o) for o in self.options.comm_outages]}
 
 
 def _sumo_errors(log_path: Path) -> list[str]:
