@@ -16,7 +16,10 @@ targets are sums of links along the platoon, folded into the column's constant.
     step:  observe (vehicles ahead -> formation -> re-plan the columns that changed)
         -> decide (history push, controller, transitions, limits, actuation lag)
 
-The fleet imports nothing of SUMO; the engine feeds it.
+Its parts: the slots (admit, release, resize: core/fleet_slots.py) and the communication
+(links, modes and their events: core/fleet_comm.py) are mixins of ``Fleet``; the roles,
+the observation and the step are here. The fleet imports nothing of SUMO; the engine
+feeds it.
 """
 
 from __future__ import annotations
@@ -30,9 +33,10 @@ import numpy as np
 from sumo_platoon.comm.degrade import braking_bound_mps2
 from sumo_platoon.comm.fleet_links import CommEvent, FleetLinks, degraded_time_gap_s
 from sumo_platoon.comm.params import CommParams
-from sumo_platoon.comm.surface import communicated_terms
 from sumo_platoon.core.authority import Authority
 from sumo_platoon.core.control import SlotController
+from sumo_platoon.core.fleet_comm import FleetComm
+from sumo_platoon.core.fleet_slots import FleetSlots
 from sumo_platoon.core.formation import NO_VEHICLE, Event, Formation, Place, role_of
 from sumo_platoon.core.history import StateHistory, delay_in_steps
 from sumo_platoon.core.roles import (
@@ -44,7 +48,7 @@ from sumo_platoon.core.roles import (
     row_layout,
 )
 from sumo_platoon.core.transition import TransitionParams, Transitions
-from sumo_platoon.core.vehicle import LagMethod, lag_factor
+from sumo_platoon.core.vehicle import LagMethod
 from sumo_platoon.errors import NumericsError
 from sumo_platoon.params import PlatoonParams
 
@@ -107,7 +111,7 @@ class FleetStep(NamedTuple):  # a tuple: built every step, cheaper than a datacl
     overruled: np.ndarray  # slots whose last command SUMO did not apply (core/authority.py)
 
 
-class Fleet:
+class Fleet(FleetSlots, FleetComm):
     def __init__(self, step_s: float, lag_method: LagMethod = "zoh", interpolate: bool = False,
                  max_delay_s: float = 1.0, transition: TransitionParams | None = None,
                  capacity: int = 64, free_road: str = "sumo", comm: CommParams | None = None,
@@ -160,156 +164,6 @@ class Fleet:
         self._resize(capacity)
         self.steps = 0
 
-    # -- slots ------------------------------------------------------------------------
-    def _resize(self, capacity: int) -> None:
-        def grown(a: np.ndarray | None, fill, dtype=float) -> np.ndarray:
-            out = np.full(capacity, fill, dtype=dtype)
-            if a is not None:
-                out[: a.size] = a
-            return out
-
-        old = self.capacity
-        g = getattr
-        self.odometer_m = grown(g(self, "odometer_m", None), 0.0)
-        self.speed_mps = grown(g(self, "speed_mps", None), 0.0)
-        self.link_m = grown(g(self, "link_m", None), np.nan)
-        self.ahead = grown(g(self, "ahead", None), NO_VEHICLE, np.intp)
-        self.length_m = grown(g(self, "length_m", None), 0.0)
-        self.min_gap_m = grown(g(self, "min_gap_m", None), 0.0)
-        self.max_accel = grown(g(self, "max_accel", None), np.inf)
-        self.max_decel = grown(g(self, "max_decel", None), np.inf)
-        self._neg_max_decel = -self.max_decel
-        self.max_speed = grown(g(self, "max_speed", None), np.inf)
-        self._top_speed_factor = grown(g(self, "_top_speed_factor", None), 1.0)
-        self.communicates = grown(g(self, "communicates", None), False, bool)
-        self.is_cav = grown(g(self, "is_cav", None), False, bool)
-        self.is_controlled = grown(g(self, "is_controlled", None), False, bool)
-        self._accel_to_speed = grown(g(self, "_accel_to_speed", None), 0.0)
-        self._command_to_speed = grown(g(self, "_command_to_speed", None), 0.0)
-        self._prev_speed = grown(g(self, "_prev_speed", None), 0.0)
-        self._stop_engaged = grown(g(self, "_stop_engaged", None), False, bool)
-        self._is_cruising = grown(g(self, "_is_cruising", None), False, bool)
-        self._speed_factor = grown(g(self, "_speed_factor", None), 1.0)
-        self._vtype_max_speed = grown(g(self, "_vtype_max_speed", None), np.inf)
-        self.lag_s = grown(g(self, "lag_s", None), 0.0)
-        self._accel = np.zeros(capacity)
-        self._next = np.full(capacity, np.nan)
-        self._part = np.zeros(capacity)
-        self._controlled_slots = np.flatnonzero(self.is_controlled)
-        self._closing_plan = None
-        self.ids.extend([None] * (capacity - old))
-        self._free.extend(range(capacity - 1, old - 1, -1))
-        if old:
-            self.history.resize(capacity)
-            self.controller.grow()
-            self.transitions.resize(capacity)
-            self.authority.resize(capacity)
-            if self.comm is not None:
-                self.comm.resize(capacity)
-        self.capacity = capacity
-
-    def _take_slot(self, vehicle_id: str, info: VehicleInfo, speed_mps: float,
-                   odometer_m: float) -> int:
-        if not self._free:
-            self._resize(2 * self.capacity)
-        slot = self._free.pop()
-        self.ids[slot] = vehicle_id
-        self.slot_of[vehicle_id] = slot
-        self.length_m[slot] = info.length_m
-        self.min_gap_m[slot] = info.min_gap_m
-        self.max_accel[slot] = info.max_accel_mps2
-        self.max_decel[slot] = info.max_decel_mps2
-        self._neg_max_decel[slot] = -info.max_decel_mps2
-        self.max_speed[slot] = info.max_speed_mps
-        self._speed_factor[slot] = info.speed_factor
-        self._vtype_max_speed[slot] = info.vtype_max_speed_mps
-        self.communicates[slot] = info.communicates
-        self.odometer_m[slot] = odometer_m
-        self.speed_mps[slot] = speed_mps
-        self._prev_speed[slot] = speed_mps
-        self.link_m[slot] = np.nan
-        self.ahead[slot] = NO_VEHICLE
-        s = np.array([slot])
-        self.history.fill_steady_columns(s, np.array([odometer_m]), np.array([speed_mps]))
-        self.controller.clear(slot)
-        self.transitions.end(s)
-        self.authority.reset(slot)
-        if self.comm is not None:
-            self.comm.drop(slot)
-        decel = info.max_decel_mps2 if np.isfinite(info.max_decel_mps2) else None
-        if decel is not None:
-            self.transitions.max_decel_mps2[slot] = decel
-        return slot
-
-    def admit_cav(self, vehicle_id: str, params: PlatoonParams, info: VehicleInfo,
-                  speed_mps: float, odometer_m: float) -> int:
-        slot = self._take_slot(vehicle_id, info, speed_mps, odometer_m)
-        self.is_cav[slot] = True
-        self.params[slot] = params
-        self._unplaced.add(slot)
-        alpha = float(lag_factor(params.vehicle.actuation_lag_s, self.step_s, self.lag_method))
-        self.lag_s[slot] = params.vehicle.actuation_lag_s
-        self._accel_to_speed[slot] = self.step_s * alpha
-        self._command_to_speed[slot] = self.step_s * (1.0 - alpha)
-        return slot
-
-    def admit_other(self, vehicle_id: str, info: VehicleInfo, speed_mps: float,
-                    odometer_m: float) -> int:
-        return self._take_slot(vehicle_id, info, speed_mps, odometer_m)
-
-    def release(self, vehicle_id: str) -> list[Event]:
-        """A vehicle out of the fleet (arrived, teleported, parked, out of control); the
-        events of the vehicle and of the CAVs behind it that re-form."""
-        slot = self.slot_of.pop(vehicle_id, None)
-        if slot is None:
-            return []
-        if self.is_cav[slot]:
-            events = self.formation.remove(slot)
-        else:
-            events = self.formation.forget_vehicle(slot)
-        self._unplaced.discard(slot)
-        self._stop_engaged[slot] = False
-        self._is_cruising[slot] = False
-        if self._stop_slots.size:
-            keep = self._stop_slots != slot
-            self._stop_slots, self._stop_distance_m = self._stop_slots[keep], self._stop_distance_m[keep]
-        # whoever had it ahead has nothing known ahead now, and is placed again at the next
-        # observation whatever it sees: a slot is reused at once, and the next vehicle in it
-        # (the same vehicle, no longer a CAV, or another) is not the one they followed
-        behind = self.ahead == slot
-        self.ahead[behind] = NO_VEHICLE
-        self.link_m[behind] = np.nan
-        self._unplaced.update(int(s) for s in np.flatnonzero(behind & self.is_cav) if s != slot)
-        self.is_cav[slot] = False
-        self.is_controlled[slot] = False
-        self._derive_controlled()
-        self.controlled_changed = True
-        self.params.pop(slot, None)
-        self._roles.pop(slot, None)
-        self.controller.clear(slot)
-        self.transitions.end(np.array([slot]))
-        counts = self.authority.reset(slot)
-        if counts[0]:
-            before = self._authority_before.setdefault(vehicle_id, [0, 0, 0])
-            for k, c in enumerate(counts):
-                before[k] += c
-        if self.comm is not None:
-            self.comm.drop(slot)
-        self.ids[slot] = None
-        self._free.append(slot)
-        return events
-
-    def authority_of(self, vehicle_id: str) -> tuple[int, int, int]:
-        """(commanded, overruled, emergency) steps of a vehicle over the whole run so far,
-        its present slot included."""
-        out = list(self._authority_before.get(vehicle_id, (0, 0, 0)))
-        slot = self.slot_of.get(vehicle_id)
-        if slot is not None:
-            a = self.authority
-            out = [out[0] + int(a.commanded[slot]), out[1] + int(a.overruled[slot]),
-                   out[2] + int(a.emergencies[slot])]
-        return out[0], out[1], out[2]
-
     # -- formation callbacks ----------------------------------------------------------
     def _is_cav(self, slot: int) -> bool:
         return slot != NO_VEHICLE and bool(self.is_cav[slot])
@@ -338,11 +192,6 @@ class Fleet:
         return self.params[head].size
 
     # -- the state SUMO reports -------------------------------------------------------
-    def tracked(self) -> tuple[list[str], np.ndarray]:
-        """Ids and slots of every vehicle with a slot (for sensing)."""
-        slots = np.array(sorted(self.slot_of.values()), dtype=np.intp)
-        return [self.ids[s] for s in slots], slots
-
     def observe(self, cav_slots: np.ndarray, ahead: np.ndarray,
                 front_to_front_m: np.ndarray) -> tuple[list[Event], list[int]]:
         """The vehicle ahead of each CAV (slot, ``NO_VEHICLE`` when none is in range) and
@@ -543,70 +392,6 @@ class Fleet:
         if modes_changed:
             self._log_modes(modes_changed)
 
-    # -- communication ----------------------------------------------------------------
-    def _update_links(self, slot: int) -> dict[int, int]:
-        """The slot's links as receiver: one per sender its nominal role reads a message
-        from (``communicated_terms``), opened and closed as that role changes."""
-        nominal = self.nominal_role(slot)
-        senders = []
-        if nominal is not None:
-            spec, targets, _ = nominal
-            layout = row_layout(spec, self.step_s, self.interpolate)
-            comm = communicated_terms(layout.target, layout.quantity, spec.law,
-                                      leader_is_predecessor=len(targets) > 2
-                                      and targets[2] == targets[1])
-            wanted = sorted({int(t) for t in layout.target[comm]})
-            senders = sorted(int(targets[t]) for t in wanted)
-            anchors = {int(targets[t]): float(nominal[2][t]) for t in wanted}
-            return self.comm.set_links(slot, senders, anchors)
-        return self.comm.set_links(slot, senders)
-
-    @staticmethod
-    def _term_links(spec: RowSpec, targets, layout, links: dict[int, int]) -> np.ndarray:
-        comm = communicated_terms(layout.target, layout.quantity, spec.law,
-                                  leader_is_predecessor=len(targets) > 2
-                                  and targets[2] == targets[1])
-        by_target = np.array([links.get(int(t), -1) for t in targets], dtype=np.intp)
-        return np.where(comm, by_target[layout.target], -1)
-
-    def _members_in_order(self, platoons: set[int]) -> dict[int, list[int]]:
-        place, members = self.formation.place, self.formation.members
-        return {pid: sorted(members.get(pid, ()), key=lambda s: place[s].member)
-                for pid in platoons}
-
-    def _propagate(self, slots) -> list[int]:
-        """The sensor-only law is in effect for a CAV whose own links are stale and for
-        every CAV behind it in its platoon (``comm.degrade.propagate_down``: followed
-        nominally, a degraded vehicle's wider gap drives the CS leader term into it);
-        returns the slots whose mode in effect changed."""
-        comm, place = self.comm, self.formation.place
-        platoons = {place[s].platoon for s in slots if s in place}
-        changed = []
-        for members in self._members_in_order(platoons).values():
-            ahead = False
-            for s in members:
-                ahead = ahead or bool(comm.own[s])
-                if ahead != bool(comm.effective[s]):
-                    comm.effective[s] = ahead
-                    changed.append(s)
-        outside = [s for s in slots if s not in place and comm.effective[s]]
-        comm.effective[outside] = False
-        return changed + outside
-
-    def _comm_step(self) -> None:
-        """Every link one step on; a receiver whose own links turned stale, or were fresh
-        for ``recovery_s``, re-plans its platoon (its mode and those of the CAVs behind)."""
-        comm = self.comm
-        entered, recovered = comm.advance(self.odometer_m)
-        if entered.any() or recovered.any():
-            own_changed = np.flatnonzero(entered | recovered).tolist()
-            place = self.formation.place
-            platoons = {place[s].platoon for s in own_changed if s in place}
-            members = [s for m in self._members_in_order(platoons).values() for s in m]
-            self._replan(members)  # logs the modes that changed
-        self.degraded_steps += int(np.count_nonzero(comm.effective[self._controlled_slots]))
-        self.controlled_steps += self._controlled_slots.size
-
     def _braking_ceiling(self, command: np.ndarray) -> np.ndarray:
         """Krauss's safe speed as a ceiling on the command of every CAV in the sensor-only
         law (``comm.degrade.braking_bound_mps2``, on the radar gap and the present speeds;
@@ -629,25 +414,6 @@ class Fleet:
         ceiling[slots] = bound
         self.floored_steps += int(np.count_nonzero(bound < command[slots]))
         return ceiling
-
-    def _log_modes(self, slots: list[int]) -> None:
-        """A ``degraded`` / ``recovered`` event per slot whose mode in effect changed
-        (a receiver's own links, or a change of who is ahead of it in its platoon)."""
-        comm = self.comm
-        for s in slots:
-            p = self.formation.place.get(s)
-            if p is None or s not in self._roles:
-                continue
-            if comm.effective[s]:
-                cause = "own links" if comm.own[s] else "behind a degraded vehicle"
-                spec = self._roles[s][0]
-                detail = f"{cause}: {comm.describe_links(s, self.ids)}"
-                if spec.law == "ctg" and spec.time_gap_s:
-                    detail += f"; sensor-only CTG, time gap {spec.time_gap_s[0]:.4g} s"
-            else:
-                detail = f"fresh: {comm.describe_links(s, self.ids)}"
-            self.comm_events.append(CommEvent(s, "degraded" if comm.effective[s] else "recovered",
-                                              p.platoon, p.member, role_of(p), detail))
 
     # -- decide -----------------------------------------------------------------------
     def step(self, known_accel_mps2: np.ndarray | None = None,
