@@ -638,6 +638,21 @@ class Fleet(FleetSlots, FleetComm):
     def controlled_slots(self) -> np.ndarray:
         return self._controlled_slots
 
+    def controlled_change(self) -> np.ndarray | None:
+        """The controlled slots (a copy) if they changed since the last call, else None."""
+        if not self.controlled_changed:
+            return None
+        self.controlled_changed = False
+        return self._controlled_slots.copy()
+
+    def take_handovers(self) -> tuple[list[int], list[int]]:
+        """The slots whose control changed since the last call, handed over once: (to take
+        from SUMO, to give back to it)."""
+        taken, freed = self.taken, self.freed
+        if taken or freed:
+            self.taken, self.freed = [], []
+        return taken, freed
+
     def place_of(self, slot: int) -> tuple[int, int, str]:
         """(platoon id, member, role) of a slot; (-1, 0, "none") for a non-member."""
         place = self.formation.place.get(slot)

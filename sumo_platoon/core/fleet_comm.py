@@ -28,7 +28,9 @@ class FleetComm:
     def take_comm_events(self) -> list[CommEvent]:
         """The ``degraded`` / ``recovered`` events since the last call (the engine's
         platoons.csv rows), handed over once."""
-        events, self.comm_events = self.comm_events, []
+        events = self.comm_events
+        if events:
+            self.comm_events = []
         return events
 
     def silence(self, slots) -> None:

@@ -176,3 +176,14 @@ class FleetSlots:
         """Ids and slots of every vehicle with a slot (for sensing)."""
         slots = np.array(sorted(self.slot_of.values()), dtype=np.intp)
         return [self.ids[s] for s in slots], slots
+
+    def sensed_views(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """The odometers and speeds of slots 0 .. n-1, to be filled in place with what SUMO
+        reports this step (when the tracked slots are exactly those)."""
+        return self.odometer_m[:n], self.speed_mps[:n]
+
+    def set_sensed(self, slots: np.ndarray, odometer_m: np.ndarray,
+                   speed_mps: np.ndarray) -> None:
+        """What SUMO reports this step of the vehicles in ``slots``."""
+        self.odometer_m[slots] = odometer_m
+        self.speed_mps[slots] = speed_mps

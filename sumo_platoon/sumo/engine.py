@@ -3,15 +3,18 @@
     prepare  : the scenario compiled into a Plan (sumo/plan.py): SUMO's command and files,
                which vTypes / vehicles are CAVs, the profile leaders, formation settings
     start    : SUMO up (libsumo); its first step inserts what departs at the start
-    each step k (state at t_k, read from SUMO; no shadow simulation):
-        membership  SUMO's departed / arrived / teleported / parking lists: CAVs admitted
-                    into the fleet (core/fleet.py) or released ("leave", never a failure)
-        sense       odometer and speed of every vehicle the fleet holds
+    each step k (state at t_k, read from SUMO; no shadow simulation), ``Engine._loop``:
+        sense       SUMO's departed / arrived / teleported / parking lists: CAVs admitted
+                    into the fleet (core/fleet.py) or released ("leave", never a failure);
+                    stops and red lights (sumo/road_rules.py); then the odometer and speed
+                    of every vehicle the fleet holds
         form        SUMO's leader of each CAV -> formation -> the roles that changed are
-                    re-laid (core/formation.py, core/roles.py); events -> platoons.csv
+                    re-laid (core/formation.py, core/roles.py); events -> platoons.csv.
+                    Both membership steps are sumo/membership.py's
         decide      Fleet.step: history, slot controller, transitions, lag -> v[k+1]
         actuate     setSpeed on the controlled CAVs; a profile leader gets profile(t_{k+1})
-        advance     simulationStep; collisions; step observers
+        advance     simulationStep; collisions; step observers (sumo/observers.py; the
+                    seconds spent in each stage are a StageClock's)
     finish   : close SUMO (it flushes), publish its files, write the manifest and measures
 
 On the paper's corridor SUMO moves a vehicle whose speed was set to v[k+1] by its step
@@ -26,20 +29,18 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from itertools import repeat
 from pathlib import Path
 
 import numpy as np
 
 from sumo_platoon import manifest as mf
 from sumo_platoon import rundir, signals
-from sumo_platoon.core.fleet import Fleet, VehicleInfo
+from sumo_platoon.core.fleet import Fleet
 from sumo_platoon.errors import ScenarioError, SimulationError, SumoPlatoonError
 from sumo_platoon.results import RunFrames
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.sumo import outputs_setup as setup
 from sumo_platoon.sumo.adapter import (
-    LANE_CHANGE_MODE_NONE,
     SenseMethod,
     SumoAdapter,
     error_messages,
@@ -47,20 +48,19 @@ from sumo_platoon.sumo.adapter import (
 )
 from sumo_platoon.sumo.gap_opening import GapOpening
 from sumo_platoon.sumo.incidents import INCIDENTS, IncidentWatch, first_line
-from sumo_platoon.sumo.observers import StepObserver
+from sumo_platoon.sumo.membership import Membership
+from sumo_platoon.sumo.observers import StageClock, StepObserver
 from sumo_platoon.sumo.overrules import OVERRULES_CSV, OverruleLog
 from sumo_platoon.sumo.plan import (
     Plan,
-    checked_size,
     compile_corridor,
     compile_sumocfg,
-    platoon_findings,
 )
-from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S, RoadRules
+from sumo_platoon.sumo.road_rules import SPEED_LIMIT_REFRESH_S
 from sumo_platoon.sumo.run_logs import EngineLog, PlatoonEventLog
 from sumo_platoon.sumo.run_state import RunState
 from sumo_platoon.sumo.run_status import COMPLETED, status_notes
-from sumo_platoon.sumo.run_summary import FindingCount, run_summary, vehicle_records
+from sumo_platoon.sumo.run_summary import run_summary, vehicle_records
 
 ProgressFn = Callable[[int, int], None]
 
@@ -106,13 +106,7 @@ class RunOptions:
     strict: bool = False  # a run with incidents (sumo/incidents.py) is a failure
 
 
-def _first_places(fleet: Fleet, events):
-    for e in events:
-        if e.event in ("form", "join") and e.slot >= 0 and fleet.ids[e.slot] is not None:
-            yield e.slot, e.platoon, e.member
-
-
-class Engine(RoadRules):
+class Engine:
     def __init__(self, scenario: Scenario, run_dir: Path, options: RunOptions | None = None,
                  observers: Sequence[StepObserver] = ()):
         self.scenario = scenario
@@ -121,6 +115,10 @@ class Engine(RoadRules):
         self.adapter = SumoAdapter(gui=self.options.gui, sense_method=self.options.sense_method)
         self.profile_description: dict | None = None  # the leader's profile, every parameter
         self.observers = list(observers)
+        self.members = Membership(self.adapter, scenario)  # who is in the fleet, who follows whom
+        self.clock = StageClock()  # the manifest's timing_s
+        self._odometer, self._speed = np.zeros(0), np.zeros(0)  # sensed, when not in place
+        self._limits_every = 0  # steps between two reads of the CAVs' speed limits
         if self.options.gui:  # CAVs coloured by platoon and role (docs/engine.md, legend)
             from sumo_platoon.sumo.gui_colours import PlatoonColours
 
@@ -186,7 +184,7 @@ class Engine(RoadRules):
         manifest.update(run_summary(state, status, reason, wall_s, step_s=sc.step_s,
                                     options=self.options, gaps=self.gaps,
                                     first_emergency=self.overrules.first_emergency,
-                                    timing_s=state.timing_s))
+                                    timing_s=self.clock.spent_s))
         status = self._incidents(state, watch, manifest)  # "incidents" (sumo/incidents.py)
         manifest["status_notes"] = status_notes(sc, manifest)  # "ok", but ... (run_status.py)
         mf.write_manifest(self.files.run_dir, manifest)
@@ -232,293 +230,106 @@ class Engine(RoadRules):
         state.start_time_s = ad.time_s()
 
     def _loop(self, state: RunState, log: EngineLog, events: PlatoonEventLog) -> None:
-        sc, ad, fleet = self.scenario, self.adapter, state.fleet
+        """Each step: sense -> form -> decide -> actuate -> SUMO's step -> after it."""
+        step_s, n_steps, clock = self.scenario.step_s, state.n_steps, self.clock
         progress = self.options.progress
-        io_only = self.options.io_only
-        t0 = state.start_time_s
-        clock = time.perf_counter
-        spent = state.timing_s
-        odometer, speed = np.zeros(0), np.zeros(0)
-        every = state.plan.formation_every_steps
         # a new speed limit where a CAV drives now (user files: their free-road speeds)
-        limits_every = (max(1, int(round(SPEED_LIMIT_REFRESH_S / sc.step_s)))
-                        if state.plan.saturate else 0)
-        observers = self.observers
-        outages = self.options.comm_outages
-        for k in range(state.n_steps + 1):
-            t = t0 + k * sc.step_s
-            a = clock()
-            fleet_changed = self._membership(state, events, t)
-            n = len(state.sense_ids)
-            if state.sense_slots_contiguous:  # slots 0..n-1: read straight into the fleet
-                ad.sense(state.sense_ids, fleet.odometer_m[:n], fleet.speed_mps[:n])
-            else:
-                if odometer.size != n:
-                    odometer, speed = np.zeros(n), np.zeros(n)
-                ad.sense(state.sense_ids, odometer, speed)
-                fleet.odometer_m[state.sense_slots] = odometer
-                fleet.speed_mps[state.sense_slots] = speed
-            b = clock()
-            if k % every == 0 or fleet_changed:
-                self._form(state, events, t)
-            else:
-                self._refresh_controlled(state)
-            if limits_every and k % limits_every == 0 and state.controlled_ids:
-                self._refresh_speed_limits(state)
-            if self.gaps:
-                fleet.set_merge_caps(*self.gaps.caps(fleet))
-            c = clock()
-            if io_only:  # benchmark of the coupling alone: hold every speed, no law
-                target = fleet.speed_mps[state.controlled_slots]
-            else:
-                if outages:
-                    self._mute(state, outages, t)
-                if state.actor_accels_mps2 is not None:  # a profile leader's own, broadcast
-                    result = fleet.step(state.actor_accels_mps2[:, k], state.actor_slots)
-                else:
-                    result = fleet.step()
-                if fleet.comm_events:
-                    events.add(t, fleet, fleet.comm_events)
-                    fleet.comm_events.clear()
-                if result.overruled.size:
-                    self.overrules.add(t, fleet, result.overruled, fleet.authority,
-                                       self.adapter.overrule_context)
-                self._refresh_controlled(state)  # a degradation may re-plan inside the step
-                ctrl = state.controlled_slots
-                if log.enabled:
-                    log.add(t, state.controlled_ids, result.command_mps2[ctrl],
-                            result.spacing_error_m[ctrl])
-                target = result.controlled_next_speed_mps
-            d = clock()
+        self._limits_every = (max(1, int(round(SPEED_LIMIT_REFRESH_S / step_s)))
+                              if state.plan.saturate else 0)
+        for k in range(n_steps + 1):
+            t = state.start_time_s + k * step_s
+            clock.mark()
+            fleet_changed = self._sense(state, events, t)
+            clock.lap("sense")
+            self._form(state, events, t, k, fleet_changed)
+            clock.lap("form")
+            target = self._decide(state, log, events, t, k)
+            clock.lap("decide")
             state.steps_done = k
             if progress is not None and k % 50 == 0:
-                progress(k, state.n_steps)
-            spent["sense"] += b - a
-            spent["form"] += c - b
-            spent["decide"] += d - c
-            if k == state.n_steps:
+                progress(k, n_steps)
+            if k == n_steps:
                 break
-            ad.set_speeds(state.controlled_ids, target)
-            if state.actor_ids:
-                ad.set_speeds(state.actor_ids, state.actor_speeds_mps[:, k + 1])
-            e = clock()
-            ad.step()
-            f = clock()
+            self._actuate(state, target, k)
+            clock.lap("actuate")
+            self.adapter.step()
+            clock.lap("sumo_step")
             self._after_step(state)
-            spent["actuate"] += e - d
-            spent["sumo_step"] += f - e
-            spent["after_step"] += clock() - f
-            for observer in observers:
+            clock.lap("after_step")
+            for observer in self.observers:
                 observer.stepped(self, state, k)
-            if state.plan.stop_when_empty and ad.vehicles_expected() == 0:
+            if state.plan.stop_when_empty and self.adapter.vehicles_expected() == 0:
                 state.steps_done = k + 1
-                state.warnings.append(f"SUMO's demand ended at t = {t + sc.step_s:g} s, "
-                                      f"before the planned {state.n_steps} steps")
+                state.warnings.append(f"SUMO's demand ended at t = {t + step_s:g} s, "
+                                      f"before the planned {n_steps} steps")
                 break
 
-    def _mute(self, state: RunState, outages, t: float) -> None:
-        """The senders of the scripted outages that are silent at ``t`` (a few per run)."""
-        comm, slot_of = state.fleet.comm, state.fleet.slot_of
-        comm.muted[:] = False
-        for vid, start_s, end_s in outages:
-            if start_s <= t < end_s and vid in slot_of:
-                comm.muted[slot_of[vid]] = True
-
-    # -- membership: who is in the fleet ------------------------------------------------
-    def _membership(self, state: RunState, events: PlatoonEventLog, t: float) -> bool:
-        """Departures and arrivals of the last step; True if the fleet changed."""
-        ad, plan, fleet = self.adapter, state.plan, state.fleet
-        gone, came = ad.left_and_entered()
-        if gone:
-            state.outside.difference_update(gone)
-            state.stopping.difference_update(gone)
-        for vid in gone:
-            state.stops.pop(vid, None)
-            if vid in fleet.slot_of:
-                self._release(state, vid, events, t)
-        if state.stopping or state.stops or state.plan.brake_for_lights:
-            self._keep_road_rules(state, events, t)
-        for vid in came:
-            if vid in fleet.slot_of:
-                continue
-            params = plan.cav_params(vid, ad.vehicle_type(vid))
-            if params is not None:
-                self._admit(state, vid, params)
-            elif vid in plan.actor_speeds_mps:
-                self._admit(state, vid, None, communicates=True)
-                state.actor_ids.append(vid)
-                ad.take_control([vid], LANE_CHANGE_MODE_NONE)
-        changed = state.membership_changed
-        if changed:
-            self._refresh_views(state)
-        return changed
-
-    def _admit(self, state: RunState, vid: str, params, communicates: bool = False) -> int:
-        ad, fleet = self.adapter, state.fleet
-        length, min_gap, accel, decel = ad.vehicle_geometry(vid)
-        odo, spd = np.zeros(1), np.zeros(1)
-        ad.sense([vid], odo, spd)
-        if params is not None:
-            limit, factor, vtype_max = ad.free_road_speed(vid)
-            info = VehicleInfo(length, min_gap, state.plan.max_accel(accel),
-                               state.plan.max_decel(decel),
-                               state.plan.max_speed(min(limit * factor, vtype_max)),
-                               speed_factor=factor, vtype_max_speed_mps=vtype_max)
-            slot = fleet.admit_cav(vid, params, info, float(spd[0]), float(odo[0]))
-            stop = ad.next_stop(vid)
-            if stop is not None:
-                state.stops[vid] = stop
-            if abs(ad.action_step_s(vid) - self.scenario.step_s) > 1e-9:
-                raise ScenarioError(
-                    f"vehicle {vid} has an action step of {ad.action_step_s(vid):g} s; a "
-                    f"controlled vehicle must act every step ({self.scenario.step_s:g} s): "
-                    f"drop its vType's actionStepLength", file=str(self.scenario.source))
-            state.records.setdefault(vid, {"id": vid, "kind": "cav", "system": params.system,
-                                           "length_m": length})
+    def _sense(self, state: RunState, events: PlatoonEventLog, t: float) -> bool:
+        """Who came and went, then the odometer and speed of every vehicle the fleet holds;
+        True if the fleet changed."""
+        fleet_changed = self.members.update(state, events, t)
+        fleet, n = state.fleet, len(state.sense_ids)
+        if state.sense_slots_contiguous:  # slots 0..n-1: read straight into the fleet
+            self.adapter.sense(state.sense_ids, *fleet.sensed_views(n))
         else:
-            info = VehicleInfo(length, min_gap, communicates=communicates)
-            slot = fleet.admit_other(vid, info, float(spd[0]), float(odo[0]))
-            state.records.setdefault(vid, {"id": vid, "kind": "profile" if communicates
-                                           else "other", "length_m": length})
-        state.membership_changed = True
-        return slot
+            if self._odometer.size != n:
+                self._odometer, self._speed = np.zeros(n), np.zeros(n)
+            self.adapter.sense(state.sense_ids, self._odometer, self._speed)
+            fleet.set_sensed(state.sense_slots, self._odometer, self._speed)
+        return fleet_changed
 
-    def _release(self, state: RunState, vid: str, events: PlatoonEventLog, t: float,
-                 detail: str = "") -> None:
+    def _form(self, state: RunState, events: PlatoonEventLog, t: float, k: int,
+              fleet_changed: bool) -> None:
+        """Who follows whom (every ``formation_every_steps``, or when the fleet changed);
+        the speed limits where the CAVs drive, once a second; the caps of CAVs opening a
+        gap for a merger."""
         fleet = state.fleet
-        slot = fleet.slot_of[vid]
-        events.add(t, fleet, fleet.release(vid), names={slot: vid}, details={slot: detail})
-        if vid in state.actor_ids:
-            state.actor_ids.remove(vid)
-        self.adapter.forget(vid)
-        state.membership_changed = True
+        if k % state.plan.formation_every_steps == 0 or fleet_changed:
+            self.members.form(state, events, t)
+        else:
+            self.members.refresh_controlled(state)
+        if self._limits_every and k % self._limits_every == 0 and state.controlled_ids:
+            self.members.road.refresh_speed_limits(state)
+        if self.gaps:
+            fleet.set_merge_caps(*self.gaps.caps(fleet))
 
-    def _refresh_controlled(self, state: RunState) -> None:
+    def _decide(self, state: RunState, log: EngineLog, events: PlatoonEventLog, t: float,
+                k: int) -> np.ndarray:
+        """The fleet's step: the next speed of every controlled CAV; its mode events and
+        SUMO's overrules logged."""
         fleet = state.fleet
-        if fleet.controlled_changed:
-            state.controlled_slots = fleet.controlled_slots.copy()
-            state.controlled_ids = [fleet.ids[s] for s in state.controlled_slots]
-            fleet.controlled_changed = False
+        if self.options.io_only:  # benchmark of the coupling alone: hold every speed, no law
+            return fleet.speed_mps[state.controlled_slots]
+        if self.options.comm_outages:
+            fleet.silence(self._silent(state, t))
+        if state.actor_accels_mps2 is not None:  # a profile leader's own, broadcast
+            result = fleet.step(state.actor_accels_mps2[:, k], state.actor_slots)
+        else:
+            result = fleet.step()
+        comm_events = fleet.take_comm_events()
+        if comm_events:
+            events.add(t, fleet, comm_events)
+        if result.overruled.size:
+            self.overrules.add(t, fleet, result.overruled, fleet.authority,
+                               self.adapter.overrule_context)
+        self.members.refresh_controlled(state)  # a degradation may re-plan inside the step
+        ctrl = state.controlled_slots
+        if log.enabled:
+            log.add(t, state.controlled_ids, result.command_mps2[ctrl],
+                    result.spacing_error_m[ctrl])
+        return result.controlled_next_speed_mps
 
-    def _refresh_views(self, state: RunState) -> None:
-        fleet = state.fleet
-        state.sense_ids, state.sense_slots = fleet.tracked()
-        n = state.sense_slots.size
-        state.sense_slots_contiguous = bool(n == 0 or state.sense_slots[-1] == n - 1)
-        cav = np.array(sorted(s for s in fleet.params), dtype=np.intp)
-        state.cav_slots, state.cav_ids = cav, [fleet.ids[s] for s in cav]
-        # the profile leaders' speeds (and broadcast accelerations) as (actor, step) tables
-        plan, actors = state.plan, state.actor_ids
-        state.actor_slots = np.array([fleet.slot_of[v] for v in actors], dtype=np.intp)
-        state.actor_speeds_mps = np.array([plan.actor_speeds_mps[v] for v in actors])
-        told = plan.actor_accels_mps2
-        state.actor_accels_mps2 = (np.array([told[v] for v in actors])
-                                   if told and actors else None)
-        state.membership_changed = False
+    def _actuate(self, state: RunState, target: np.ndarray, k: int) -> None:
+        """The controlled CAVs' next speeds; a profile leader's is its profile's."""
+        self.adapter.set_speeds(state.controlled_ids, target)
+        if state.actor_ids:
+            self.adapter.set_speeds(state.actor_ids, state.actor_speeds_mps[:, k + 1])
 
-    # -- formation: who follows whom ----------------------------------------------------
-    def _keep_to_controlled_lanes(self, state: RunState, events: PlatoonEventLog, t: float) -> None:
-        """``control_lanes``: a CAV is the engine's only on those lanes (or edges); off them
-        it is released to SUMO ("leave") and taken over again when it comes back. On a
-        junction's internal lane it keeps what it was."""
-        ad, fleet, plan = self.adapter, state.fleet, state.plan
-        allowed = plan.control_lanes
-
-        def inside(lane: str) -> bool | None:
-            if lane.startswith(":"):
-                return None
-            return lane in allowed or lane.rsplit("_", 1)[0] in allowed
-
-        for vid, lane in zip(state.cav_ids, ad.lane_ids(state.cav_ids), strict=True):
-            if inside(lane) is False:
-                if fleet.is_controlled[fleet.slot_of[vid]]:
-                    ad.release_control([vid])
-                self._release(state, vid, events, t)
-                state.outside.add(vid)
-        back = [v for v, lane in zip(sorted(state.outside), ad.lane_ids(sorted(state.outside)),
-                                     strict=True) if inside(lane)]
-        for vid in back:
-            state.outside.discard(vid)
-            self._admit(state, vid, plan.cav_params(vid, ad.vehicle_type(vid)))
-        if state.membership_changed:
-            self._refresh_views(state)
-
-    def _form(self, state: RunState, events: PlatoonEventLog, t: float) -> None:
-        ad, fleet, plan = self.adapter, state.fleet, state.plan
-        if plan.control_lanes:
-            self._keep_to_controlled_lanes(state, events, t)
-        if not state.cav_ids:
-            self._refresh_controlled(state)  # the last CAV may just have left
-            return
-        found = ad.leaders(state.cav_ids, plan.range_m)
-        slot_of = fleet.slot_of
-        # C-level passes only (map, zip): no Python line runs per CAV here
-        leader_ids, gap_list = zip(*found, strict=True)
-        gaps = np.array(gap_list, dtype=float)
-        ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
-        ahead[gaps > plan.range_m] = -1
-        # no leader (''), or one not tracked yet; .nonzero(): np.flatnonzero's wrapper
-        # costs more than the test on ~100 CAVs
-        unknown = (ahead == -2).nonzero()[0].tolist()
-        for j in unknown:
-            vid = leader_ids[j]
-            if not vid:
-                ahead[j] = -1
-                continue
-            if vid not in slot_of:
-                communicates = ad.vehicle_type(vid) in plan.communicating_types
-                self._admit(state, vid, None, communicates=communicates)
-            ahead[j] = slot_of[vid]
-        if state.membership_changed:
-            self._refresh_views(state)
-        safe = np.where(ahead >= 0, ahead, 0)
-        ftf = gaps + fleet.min_gap_m[state.cav_slots] + fleet.length_m[safe]
-        new_events, orphans = fleet.observe(state.cav_slots, ahead, ftf)
-        for slot in orphans:
-            vid = fleet.ids[slot]
-            if vid is not None and vid not in state.actor_ids:
-                fleet.release(vid)
-                state.membership_changed = True
-        if state.membership_changed:
-            self._refresh_views(state)
-        if fleet.taken or fleet.freed:
-            ad.take_control([fleet.ids[s] for s in fleet.taken], plan.lane_change_mode,
-                            plan.speed_mode, plan.control_tau_s,
-                            plan.control_speed_factor_scale)
-            ad.release_control([fleet.ids[s] for s in fleet.freed])
-            fleet.taken.clear()
-            fleet.freed.clear()
-        self._refresh_controlled(state)
-        if new_events:
-            events.add(t, fleet, new_events)
-            for slot, pid, member in _first_places(fleet, new_events):
-                state.records.get(fleet.ids[slot], {}).setdefault("platoon", pid)
-                state.records.get(fleet.ids[slot], {}).setdefault("member", member)
-            self._check_platoons(state, new_events, events, t)
-
-    def _check_platoons(self, state: RunState, new_events, events: PlatoonEventLog,
-                        t: float) -> None:
-        """Props 1-5 of every platoon whose composition changed (cached by composition)."""
-        if not state.plan.check_stability:
-            return
-        fleet = state.fleet
-        for pid in {e.platoon for e in new_events if e.platoon >= 0}:
-            members = fleet.formation.members.get(pid, ())
-            size = len(members)
-            if size < 2 or (pid, size) in state.checked:
-                continue
-            state.checked.add((pid, size))
-            classes = tuple({fleet.params[s] for s in members})
-            checked_n = max(checked_size(c, size) for c in classes)
-            for finding in platoon_findings(classes, size):
-                events.add_check(t, fleet.ids[min(members)], pid, size, finding)
-                # the data keeps every platoon; the warnings, one line per finding
-                seen = state.found.setdefault(finding, FindingCount(len(state.warnings), t, pid))
-                if seen.index == len(state.warnings):
-                    state.warnings.append("")
-                seen.platoons.add(pid)
-                seen.sizes.add(checked_n)
-                state.warnings[seen.index] = seen.message(finding)
+    def _silent(self, state: RunState, t: float) -> list[int]:
+        """The slots of the scripted outages' senders silent at ``t`` (a few per run)."""
+        slot_of = state.fleet.slot_of
+        return [slot_of[vid] for vid, start_s, end_s in self.options.comm_outages
+                if start_s <= t < end_s and vid in slot_of]
 
     def _after_step(self, state: RunState) -> None:
         new = self.adapter.new_collisions()

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -23,3 +25,26 @@ class StepObserver:
 
     def finished(self, engine: Engine, state: RunState) -> None:  # SUMO closed
         pass
+
+
+STAGES = ("sense", "form", "decide", "actuate", "sumo_step", "after_step")
+
+
+class StageClock(StepObserver):
+    """Wall-clock seconds spent in each stage of the step loop (the manifest's
+    ``timing_s``): the loop marks where a step begins and names each stage as it ends.
+    What lies between stages (progress, the other observers) is counted in the next one;
+    what follows the last stage of a step, in none."""
+
+    def __init__(self, clock: Callable[[], float] = time.perf_counter):
+        self.spent_s: dict[str, float] = dict.fromkeys(STAGES, 0.0)
+        self._clock = clock
+        self._last = 0.0
+
+    def mark(self) -> None:
+        self._last = self._clock()
+
+    def lap(self, stage: str) -> None:
+        now = self._clock()
+        self.spent_s[stage] += now - self._last
+        self._last = now

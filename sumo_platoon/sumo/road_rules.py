@@ -1,12 +1,12 @@
 """What a user's file says about the road and the laws know nothing of: stops, red lights
 and speed limits (user scenarios; the paper's corridor has none of them).
 
-A mixin of ``Engine`` (sumo/engine.py): its methods use the engine's adapter, its run
-state and its ``_release`` / ``_admit``, and are called from the engine's membership step
-(stops and lights, every step) and its step loop (speed limits, once a second). The
-braking itself is the fleet's (``Fleet._brake_for_stops``, no SUMO there): a CAV with a
-stop or a red light ahead brakes for it at a comfortable constant deceleration while the
-laws of the CAVs behind it follow it down.
+A collaborator of the engine's membership step (sumo/membership.py), which calls ``keep``
+every step (stops and lights) and hands it the admit and release of a CAV; the engine's
+loop calls ``refresh_speed_limits`` once a second. The braking itself is the fleet's
+(``Fleet._brake_for_stops``, no SUMO there): a CAV with a stop or a red light ahead
+brakes for it at a comfortable constant deceleration while the laws of the CAVs behind it
+follow it down.
 """
 
 from __future__ import annotations
@@ -33,9 +33,23 @@ LIGHT_HALT_SHORT_M = 1.0  # SUMO halts a vehicle at a red light 1 m before the l
 
 
 class RoadRules:
-    """Stops, red lights and speed limits of the CAVs the engine drives (see the module)."""
+    """Stops, red lights and speed limits of the CAVs the engine drives (see the module).
+    ``members``: the membership step (``admit``, ``release``, ``refresh_controlled``)."""
 
-    def _keep_road_rules(self, state, events, t: float) -> None:
+    def __init__(self, adapter, members):
+        self.adapter = adapter
+        self.members = members
+
+    def _release(self, state, vid: str, events, t: float, detail: str = "") -> None:
+        self.members.release(state, vid, events, t, detail)
+
+    def _admit(self, state, vid: str, params) -> None:
+        self.members.admit(state, vid, params)
+
+    def _refresh_controlled(self, state) -> None:
+        self.members.refresh_controlled(state)
+
+    def keep(self, state, events, t: float) -> None:
         """This step's stops and red lights for the fleet; a CAV whose stop ended is taken
         back."""
         if state.stopping:
@@ -47,7 +61,7 @@ class RoadRules:
             slots, distances = self._red_lights(state, slots, distances)
         state.fleet.set_stop_distances(np.array(slots, dtype=np.intp), np.array(distances))
 
-    def _refresh_speed_limits(self, state) -> None:
+    def refresh_speed_limits(self, state) -> None:
         """Each controlled CAV's free-road speed from the limit of the edge it is on now
         (a head cruises at it, every CAV's command is bounded by it). A junction's internal
         lane is left out: its limit is the corner's (3.9 m/s on a 90-degree corner of the

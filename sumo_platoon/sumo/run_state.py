@@ -25,8 +25,6 @@ class RunState:
     detectors: list[setup.Detector]
     command: list[str] = field(default_factory=list)
     start_time_s: float = 0.0  # SUMO time of loop step 0
-    timing_s: dict[str, float] = field(default_factory=lambda: dict.fromkeys(
-        ("sense", "form", "decide", "actuate", "sumo_step", "after_step"), 0.0))
     collisions: list[Collision] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     steps_done: int = 0
