@@ -77,7 +77,8 @@ def test_a_cav_far_behind_waits_and_joins_when_near():
 def test_the_fleet_joins_within_its_standstill_gap_two_seconds_and_ten_metres():
     import numpy as np
 
-    from sumo_platoon.core.fleet import JOIN_STANDSTILL_M, JOIN_TIME_GAP_S, Fleet, VehicleInfo
+    from sumo_platoon.core.fleet import Fleet, VehicleInfo
+    from sumo_platoon.core.fleet_formation import JOIN_STANDSTILL_M, JOIN_TIME_GAP_S
     from sumo_platoon.presets import preset
 
     assert (JOIN_TIME_GAP_S, JOIN_STANDSTILL_M) == (2.0, 10.0)

@@ -18,12 +18,12 @@ from sumo_platoon.comm.params import CommParams
 from sumo_platoon.core.fleet import (
     EMERGENCY_GAP_M,
     EMERGENCY_TTC_S,
-    LINK_DRIFT_TOLERANCE_M,
     OVERSPEED_DECEL_MPS2,
     TOP_SPEED_TOLERANCE_MPS,
     Fleet,
     VehicleInfo,
 )
+from sumo_platoon.core.fleet_formation import LINK_DRIFT_TOLERANCE_M
 from sumo_platoon.core.formation import NO_VEHICLE
 from sumo_platoon.core.transition import TransitionParams
 from sumo_platoon.errors import NumericsError

@@ -106,6 +106,12 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/core/fleet.py": ["tests/test_mutation_fleet.py", "tests/test_core_fleet.py",
                                    "tests/test_core_fleet_closing_plan.py",
                                    "tests/test_comm_fleet.py"],
+    # the fleet's mixins (its slots, its observation, its links): the fleet's tests
+    **{f"sumo_platoon/core/fleet_{part}.py": ["tests/test_mutation_fleet.py",
+                                              "tests/test_core_fleet.py",
+                                              "tests/test_core_fleet_closing_plan.py",
+                                              "tests/test_comm_fleet.py"]
+       for part in ("slots", "formation", "comm")},
     "sumo_platoon/sumo/road_rules.py": ["tests/test_mutation_road_rules.py",
                                         "tests/test_engine_stops.py",
                                         "tests/test_engine_lights.py",

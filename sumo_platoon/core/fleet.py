@@ -16,9 +16,10 @@ targets are sums of links along the platoon, folded into the column's constant.
     step:  observe (vehicles ahead -> formation -> re-plan the columns that changed)
         -> decide (history push, controller, transitions, limits, actuation lag)
 
-Its parts: the slots (admit, release, resize: core/fleet_slots.py) and the communication
-(links, modes and their events: core/fleet_comm.py) are mixins of ``Fleet``; the roles,
-the observation and the step are here. The fleet imports nothing of SUMO; the engine
+Its parts: the slots (admit, release, resize: core/fleet_slots.py), the observation of
+who is ahead and the formation's callbacks (core/fleet_formation.py) and the
+communication (links, modes and their events: core/fleet_comm.py) are mixins of
+``Fleet``; the roles and the step are here. The fleet imports nothing of SUMO; the engine
 feeds it.
 """
 
@@ -36,8 +37,9 @@ from sumo_platoon.comm.params import CommParams
 from sumo_platoon.core.authority import Authority
 from sumo_platoon.core.control import SlotController
 from sumo_platoon.core.fleet_comm import FleetComm
+from sumo_platoon.core.fleet_formation import FleetFormation
 from sumo_platoon.core.fleet_slots import FleetSlots
-from sumo_platoon.core.formation import NO_VEHICLE, Event, Formation, Place, role_of
+from sumo_platoon.core.formation import NO_VEHICLE, Formation, Place, role_of
 from sumo_platoon.core.history import StateHistory, delay_in_steps
 from sumo_platoon.core.roles import (
     RowSpec,
@@ -52,9 +54,6 @@ from sumo_platoon.core.vehicle import LagMethod
 from sumo_platoon.errors import NumericsError
 from sumo_platoon.params import PlatoonParams
 
-# a link that moved more than this is measured again (two routes meeting at a merge, a
-# junction's internal lanes): 1 cm of spacing error is nothing a law notices
-LINK_DRIFT_TOLERANCE_M = 0.01
 EMERGENCY_TTC_S = 3.0  # a transition never delays braking when a collision is this close
 EMERGENCY_GAP_M = 2.0
 # A CAV with a stop ahead (a <stop> of the user's route) brakes for it at a constant
@@ -71,15 +70,6 @@ TOP_SPEED_TOLERANCE_MPS = 0.01  # a free-road speed that moves less is not a new
 # as its law says, within its vType's accel, as SUMO's own drivers do.
 CRUISE_ACCEL_MPS2 = 1.5
 OVERSPEED_DECEL_MPS2 = 1.0
-# A CAV joins the platoon ahead only within d + JOIN_TIME_GAP_S x speed + JOIN_STANDSTILL_M
-# of its tail (bumper to bumper; d its own standstill gap); farther back it heads a platoon
-# of its own and approaches under its head's CTG law at its own pace (simpla's catch-up,
-# Plexe's ACC approach). Joined 90 m back, a follower closed the gap only at the
-# transitions' 2 m/s and, behind a head slowed in a roundabout, drove its whole approach at
-# that head's pace: CAV trips 21 % longer than SUMO's CACC there. Every head law's
-# equilibrium, d + h v with h <= 1.4 s, lies inside, so an approaching head always joins.
-JOIN_TIME_GAP_S = 2.0
-JOIN_STANDSTILL_M = 10.0
 # a head with nothing ahead within range: SUMO's own model drives it, or it holds its
 # free-road speed under the cruise law
 FREE_ROAD = ("sumo", "cruise")
@@ -111,7 +101,7 @@ class FleetStep(NamedTuple):  # a tuple: built every step, cheaper than a datacl
     overruled: np.ndarray  # slots whose last command SUMO did not apply (core/authority.py)
 
 
-class Fleet(FleetSlots, FleetComm):
+class Fleet(FleetSlots, FleetFormation, FleetComm):
     def __init__(self, step_s: float, lag_method: LagMethod = "zoh", interpolate: bool = False,
                  max_delay_s: float = 1.0, transition: TransitionParams | None = None,
                  capacity: int = 64, free_road: str = "sumo", comm: CommParams | None = None,
@@ -163,85 +153,6 @@ class Fleet(FleetSlots, FleetComm):
         self._cruising = np.zeros(0, dtype=np.intp)  # controlled slots under the cruise law
         self._resize(capacity)
         self.steps = 0
-
-    # -- formation callbacks ----------------------------------------------------------
-    def _is_cav(self, slot: int) -> bool:
-        return slot != NO_VEHICLE and bool(self.is_cav[slot])
-
-    def _compatible(self, slot: int, ahead: int) -> bool:
-        a, b = self.params.get(slot), self.params.get(ahead)
-        if a is None or b is None or a.system != b.system:
-            return False
-        if self.max_decel[slot] < self.max_decel[ahead] - 1e-9:
-            return False  # a weaker braker does not close to a platoon gap behind a stronger one
-        return a.system != "ctg" or a.predecessors == b.predecessors
-
-    def _close_enough(self, slot: int, ahead: int) -> bool:
-        """Near enough to the vehicle ahead to join its platoon now (an unknown link, as at
-        the corridor's insertion in formation, counts as near)."""
-        gap = float(self._bumper_gap_m(np.array([slot]), np.array([ahead]))[0])
-        return not gap > float(self._join_gap_m(np.array([slot]), np.array([ahead]))[0])
-
-    def _join_gap_m(self, slots: np.ndarray, ahead: np.ndarray) -> np.ndarray:
-        """The bumper gap within which ``slots`` join the platoon of the vehicles ahead."""
-        standstill = np.array([self.params[int(s)].vehicle.standstill_gap_m for s in slots])
-        speed = np.maximum(self.speed_mps[slots], self.speed_mps[ahead])
-        return standstill + JOIN_TIME_GAP_S * speed + JOIN_STANDSTILL_M
-
-    def _max_size(self, head: int) -> int:
-        return self.params[head].size
-
-    # -- the state SUMO reports -------------------------------------------------------
-    def observe(self, cav_slots: np.ndarray, ahead: np.ndarray,
-                front_to_front_m: np.ndarray) -> tuple[list[Event], list[int]]:
-        """The vehicle ahead of each CAV (slot, ``NO_VEHICLE`` when none is in range) and
-        the front-to-front distance to it; re-forms and re-plans what changed. Returns the
-        events and the non-members no CAV has ahead any more (the engine may let them go)."""
-        events: list[Event] = []
-        # finite odometers: the NaNs below (no vehicle ahead) raise no floating-point warning
-        nothing = ahead == NO_VEHICLE
-        link = front_to_front_m - (self.odometer_m[ahead] - self.odometer_m[cav_slots])
-        link[nothing] = np.nan
-        moved = ~(np.abs(link - self.link_m[cav_slots]) <= LINK_DRIFT_TOLERANCE_M)  # NaN: moved
-        moved &= ~nothing
-        moved |= ahead != self.ahead[cav_slots]
-        near = self._now_near()
-        if not np.count_nonzero(moved) and not self._unplaced and not near:  # the usual step
-            return events, []
-        changed = moved.nonzero()[0]
-        slots = cav_slots[changed]
-        old_ahead = self.ahead[slots].copy()
-        self.ahead[slots] = ahead[changed]
-        self.link_m[slots] = link[changed]
-        new_ahead = {int(s): int(a) for s, a in zip(slots, ahead[changed], strict=True)}
-        for s in self._unplaced:
-            new_ahead.setdefault(s, int(self.ahead[s]))
-        self._unplaced.clear()
-        events += self.formation.update(new_ahead)
-        near = [s for s in near if s in self.formation.waiting]  # update may have settled them
-        if near:
-            events += self.formation.resettle(near)
-        replan = set(self.formation.changed) | {int(s) for s in slots}
-        self.formation.changed.clear()
-        touched = {self.formation.place[s].platoon for s in replan if s in self.formation.place}
-        for platoon in touched:
-            replan |= self.formation.members.get(platoon, set())
-        self._replan(sorted(replan))
-        orphans = [int(a) for a in set(old_ahead.tolist()) - {NO_VEHICLE}
-                   if not self.is_cav[a] and not self.formation.followers.get(int(a))]
-        return events, orphans
-
-    def _now_near(self) -> list[int]:
-        """The CAVs waiting to join the platoon ahead that are near enough now."""
-        waiting = self.formation.waiting
-        if not waiting:
-            return []
-        slots = np.fromiter(waiting, dtype=np.intp, count=len(waiting))
-        ahead = self.ahead[slots]
-        known = ahead >= 0
-        slots, ahead = slots[known], ahead[known]
-        gap = self._bumper_gap_m(slots, ahead)
-        return slots[~(gap > self._join_gap_m(slots, ahead))].tolist()
 
     # -- roles ------------------------------------------------------------------------
     def _chain(self, slot: int, place: Place, count: int) -> list[int]:

@@ -214,7 +214,7 @@ class Engine:
                       plan.transition, free_road=plan.free_road, comm=sc.comm,
                       collision_braking=plan.saturate)
         state = RunState(plan=plan, net=net, fleet=fleet, n_steps=plan.n_steps,
-                       detectors=detectors, command=plan.command)
+                         detectors=detectors, command=plan.command)
         state.warnings.extend(plan.warnings)
         return state
 
