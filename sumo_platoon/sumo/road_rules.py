@@ -40,6 +40,8 @@ class RoadRules:
         self.adapter = adapter
         self.members = members
 
+    # the three seams to the membership step, one method each, so that a test can stand in
+    # for it (tests/test_mutation_road_rules.py)
     def _release(self, state, vid: str, events, t: float, detail: str = "") -> None:
         self.members.release(state, vid, events, t, detail)
 
