@@ -182,3 +182,25 @@ def test_an_entry_from_before_the_rekey_is_rewritten_from_its_line_and_the_rest_
                     'reason = "no such mutant on line 3"\n')
     with pytest.raises(SystemExit, match=r"m.py line 3: no mutant '`<` -> `<=`' there"):
         mutate.rekey_line_entries(path, tmp_path)
+
+
+def test_an_entry_whose_code_moved_to_a_method_of_the_same_name_elsewhere_is_rekeyed(tmp_path):
+    package = tmp_path / "sumo_platoon"
+    package.mkdir()
+    (package / "fleet.py").write_text("def step(v):\n    return v\n")
+    (package / "slots.py").write_bytes(SAMPLE.replace(b"class Fleet:", b"class FleetSlots:"))
+    path = tmp_path / "eq.toml"
+    path.write_text(
+        '[[equivalent]]\nmodule = "sumo_platoon/fleet.py"\nfunction = "Fleet.close"\n'
+        'code = "if a < b:"\nmutation = "`<` -> `<=`"\nreason = "moved"\n\n'
+        # the same code and mutation, but no function of that name: left for a hand re-key
+        '[[equivalent]]\nmodule = "sumo_platoon/fleet.py"\nfunction = "Fleet.open"\n'
+        'code = "if a < b:"\nmutation = "`<` -> `<=`"\nreason = "renamed"\n')
+    done = mutate.rekey_moved(path, tmp_path)
+    assert done == ["sumo_platoon/fleet.py: Fleet.close -> sumo_platoon/slots.py: "
+                    "FleetSlots.close: `<` -> `<=`: if a < b:"]
+    entries = mutate.load_equivalents(path)
+    assert [(e["module"], e["function"], e["reason"]) for e in entries] == [
+        ("sumo_platoon/slots.py", "FleetSlots.close", "moved"),
+        ("sumo_platoon/fleet.py", "Fleet.open", "renamed")]
+    assert mutate.rekey_moved(path, tmp_path) == []  # nothing left that it can re-key

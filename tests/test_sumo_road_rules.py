@@ -205,9 +205,9 @@ def test_a_cav_behind_the_bus_in_its_stop_has_no_vehicle_ahead_for_its_laws():
     state = SimpleNamespace(cav_ids=["a", "c", "d"], stops={"c": ("e", 300.0, 270.0)},
                             stop_leaders={"c": "bus", "d": "bus"})
     ahead = np.array([5, 7, 7])
-    host._mask_stop_leaders(state, ("x", "bus", "bus"), ahead)
+    host.mask_stop_leaders(state, ("x", "bus", "bus"), ahead)
     # c: masked; d: no stop ahead any more (made, or dropped); a: not behind a bus
     assert ahead.tolist() == [5, -1, 7]
     ahead = np.array([5, 7, 7])
-    host._mask_stop_leaders(state, ("x", "car", "bus"), ahead)  # another leader now
+    host.mask_stop_leaders(state, ("x", "car", "bus"), ahead)  # another leader now
     assert ahead.tolist() == [5, 7, 7]

@@ -6,6 +6,7 @@
     python tools/mutate.py measures/ttc.py --line 40 -- -k closing   # after --: pytest args
     python tools/mutate.py --check-equivalents                   # stale equivalent entries
     python tools/mutate.py --rekey-line-entries                  # entries still keyed by line
+    python tools/mutate.py --rekey-moved                         # entries whose code moved module
 
 Each mutant changes one thing in the module's source (see ``OPERATORS`` and ``_sites``):
 an arithmetic operator (+ - * /, also in +=), a comparison (< <= > >= == !=), a number
@@ -107,6 +108,11 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/core/fleet.py": ["tests/test_core_fleet.py",
                                    "tests/test_core_fleet_closing_plan.py",
                                    "tests/test_comm_fleet.py"],
+    # the fleet's mixins (its slots, its observation, its links): the fleet's tests
+    **{f"sumo_platoon/core/fleet_{part}.py": ["tests/test_core_fleet.py",
+                                              "tests/test_core_fleet_closing_plan.py",
+                                              "tests/test_comm_fleet.py"]
+       for part in ("slots", "formation", "comm")},
     "sumo_platoon/sumo/road_rules.py": ["tests/test_sumo_road_rules.py",
                                         "tests/test_engine_stops.py", "tests/test_engine_lights.py",
                                         "tests/test_engine_limits.py"],
@@ -723,6 +729,40 @@ def rekey_line_entries(path: Path = EQUIVALENT_FILE, root: Path = REPO) -> list[
     return done
 
 
+def rekey_moved(path: Path = EQUIVALENT_FILE, root: Path = REPO) -> list[str]:
+    """Re-key the stale entries whose code moved to another module unchanged (a file split
+    at its seams): the one mutant of the package with the same code and mutation in a
+    function of the same name (``Fleet._resize`` -> ``FleetSlots._resize``). Any other
+    stale entry stays for a hand re-key. Returns what it did."""
+    text = path.read_text()
+    entries = tomllib.loads(text).get("equivalent", [])
+    blocks = re.split(r"(?m)^(?=\[\[equivalent\]\]\s*$)", text)
+    if len(blocks) - 1 != len(entries):
+        raise SystemExit(f"mutate: {path}: cannot pair its [[equivalent]] headers with its entries")
+    package = {p.relative_to(root).as_posix(): mutants(p.read_bytes())
+               for p in sorted((root / "sumo_platoon").rglob("*.py"))}
+    done: list[str] = []
+    for k, (block, e) in enumerate(zip(blocks[1:], entries, strict=True), start=1):
+        if entry_key(e) in {m.key for m in package.get(e["module"], [])}:
+            continue
+        name = str(e["function"]).rsplit(".", 1)[-1]
+        found = [(rel, m) for rel, its in package.items() for m in its
+                 if (m.code, m.mutation) == (e["code"], e["mutation"])
+                 and m.function.rsplit(".", 1)[-1] == name]
+        if len(found) != 1:
+            continue
+        rel, m = found[0]
+        module_line = f"module = {json.dumps(rel)}"
+        function_line = f"function = {json.dumps(m.function)}"
+        block = re.sub(r"(?m)^module = .*$", lambda _, t=module_line: t, block, count=1)
+        block = re.sub(r"(?m)^function = .*$", lambda _, t=function_line: t, block, count=1)
+        blocks[k] = block
+        done.append(f"{e['module']}: {e['function']} -> {rel}: {m.function}: {m.mutation}: {m.code}")
+    if done:
+        path.write_text("".join(blocks))
+    return done
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     extra: list[str] = []
@@ -742,6 +782,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--rekey-line-entries", action="store_true",
                     help="rewrite equivalent entries still keyed by line number (from a branch "
                     "written before the re-key) to function and code, from today's source")
+    ap.add_argument("--rekey-moved", action="store_true",
+                    help="re-key stale equivalent entries whose code moved unchanged to a "
+                    "function of the same name in another module")
     ap.add_argument("-v", "--verbose", action="store_true", help="the diff of every mutant, killed too")
     ap.add_argument("--no-fork", action="store_true",
                     help="one python -m pytest per mutant instead of the fork server")
@@ -750,6 +793,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.rekey_line_entries:
         done = rekey_line_entries()
         print("\n".join(done) if done else "no entry keyed by line number")
+        return 0
+    if args.rekey_moved:
+        done = rekey_moved()
+        print("\n".join(done) if done else "no stale entry moved unchanged")
         return 0
     entries = load_equivalents()
     if args.check_equivalents:
