@@ -19,8 +19,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from sumo_platoon.core.jit import kernels
+
 # A command SUMO applied moves the vehicle to exactly that speed (a double); 1 mm/s is far
-# above rounding and far below anything SUMO's safe speed takes away.
+# above rounding and far below anything SUMO's safe speed takes away (the check itself is
+# compiled: core/step_kernels.py holds the same constant)
 OVERRULE_TOLERANCE_MPS = 1e-3
 
 
@@ -28,6 +31,7 @@ class Authority:
     """Per-slot counters of commanded and overruled steps (slots reused by the fleet)."""
 
     def __init__(self, capacity: int):
+        self._kernels = kernels()
         self.commanded = np.zeros(capacity, dtype=np.int64)
         self.overruled = np.zeros(capacity, dtype=np.int64)
         self.emergencies = np.zeros(capacity, dtype=np.int64)
@@ -62,25 +66,22 @@ class Authority:
                 step_s: float, max_decel_mps2: np.ndarray) -> np.ndarray:
         """The sensed speeds against what was told at the last step: the slots SUMO
         overruled (realised speed off the command by more than the tolerance), counted;
-        those it braked harder than ``max_decel_mps2`` are counted as emergencies."""
-        told = self.told_mps
-        sent = np.flatnonzero(np.isfinite(told))
-        if sent.size == 0:
-            return sent
-        self.commanded[sent] += 1
-        self.total_commanded += int(sent.size)
-        off = np.abs(speed_mps[sent] - told[sent]) > OVERRULE_TOLERANCE_MPS
-        if not off.any():
-            return sent[:0]
-        overruled = sent[off]
-        self.overruled[overruled] += 1
-        self.total_overruled += int(overruled.size)
-        accel = (speed_mps[overruled] - previous_speed_mps[overruled]) / step_s
-        self.last_told_mps, self.last_accel_mps2 = told[overruled], accel
-        self.last_emergency = -accel > max_decel_mps2[overruled] + 1e-9
-        hard = overruled[self.last_emergency]
-        self.emergencies[hard] += 1
-        self.total_emergencies += int(hard.size)
+        those it braked harder than ``max_decel_mps2`` are counted as emergencies.
+        (The fleet's step runs the same check inside its compiled ``remember``.)"""
+        return self.record(*self._kernels.overrule_check(
+            speed_mps, previous_speed_mps, float(step_s), self.told_mps, max_decel_mps2,
+            self.commanded, self.overruled, self.emergencies))
+
+    def record(self, n_sent: int, overruled: np.ndarray, told_mps: np.ndarray,
+               accel_mps2: np.ndarray, emergency: np.ndarray) -> np.ndarray:
+        """The totals of one check (``core.step_kernels.overrule_check``, which counted per
+        slot); returns the overruled slots."""
+        self.total_commanded += n_sent
+        if overruled.size:
+            self.total_overruled += overruled.size
+            self.last_told_mps, self.last_accel_mps2 = told_mps, accel_mps2
+            self.last_emergency = emergency
+            self.total_emergencies += int(np.count_nonzero(emergency))
         return overruled
 
     def sent(self, slots: np.ndarray, speed_mps: np.ndarray) -> None:

@@ -21,6 +21,7 @@ import numpy as np
 from sumo_platoon.comm.surface import AgedLookups
 from sumo_platoon.core.affine import AffineTerms, interpolated, law_terms, states_of
 from sumo_platoon.core.history import POSITION, SPEED, StateHistory, delay_in_steps
+from sumo_platoon.core.jit import kernels
 from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command_mps2
 from sumo_platoon.core.topology import Topology
 from sumo_platoon.errors import ParameterError
@@ -157,11 +158,15 @@ class SlotController:
     Column v of the layout is slot v of the fleet; ``assign`` lays one role's terms
     (``core.roles.RowLayout``) into it with the slots of its targets, ``clear`` empties
     it (NaN command: no law drives the slot). A step is the same gather, subtraction and
-    einsum as ``Controller``; a membership change touches only the columns that changed.
+    weighted sum as ``Controller``'s, compiled (``core.step_kernels.weighted_sum``: the
+    static ``Controller`` stays numpy, the reference integrator's and the stability
+    analysis's, and so an oracle independent of it); a membership change touches only the
+    columns that changed.
     """
 
     def __init__(self, history: StateHistory, n_positions: int = 4, n_others: int = 8):
         self._history = history
+        self._kernels = kernels()
         self._capacity = 0
         self._n_positions = 0
         self._n_others = 0
@@ -196,7 +201,6 @@ class SlotController:
         self._aged = None
         self._capacity, self._n_positions, self._n_others = capacity, n_positions, n_others
         self._offsets = self._history.plan(target, quantity, delay)
-        self._samples = np.empty(shape)
         self._out = np.empty((2, capacity))
 
     def grow(self) -> None:
@@ -248,15 +252,23 @@ class SlotController:
         reads its sample that much older than planned (``comm.surface.AgedLookups``, planned
         again only after a column changed); None: every look-up at its planned delay."""
         history = self._history
-        offsets = self._offsets
-        if extra_age_steps is not None:
-            if self._aged is None:
-                self._aged = AgedLookups(self._offsets, self._delay, self._link,
-                                         3 * history.n_vehicles, history.capacity)
-            offsets = self._aged(extra_age_steps)
-        samples = history.take(offsets, out=self._samples)
-        relative = samples[: self._n_positions]
-        np.subtract(relative, history.newest(POSITION), out=relative)
-        np.einsum("qtn,tn->qn", self._weights, samples, out=self._out)
-        self._out += self._constant
+        self._kernels.weighted_sum(history.flat, history.newest_base,
+                                   self.offsets(extra_age_steps), self._weights,
+                                   self._constant, self._n_positions, self._out)
         return self._out[0], self._out[1]
+
+    def offsets(self, extra_age_steps: np.ndarray | None = None) -> np.ndarray:
+        """The planned look-ups, or with ``extra_age_steps`` the aged ones (see
+        ``__call__``)."""
+        if extra_age_steps is None:
+            return self._offsets
+        if self._aged is None:
+            history = self._history
+            self._aged = AgedLookups(self._offsets, self._delay, self._link,
+                                     3 * history.n_vehicles, history.capacity)
+        return self._aged(extra_age_steps)
+
+    def layout(self) -> tuple[np.ndarray, np.ndarray, int, np.ndarray]:
+        """(weights, constant, number of position slots, output) for the compiled step
+        (``core.step_kernels.decide``), which fills ``out`` as ``__call__`` does."""
+        return self._weights, self._constant, self._n_positions, self._out

@@ -21,7 +21,6 @@ The fleet imports nothing of SUMO; the engine feeds it.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from typing import NamedTuple
 
@@ -35,6 +34,7 @@ from sumo_platoon.core.authority import Authority
 from sumo_platoon.core.control import SlotController
 from sumo_platoon.core.formation import NO_VEHICLE, Event, Formation, Place, role_of
 from sumo_platoon.core.history import StateHistory, delay_in_steps
+from sumo_platoon.core.jit import kernels
 from sumo_platoon.core.roles import (
     RowSpec,
     cruise_spec,
@@ -79,6 +79,9 @@ JOIN_STANDSTILL_M = 10.0
 # a head with nothing ahead within range: SUMO's own model drives it, or it holds its
 # free-road speed under the cruise law
 FREE_ROAD = ("sumo", "cruise")
+
+_NO_SLOTS = np.zeros(0, dtype=np.intp)
+_NO_VALUES = np.zeros(0)
 
 
 @dataclass(frozen=True)
@@ -157,6 +160,9 @@ class Fleet:
         self.controlled_changed = False
         self._capped = np.zeros(0, dtype=np.intp)
         self._cruising = np.zeros(0, dtype=np.intp)  # controlled slots under the cruise law
+        self._urgent = np.zeros(0, dtype=bool)  # per slot, this step: closing fast
+        self._in_transition = np.zeros(0, dtype=bool)  # per slot: scratch of the ceiling
+        self._kernels = kernels()
         self._resize(capacity)
         self.steps = 0
 
@@ -196,7 +202,6 @@ class Fleet:
         self._next = np.full(capacity, np.nan)
         self._part = np.zeros(capacity)
         self._controlled_slots = np.flatnonzero(self.is_controlled)
-        self._closing_plan = None
         self.ids.extend([None] * (capacity - old))
         self._free.extend(range(capacity - 1, old - 1, -1))
         if old:
@@ -655,77 +660,65 @@ class Fleet:
         """Remember this step's state, then the command and next speed of every controlled
         slot (the engine has set ``odometer_m`` and ``speed_mps`` of every tracked slot).
         ``known`` (slots) with ``known_accel_mps2``: accelerations the laws receive as
-        communicated state (a profile leader's own) instead of the sensed ones."""
+        communicated state (a profile leader's own) instead of the sensed ones.
+
+        The stages, in order (``core/step_kernels.py``, compiled): *remember* (SUMO's
+        overrules, the sensed accelerations, the history's new row), *decide* (the laws),
+        *shape* (the limiters of ``step_kernels.LIMITERS``), *actuate* (the lag, what
+        SUMO is told). Python only gathers the arrays and runs what changes the fleet's
+        make-up: the link model's step and the transitions of new roles."""
+        kernels = self._kernels
+        if self._urgent.size != self.capacity:  # the fleet grew
+            self._urgent = np.zeros(self.capacity, dtype=bool)
+            self._in_transition = np.zeros(self.capacity, dtype=bool)
         speed = self.speed_mps
-        overruled = self.authority.compare(speed, self._prev_speed, self.step_s,
-                                           self.max_decel)
-        np.subtract(speed, self._prev_speed, out=self._accel)
-        self._accel /= self.step_s
-        told = self._accel
-        if known is not None:
-            told = self._accel.copy()
-            told[known] = known_accel_mps2
-        self.history.push(self.odometer_m, speed, told)
+        history, authority = self.history, self.authority
+        if known is None:
+            known, known_accel_mps2 = _NO_SLOTS, _NO_VALUES
+        else:  # one compiled signature: contiguous intp slots and float values
+            known = np.ascontiguousarray(known, dtype=np.intp)
+            known_accel_mps2 = np.ascontiguousarray(known_accel_mps2, dtype=float)
+        row = history.advance()
+        overruled = authority.record(*kernels.remember(
+            speed, self._prev_speed, self.step_s, authority.told_mps, self.max_decel,
+            authority.commanded, authority.overruled, authority.emergencies, self._accel,
+            history.buffer, row, history.capacity, self.odometer_m, known, known_accel_mps2))
+        controller = self.controller
+        extra_age = None
         if self.comm is not None:
             self._comm_step()
-            command, error = self.controller(self.comm.extra_age)
-        else:
-            command, error = self.controller()
-        if self._new_roles.size:
+            extra_age = self.comm.extra_age
+        if self._new_roles.size:  # reads the history's new row, not the command
             self._begin_transitions(self._new_roles)
             self._new_roles = self._new_roles[:0]
-        if self._cruising.size:  # the law's own pace on a free road; braking below stays free
-            c = self._cruising
-            command[c] = np.maximum(command[c], -CRUISE_ACCEL_MPS2)
+        weights, constant, n_positions, out = controller.layout()
+        kernels.decide(history.flat, history.newest_base, controller.offsets(extra_age),
+                       weights, constant, n_positions, out, self._cruising)
+        command, error = out[0], out[1]
         ceiling = None
         if self.comm is not None and np.count_nonzero(self.comm.effective):
             ceiling = self._braking_ceiling(command)
-        urgent = None  # one evaluation a step, for the limiter and the collision braking
-        if self._controlled_slots.size and (self.collision_braking
-                                            or self.transitions.any_active):
-            urgent = self._closing_fast(self._controlled_slots)
-        if self.transitions.any_active:
-            by_slot = np.zeros(self.capacity, dtype=bool)
-            by_slot[self._controlled_slots] = urgent
-            self.transitions.apply(command, error, by_slot.__getitem__, ceiling)
-        if ceiling is not None:
-            # in a transition the ceiling went through the limiter; elsewhere it binds now
-            free = np.ones(self.capacity, dtype=bool)
-            free[self.transitions.active_slots] = False
-            np.minimum(command, np.where(free, ceiling, np.inf), out=command)
-        if self.collision_braking and urgent is not None and np.count_nonzero(urgent):
-            self._brake_before_collision(command, self._controlled_slots[urgent])
-        if self._stop_slots.size:
-            self._brake_for_stops(command)
-        if self._capped_for_merge.size:
-            c = self._capped_for_merge
-            command[c] = np.minimum(command[c], self._merge_cap_mps2)
-        np.maximum(command, self._neg_max_decel, out=command)  # two ufuncs: np.clip's
-        np.minimum(command, self.max_accel, out=command)  # wrapper costs more than both
-        if self._capped.size:
-            # the top speed as a bound on the command, so the lag relation still holds
-            c = self._capped
-            top = self.max_speed[c] * self._top_speed_factor[c]
-            room = (top - speed[c] - self._accel_to_speed[c] * self._accel[c])
-            # above the top speed (a vehicle inserted at the lane's limit) it eases down at
-            # OVERSPEED_DECEL_MPS2 rather than in one step
-            bound = np.maximum(room / self._command_to_speed[c], -OVERSPEED_DECEL_MPS2)
-            command[c] = np.minimum(command[c], bound)
-        nxt = self._next
-        np.multiply(self._accel_to_speed, self._accel, out=nxt)
-        np.multiply(self._command_to_speed, command, out=self._part)
-        nxt += self._part
-        nxt += speed
-        np.maximum(nxt, 0.0, out=nxt)
+        transitions = self.transitions
+        active = transitions.any_active
         ctrl = self._controlled_slots
-        told_sumo = nxt[ctrl]
-        # one reduction (NaN and inf propagate); the ufunc's own, not ndarray.sum's wrapper
-        if not math.isfinite(np.add.reduce(told_sumo)):
+        told_sumo, finite, collisions, stops = kernels.shape_and_actuate(
+            command, error, ctrl, bool(ctrl.size) and (self.collision_braking or active),
+            self.collision_braking, self._urgent, self.ahead, self.odometer_m, self.link_m,
+            self.length_m, speed, *transitions.state(), ceiling is not None,
+            _NO_VALUES if ceiling is None else ceiling, self._in_transition,
+            self._stop_slots, self._stop_distance_m, self._stop_engaged, self.is_controlled,
+            self._capped_for_merge, self._merge_cap_mps2, self._neg_max_decel, self.max_accel,
+            self._capped, self.max_speed, self._top_speed_factor, self._accel_to_speed,
+            self._accel, self._command_to_speed, self._next, self._prev_speed,
+            authority.told_mps)
+        if active:
+            transitions.finish()
+        self.collision_brakings += collisions
+        self.stop_brakings += stops
+        if not finite:
             self._raise_non_finite(ctrl, command)
-        self._prev_speed[:] = speed
-        self.authority.sent(ctrl, told_sumo)
         self.steps += 1
-        return FleetStep(self._accel, command, error, nxt, ctrl, told_sumo, overruled)
+        return FleetStep(self._accel, command, error, self._next, ctrl, told_sumo, overruled)
 
     def _raise_non_finite(self, ctrl: np.ndarray, command: np.ndarray) -> None:
         for name, values in (("position_m", self.odometer_m), ("speed_mps", self.speed_mps),
@@ -765,20 +758,19 @@ class Fleet:
         (v_rel^2 / (2 (gap - EMERGENCY_GAP_M))), whatever its law says: a platoon whose
         leader term pulls a follower forward (the platoon ahead stretched by a slower
         member) must not run it into its predecessor. User scenarios only: the paper's
-        corridor keeps its laws untouched, unsafe platoons included. ``rows``: the
-        controlled slots ``_closing_fast`` found this step."""
-        ahead = self.ahead[rows]
-        gap = self._bumper_gap_m(rows, ahead)
-        closing = np.maximum(self.speed_mps[rows] - self.speed_mps[ahead], 0.0)
-        needed = closing ** 2 / (2.0 * np.maximum(gap - EMERGENCY_GAP_M, 0.1))
-        command[rows] = np.minimum(command[rows], -needed)
-        self.collision_brakings += int(rows.size)
+        corridor keeps its laws untouched, unsafe platoons included. ``rows``: slots found
+        closing fast (the step runs ``step_kernels.collision_braking`` on its own check)."""
+        rows = np.ascontiguousarray(rows, dtype=np.intp)
+        urgent = np.zeros(self.capacity, dtype=bool)
+        urgent[rows] = True
+        self.collision_brakings += self._kernels.collision_braking(
+            command, rows, urgent, self.ahead, self.odometer_m, self.link_m, self.length_m,
+            self.speed_mps)
 
     def _derive_controlled(self) -> None:
         """The slot lists the step works on, from the per-slot flags: every controlled
         slot, those with a top speed, those under the cruise law."""
         ctrl = self._controlled_slots = np.flatnonzero(self.is_controlled)
-        self._closing_plan = None
         self._capped = ctrl[np.isfinite(self.max_speed[ctrl])]
         self._cruising = ctrl[self._is_cruising[ctrl]]
 
@@ -830,19 +822,6 @@ class Fleet:
         self._capped_for_merge = np.asarray(slots, dtype=np.intp)
         self._merge_cap_mps2 = np.asarray(cap_mps2, dtype=float)
 
-    def _brake_for_stops(self, command: np.ndarray) -> None:
-        """Each CAV with a stop ahead brakes at the constant deceleration
-        v^2 / (2 (d - STOP_SHORT_M)) from when that reaches STOP_DECEL_MPS2 until it stands
-        (then it holds: the bound is 0), whatever its law says; the followers' laws see it
-        brake as any braking of theirs."""
-        slots = self._stop_slots
-        v = self.speed_mps[slots]
-        needed = v * v / (2.0 * np.maximum(self._stop_distance_m - STOP_SHORT_M, 0.1))
-        self._stop_engaged[slots] |= needed >= STOP_DECEL_MPS2
-        brake = self.is_controlled[slots] & self._stop_engaged[slots] & (-needed < command[slots])
-        command[slots[brake]] = -needed[brake]
-        self.stop_brakings += int(np.count_nonzero(brake))
-
     def _bumper_gap_m(self, slots: np.ndarray, ahead: np.ndarray) -> np.ndarray:
         """Bumper gap of ``slots`` to the vehicles ``ahead`` of them: their link plus the
         odometer difference (the front-to-front distance) minus the length ahead."""
@@ -852,21 +831,12 @@ class Fleet:
     def _closing_fast(self, slots: np.ndarray) -> np.ndarray:
         """Which of the controlled ``slots`` would close their bumper gap to the vehicle
         ahead within ``EMERGENCY_TTC_S`` at the present speeds, or are within
-        ``EMERGENCY_GAP_M``."""
-        if self._closing_plan is None or self._closing_plan[0] is not slots:
-            # who is ahead and the links change only where the controlled slots are derived
-            # again (observe re-plans what it changed, release re-derives)
-            ahead = self.ahead[slots]
-            has = ahead >= 0
-            safe = np.where(has, ahead, 0)
-            self._closing_plan = (slots, has, safe, self.link_m[slots] - self.length_m[safe])
-        _, has, safe, link_less_length = self._closing_plan
-        odometer, speed = self.odometer_m, self.speed_mps
-        gap = odometer[safe] - odometer[slots] + link_less_length  # as _bumper_gap_m
-        closing = speed[slots] - speed[safe]
-        # no errstate needed: comparisons with the NaN link of a slot with nothing ahead
-        # are silently False
-        return has & ((gap < closing * EMERGENCY_TTC_S) | (gap < EMERGENCY_GAP_M))
+        ``EMERGENCY_GAP_M`` (``step_kernels.closing_fast``, as the step checks them)."""
+        slots = np.ascontiguousarray(slots, dtype=np.intp)
+        urgent = np.zeros(self.capacity, dtype=bool)
+        self._kernels.closing_fast(slots, self.ahead, self.odometer_m, self.link_m,
+                                   self.length_m, self.speed_mps, urgent)
+        return urgent[slots]
 
     @property
     def controlled_slots(self) -> np.ndarray:

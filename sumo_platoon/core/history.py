@@ -85,14 +85,37 @@ class StateHistory:
         self._count = self.capacity
 
     def push(self, position_m: np.ndarray, speed_mps: np.ndarray, accel_mps2: np.ndarray) -> None:
-        row = (self._newest + 1) % self.capacity
+        row = self.advance()
         sample = self._rows[row]
         sample[POSITION] = position_m
         sample[SPEED] = speed_mps
         sample[ACCEL] = accel_mps2
         self._rows[row + self.capacity] = sample
+
+    def advance(self) -> int:
+        """The row the coming sample goes to (and, ``capacity`` rows on, its copy): from
+        now on the newest. ``push`` fills it; the fleet's compiled step writes it itself
+        (``core.step_kernels.history_row`` into ``buffer``)."""
+        row = (self._newest + 1) % self.capacity
         self._newest = row
         self._count = min(self._count + 1, self.capacity)
+        return row
+
+    @property
+    def buffer(self) -> np.ndarray:
+        """The (2 capacity, 3, n) rows themselves, for the compiled step."""
+        return self._rows
+
+    @property
+    def flat(self) -> np.ndarray:
+        """The rows as one flat array: ``plan``'s offsets index it from
+        ``newest_base``."""
+        return self._flat
+
+    @property
+    def newest_base(self) -> int:
+        """Where the newest row starts in ``flat``."""
+        return self._newest * self._row_size
 
     def newest(self, quantity: int) -> np.ndarray:
         """A view of ``quantity`` (POSITION, SPEED or ACCEL) of every vehicle, newest sample."""

@@ -25,6 +25,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from sumo_platoon.core.jit import kernels
 from sumo_platoon.errors import ParameterError
 
 
@@ -47,6 +48,9 @@ class TransitionParams:
                 raise ParameterError(f"TransitionParams.{f.name} = {value!r}: must be finite and > 0")
 
 
+_NO_CEILING = np.zeros(0)
+
+
 class Transitions:
     """Hidden gaps and limiter of the slots of a fleet that are changing role.
 
@@ -67,6 +71,12 @@ class Transitions:
         self._rate = np.zeros((0, 0))
         self._sensitivity = np.zeros((0, 0))  # du / d(spacing of target j), 1/s^2
         self._previous = np.zeros(0)  # the last command of each slot in transition
+        self._done = np.zeros(0, dtype=bool)  # per slot in transition: scratch of a step
+        self._urgent = np.zeros(0, dtype=bool)
+        p = self.params
+        self.limits = np.array([p.max_jerk_mps3, p.max_accel_mps2, p.gap_rate_mps,
+                                p.gap_accel_mps2, self.step_s])  # the kernel's scalars
+        self._kernels = kernels()
         self.resize(capacity)
 
     def resize(self, capacity: int) -> None:
@@ -112,6 +122,7 @@ class Transitions:
         self._rate = np.hstack([widened(self._rate), np.zeros((n, 1))])
         self._sensitivity = np.hstack([widened(self._sensitivity), column(sensitivity)])
         self._previous = np.append(self._previous, float(accel_mps2))
+        self._scratch()
         return True
 
     def end(self, slots: np.ndarray) -> None:
@@ -126,10 +137,28 @@ class Transitions:
 
     def _keep(self, keep: np.ndarray) -> None:
         self._rows = self._rows[keep]
-        self._offset = self._offset[:, keep]
-        self._rate = self._rate[:, keep]
-        self._sensitivity = self._sensitivity[:, keep]
+        # contiguous: the kernel is compiled for C-ordered arrays
+        self._offset = np.ascontiguousarray(self._offset[:, keep])
+        self._rate = np.ascontiguousarray(self._rate[:, keep])
+        self._sensitivity = np.ascontiguousarray(self._sensitivity[:, keep])
         self._previous = self._previous[keep]
+        self._scratch()
+
+    def _scratch(self) -> None:
+        self._done = np.zeros(self._rows.size, dtype=bool)
+        self._urgent = np.zeros(self._rows.size, dtype=bool)
+
+    def state(self) -> tuple:
+        """What ``core.step_kernels.transition`` works on, in its order (rows, offsets,
+        rates, sensitivities, previous commands, braking bounds, limits, done, urgent):
+        the fleet's compiled step runs the limiter on them, then calls ``finish``."""
+        return (self._rows, self._offset, self._rate, self._sensitivity, self._previous,
+                self.max_decel_mps2, self.limits, self._done, self._urgent)
+
+    def finish(self) -> None:
+        """The transitions the last limiter step found done end."""
+        if np.count_nonzero(self._done):  # count_nonzero: a third of .any() on small arrays
+            self._keep(~self._done)
 
     def apply(self, command_mps2: np.ndarray, spacing_error_m: np.ndarray,
               urgent: Callable[[np.ndarray], np.ndarray] | None = None,
@@ -143,33 +172,15 @@ class Transitions:
         rows = self._rows
         if rows.size == 0:
             return
-        p, dt = self.params, self.step_s
-        offset, rate = self._offset, self._rate
-        # a hidden gap o_j is o_j metres more desired spacing to target j
-        # the ufunc reductions, not einsum or ndarray.any: their wrappers cost more than the
-        # arithmetic on a few rows
-        wanted = command_mps2[rows] + np.add.reduce(self._sensitivity * offset, axis=0)
-        if ceiling_mps2 is not None:
-            np.minimum(wanted, ceiling_mps2[rows], out=wanted)
-        spacing_error_m[rows] -= offset[0]
-        step = p.max_jerk_mps3 * dt
-        limited = np.minimum(np.maximum(wanted, self._previous - step), self._previous + step)
-        limited = np.minimum(np.maximum(limited, -self.max_decel_mps2[rows]), p.max_accel_mps2)
         if urgent is not None:
-            hurry = urgent(rows) & (wanted < limited)
-            limited[hurry] = wanted[hurry]
-        command_mps2[rows] = limited
-        self._previous = limited
-        # each hidden gap walks to zero: its rate towards the braking curve sqrt(2 a |o|)
-        target = -np.sign(offset) * np.minimum(p.gap_rate_mps,
-                                               np.sqrt(2.0 * p.gap_accel_mps2 * np.abs(offset)))
-        dv = p.gap_accel_mps2 * dt
-        rate += np.minimum(np.maximum(target - rate, -dv), dv)
-        moved = offset + rate * dt
-        crossed = np.sign(moved) != np.sign(offset)
-        moved[crossed] = 0.0
-        rate[crossed] = 0.0
-        self._offset = moved
-        done = ~np.logical_or.reduce(moved, axis=0) & (np.abs(limited - wanted) < 1e-9)
-        if np.count_nonzero(done):  # count_nonzero: a third of .any() on small arrays
-            self._keep(~done)
+            self._urgent[:] = urgent(rows)
+        else:
+            self._urgent[:] = False
+        has_ceiling = ceiling_mps2 is not None
+        lim = self.limits
+        self._kernels.transition(
+            command_mps2, spacing_error_m, rows, self._offset, self._rate, self._sensitivity,
+            self._previous, self.max_decel_mps2, self._urgent, has_ceiling,
+            ceiling_mps2 if has_ceiling else _NO_CEILING, lim[0], lim[1], lim[2], lim[3],
+            lim[4], self._done)
+        self.finish()

@@ -1,0 +1,391 @@
+"""The fleet's step as compiled stages on plain arrays: remember, decide, shape, actuate.
+
+Each stage is a small function on the fleet's per-slot arrays (``core/fleet.py`` holds
+them; a slot is a vehicle), compiled by numba (``core/jit.py``) and tested alone
+(tests/test_core_step_kernels.py). ``Fleet.step`` gathers its arrays and calls two
+pipelines: ``remember`` (what SUMO realised, into the history) and ``decide_and_shape``
+(the laws, then every limiter in the order of ``LIMITERS``, then the actuation lag). One
+call from Python runs a pipeline: numba calls the stages inside it without Python's cost
+per call, which was the whole cost of the numpy step at small fleets (about 40 numpy
+calls of 0.5-1.5 us each on arrays of 16; docs/performance.md).
+
+The arithmetic is the numpy step's, in its order, operation for operation: the same
+sequential sums (``einsum`` over a layout's slots and ``np.add.reduce`` over a
+transition's targets both add in index order), ``np.minimum``/``np.maximum``'s NaN rule
+(``_min``/``_max``: a NaN wins, as a slot no law drives carries NaN through the limiters),
+squares as products. The paper's reproduction is equal to the numpy step's to the bit.
+
+Positions are the fleet's odometers; ``ahead`` is the slot of the vehicle ahead (-1: none);
+``link`` the front-to-front distance minus the odometer difference (core/fleet.py).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sumo_platoon.core.jit import njit
+
+# The constants of core/fleet.py and core/authority.py, copied: numba freezes a global
+# into the compiled code, and its on-disk cache is invalidated only by an edit of this
+# file, so an import from there would keep a stale value after an edit there
+# (tests/test_core_step_kernels.py checks that they agree).
+EMERGENCY_TTC_S = 3.0
+EMERGENCY_GAP_M = 2.0
+STOP_DECEL_MPS2 = 1.5
+STOP_SHORT_M = 0.1
+CRUISE_ACCEL_MPS2 = 1.5
+OVERSPEED_DECEL_MPS2 = 1.0
+OVERRULE_TOLERANCE_MPS = 1e-3
+
+# shape: the limiters in the order they act on the law's command (decide_and_shape)
+LIMITERS = (
+    "cruise_pace",  # a head on a free road slows at most CRUISE_ACCEL_MPS2
+    "transition",  # hidden gaps, jerk and accel bounds of a CAV changing role
+    "braking_ceiling",  # Krauss's safe speed under the sensor-only law (outside transitions)
+    "collision_braking",  # a CAV closing fast on the vehicle ahead brakes at least so
+    "stop_braking",  # a CAV with a stop ahead brakes for it
+    "merge_cap",  # a CAV opening a gap for a merger
+    "accel_bounds",  # its vType's decel and accel
+    "top_speed",  # its top speed, as a bound on the command
+)
+
+
+@njit
+def _min(a, b):
+    """np.minimum of two floats: a NaN on either side wins."""
+    if a != a or b != b:
+        return a + b
+    return a if a <= b else b
+
+
+@njit
+def _max(a, b):
+    """np.maximum of two floats: a NaN on either side wins."""
+    if a != a or b != b:
+        return a + b
+    return a if a >= b else b
+
+
+@njit
+def _sign(x):
+    if x > 0.0:
+        return 1.0
+    if x < 0.0:
+        return -1.0
+    if x == 0.0:
+        return 0.0
+    return x  # NaN
+
+
+# -- remember --------------------------------------------------------------------------
+@njit
+def overrule_check(speed, previous_speed, step_s, told, max_decel, commanded, overruled,
+                   emergencies):
+    """The sensed speeds against what was told at the last step (``core/authority.py``):
+    counts each slot told (``commanded``), overruled (off by more than the tolerance) and
+    braked past its deceleration (``emergencies``); returns (how many were told, the
+    overruled slots, what they were told, the acceleration SUMO realised, which were
+    emergencies)."""
+    n = told.size
+    n_sent = 0
+    n_off = 0
+    for s in range(n):
+        if math.isfinite(told[s]):
+            n_sent += 1
+            commanded[s] += 1
+            if abs(speed[s] - told[s]) > OVERRULE_TOLERANCE_MPS:
+                n_off += 1
+    slots = np.empty(n_off, dtype=np.intp)
+    told_at = np.empty(n_off)
+    accel_at = np.empty(n_off)
+    emergency = np.zeros(n_off, dtype=np.bool_)
+    k = 0
+    for s in range(n):
+        if math.isfinite(told[s]) and abs(speed[s] - told[s]) > OVERRULE_TOLERANCE_MPS:
+            slots[k] = s
+            told_at[k] = told[s]
+            a = (speed[s] - previous_speed[s]) / step_s
+            accel_at[k] = a
+            overruled[s] += 1
+            if -a > max_decel[s] + 1e-9:
+                emergency[k] = True
+                emergencies[s] += 1
+            k += 1
+    return n_sent, slots, told_at, accel_at, emergency
+
+
+@njit
+def sensed_accel(speed, previous_speed, step_s, accel):
+    """(v[k] - v[k-1]) / dt of every slot, into ``accel``."""
+    for s in range(speed.size):
+        accel[s] = (speed[s] - previous_speed[s]) / step_s
+
+
+@njit
+def history_row(rows, row, capacity, position, speed, accel, known, known_accel):
+    """One time row of the history (``core/history.py``'s (2 capacity, 3, n) buffer),
+    written at ``row`` and ``row + capacity``; ``known`` slots carry ``known_accel``
+    (communicated) instead of the sensed acceleration."""
+    n = position.size
+    for s in range(n):
+        rows[row, 0, s] = position[s]
+        rows[row, 1, s] = speed[s]
+        rows[row, 2, s] = accel[s]
+    for k in range(known.size):
+        rows[row, 2, known[k]] = known_accel[k]
+    for q in range(3):
+        for s in range(n):
+            rows[row + capacity, q, s] = rows[row, q, s]
+
+
+@njit
+def remember(speed, previous_speed, step_s, told, max_decel, commanded, overruled,
+             emergencies, accel, rows, row, capacity, position, known, known_accel):
+    """The stage before the laws: the overrule check, the sensed accelerations, the
+    history's new row; returns ``overrule_check``'s result."""
+    result = overrule_check(speed, previous_speed, step_s, told, max_decel, commanded,
+                            overruled, emergencies)
+    sensed_accel(speed, previous_speed, step_s, accel)
+    history_row(rows, row, capacity, position, speed, accel, known, known_accel)
+    return result
+
+
+# -- decide ----------------------------------------------------------------------------
+@njit
+def weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
+    """Command and spacing error of every slot (``core/control.py``'s layout): slot t of
+    column v reads the history sample at ``base + offsets[t, v]``, positions (t <
+    ``n_positions``) relative to the column's own newest one; out[q, v] = sum over t of
+    weights[q, t, v] x sample, plus constant[q, v] (einsum's order: t ascending from 0)."""
+    n_terms, n = offsets.shape
+    for v in range(n):
+        own = flat[base + v]  # the newest row's POSITION block comes first
+        c = 0.0
+        e = 0.0
+        for t in range(n_terms):
+            sample = flat[base + offsets[t, v]]
+            if t < n_positions:
+                sample = sample - own
+            c += weights[0, t, v] * sample
+            e += weights[1, t, v] * sample
+        out[0, v] = c + constant[0, v]
+        out[1, v] = e + constant[1, v]
+
+
+# -- shape: the limiters ---------------------------------------------------------------
+@njit
+def cruise_pace(command, cruising):
+    """A head under the cruise law slows at most CRUISE_ACCEL_MPS2 (braking below free)."""
+    for k in range(cruising.size):
+        s = cruising[k]
+        command[s] = _max(command[s], -CRUISE_ACCEL_MPS2)
+
+
+@njit
+def closing_fast(slots, ahead, position, link, length, speed, urgent):
+    """``urgent[s]`` for each of ``slots``: it would close its bumper gap to the vehicle
+    ahead within EMERGENCY_TTC_S at the present speeds, or is within EMERGENCY_GAP_M;
+    False with nothing ahead (a NaN link compares False)."""
+    for k in range(slots.size):
+        s = slots[k]
+        a = ahead[s]
+        if a < 0:
+            urgent[s] = False
+            continue
+        gap = (position[a] - position[s]) + (link[s] - length[a])
+        closing = speed[s] - speed[a]
+        urgent[s] = (gap < closing * EMERGENCY_TTC_S) or (gap < EMERGENCY_GAP_M)
+
+
+@njit
+def transition(command, error, rows, offset, rate, sensitivity, previous, max_decel,
+               urgent_rows, has_ceiling, ceiling, max_jerk, max_accel, gap_rate, gap_accel,
+               step_s, done):
+    """``core/transition.py``'s limiter on the slots in transition (``rows``), in place:
+    the wanted command (law plus hidden gaps, under ``ceiling``), jerk- and
+    accel-limited unless urgent and braking harder; each hidden gap one step along its
+    trapezoid; ``done[k]``: row k's gaps are all zero and its limiter no longer acts."""
+    n_targets = offset.shape[0]
+    step = max_jerk * step_s
+    dv = gap_accel * step_s
+    for k in range(rows.size):
+        s = rows[k]
+        hidden = sensitivity[0, k] * offset[0, k]
+        for j in range(1, n_targets):
+            hidden = hidden + sensitivity[j, k] * offset[j, k]
+        wanted = command[s] + hidden
+        if has_ceiling:
+            wanted = _min(wanted, ceiling[s])
+        error[s] = error[s] - offset[0, k]
+        limited = _min(_max(wanted, previous[k] - step), previous[k] + step)
+        limited = _min(_max(limited, -max_decel[s]), max_accel)
+        if urgent_rows[k] and wanted < limited:
+            limited = wanted
+        command[s] = limited
+        previous[k] = limited
+        zero = True
+        for j in range(n_targets):
+            o = offset[j, k]
+            target = -_sign(o) * _min(gap_rate, math.sqrt(2.0 * gap_accel * abs(o)))
+            r = rate[j, k] + _min(_max(target - rate[j, k], -dv), dv)
+            moved = o + r * step_s
+            if _sign(moved) != _sign(o):
+                moved = 0.0
+                r = 0.0
+            rate[j, k] = r
+            offset[j, k] = moved
+            if moved != 0.0:
+                zero = False
+        done[k] = zero and abs(limited - wanted) < 1e-9
+
+
+@njit
+def braking_ceiling(command, ceiling, in_transition):
+    """Outside a transition the sensor-only law's ceiling binds at once (in one, the
+    limiter reached it at bounded jerk)."""
+    for s in range(command.size):
+        if not in_transition[s]:
+            command[s] = _min(command[s], ceiling[s])
+
+
+@njit
+def collision_braking(command, slots, urgent, ahead, position, link, length, speed):
+    """Each of ``slots`` closing fast (``urgent``) brakes at least at the constant
+    deceleration v_rel^2 / (2 (gap - EMERGENCY_GAP_M)); returns how many did."""
+    count = 0
+    for k in range(slots.size):
+        s = slots[k]
+        if not urgent[s]:
+            continue
+        a = ahead[s]
+        gap = position[a] - position[s] + link[s] - length[a]
+        closing = _max(speed[s] - speed[a], 0.0)
+        needed = closing * closing / (2.0 * _max(gap - EMERGENCY_GAP_M, 0.1))
+        command[s] = _min(command[s], -needed)
+        count += 1
+    return count
+
+
+@njit
+def stop_braking(command, slots, distance, engaged, controlled, speed):
+    """Each CAV with a stop ``distance`` ahead brakes at v^2 / (2 (d - STOP_SHORT_M)) from
+    when that reaches STOP_DECEL_MPS2 (``engaged`` from then on); returns how many did."""
+    count = 0
+    for k in range(slots.size):
+        s = slots[k]
+        v = speed[s]
+        needed = v * v / (2.0 * _max(distance[k] - STOP_SHORT_M, 0.1))
+        engaged[s] = engaged[s] or needed >= STOP_DECEL_MPS2
+        if controlled[s] and engaged[s] and -needed < command[s]:
+            command[s] = -needed
+            count += 1
+    return count
+
+
+@njit
+def merge_cap(command, slots, cap):
+    for k in range(slots.size):
+        s = slots[k]
+        command[s] = _min(command[s], cap[k])
+
+
+@njit
+def accel_bounds(command, neg_max_decel, max_accel):
+    for s in range(command.size):
+        command[s] = _min(_max(command[s], neg_max_decel[s]), max_accel[s])
+
+
+@njit
+def top_speed(command, slots, max_speed, factor, speed, accel_to_speed, accel,
+              command_to_speed):
+    """The top speed as a bound on the command (so the lag relation still holds); above it
+    a vehicle eases down at OVERSPEED_DECEL_MPS2."""
+    for k in range(slots.size):
+        s = slots[k]
+        room = max_speed[s] * factor[s] - speed[s] - accel_to_speed[s] * accel[s]
+        bound = _max(room / command_to_speed[s], -OVERSPEED_DECEL_MPS2)
+        command[s] = _min(command[s], bound)
+
+
+# -- actuate ---------------------------------------------------------------------------
+@njit
+def next_speed(accel_to_speed, accel, command_to_speed, command, speed, out):
+    """v[k+1] = v[k] + dt (alpha a[k] + (1 - alpha) u[k]) (``core/vehicle.py``), never
+    below 0."""
+    for s in range(speed.size):
+        out[s] = _max(accel_to_speed[s] * accel[s] + command_to_speed[s] * command[s]
+                      + speed[s], 0.0)
+
+
+@njit
+def told_speeds(controlled, nxt, told):
+    """What SUMO is told (the controlled slots' next speeds, in their order) and whether
+    all of it is finite; ``told`` per slot keeps it for the next overrule check."""
+    out = np.empty(controlled.size)
+    finite = True
+    for s in range(told.size):
+        told[s] = np.nan
+    for k in range(controlled.size):
+        s = controlled[k]
+        out[k] = nxt[s]
+        told[s] = nxt[s]
+        if not math.isfinite(nxt[s]):
+            finite = False
+    return out, finite
+
+
+# -- the pipeline after remember -------------------------------------------------------
+@njit
+def shape_and_actuate(command, error, controlled, check_urgent, collision, urgent,
+                      ahead, position, link, length, speed,
+                      tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous,
+                      tr_max_decel, tr_limits, tr_done, tr_urgent,
+                      has_ceiling, ceiling, in_transition,
+                      stop_slots, stop_distance, stop_engaged, is_controlled,
+                      merge_slots, merge_caps, neg_max_decel, max_accel,
+                      capped, max_speed, top_factor, accel_to_speed, accel,
+                      command_to_speed, nxt, previous_speed, told):
+    """Every limiter after ``cruise_pace``, in the order of LIMITERS, then the lag; returns
+    (what SUMO is told, all finite, collision brakings, stop brakings). ``tr_limits``:
+    (max_jerk, max_accel, gap_rate, gap_accel, step_s) of the transitions."""
+    if check_urgent:
+        closing_fast(controlled, ahead, position, link, length, speed, urgent)
+    if tr_rows.size:
+        for k in range(tr_rows.size):
+            tr_urgent[k] = check_urgent and is_controlled[tr_rows[k]] and urgent[tr_rows[k]]
+        transition(command, error, tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous,
+                   tr_max_decel, tr_urgent, has_ceiling, ceiling, tr_limits[0], tr_limits[1],
+                   tr_limits[2], tr_limits[3], tr_limits[4], tr_done)
+    if has_ceiling:
+        for s in range(in_transition.size):
+            in_transition[s] = False
+        for k in range(tr_rows.size):  # a transition done this step is over already
+            if not tr_done[k]:
+                in_transition[tr_rows[k]] = True
+        braking_ceiling(command, ceiling, in_transition)
+    n_collision = 0
+    if collision and check_urgent:
+        n_collision = collision_braking(command, controlled, urgent, ahead, position, link,
+                                        length, speed)
+    n_stop = 0
+    if stop_slots.size:
+        n_stop = stop_braking(command, stop_slots, stop_distance, stop_engaged,
+                              is_controlled, speed)
+    merge_cap(command, merge_slots, merge_caps)
+    accel_bounds(command, neg_max_decel, max_accel)
+    top_speed(command, capped, max_speed, top_factor, speed, accel_to_speed, accel,
+              command_to_speed)
+    next_speed(accel_to_speed, accel, command_to_speed, command, speed, nxt)
+    told_sumo, finite = told_speeds(controlled, nxt, told)
+    for s in range(speed.size):
+        previous_speed[s] = speed[s]
+    return told_sumo, finite, n_collision, n_stop
+
+
+@njit
+def decide(flat, base, offsets, weights, constant, n_positions, out, cruising):
+    """The laws of every slot (``weighted_sum``), then the cruise law's pace."""
+    weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
+    cruise_pace(out[0], cruising)
