@@ -26,6 +26,8 @@ from sumo_platoon.core.jit import kernels
 # compiled: core/step_kernels.py holds the same constant)
 OVERRULE_TOLERANCE_MPS = 1e-3
 
+_NO_SLOTS = np.zeros(0, dtype=np.intp)
+
 
 class Authority:
     """Per-slot counters of commanded and overruled steps (slots reused by the fleet)."""
@@ -36,6 +38,7 @@ class Authority:
         self.overruled = np.zeros(capacity, dtype=np.int64)
         self.emergencies = np.zeros(capacity, dtype=np.int64)
         self.told_mps = np.full(capacity, np.nan)  # the speed sent at the last step, per slot
+        self.off = np.zeros(capacity, dtype=bool)  # per slot: overruled at this step's check
         # this step's overruled slots: what each was told and the acceleration SUMO realised
         self.last_told_mps = np.zeros(0)
         self.last_accel_mps2 = np.zeros(0)
@@ -47,7 +50,7 @@ class Authority:
     def resize(self, capacity: int) -> None:
         old = self.commanded.size
         for name, fill in (("commanded", 0), ("overruled", 0), ("emergencies", 0),
-                           ("told_mps", np.nan)):
+                           ("told_mps", np.nan), ("off", False)):
             a = getattr(self, name)
             grown = np.full(capacity, fill, dtype=a.dtype)
             grown[:old] = a
@@ -67,21 +70,27 @@ class Authority:
         """The sensed speeds against what was told at the last step: the slots SUMO
         overruled (realised speed off the command by more than the tolerance), counted;
         those it braked harder than ``max_decel_mps2`` are counted as emergencies.
-        (The fleet's step runs the same check inside its compiled ``remember``.)"""
-        return self.record(*self._kernels.overrule_check(
-            speed_mps, previous_speed_mps, float(step_s), self.told_mps, max_decel_mps2,
-            self.commanded, self.overruled, self.emergencies))
+        (The fleet's step runs the same check inside its compiled ``remember``, then
+        ``record``.)"""
+        n_sent, n_off = self._kernels.overrule_check(speed_mps, self.told_mps,
+                                                     self.commanded, self.off)
+        return self.record(n_sent, n_off, speed_mps, previous_speed_mps, step_s,
+                           max_decel_mps2)
 
-    def record(self, n_sent: int, overruled: np.ndarray, told_mps: np.ndarray,
-               accel_mps2: np.ndarray, emergency: np.ndarray) -> np.ndarray:
-        """The totals of one check (``core.step_kernels.overrule_check``, which counted per
-        slot); returns the overruled slots."""
+    def record(self, n_sent: int, n_off: int, speed_mps: np.ndarray,
+               previous_speed_mps: np.ndarray, step_s: float,
+               max_decel_mps2: np.ndarray) -> np.ndarray:
+        """The totals of one check (``core.step_kernels.overrule_check`` counted the slots
+        told and marked those overruled in ``off``); returns the overruled slots."""
         self.total_commanded += n_sent
-        if overruled.size:
-            self.total_overruled += overruled.size
-            self.last_told_mps, self.last_accel_mps2 = told_mps, accel_mps2
-            self.last_emergency = emergency
-            self.total_emergencies += int(np.count_nonzero(emergency))
+        if not n_off:
+            return _NO_SLOTS
+        overruled, self.last_told_mps, self.last_accel_mps2, self.last_emergency = \
+            self._kernels.overruled_slots(self.off, n_off, speed_mps, previous_speed_mps,
+                                          float(step_s), self.told_mps, max_decel_mps2,
+                                          self.overruled, self.emergencies)
+        self.total_overruled += overruled.size
+        self.total_emergencies += int(np.count_nonzero(self.last_emergency))
         return overruled
 
     def sent(self, slots: np.ndarray, speed_mps: np.ndarray) -> None:

@@ -267,8 +267,3 @@ class SlotController:
             self._aged = AgedLookups(self._offsets, self._delay, self._link,
                                      3 * history.n_vehicles, history.capacity)
         return self._aged(extra_age_steps)
-
-    def layout(self) -> tuple[np.ndarray, np.ndarray, int, np.ndarray]:
-        """(weights, constant, number of position slots, output) for the compiled step
-        (``core.step_kernels.decide``), which fills ``out`` as ``__call__`` does."""
-        return self._weights, self._constant, self._n_positions, self._out

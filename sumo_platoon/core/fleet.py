@@ -14,7 +14,8 @@ re-measured whenever it drifts (two routes that meet at a merge). A role's ancho
 targets are sums of links along the platoon, folded into the column's constant.
 
     step:  observe (vehicles ahead -> formation -> re-plan the columns that changed)
-        -> decide (history push, controller, transitions, limits, actuation lag)
+        -> remember (overrules, history) -> decide (the laws) -> shape (the limiters)
+        -> actuate (actuation lag): compiled stages, core/step_kernels.py
 
 The fleet imports nothing of SUMO; the engine feeds it.
 """
@@ -163,6 +164,7 @@ class Fleet:
         self._urgent = np.zeros(0, dtype=bool)  # per slot, this step: closing fast
         self._in_transition = np.zeros(0, dtype=bool)  # per slot: scratch of the ceiling
         self._kernels = kernels()
+        self._kernels.warm()  # compiled before the engine's timed loop, once per process
         self._resize(capacity)
         self.steps = 0
 
@@ -678,12 +680,12 @@ class Fleet:
         else:  # one compiled signature: contiguous intp slots and float values
             known = np.ascontiguousarray(known, dtype=np.intp)
             known_accel_mps2 = np.ascontiguousarray(known_accel_mps2, dtype=float)
-        row = history.advance()
-        overruled = authority.record(*kernels.remember(
-            speed, self._prev_speed, self.step_s, authority.told_mps, self.max_decel,
-            authority.commanded, authority.overruled, authority.emergencies, self._accel,
-            history.buffer, row, history.capacity, self.odometer_m, known, known_accel_mps2))
-        controller = self.controller
+        n_sent, n_off = kernels.remember(
+            speed, self._prev_speed, self.step_s, authority.told_mps, authority.commanded,
+            authority.off, self._accel, history.buffer, history.advance(), history.capacity,
+            self.odometer_m, known, known_accel_mps2)
+        overruled = authority.record(n_sent, n_off, speed, self._prev_speed, self.step_s,
+                                     self.max_decel)
         extra_age = None
         if self.comm is not None:
             self._comm_step()
@@ -691,18 +693,18 @@ class Fleet:
         if self._new_roles.size:  # reads the history's new row, not the command
             self._begin_transitions(self._new_roles)
             self._new_roles = self._new_roles[:0]
-        weights, constant, n_positions, out = controller.layout()
-        kernels.decide(history.flat, history.newest_base, controller.offsets(extra_age),
-                       weights, constant, n_positions, out, self._cruising)
-        command, error = out[0], out[1]
-        ceiling = None
+        command, error = self.controller(extra_age)
+        cruising, ceiling = self._cruising, None
         if self.comm is not None and np.count_nonzero(self.comm.effective):
-            ceiling = self._braking_ceiling(command)
+            # the ceiling counts what it lowers below the law's own pace
+            kernels.cruise_pace(command, cruising)
+            cruising, ceiling = _NO_SLOTS, self._braking_ceiling(command)
         transitions = self.transitions
         active = transitions.any_active
         ctrl = self._controlled_slots
         told_sumo, finite, collisions, stops = kernels.shape_and_actuate(
-            command, error, ctrl, bool(ctrl.size) and (self.collision_braking or active),
+            command, error, cruising, ctrl,
+            bool(ctrl.size) and (self.collision_braking or active),
             self.collision_braking, self._urgent, self.ahead, self.odometer_m, self.link_m,
             self.length_m, speed, *transitions.state(), ceiling is not None,
             _NO_VALUES if ceiling is None else ceiling, self._in_transition,

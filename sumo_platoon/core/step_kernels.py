@@ -2,10 +2,10 @@
 
 Each stage is a small function on the fleet's per-slot arrays (``core/fleet.py`` holds
 them; a slot is a vehicle), compiled by numba (``core/jit.py``) and tested alone
-(tests/test_core_step_kernels.py). ``Fleet.step`` gathers its arrays and calls two
-pipelines: ``remember`` (what SUMO realised, into the history) and ``decide_and_shape``
-(the laws, then every limiter in the order of ``LIMITERS``, then the actuation lag). One
-call from Python runs a pipeline: numba calls the stages inside it without Python's cost
+(tests/test_core_step_kernels.py). ``Fleet.step`` gathers its arrays and makes three
+calls: ``remember`` (what SUMO realised, into the history), the slot controller
+(``weighted_sum``: the laws) and ``shape_and_actuate`` (every limiter in the order of
+``LIMITERS``, then the actuation lag). One call from Python runs a pipeline: numba calls the stages inside it without Python's cost
 per call, which was the whole cost of the numpy step at small fleets (about 40 numpy
 calls of 0.5-1.5 us each on arrays of 16; docs/performance.md).
 
@@ -39,7 +39,7 @@ CRUISE_ACCEL_MPS2 = 1.5
 OVERSPEED_DECEL_MPS2 = 1.0
 OVERRULE_TOLERANCE_MPS = 1e-3
 
-# shape: the limiters in the order they act on the law's command (decide_and_shape)
+# shape: the limiters in the order they act on the law's command (shape_and_actuate)
 LIMITERS = (
     "cruise_pace",  # a head on a free road slows at most CRUISE_ACCEL_MPS2
     "transition",  # hidden gaps, jerk and accel bounds of a CAV changing role
@@ -81,39 +81,49 @@ def _sign(x):
 
 # -- remember --------------------------------------------------------------------------
 @njit
-def overrule_check(speed, previous_speed, step_s, told, max_decel, commanded, overruled,
-                   emergencies):
+def overrule_check(speed, told, commanded, off):
     """The sensed speeds against what was told at the last step (``core/authority.py``):
-    counts each slot told (``commanded``), overruled (off by more than the tolerance) and
-    braked past its deceleration (``emergencies``); returns (how many were told, the
-    overruled slots, what they were told, the acceleration SUMO realised, which were
-    emergencies)."""
-    n = told.size
+    counts each slot told (``commanded``) and marks those SUMO overruled, off the command
+    by more than the tolerance (``off``); returns (how many were told, how many
+    overruled). Only when some were does ``overruled_slots`` say which."""
     n_sent = 0
     n_off = 0
-    for s in range(n):
+    for s in range(told.size):
+        o = False
         if math.isfinite(told[s]):
             n_sent += 1
             commanded[s] += 1
-            if abs(speed[s] - told[s]) > OVERRULE_TOLERANCE_MPS:
+            o = abs(speed[s] - told[s]) > OVERRULE_TOLERANCE_MPS
+            if o:
                 n_off += 1
+        off[s] = o
+    return n_sent, n_off
+
+
+@njit
+def overruled_slots(off, n_off, speed, previous_speed, step_s, told, max_decel, overruled,
+                    emergencies):
+    """The slots ``overrule_check`` marked, counted (``overruled``), with what they were
+    told, the acceleration SUMO realised and which braked past their deceleration
+    (counted in ``emergencies``)."""
     slots = np.empty(n_off, dtype=np.intp)
     told_at = np.empty(n_off)
     accel_at = np.empty(n_off)
     emergency = np.zeros(n_off, dtype=np.bool_)
     k = 0
-    for s in range(n):
-        if math.isfinite(told[s]) and abs(speed[s] - told[s]) > OVERRULE_TOLERANCE_MPS:
-            slots[k] = s
-            told_at[k] = told[s]
-            a = (speed[s] - previous_speed[s]) / step_s
-            accel_at[k] = a
-            overruled[s] += 1
-            if -a > max_decel[s] + 1e-9:
-                emergency[k] = True
-                emergencies[s] += 1
-            k += 1
-    return n_sent, slots, told_at, accel_at, emergency
+    for s in range(off.size):
+        if not off[s]:
+            continue
+        slots[k] = s
+        told_at[k] = told[s]
+        a = (speed[s] - previous_speed[s]) / step_s
+        accel_at[k] = a
+        overruled[s] += 1
+        if -a > max_decel[s] + 1e-9:
+            emergency[k] = True
+            emergencies[s] += 1
+        k += 1
+    return slots, told_at, accel_at, emergency
 
 
 @njit
@@ -141,15 +151,14 @@ def history_row(rows, row, capacity, position, speed, accel, known, known_accel)
 
 
 @njit
-def remember(speed, previous_speed, step_s, told, max_decel, commanded, overruled,
-             emergencies, accel, rows, row, capacity, position, known, known_accel):
+def remember(speed, previous_speed, step_s, told, commanded, off, accel, rows, row,
+             capacity, position, known, known_accel):
     """The stage before the laws: the overrule check, the sensed accelerations, the
-    history's new row; returns ``overrule_check``'s result."""
-    result = overrule_check(speed, previous_speed, step_s, told, max_decel, commanded,
-                            overruled, emergencies)
+    history's new row; returns ``overrule_check``'s counts."""
+    counts = overrule_check(speed, told, commanded, off)
     sensed_accel(speed, previous_speed, step_s, accel)
     history_row(rows, row, capacity, position, speed, accel, known, known_accel)
-    return result
+    return counts
 
 
 # -- decide ----------------------------------------------------------------------------
@@ -338,7 +347,7 @@ def told_speeds(controlled, nxt, told):
 
 # -- the pipeline after remember -------------------------------------------------------
 @njit
-def shape_and_actuate(command, error, controlled, check_urgent, collision, urgent,
+def shape_and_actuate(command, error, cruising, controlled, check_urgent, collision, urgent,
                       ahead, position, link, length, speed,
                       tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous,
                       tr_max_decel, tr_limits, tr_done, tr_urgent,
@@ -347,9 +356,10 @@ def shape_and_actuate(command, error, controlled, check_urgent, collision, urgen
                       merge_slots, merge_caps, neg_max_decel, max_accel,
                       capped, max_speed, top_factor, accel_to_speed, accel,
                       command_to_speed, nxt, previous_speed, told):
-    """Every limiter after ``cruise_pace``, in the order of LIMITERS, then the lag; returns
-    (what SUMO is told, all finite, collision brakings, stop brakings). ``tr_limits``:
-    (max_jerk, max_accel, gap_rate, gap_accel, step_s) of the transitions."""
+    """Every limiter, in the order of LIMITERS, then the lag; returns (what SUMO is told,
+    all finite, collision brakings, stop brakings). ``tr_limits``: (max_jerk, max_accel,
+    gap_rate, gap_accel, step_s) of the transitions."""
+    cruise_pace(command, cruising)
     if check_urgent:
         closing_fast(controlled, ahead, position, link, length, speed, urgent)
     if tr_rows.size:
@@ -384,8 +394,32 @@ def shape_and_actuate(command, error, controlled, check_urgent, collision, urgen
     return told_sumo, finite, n_collision, n_stop
 
 
-@njit
-def decide(flat, base, offsets, weights, constant, n_positions, out, cruising):
-    """The laws of every slot (``weighted_sum``), then the cruise law's pace."""
-    weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
-    cruise_pace(out[0], cruising)
+_warm = False
+
+
+def warm() -> None:
+    """Compile (or load from numba's cache) the pipelines the fleet's step calls, on a
+    slot of each array type the fleet passes, so that no run pays the compiler inside its
+    timed loop and a sweep's workers forked after this pay it never. Once per process."""
+    global _warm
+    if _warm:
+        return
+    f, i, b = np.zeros(1), np.zeros(1, dtype=np.intp), np.zeros(1, dtype=np.bool_)
+    none_i, none_f = np.zeros(0, dtype=np.intp), np.zeros(0)
+    counts = np.zeros(1, dtype=np.int64)
+    told = np.full(1, np.nan)
+    off = b.copy()
+    remember(f, f.copy(), 0.1, told, counts, off, f.copy(), np.zeros((2, 3, 1)), 0, 1, f,
+             none_i, none_f)
+    overruled_slots(off, 0, f, f, 0.1, told, f, counts.copy(), counts.copy())
+    out = np.zeros((2, 1))
+    weighted_sum(np.zeros(6), 0, np.zeros((1, 1), dtype=np.intp), np.zeros((2, 1, 1)),
+                 np.zeros((2, 1)), 1, out)
+    cruise_pace(out[0], none_i)
+    grid = np.zeros((1, 0))
+    shape_and_actuate(out[0], out[1], none_i, i, True, True, b.copy(), i - 1, f, f, f, f,
+                      none_i, grid, grid.copy(), grid.copy(), none_f, f, np.ones(5),
+                      np.zeros(0, dtype=np.bool_), np.zeros(0, dtype=np.bool_), False, none_f,
+                      b.copy(), none_i, none_f, b.copy(), b, none_i, none_f, f, f,
+                      none_i, f, f, f, f, f, f.copy(), f.copy(), told)
+    _warm = True

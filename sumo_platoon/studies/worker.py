@@ -252,10 +252,12 @@ def preload() -> None:
             importlib.import_module(name)
         except ModuleNotFoundError as exc:
             logger.debug("preload: %s not imported (%s)", name, exc)
+    from sumo_platoon.core.jit import kernels
     from sumo_platoon.errors import SumoPlatoonError
     from sumo_platoon.measures.vtmicro import coefficients
 
     coefficients()
+    kernels().warm()  # the fleet's compiled step, loaded once for every forked point
     try:
         from sumo_platoon.scenario.option_catalog import option_catalog
 

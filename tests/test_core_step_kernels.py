@@ -1,0 +1,236 @@
+"""The fleet's compiled stages (core/step_kernels.py), each alone on hand-made arrays.
+
+Every stage is checked on numbers worked out by hand, on both sides of its condition, and
+the arithmetic against numpy's own where the numpy step used it (NaN rules, sums in
+index order). The whole pipeline is checked through the fleet against the reference
+integrator in tests/test_core_fleet.py; here only the pieces.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+from sumo_platoon.core import authority, fleet
+from sumo_platoon.core import step_kernels as k
+
+NAN = np.nan
+
+
+def test_the_kernels_constants_are_the_fleets():
+    assert k.EMERGENCY_TTC_S == fleet.EMERGENCY_TTC_S
+    assert k.EMERGENCY_GAP_M == fleet.EMERGENCY_GAP_M
+    assert k.STOP_DECEL_MPS2 == fleet.STOP_DECEL_MPS2
+    assert k.STOP_SHORT_M == fleet.STOP_SHORT_M
+    assert k.CRUISE_ACCEL_MPS2 == fleet.CRUISE_ACCEL_MPS2
+    assert k.OVERSPEED_DECEL_MPS2 == fleet.OVERSPEED_DECEL_MPS2
+    assert k.OVERRULE_TOLERANCE_MPS == authority.OVERRULE_TOLERANCE_MPS
+
+
+def test_every_named_limiter_is_a_stage():
+    assert k.LIMITERS[0] == "cruise_pace" and k.LIMITERS[-1] == "top_speed"
+    for name in k.LIMITERS:
+        assert callable(getattr(k, name)), name
+
+
+@pytest.mark.parametrize("a, b", [(1.0, 2.0), (2.0, 1.0), (NAN, 1.0), (1.0, NAN), (-np.inf, 3.0),
+                                  (NAN, NAN)])
+def test_min_and_max_follow_numpy_with_nan(a, b):
+    assert np.array_equal(k._min(a, b), np.minimum(a, b), equal_nan=True)
+    assert np.array_equal(k._max(a, b), np.maximum(a, b), equal_nan=True)
+
+
+def test_the_overrule_check_counts_told_overruled_and_emergencies():
+    speed = np.array([10.0, 20.0, 5.0, 7.0])
+    previous = np.array([10.0, 21.0, 6.0, 7.0])
+    told = np.array([10.0005, 20.5, 6.0, NAN])  # within tolerance, off, off, not told
+    max_decel = np.array([4.5, 4.5, 4.5, 4.5])
+    commanded, overruled, emergencies = (np.zeros(4, dtype=np.int64) for _ in range(3))
+    off = np.ones(4, dtype=bool)
+    assert k.overrule_check(speed, told, commanded, off) == (3, 2)
+    assert off.tolist() == [False, True, True, False] and commanded.tolist() == [1, 1, 1, 0]
+    slots, told_at, accel_at, emergency = k.overruled_slots(
+        off, 2, speed, previous, 0.1, told, max_decel, overruled, emergencies)
+    assert slots.tolist() == [1, 2] and told_at.tolist() == [20.5, 6.0]
+    assert accel_at == pytest.approx([-10.0, -10.0])  # (20 - 21) / 0.1, (5 - 6) / 0.1
+    assert emergency.tolist() == [True, True]  # 10 m/s^2 > 4.5
+    assert overruled.tolist() == [0, 1, 1, 0] and emergencies.tolist() == [0, 1, 1, 0]
+    # a braking within the vehicle's own limit is no emergency
+    max_decel[:] = 20.0
+    *_, emergency = k.overruled_slots(off, 2, speed, previous, 0.1, told, max_decel, overruled,
+                                      emergencies)
+    assert emergency.tolist() == [False, False] and emergencies.tolist() == [0, 1, 1, 0]
+    # nothing told, nothing overruled
+    told[:] = NAN
+    assert k.overrule_check(speed, told, commanded, off) == (0, 0) and not off.any()
+
+
+def test_the_history_row_is_written_twice_with_the_known_accelerations():
+    rows = np.zeros((6, 3, 3))  # capacity 3
+    k.history_row(rows, 1, 3, np.array([1.0, 2.0, 3.0]), np.array([4.0, 5.0, 6.0]),
+                  np.array([7.0, 8.0, 9.0]), np.array([2]), np.array([-1.5]))
+    assert rows[1].tolist() == [[1, 2, 3], [4, 5, 6], [7, 8, -1.5]]
+    assert np.array_equal(rows[4], rows[1])
+    assert not rows[[0, 2, 3, 5]].any()
+
+
+def test_the_weighted_sum_reads_positions_relative_to_the_own_one():
+    # two columns, two slots: slot 0 a position (vehicle 1's), slot 1 a speed (vehicle 0's)
+    n = 2
+    flat = np.zeros(2 * 3 * n)
+    flat[0:2] = [100.0, 130.0]  # positions
+    flat[2:4] = [20.0, 21.0]  # speeds
+    offsets = np.array([[1, 0], [2, 3]])  # row 0: pos of 1, pos of 0; row 1: speed 0, speed 1
+    weights = np.zeros((2, 2, n))
+    weights[0, :, 0] = [0.5, 2.0]
+    weights[1, :, 0] = [1.0, 0.0]
+    weights[0, :, 1] = [1.0, -1.0]
+    constant = np.array([[-1.0, 0.0], [-10.0, NAN]])
+    out = np.empty((2, n))
+    k.weighted_sum(flat, 0, offsets, weights, constant, 1, out)
+    # column 0: 0.5 (130 - 100) + 2 x 20 - 1 = 54; error 30 - 10 = 20
+    # column 1: 1 x (100 - 130) - 21 + 0 = -51; error NaN (no law)
+    assert out[:, 0].tolist() == [54.0, 20.0]
+    assert out[0, 1] == -51.0 and math.isnan(out[1, 1])
+    # from another row's base, the same offsets read that row
+    flat2 = np.concatenate([np.zeros(6), flat])
+    out2 = np.empty((2, n))
+    k.weighted_sum(flat2, 6, offsets, weights, constant, 1, out2)
+    assert np.array_equal(out, out2, equal_nan=True)
+
+
+def test_the_weighted_sum_adds_in_einsum_order():
+    rng = np.random.default_rng(7)
+    n, t = 40, 9
+    flat = rng.normal(size=3 * n) * 1e3
+    offsets = rng.integers(0, 3 * n, size=(t, n))
+    weights = rng.normal(size=(2, t, n)) * rng.choice([1e-3, 1.0, 1e3], size=(2, t, n))
+    constant = rng.normal(size=(2, n))
+    out = np.empty((2, n))
+    k.weighted_sum(flat, 0, offsets, weights, constant, 4, out)
+    samples = flat[offsets]
+    samples[:4] -= flat[:n]
+    expected = np.einsum("qtn,tn->qn", weights, samples) + constant
+    assert np.array_equal(out, expected)
+
+
+def test_the_cruise_pace_bounds_only_the_cruising_slots_braking():
+    command = np.array([-3.0, -3.0, -1.0, NAN])
+    k.cruise_pace(command, np.array([0, 2, 3]))
+    assert command[:3].tolist() == [-1.5, -3.0, -1.0] and math.isnan(command[3])
+
+
+def _road():
+    """Slot 0 ahead of slot 1 ahead of slot 2 (lengths 5 m, links 0); slot 3 alone."""
+    position = np.array([100.0, 80.0, 40.0, 0.0])
+    ahead = np.array([-1, 0, 1, -1])
+    link = np.array([NAN, 0.0, 0.0, NAN])
+    length = np.full(4, 5.0)
+    return position, ahead, link, length
+
+
+def test_closing_fast_within_the_time_to_collision_or_the_gap():
+    position, ahead, link, length = _road()
+    speed = np.array([10.0, 15.0, 20.0, 30.0])
+    urgent = np.ones(4, dtype=bool)
+    # slot 1: gap 15 m, closing 5 m/s -> 3 s: not within (<); slot 2: gap 35, closing 5: no
+    k.closing_fast(np.array([1, 2, 3]), ahead, position, link, length, speed, urgent)
+    assert urgent.tolist() == [True, False, False, False]  # slot 0 not asked, kept
+    speed[1] = 15.1  # 15 m at 5.1 m/s: 2.94 s
+    k.closing_fast(np.array([1]), ahead, position, link, length, speed, urgent)
+    assert urgent[1]
+    position[1] = 94.5  # 0.5 m behind at the same speed: within EMERGENCY_GAP_M
+    speed[1] = 10.0
+    k.closing_fast(np.array([1]), ahead, position, link, length, speed, urgent)
+    assert urgent[1]
+
+
+def test_collision_braking_brakes_the_urgent_to_the_needed_deceleration():
+    position, ahead, link, length = _road()
+    speed = np.array([10.0, 20.0, 20.0, 0.0])
+    command = np.array([0.0, 1.0, 1.0, 0.0])
+    urgent = np.array([False, True, False, False])
+    n = k.collision_braking(command, np.array([1, 2]), urgent, ahead, position, link, length,
+                            speed)
+    # slot 1: gap 15, closing 10: 100 / (2 x 13) m/s^2
+    assert n == 1 and command[1] == -100.0 / 26.0 and command[2] == 1.0
+    command[1] = -9.0  # already braking harder: kept
+    k.collision_braking(command, np.array([1]), urgent, ahead, position, link, length, speed)
+    assert command[1] == -9.0
+
+
+def test_stop_braking_engages_at_the_comfortable_deceleration_and_holds():
+    speed = np.array([10.0, 10.0, 10.0])
+    command = np.zeros(3)
+    engaged = np.zeros(3, dtype=bool)
+    controlled = np.array([True, True, False])
+    # slot 0: 100 m ahead: 100 / (2 x 99.9) = 0.5 m/s^2 < 1.5: not yet; slot 1: 20 m: 2.5
+    n = k.stop_braking(command, np.array([0, 1, 2]), np.array([100.0, 20.0, 20.0]), engaged,
+                       controlled, speed)
+    assert n == 1 and command.tolist() == [0.0, -100.0 / 39.8, 0.0]
+    assert engaged.tolist() == [False, True, True]  # slot 2 engaged, not driven
+    # engaged, it keeps braking below the threshold (0.5 m/s^2 at 100 m)
+    command[:] = 0.0
+    k.stop_braking(command, np.array([1]), np.array([100.0]), engaged, controlled, speed)
+    assert command[1] == -100.0 / 199.8
+
+
+def test_merge_cap_accel_bounds_and_top_speed():
+    command = np.array([3.0, -9.0, 1.0, NAN])
+    k.merge_cap(command, np.array([0]), np.array([0.5]))
+    assert command[0] == 0.5
+    k.accel_bounds(command, np.array([-4.5, -4.5, -4.5, -4.5]), np.array([2.6, 2.6, 0.8, 2.6]))
+    assert command[:3].tolist() == [0.5, -4.5, 0.8] and math.isnan(command[3])
+    # top 20 m/s, at 19.9 with a = 0: room 0.1 m/s in one step of dt (1 - alpha) = 0.05 s
+    command = np.array([5.0, 5.0])
+    speed = np.array([19.9, 25.0])
+    k.top_speed(command, np.array([0, 1]), np.array([20.0, 20.0]), np.array([1.0, 1.0]), speed,
+                np.array([0.05, 0.05]), np.zeros(2), np.array([0.05, 0.05]))
+    assert command[0] == pytest.approx(2.0) and command[1] == -k.OVERSPEED_DECEL_MPS2
+
+
+def test_next_speed_is_the_lag_relation_never_below_zero():
+    out = np.empty(3)
+    k.next_speed(np.array([0.05, 0.05, 0.05]), np.array([1.0, -2.0, NAN]), np.array([0.05] * 3),
+                 np.array([1.0, -300.0, 0.0]), np.array([10.0, 10.0, 10.0]), out)
+    assert out[0] == 0.05 * 1.0 + 0.05 * 1.0 + 10.0 and out[1] == 0.0 and math.isnan(out[2])
+
+
+def test_told_speeds_keeps_what_was_told_and_flags_non_finite():
+    told = np.array([1.0, 2.0, 3.0])
+    out, finite = k.told_speeds(np.array([2, 0]), np.array([7.0, NAN, 9.0]), told)
+    assert out.tolist() == [9.0, 7.0] and finite
+    assert told[0] == 7.0 and math.isnan(told[1]) and told[2] == 9.0
+    _, finite = k.told_speeds(np.array([1]), np.array([7.0, np.inf, 9.0]), told)
+    assert not finite
+
+
+def test_the_braking_ceiling_binds_outside_transitions_only():
+    command = np.array([0.0, 0.0, NAN])
+    k.braking_ceiling(command, np.array([-1.0, -1.0, -1.0]), np.array([False, True, False]))
+    assert command[:2].tolist() == [-1.0, 0.0] and math.isnan(command[2])
+
+
+@pytest.mark.skipif(os.environ.get("NUMBA_DISABLE_JIT") == "1", reason="nothing compiled")
+def test_warm_compiles_the_signatures_the_fleet_uses():
+    from sumo_platoon.core.fleet import Fleet, VehicleInfo
+    from sumo_platoon.presets import preset
+
+    k.warm()
+    before = {f: len(getattr(k, f).signatures) for f in ("remember", "overruled_slots",
+                                                         "weighted_sum", "shape_and_actuate")}
+    f = Fleet(0.1, collision_braking=True, free_road="cruise")
+    lead = f.admit_other("l", VehicleInfo(5.0, communicates=True), 20.0, 100.0)
+    cav = f.admit_cav("c", preset("hybrid-5.2", size=2), VehicleInfo(5.0, max_speed_mps=30.0),
+                      20.0, 70.0)
+    f.observe(np.array([cav]), np.array([lead]), np.array([30.0]))
+    f.set_stop_distances(np.array([cav]), np.array([500.0]))
+    f.set_merge_caps(np.array([cav]), np.array([1.0]))
+    for _ in range(3):
+        f.step(np.array([0.5]), np.array([lead]))
+        f.step()
+    after = {name: len(getattr(k, name).signatures) for name in before}
+    assert after == before and all(n == 1 for n in after.values())
