@@ -18,7 +18,8 @@ together with a ``sitecustomize.py`` that, in the pytest process and in every Py
 process it starts (the engine tests run SUMO in subprocesses), serves the mutant in place
 of the module on import. So no mutated file can be left behind, whatever stops the run
 (Ctrl-C included), and the module's own __pycache__ is not touched either; the file's
-hash is checked after every run anyway.
+hash is checked after every run anyway. The runs set ``NUMBA_DISABLE_JIT=1``: the fleet's
+compiled stages run as the Python they are written in, the mutant's.
 
 Equivalent mutants (no test can tell them from the original) are listed in
 ``tools/mutate_equivalent.toml`` as [[equivalent]] tables with ``module``, ``line``,
@@ -601,6 +602,10 @@ def main(argv: list[str] | None = None) -> int:
         mutant_file = tmp / "mutant.py"
         env = dict(os.environ, MUTATE_MODULE=dotted, MUTATE_ORIGIN=str(path),
                    MUTATE_SOURCE=str(mutant_file), PYTHONDONTWRITEBYTECODE="1",
+                   # the compiled step as plain Python: numba's on-disk cache is keyed by
+                   # the module file's stamp, which a mutant served in its place shares,
+                   # so a compiled run would execute the unmutated kernels
+                   NUMBA_DISABLE_JIT="1",
                    PYTHONPATH=os.pathsep.join([str(tmp), str(REPO), os.environ.get("PYTHONPATH", "")]))
         mutant_file.write_bytes(source)  # the unmutated run goes through the same loader
         runner = Runner(tests, extra, env, fork=not args.no_fork, trace_path=tmp / "lines.json")

@@ -12,12 +12,15 @@ the transitions and the authority ask for them when they are built, not when imp
 from __future__ import annotations
 
 import importlib
+import os
 from types import ModuleType
 
 _KERNELS = "sumo_platoon.core.step_kernels"
 
 
 def njit(fn):
+    if os.environ.get("NUMBA_DISABLE_JIT", "0") not in ("", "0"):
+        return fn  # what numba would return; without importing it (0.4 s a process)
     try:
         import numba
     except ImportError:  # pure Python: the same code, only slower
