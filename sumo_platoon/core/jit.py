@@ -18,14 +18,17 @@ from types import ModuleType
 _KERNELS = "sumo_platoon.core.step_kernels"
 
 
-def njit(fn):
+def njit(fn=None, **options):
+    """``@njit`` or ``@njit(inline="always")``: numba's, with ``cache=True``."""
+    if fn is None:
+        return lambda f: njit(f, **options)
     if os.environ.get("NUMBA_DISABLE_JIT", "0") not in ("", "0"):
         return fn  # what numba would return; without importing it (0.4 s a process)
     try:
         import numba
     except ImportError:  # pure Python: the same code, only slower
         return fn
-    return numba.njit(cache=True)(fn)
+    return numba.njit(cache=True, **options)(fn)
 
 
 def kernels() -> ModuleType:

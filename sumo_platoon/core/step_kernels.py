@@ -52,7 +52,7 @@ LIMITERS = (
 )
 
 
-@njit
+@njit(inline="always")
 def _min(a, b):
     """np.minimum of two floats: a NaN on either side wins."""
     if a != a or b != b:
@@ -60,7 +60,7 @@ def _min(a, b):
     return a if a <= b else b
 
 
-@njit
+@njit(inline="always")
 def _max(a, b):
     """np.maximum of two floats: a NaN on either side wins."""
     if a != a or b != b:
@@ -68,7 +68,7 @@ def _max(a, b):
     return a if a >= b else b
 
 
-@njit
+@njit(inline="always")
 def _sign(x):
     if x > 0.0:
         return 1.0
@@ -80,7 +80,7 @@ def _sign(x):
 
 
 # -- remember --------------------------------------------------------------------------
-@njit
+@njit(inline="always")
 def overrule_check(speed, told, commanded, off):
     """The sensed speeds against what was told at the last step (``core/authority.py``):
     counts each slot told (``commanded``) and marks those SUMO overruled, off the command
@@ -126,14 +126,14 @@ def overruled_slots(off, n_off, speed, previous_speed, step_s, told, max_decel, 
     return slots, told_at, accel_at, emergency
 
 
-@njit
+@njit(inline="always")
 def sensed_accel(speed, previous_speed, step_s, accel):
     """(v[k] - v[k-1]) / dt of every slot, into ``accel``."""
     for s in range(speed.size):
         accel[s] = (speed[s] - previous_speed[s]) / step_s
 
 
-@njit
+@njit(inline="always")
 def history_row(rows, row, capacity, position, speed, accel, known, known_accel):
     """One time row of the history (``core/history.py``'s (2 capacity, 3, n) buffer),
     written at ``row`` and ``row + capacity``; ``known`` slots carry ``known_accel``
@@ -184,7 +184,7 @@ def weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
 
 
 # -- shape: the limiters ---------------------------------------------------------------
-@njit
+@njit(inline="always")
 def cruise_pace(command, cruising):
     """A head under the cruise law slows at most CRUISE_ACCEL_MPS2 (braking below free)."""
     for k in range(cruising.size):
@@ -192,7 +192,7 @@ def cruise_pace(command, cruising):
         command[s] = _max(command[s], -CRUISE_ACCEL_MPS2)
 
 
-@njit
+@njit(inline="always")
 def closing_fast(slots, ahead, position, link, length, speed, urgent):
     """``urgent[s]`` for each of ``slots``: it would close its bumper gap to the vehicle
     ahead within EMERGENCY_TTC_S at the present speeds, or is within EMERGENCY_GAP_M;
@@ -208,7 +208,7 @@ def closing_fast(slots, ahead, position, link, length, speed, urgent):
         urgent[s] = (gap < closing * EMERGENCY_TTC_S) or (gap < EMERGENCY_GAP_M)
 
 
-@njit
+@njit(inline="always")
 def transition(command, error, rows, offset, rate, sensitivity, previous, max_decel,
                urgent_rows, has_ceiling, ceiling, max_jerk, max_accel, gap_rate, gap_accel,
                step_s, done):
@@ -250,7 +250,7 @@ def transition(command, error, rows, offset, rate, sensitivity, previous, max_de
         done[k] = zero and abs(limited - wanted) < 1e-9
 
 
-@njit
+@njit(inline="always")
 def braking_ceiling(command, ceiling, in_transition):
     """Outside a transition the sensor-only law's ceiling binds at once (in one, the
     limiter reached it at bounded jerk)."""
@@ -259,7 +259,7 @@ def braking_ceiling(command, ceiling, in_transition):
             command[s] = _min(command[s], ceiling[s])
 
 
-@njit
+@njit(inline="always")
 def collision_braking(command, slots, urgent, ahead, position, link, length, speed):
     """Each of ``slots`` closing fast (``urgent``) brakes at least at the constant
     deceleration v_rel^2 / (2 (gap - EMERGENCY_GAP_M)); returns how many did."""
@@ -277,7 +277,7 @@ def collision_braking(command, slots, urgent, ahead, position, link, length, spe
     return count
 
 
-@njit
+@njit(inline="always")
 def stop_braking(command, slots, distance, engaged, controlled, speed):
     """Each CAV with a stop ``distance`` ahead brakes at v^2 / (2 (d - STOP_SHORT_M)) from
     when that reaches STOP_DECEL_MPS2 (``engaged`` from then on); returns how many did."""
@@ -293,20 +293,20 @@ def stop_braking(command, slots, distance, engaged, controlled, speed):
     return count
 
 
-@njit
+@njit(inline="always")
 def merge_cap(command, slots, cap):
     for k in range(slots.size):
         s = slots[k]
         command[s] = _min(command[s], cap[k])
 
 
-@njit
+@njit(inline="always")
 def accel_bounds(command, neg_max_decel, max_accel):
     for s in range(command.size):
         command[s] = _min(_max(command[s], neg_max_decel[s]), max_accel[s])
 
 
-@njit
+@njit(inline="always")
 def top_speed(command, slots, max_speed, factor, speed, accel_to_speed, accel,
               command_to_speed):
     """The top speed as a bound on the command (so the lag relation still holds); above it
@@ -319,7 +319,7 @@ def top_speed(command, slots, max_speed, factor, speed, accel_to_speed, accel,
 
 
 # -- actuate ---------------------------------------------------------------------------
-@njit
+@njit(inline="always")
 def next_speed(accel_to_speed, accel, command_to_speed, command, speed, out):
     """v[k+1] = v[k] + dt (alpha a[k] + (1 - alpha) u[k]) (``core/vehicle.py``), never
     below 0."""
@@ -328,7 +328,7 @@ def next_speed(accel_to_speed, accel, command_to_speed, command, speed, out):
                       + speed[s], 0.0)
 
 
-@njit
+@njit(inline="always")
 def told_speeds(controlled, nxt, told):
     """What SUMO is told (the controlled slots' next speeds, in their order) and whether
     all of it is finite; ``told`` per slot keeps it for the next overrule check."""
