@@ -234,3 +234,25 @@ def test_warm_compiles_the_signatures_the_fleet_uses():
         f.step()
     after = {name: len(getattr(k, name).signatures) for name in before}
     assert after == before and all(n == 1 for n in after.values())
+
+
+def test_only_what_builds_a_fleet_imports_the_compiler():
+    """Every command's parser is built (the scenario loader and the fleet's module come
+    with it) and the stability analysis runs: numba is not imported until a fleet is."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from sumo_platoon.cli.main import main\n"
+        "assert main(['stability', '--preset', 'hybrid-5.2', '--n', '4', '-q']) == 0\n"
+        "assert 'numba' not in sys.modules, 'numba imported by stability'\n"
+        "from sumo_platoon.core.fleet import Fleet\n"
+        "Fleet(0.1)\n"
+        "print('numba' in sys.modules)\n"
+    )
+    env = {key: v for key, v in os.environ.items() if key != "NUMBA_DISABLE_JIT"}
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip().splitlines()[-1] == "True"

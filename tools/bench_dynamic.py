@@ -187,11 +187,20 @@ def prepare(work: Path, mode: str, args) -> tuple[Path, str]:
     return cfg, extra
 
 
-def run_mode(mode: str, cfg: Path, extra: str, duration: float) -> dict:
+BASELINE_SUFFIX = "@baseline"
+
+
+def run_mode(mode: str, cfg: Path, extra: str, duration: float,
+             baseline: Path | None = None) -> dict:
+    """One run of ``mode``; ``mode@baseline``: the same mode on the package of another
+    checkout (``--baseline``), so that before and after share the rounds."""
     import sumo
 
+    root = ROOT
+    if mode.endswith(BASELINE_SUFFIX):
+        mode, root = mode[: -len(BASELINE_SUFFIX)], baseline
     env = dict(os.environ, SUMO_HOME=sumo.SUMO_HOME,
-               PYTHONPATH=os.pathsep.join([str(ROOT), os.path.join(sumo.SUMO_HOME, "tools")]))
+               PYTHONPATH=os.pathsep.join([str(root), os.path.join(sumo.SUMO_HOME, "tools")]))
     proc = subprocess.run([sys.executable, "-c", RUNNER, mode, str(cfg), str(duration), extra],
                           capture_output=True, text=True, env=env, cwd=cfg.parent, timeout=3600)
     if proc.returncode != 0:
@@ -207,6 +216,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--human-vph-per-lane", type=float, default=900.0)
     p.add_argument("--modes", default=",".join(MODES))
     p.add_argument("--out", type=Path, default=ROOT / "bench_results" / "dynamic.json")
+    p.add_argument("--baseline", type=Path, default=None,
+                   help="another checkout (e.g. a worktree of main): its engine modes run too, "
+                        "as engine@baseline and engine-1hz@baseline, in the same rounds")
     p.add_argument("--membership", action="store_true",
                    help="only the cost of membership changes (Fleet.observe, no SUMO)")
     args = p.parse_args(argv)
@@ -219,16 +231,18 @@ def main(argv: list[str] | None = None) -> int:
                   f"{r['observe_ms'] / r['changes']:.3f} |")
         return 0
     modes = args.modes.split(",")
+    if args.baseline is not None:
+        modes += [m + BASELINE_SUFFIX for m in modes if m.startswith("engine")]
     results: dict[str, list[dict]] = {m: [] for m in modes}
     with tempfile.TemporaryDirectory(prefix="bench-dynamic-") as tmp:
         work = Path(tmp)
-        prepared = {m: prepare(work, m, args) for m in modes}
+        prepared = {m: prepare(work, m.removesuffix(BASELINE_SUFFIX), args) for m in modes}
         for r in range(args.rounds):
             for m in modes:
                 cfg, extra = prepared[m]
                 if m.startswith("engine"):  # a fresh run folder each round
-                    extra = f"{extra}-{r}"
-                res = run_mode(m, cfg, extra, args.duration)
+                    extra = f"{extra}-{r}{'-base' if m.endswith(BASELINE_SUFFIX) else ''}"
+                res = run_mode(m, cfg, extra, args.duration, args.baseline)
                 res["us_per_vehicle_step"] = 1e6 * res["cpu_s"] / max(res["vehicle_steps"], 1)
                 results[m].append(res)
                 print(f"round {r + 1} {m:12s} {res['us_per_vehicle_step']:.3f} us/veh-step "
@@ -242,19 +256,24 @@ def main(argv: list[str] | None = None) -> int:
         summary[m] = {"us_per_vehicle_step_median": statistics.median(cost),
                       "min": min(cost), "max": max(cost),
                       "ratio_to_native": statistics.median(cost) / native,
+                      # paired: each round's run against that round's native floor
+                      "ratio_per_round": [c / x["us_per_vehicle_step"]
+                                          for c, x in zip(cost, results[modes[0]], strict=True)],
                       "mean_platoon_size": statistics.median(sizes) if sizes else None,
                       "vehicles_present_mean": results[m][0]["vehicle_steps"]
                       / (args.duration / STEP_S)}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({"args": {k: str(v) for k, v in vars(args).items()},
                                     "runs": results, "summary": summary}, indent=2))
-    print("| mode | us per vehicle-step, median (min-max) | x native | mean platoon size |")
-    print("|---|---:|---:|---:|")
+    print("| mode | us per vehicle-step, median (min-max) | x native | x native, per round "
+          "| mean platoon size |")
+    print("|---|---:|---:|---:|---:|")
     for m in modes:
         s = summary[m]
         size = f"{s['mean_platoon_size']:.2f}" if s["mean_platoon_size"] else "-"
+        rounds = ", ".join(f"{x:.2f}" for x in s["ratio_per_round"])
         print(f"| {m} | {s['us_per_vehicle_step_median']:.3f} ({s['min']:.3f}-{s['max']:.3f}) "
-              f"| {s['ratio_to_native']:.2f} | {size} |")
+              f"| {s['ratio_to_native']:.2f} | {rounds} | {size} |")
     return 0
 
 

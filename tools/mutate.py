@@ -113,6 +113,14 @@ TESTS: dict[str, list[str]] = {
                                         "tests/test_engine_limits.py"],
     "sumo_platoon/core/roles.py": ["tests/test_mutation_roles.py", "tests/test_mutation_control.py",
                                    "tests/test_comm_surface.py", "tests/test_core_fleet.py"],
+    # the fleet's step, compiled: the stages' own tests and the fleet's and transitions'
+    "sumo_platoon/core/step_kernels.py": ["tests/test_core_step_kernels.py",
+                                          "tests/test_mutation_fleet.py",
+                                          "tests/test_core_fleet.py",
+                                          "tests/test_core_fleet_closing_plan.py",
+                                          "tests/test_mutation_transition.py",
+                                          "tests/test_mutation_transition_done.py",
+                                          "tests/test_core_authority_merging.py"],
 }
 
 # (AST operator class, its text, the class it becomes)
