@@ -30,8 +30,14 @@ def test_the_kernels_constants_are_the_fleets():
     assert k.OVERRULE_TOLERANCE_MPS == authority.OVERRULE_TOLERANCE_MPS
 
 
-def test_every_named_limiter_is_a_stage():
-    assert k.LIMITERS[0] == "cruise_pace" and k.LIMITERS[-1] == "top_speed"
+def test_every_named_limiter_is_a_stage_called_in_its_order():
+    import inspect
+
+    pipeline = getattr(k.shape_and_actuate, "py_func", k.shape_and_actuate)
+    body = inspect.getsource(pipeline).split('"""')[2]  # after the docstring
+    at = [body.find(f" {name}(") for name in k.LIMITERS]
+    assert all(a >= 0 for a in at), dict(zip(k.LIMITERS, at, strict=True))
+    assert at == sorted(at) and body.find("next_speed(") > at[-1]
     for name in k.LIMITERS:
         assert callable(getattr(k, name)), name
 
@@ -176,6 +182,14 @@ def test_stop_braking_engages_at_the_comfortable_deceleration_and_holds():
     command[:] = 0.0
     k.stop_braking(command, np.array([1]), np.array([100.0]), engaged, controlled, speed)
     assert command[1] == -100.0 / 199.8
+
+
+def test_stop_braking_engages_at_exactly_the_comfortable_deceleration():
+    # 3 m/s, 3.1 m to the stop: 9 / (2 x 3.0) = 1.5 m/s^2 exactly (and 1 cm farther: not)
+    command, engaged = np.zeros(2), np.zeros(2, dtype=bool)
+    n = k.stop_braking(command, np.array([0, 1]), np.array([3.1, 3.11]), engaged,
+                       np.array([True, True]), np.array([3.0, 3.0]))
+    assert n == 1 and command.tolist() == [-1.5, 0.0] and engaged.tolist() == [True, False]
 
 
 def test_merge_cap_accel_bounds_and_top_speed():
