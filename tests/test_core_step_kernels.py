@@ -270,3 +270,68 @@ def test_only_what_builds_a_fleet_imports_the_compiler():
                           timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip().splitlines()[-1] == "True"
+
+
+DRIVE = """
+import json, sys
+import numpy as np
+from sumo_platoon.core.fleet import Fleet, VehicleInfo
+from sumo_platoon.core.profiles import LargeDecelAccel
+from sumo_platoon.core.topology import build_topology
+from sumo_platoon.core.vehicle import next_position_m
+from sumo_platoon.presets import preset
+
+platoons = [preset("hybrid-5.2", size=4)]
+topo = build_topology(platoons, chained=True)
+v_lead = LargeDecelAccel().speed_mps(np.arange(601) * 0.1)
+pos = topo.equilibrium_positions_m(1000.0, float(v_lead[0]))
+pos[2:] -= 6.0  # out of formation: transitions begin
+speed = np.full(topo.n_vehicles, float(v_lead[0]))
+fleet = Fleet(0.1, max_delay_s=topo.max_delay_s, collision_braking=True)
+slots = []
+for k, vid in enumerate(topo.vehicle_ids):
+    info = VehicleInfo(length_m=float(topo.length_m[k]), communicates=True,
+                       max_accel_mps2=2.6, max_decel_mps2=4.5, max_speed_mps=33.0)
+    if topo.member[k] == 0:
+        slots.append(fleet.admit_other(vid, info, speed[k], pos[k]))
+    else:
+        slots.append(fleet.admit_cav(vid, platoons[0], info, speed[k], pos[k]))
+slots = np.array(slots)
+cav = np.flatnonzero(topo.member > 0)
+out = []
+for k in range(600):
+    fleet.odometer_m[slots] = pos
+    fleet.speed_mps[slots] = speed
+    fleet.observe(slots[cav], slots[topo.predecessor[cav]], pos[topo.predecessor[cav]] - pos[cav])
+    result = fleet.step()
+    new_speed = speed.copy()
+    new_speed[cav] = result.next_speed_mps[slots[cav]]
+    new_speed[topo.exogenous] = v_lead[k + 1]
+    pos = next_position_m(pos, speed, new_speed, 0.1, "ballistic")
+    speed = new_speed
+    out.append([float(x) for x in result.command_mps2[slots[cav]]])
+print(json.dumps({"commands": out, "transitions": int(fleet.transitions.any_active),
+                  "collisions": fleet.collision_brakings}))
+"""
+
+
+def test_the_compiled_step_and_the_pure_python_one_agree_to_the_bit():
+    """The same 60 s (Scenario 2's braking, a platoon started 6 m out of formation, so that
+    its transitions run, with every limiter of a user scenario) compiled and under
+    NUMBA_DISABLE_JIT=1: every command equal, bit for bit (no fused multiply-add, no
+    reordered sum in the compiled code)."""
+    import json
+    import subprocess
+    import sys
+
+    runs = []
+    for disable in ("0", "1"):
+        env = dict(os.environ, NUMBA_DISABLE_JIT=disable)
+        proc = subprocess.run([sys.executable, "-c", DRIVE], capture_output=True, text=True,
+                              env=env, timeout=600)
+        assert proc.returncode == 0, proc.stderr
+        runs.append(json.loads(proc.stdout.strip().splitlines()[-1]))
+    compiled, python = runs
+    assert compiled == python
+    commands = np.array(compiled["commands"])
+    assert np.isfinite(commands).all() and np.ptp(commands) > 1.0  # it braked and recovered
