@@ -58,7 +58,6 @@ class FleetSlots:
         self._next = np.full(capacity, np.nan)
         self._part = np.zeros(capacity)
         self._controlled_slots = np.flatnonzero(self.is_controlled)
-        self._closing_plan = None
         self.ids.extend([None] * (capacity - old))
         self._free.extend(range(capacity - 1, old - 1, -1))
         if old:
