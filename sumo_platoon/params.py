@@ -138,6 +138,64 @@ class CSGains:
 
 
 @dataclass(frozen=True)
+class MemberLaw:
+    """The law platoon member ``member`` runs and what it reads (``PlatoonParams.member_law``).
+
+    ``targets``: the members the law looks at, nearest first, 0 being the exogenous
+    vehicle. The CTG law (Eq. 5-6, multiple-predecessor for r > 1) reads its r_i
+    predecessors i-1, ..., i-r_i; the CS law (Eq. 8-10) its predecessor and its leader
+    (vehicle 0 for member 1, as both). ``time_gaps_s`` (CTG only): h of the member and of
+    the r_i - 1 vehicles ahead of it in its spacing errors, h_i first (the CS law has none).
+    ``sensor_only``: the degraded mode's CTG law, which receives no acceleration.
+    """
+
+    member: int
+    law: Literal["ctg", "cs"]
+    targets: tuple[int, ...]
+    time_gaps_s: tuple[float, ...] = ()
+    sensor_only: bool = False
+
+    @classmethod
+    def sensor_only_ctg(cls, member: int, time_gap_s: float) -> MemberLaw:
+        """Eq. 6 on the predecessor alone, on sensed position and speed, gap ``time_gap_s``."""
+        return cls(member, "ctg", (member - 1,), (float(time_gap_s),), sensor_only=True)
+
+    @property
+    def predecessors(self) -> int:
+        """r_i: how many vehicles ahead the law's spacing errors reach (1 under CS)."""
+        return len(self.targets) if self.law == "ctg" else 1
+
+    @property
+    def leader(self) -> int | None:
+        """The CS law's leader (0: the exogenous vehicle); None under CTG."""
+        return self.targets[1] if self.law == "cs" else None
+
+    @property
+    def time_gap_s(self) -> float:
+        """h_i, the member's own time gap (0 under CS: its spacing policy is constant)."""
+        return self.time_gaps_s[0] if self.time_gaps_s else 0.0
+
+    @property
+    def hops(self) -> tuple[int, ...]:
+        """Gaps between the member and each target: its look-up delay is hops x g."""
+        return tuple(self.member - t for t in self.targets)
+
+    @property
+    def spacing_time_gaps_s(self) -> tuple[float, ...]:
+        """Per target, the time gaps summed over the gaps in between (H_ij = sum_{m<j}
+        h_{i-m}) under CTG, 0 under CS."""
+        if self.law == "cs":
+            return (0.0,) * len(self.targets)
+        return tuple(sum(self.time_gaps_s[:j]) for j in range(1, len(self.targets) + 1))
+
+    def accel_weights(self, exogenous_known: bool) -> tuple[float, ...]:
+        """Per target, 1.0 where its acceleration is in the law: not in the sensor-only
+        mode, and not vehicle 0's unless it is known (section 3.1)."""
+        return tuple(0.0 if self.sensor_only or (t == 0 and not exogenous_known) else 1.0
+                     for t in self.targets)
+
+
+@dataclass(frozen=True)
 class PlatoonParams:
     """One platoon: its system, size and every parameter its laws need.
 
@@ -206,6 +264,24 @@ class PlatoonParams:
         if self.follower_time_gap_s is None:
             return self.ctg.time_gap_s
         return self.follower_time_gap_s
+
+    def member_law(self, member: int) -> MemberLaw:
+        """The one rule of which law member ``member`` (1..) runs, which vehicles it reads
+        and with which time gaps; roles, topology, stability and the fleet all ask it.
+
+        Any member >= 1 is answered, also beyond ``size``: the fleet forms platoons of
+        vehicles whose own parameters may say a smaller size.
+        """
+        if member < 1:
+            raise ParameterError(f"platoon member index {member}: must be >= 1")
+        if self.system == "cs" or (self.system == "hybrid" and member >= 2):
+            exogenous = member == 1 or (self.system == "cs" and self.cs_leader == "exogenous")
+            return MemberLaw(member, "cs", (member - 1, 0 if exogenous else 1))
+        r = min(self.predecessors, member) if self.system == "ctg" else 1
+        # h_leader for the head, h_follower behind it (a hybrid's one CTG member is its head)
+        gaps = tuple(self.ctg.time_gap_s if member - m == 1 else self.follower_h_s
+                     for m in range(r))
+        return MemberLaw(member, "ctg", tuple(member - j for j in range(1, r + 1)), gaps)
 
     def with_(self, **changes: object) -> PlatoonParams:
         return replace(self, **changes)  # type: ignore[arg-type]

@@ -14,9 +14,8 @@ from sumo_platoon.core.roles import (
     cruise_spec,
     cs_spec,
     ctg_spec,
-    law_of_member,
     row_layout,
-    time_gap_of_member,
+    sensor_only_spec,
 )
 from sumo_platoon.presets import preset
 
@@ -25,13 +24,25 @@ CTG3 = preset("ctg-r3-5.2")  # h_leader 0.594 s, h_follower 0.198 s, L = d = 5 m
 HYBRID = preset("hybrid-5.2")
 
 
-def test_law_and_time_gap_of_each_member():
-    assert [law_of_member(HYBRID, m) for m in (1, 2, 5)] == ["ctg", "cs", "cs"]
-    assert [law_of_member(preset("cs-5.2"), m) for m in (1, 2)] == ["cs", "cs"]
-    assert [law_of_member(CTG3, m) for m in (1, 2)] == ["ctg", "ctg"]
-    # CTG: the head keeps h_leader, members 2.. h_follower; a hybrid's CTG head h_leader
-    assert [time_gap_of_member(CTG3, m) for m in (1, 2, 3)] == [0.594, 0.198, 0.198]
-    assert [time_gap_of_member(HYBRID, m) for m in (1, 2)] == [HYBRID.ctg.time_gap_s] * 2
+def test_ctg_spec_asks_the_member_law_and_refuses_another_law():
+    # the CTG time gaps come from PlatoonParams.member_law (tests/test_member_law.py)
+    assert ctg_spec(HYBRID, 1, (4.0,), (1.0,)).time_gap_s == (HYBRID.ctg.time_gap_s,)
+    with pytest.raises(ValueError, match="runs the cs law"):
+        ctg_spec(HYBRID, 2, (4.0,), (1.0,))  # a hybrid follower runs the CS law
+    with pytest.raises(ValueError, match="on 2 vehicle"):
+        ctg_spec(CTG3, 2, (4.0, 4.0, 4.0), (1.0, 1.0, 1.0))  # member 2 has 2 ahead, not 3
+    assert len(ctg_spec(CTG3, 2, (4.0, 4.0), (1.0, 1.0)).time_gap_s) == 2
+
+
+def test_sensor_only_spec_is_eq6_on_the_predecessor_without_its_acceleration():
+    cs = preset("cs-5.2")  # any system: the degraded law is CTG whatever the platoon runs
+    spec = sensor_only_spec(cs, 2.5, 4.0)
+    assert spec.law == "ctg" and spec.n_targets == 2
+    assert spec.delay_s == (cs.delays.g_s,) and spec.accel_weight == (0.0,)
+    assert spec.spacing_m == (4.0 + cs.vehicle.standstill_gap_m,) and spec.time_gap_s == (2.5,)
+    # the vType's own CTG gains, the time gap replaced
+    assert spec.params.ctg.time_gap_s == 2.5 and spec.params.ctg.k_v == cs.ctg.k_v
+    assert spec.params.system == "cs" and spec.params.cs == cs.cs
 
 
 def test_ctg_spec_sums_lengths_gaps_and_time_gaps_over_the_gaps_in_between():

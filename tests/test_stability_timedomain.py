@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from sumo_platoon.presets import preset
-from sumo_platoon.stability.platoon import ctg_time_gap_s, position_ratios
+from sumo_platoon.stability.platoon import position_ratios
 
 DT_S = 0.005
 
@@ -54,7 +54,10 @@ def _simulate_accel_ratio(params, w_rad_s: float, duration_s: float = 160.0) -> 
         return (ctg.k_s * (p[rj, i - j] - p[r, i] - h_sum * v[r, i])
                 + ctg.k_v * (v[rj, i - j] - v[r, i]) + ctg.k_a * (a_seen(rj, i - j) - a[r, i]))
 
-    gaps = {i: [sum(ctg_time_gap_s(params, i - m) for m in range(j))
+    def h(member):  # h_leader for vehicle 1, h_follower behind it
+        return ctg.time_gap_s if member == 1 else params.follower_h_s
+
+    gaps = {i: [sum(h(i - m) for m in range(j))
                 for j in range(1, min(params.predecessors, i) + 1)] for i in range(1, n + 1)}
     for r in range(lead_in, t.size - 1):
         for i in range(1, n + 1):

@@ -22,7 +22,7 @@ The fleet imports nothing of SUMO; the engine feeds it.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -40,8 +40,8 @@ from sumo_platoon.core.roles import (
     cruise_spec,
     cs_spec,
     ctg_spec,
-    law_of_member,
     row_layout,
+    sensor_only_spec,
 )
 from sumo_platoon.core.transition import TransitionParams, Transitions
 from sumo_platoon.core.vehicle import LagMethod, lag_factor
@@ -437,9 +437,8 @@ class Fleet:
         params, comm = self.params[slot], self.comm.params
         h = degraded_time_gap_s(params.ctg, params.vehicle.actuation_lag_s,
                                 comm.degraded_gap_margin_s, comm.degraded_time_gap_s)
-        degraded = params.with_(ctg=replace(params.ctg, time_gap_s=h))
         pred = targets[1]
-        return (ctg_spec(degraded, 1, (float(self.length_m[pred]),), (0.0,)), (slot, pred),
+        return (sensor_only_spec(params, h, float(self.length_m[pred])), (slot, pred),
                 (0.0, anchors[1]))
 
     def nominal_role(self, slot: int) -> tuple[RowSpec, tuple[int, ...], tuple[float, ...]] | None:
@@ -459,24 +458,20 @@ class Fleet:
             if self.free_road == "sumo" or not np.isfinite(self.max_speed[slot]):
                 return None
             return cruise_spec(params, float(self.max_speed[slot])), (slot,), (0.0,)
-        law = law_of_member(params, place.member)
-        if law == "ctg":
-            r = params.predecessors if params.system == "ctg" else 1
-            chain = self._chain(slot, place, min(r, place.member))
+        law = params.member_law(place.member)
+        if law.law == "ctg":
+            chain = self._chain(slot, place, law.predecessors)
             if not chain:
                 return None
             spec = ctg_spec(params, place.member, tuple(float(self.length_m[t]) for t in chain),
                             tuple(self._weight(t, place, params) for t in chain))
             return spec, (slot, *chain), self._anchors(slot, chain)
-        if place.member == 1:
-            leader_hops = 1
-        elif params.system == "hybrid" or params.cs_leader == "first" \
-                or not self._broadcasts(place.exogenous):
+        lead_member = law.leader
+        if lead_member == 0 and place.member > 1 and not self._broadcasts(place.exogenous):
             # a follower knows the exogenous vehicle only by its broadcast: behind a human
             # (no radio), several vehicles ahead, its leader is the platoon's head
-            leader_hops = place.member - 1
-        else:
-            leader_hops = place.member
+            lead_member = 1
+        leader_hops = place.member - lead_member
         chain = self._chain(slot, place, leader_hops)
         if len(chain) < leader_hops:
             return None

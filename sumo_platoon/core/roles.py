@@ -15,7 +15,7 @@ change re-plans a column with dictionary look-ups, not law evaluations.
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -27,7 +27,7 @@ from sumo_platoon.core.laws import (
     cs_command_mps2,
     ctg_command_mps2,
 )
-from sumo_platoon.params import PlatoonParams
+from sumo_platoon.params import MemberLaw, PlatoonParams
 
 OWN = 0  # target index of the vehicle itself; 1.. are the role's other targets, in order
 
@@ -148,25 +148,29 @@ def row_layout(spec: RowSpec, step_s: float, interpolate: bool) -> RowLayout:
     )
 
 
-def time_gap_of_member(params: PlatoonParams, member: int) -> float:
-    """The CTG time gap of platoon member ``member`` (h_leader for 1, h_follower after)."""
-    if params.system == "ctg" and member >= 2:
-        return params.follower_h_s
-    return params.ctg.time_gap_s
-
-
-def law_of_member(params: PlatoonParams, member: int) -> str:
-    if params.system == "cs":
-        return "cs"
-    if params.system == "hybrid":
-        return "ctg" if member == 1 else "cs"
-    return "ctg"
-
-
 def ctg_spec(params: PlatoonParams, member: int, pred_lengths_m: tuple[float, ...],
              accel_weight: tuple[float, ...]) -> RowSpec:
-    """Member ``member`` under the (multiple-predecessor) CTG law, looking at the r
-    vehicles ahead whose lengths are ``pred_lengths_m`` (nearest first)."""
+    """Member ``member`` under its (multiple-predecessor) CTG law, looking at the r
+    vehicles ahead whose lengths are ``pred_lengths_m`` (nearest first; r may be fewer
+    than the law's r_i where fewer are in reach)."""
+    law = params.member_law(member)
+    if law.law != "ctg" or len(pred_lengths_m) > law.predecessors:
+        raise ValueError(f"member {member} of a {params.system} platoon runs the {law.law} "
+                         f"law on {law.predecessors} vehicle(s) ahead, not CTG on "
+                         f"{len(pred_lengths_m)}")
+    return _ctg_row(params, law, pred_lengths_m, accel_weight)
+
+
+def sensor_only_spec(params: PlatoonParams, time_gap_s: float, pred_length_m: float) -> RowSpec:
+    """The degraded mode's law (``MemberLaw.sensor_only_ctg``): Eq. 6 on the predecessor
+    of ``pred_length_m`` with the CTG gains of ``params`` and the time gap ``time_gap_s``."""
+    law = MemberLaw.sensor_only_ctg(1, time_gap_s)
+    degraded = params.with_(ctg=replace(params.ctg, time_gap_s=time_gap_s))
+    return _ctg_row(degraded, law, (pred_length_m,), law.accel_weights(True))
+
+
+def _ctg_row(params: PlatoonParams, law: MemberLaw, pred_lengths_m: tuple[float, ...],
+             accel_weight: tuple[float, ...]) -> RowSpec:
     g, d = params.delays.g_s, params.vehicle.standstill_gap_m
     r = len(pred_lengths_m)
     js = range(1, r + 1)
@@ -174,8 +178,7 @@ def ctg_spec(params: PlatoonParams, member: int, pred_lengths_m: tuple[float, ..
         law="ctg", params=params,
         delay_s=tuple(j * g for j in js),
         spacing_m=tuple(float(sum(pred_lengths_m[:j])) + j * d for j in js),
-        time_gap_s=tuple(sum(time_gap_of_member(params, member - m) for m in range(j))
-                         for j in js),
+        time_gap_s=law.spacing_time_gaps_s[:r],
         accel_weight=tuple(accel_weight),
     )
 

@@ -20,7 +20,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_platoon.core.roles import law_of_member, time_gap_of_member
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import PlatoonParams
 
@@ -162,55 +161,48 @@ def build_topology(
     gap_per_speed = np.zeros(n)
     ctg_rows: list[dict] = []
     cs_rows: list[dict] = []
-    r_max = max((pp.predecessors if pp.system == "ctg" else 1) for pp in platoons)
+    laws = [[pp.member_law(i) for i in range(1, pp.size + 1)] for pp in platoons]
+    r_max = max((law.predecessors for members in laws for law in members if law.law == "ctg"),
+                default=1)
 
     for p, params in enumerate(platoons):
         veh, g = params.vehicle, params.delays.g_s
         hop = veh.length_m + veh.standstill_gap_m
-        exo_weight = 1.0 if params.exogenous_acceleration_known else 0.0
         if p == 0 or not chained:  # a platoon's own exogenous vehicle
             length[index_of[(p, 0)]] = veh.length_m
             lag[index_of[(p, 0)]] = veh.actuation_lag_s
 
-        def time_gap(i: int, params: PlatoonParams = params) -> float:
-            return time_gap_of_member(params, i)
-
-        for i in range(1, params.size + 1):
-            k = index_of[(p, i)]
+        for law in laws[p]:
+            i, k = law.member, index_of[(p, law.member)]
             length[k] = veh.length_m
             lag[k] = veh.actuation_lag_s
             gap_const[k] = hop
-            if law_of_member(params, i) == "ctg":
-                gap_per_speed[k] = time_gap(i) + g
-                r_i = min(params.predecessors if params.system == "ctg" else 1, i)
-                js = np.arange(1, r_i + 1)
+            weights = law.accel_weights(params.exogenous_acceleration_known)
+            if law.law == "ctg":
+                gap_per_speed[k] = law.time_gap_s + g
                 ctg_rows.append({
                     "vehicle": k,
-                    "pred": [index_of[(p, i - j)] for j in js],
-                    "delay_s": list(js * g),
-                    "spacing_m": list(js * hop),
-                    "time_gap_s": [sum(time_gap(i - m) for m in range(j)) for j in js],
-                    "accel_weight": [exo_weight if i - j == 0 else 1.0 for j in js],
+                    "pred": [index_of[(p, t)] for t in law.targets],
+                    "delay_s": [h * g for h in law.hops],
+                    "spacing_m": [h * hop for h in law.hops],
+                    "time_gap_s": list(law.spacing_time_gaps_s),
+                    "accel_weight": list(weights),
                     "gains": (params.ctg.k_s, params.ctg.k_v, params.ctg.k_a),
                 })
             else:
                 gap_per_speed[k] = g
-                if params.system == "hybrid" or params.cs_leader == "first":
-                    lead_member = 1 if i >= 2 else 0
-                else:
-                    lead_member = 0
-                hops = i - lead_member
+                hops = law.hops[1]
                 cs = params.cs
                 cs_rows.append({
                     "vehicle": k,
                     "pred": index_of[(p, i - 1)],
                     "pred_delay_s": g,
                     "pred_spacing_m": hop,
-                    "pred_accel_weight": exo_weight if i == 1 else 1.0,
-                    "leader": index_of[(p, lead_member)],
+                    "pred_accel_weight": weights[0],
+                    "leader": index_of[(p, law.leader)],
                     "leader_delay_s": hops * g,
                     "leader_spacing_m": hops * hop,
-                    "leader_accel_weight": exo_weight if lead_member == 0 else 1.0,
+                    "leader_accel_weight": weights[1],
                     "gains": (cs.q1, cs.q3, cs.q4, cs.lam),
                 })
 

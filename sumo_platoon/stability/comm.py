@@ -33,11 +33,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_platoon.errors import ParameterError
-from sumo_platoon.params import CTGGains, PlatoonParams
+from sumo_platoon.params import CTGGains, MemberLaw, PlatoonParams
 from sumo_platoon.stability import transfer as tf
 from sumo_platoon.stability.checks import TOLERANCE
 from sumo_platoon.stability.grid import DEFAULT_GRID, FrequencyGrid, worst_point
-from sumo_platoon.stability.platoon import Term, VehicleLaw, ctg_time_gap_s
+from sumo_platoon.stability.platoon import Term, VehicleLaw
 
 # --- the degraded mode ---------------------------------------------------------------
 
@@ -146,16 +146,17 @@ def comm_vehicle_laws(p: PlatoonParams, extra_age_s: float = 0.0,
 
     laws = []
     for i in range(1, p.size + 1):
-        if i in degraded:
-            h = float(degraded_gap_s)
+        law = MemberLaw.sensor_only_ctg(i, degraded_gap_s) if i in degraded else p.member_law(i)
+        if law.sensor_only:
+            h = law.time_gap_s
             laws.append(VehicleLaw(i, lambda w, h=h: tf.ctg_characteristic(w, p.ctg, phi, h),
-                                   (Term(i - 1, _k_sensed(p.ctg), g),)))
+                                   (Term(law.targets[0], _k_sensed(p.ctg), law.hops[0] * g),)))
             continue
-        uses_ctg = p.system == "ctg" or (p.system == "hybrid" and i == 1)
-        if uses_ctg:
-            r_i = min(p.predecessors, i) if p.system == "ctg" else 1
+        weights = law.accel_weights(known)
+        if law.law == "ctg":
+            r_i = law.predecessors
             gains = p.ctg
-            h_sum = sum(ctg_time_gap_s(p, i - m) for j in range(1, r_i + 1) for m in range(j))
+            h_sum = sum(law.time_gaps_s[m] for j in range(1, r_i + 1) for m in range(j))
 
             def own(w, r_i=r_i, h_sum=h_sum, gains=gains):
                 z = tf.jw(w)
@@ -163,22 +164,20 @@ def comm_vehicle_laws(p: PlatoonParams, extra_age_s: float = 0.0,
                         + (r_i * gains.k_v + gains.k_s * h_sum) * z + r_i * gains.k_s)
 
             terms = [Term(i - 1, _k_sensed(gains), g),
-                     Term(i - 1, _accel_term(gains.k_a * (known or i > 1)), g + x)]
-            for j in range(2, r_i + 1):
-                w_a = 1.0 if (known or i - j != 0) else 0.0
-                terms.append(Term(i - j, lambda w, w_a=w_a, gains=gains: tf.controller_k(w, gains, bool(w_a)),
-                                  j * g + x))
+                     Term(i - 1, _accel_term(gains.k_a * weights[0]), g + x)]
+            for t, hops, w_a in zip(law.targets[1:], law.hops[1:], weights[1:], strict=True):
+                terms.append(Term(t, lambda w, w_a=w_a, gains=gains: tf.controller_k(w, gains, bool(w_a)),
+                                  hops * g + x))
             laws.append(VehicleLaw(i, own, tuple(terms)))
             continue
-        leader = 0 if (i == 1 or (p.system == "cs" and p.cs_leader == "exogenous")) else 1
-        pred_known = 1.0 if (known or i - 1 != 0) else 0.0
-        lead_known = 1.0 if (known or leader != 0) else 0.0
+        (_, leader), (_, leader_hops) = law.targets, law.hops
+        pred_known, lead_known = weights
         terms = [Term(i - 1, _b_sensed, g), Term(i - 1, _accel_term(pred_known), g + x)]
         if leader == i - 1:  # vehicle 1 of a CS platoon: its leader is its predecessor, sensed
             terms.append(Term(leader, lambda w: (cs.q4 + cs.q3 * cs.lam) * tf.jw(w) + cs.q4 * cs.lam, g))
             terms.append(Term(leader, _accel_term(cs.q3 * lead_known), g + x))
         else:
-            terms.append(Term(leader, lambda w, k=bool(lead_known): tf.cs_c(w, cs, k), (i - leader) * g + x))
+            terms.append(Term(leader, lambda w, k=bool(lead_known): tf.cs_c(w, cs, k), leader_hops * g + x))
         laws.append(VehicleLaw(i, lambda w: tf.cs_a(w, cs, phi), tuple(terms)))
     return tuple(laws)
 

@@ -16,7 +16,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_platoon.params import CSGains, CTGGains, PlatoonParams
-from sumo_platoon.stability.platoon import ctg_time_gap_s
 
 
 def prop1_slacks(gains: CSGains, actuation_lag_s: float) -> tuple[float, float, float]:
@@ -60,12 +59,11 @@ def vehicle_state_matrices(params: PlatoonParams) -> dict[int, np.ndarray]:
     phi = params.vehicle.actuation_lag_s
     out: dict[int, np.ndarray] = {}
     for i in range(1, params.size + 1):
-        if params.system == "cs" or (params.system == "hybrid" and i >= 2):
+        law = params.member_law(i)
+        if law.law == "cs":
             out[i] = cs_state_matrix(params.cs, phi)
         else:
-            r_i = 1 if params.system == "hybrid" else min(params.predecessors, i)
-            gaps = [sum(ctg_time_gap_s(params, i - m) for m in range(j)) for j in range(1, r_i + 1)]
-            out[i] = ctg_state_matrix(params.ctg, phi, gaps)
+            out[i] = ctg_state_matrix(params.ctg, phi, list(law.spacing_time_gaps_s))
     return out
 
 
@@ -106,14 +104,15 @@ def cross_check_local_stability(params: PlatoonParams) -> LocalCrossCheck:
     or CTG-based platoon (single-predecessor CTG law with h = ``ctg.time_gap_s``).
     """
     phi = params.vehicle.actuation_lag_s
-    has_cs = params.system == "cs" or (params.system == "hybrid" and params.size >= 2)
-    has_ctg1 = params.system in ("hybrid", "ctg")
+    laws = [params.member_law(i) for i in range(1, params.size + 1)]
+    has_cs = any(law.law == "cs" for law in laws)
+    has_ctg1 = laws[0].law == "ctg"
     p1 = e1 = p2 = e2 = None
     if has_cs:
         p1 = min(prop1_slacks(params.cs, phi)) > 0
         e1 = bool(np.all(np.linalg.eigvals(cs_state_matrix(params.cs, phi)).real < 0))
     if has_ctg1:
-        h = params.ctg.time_gap_s
+        h = laws[0].time_gap_s  # h_leader
         p2 = min(prop2_slacks(params.ctg, phi, h)) > 0
         e2 = bool(np.all(np.linalg.eigvals(ctg_state_matrix(params.ctg, phi, [h])).real < 0))
     return LocalCrossCheck(p1, e1, p2, e2)

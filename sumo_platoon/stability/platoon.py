@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_platoon.params import PlatoonParams
+from sumo_platoon.params import MemberLaw, PlatoonParams
 from sumo_platoon.stability import transfer as tf
 
 
@@ -46,70 +46,39 @@ class VehicleLaw:
     terms: tuple[Term, ...]
 
 
-def ctg_time_gap_s(params: PlatoonParams, member: int) -> float:
-    """h_i of a CTG-law vehicle: the leader gap for vehicle 1, the follower gap after it."""
-    return params.ctg.time_gap_s if member == 1 else params.follower_h_s
-
-
 def vehicle_laws(params: PlatoonParams) -> tuple[VehicleLaw, ...]:
-    """The Laplace form of every member's law, members 1..n."""
-    builders = {"hybrid": _hybrid_laws, "cs": _cs_laws, "ctg": _ctg_laws}
-    return builders[params.system](params)
+    """The Laplace form of every member's law, members 1..n, as ``params.member_law`` says."""
+    return tuple(_ctg_law(params, law) if law.law == "ctg" else _cs_law(params, law)
+                 for law in (params.member_law(i) for i in range(1, params.size + 1)))
 
 
-def _hybrid_laws(p: PlatoonParams) -> tuple[VehicleLaw, ...]:
-    phi, g, known = p.vehicle.actuation_lag_s, p.delays.g_s, p.exogenous_acceleration_known
-    h = p.ctg.time_gap_s
-    laws = [VehicleLaw(
-        1,
-        lambda w: tf.ctg_characteristic(w, p.ctg, phi, h),
-        (Term(0, lambda w: tf.controller_k(w, p.ctg, known), g),),
-    )]
-    for i in range(2, p.size + 1):
-        laws.append(VehicleLaw(
-            i,
-            lambda w: tf.cs_a(w, p.cs, phi),
-            (Term(i - 1, lambda w: tf.cs_b(w, p.cs), g),
-             Term(1, lambda w: tf.cs_c(w, p.cs), p.delays.sigma_s(i))),
-        ))
-    return tuple(laws)
+def _cs_law(p: PlatoonParams, law: MemberLaw) -> VehicleLaw:
+    phi, g = p.vehicle.actuation_lag_s, p.delays.g_s
+    pred_known, lead_known = (w == 1.0 for w in law.accel_weights(p.exogenous_acceleration_known))
+    (pred, leader), (_, leader_hops) = law.targets, law.hops
+    return VehicleLaw(
+        law.member,
+        lambda w: tf.cs_a(w, p.cs, phi),
+        (Term(pred, lambda w, k=pred_known: tf.cs_b(w, p.cs, k), g),
+         Term(leader, lambda w, k=lead_known: tf.cs_c(w, p.cs, k), leader_hops * g)),
+    )
 
 
-def _cs_laws(p: PlatoonParams) -> tuple[VehicleLaw, ...]:
-    phi, g, known = p.vehicle.actuation_lag_s, p.delays.g_s, p.exogenous_acceleration_known
-    laws = []
-    for i in range(1, p.size + 1):
-        leader = 0 if (i == 1 or p.cs_leader == "exogenous") else 1
-        pred_known = known or i - 1 != 0
-        lead_known = known or leader != 0
-        laws.append(VehicleLaw(
-            i,
-            lambda w: tf.cs_a(w, p.cs, phi),
-            (Term(i - 1, lambda w, k=pred_known: tf.cs_b(w, p.cs, k), g),
-             Term(leader, lambda w, k=lead_known: tf.cs_c(w, p.cs, k), (i - leader) * g)),
-        ))
-    return tuple(laws)
+def _ctg_law(p: PlatoonParams, law: MemberLaw) -> VehicleLaw:
+    phi, g, gains = p.vehicle.actuation_lag_s, p.delays.g_s, p.ctg
+    r_i = law.predecessors
+    # sum over j of H_ij = sum_{m<j} h_{i-m}: the time-gap terms of all r_i spacing errors
+    h_sum = sum(law.time_gaps_s[m] for j in range(1, r_i + 1) for m in range(j))
 
+    def own(w):
+        z = tf.jw(w)
+        return (phi * z**3 + (1.0 + r_i * gains.k_a) * z**2
+                + (r_i * gains.k_v + gains.k_s * h_sum) * z + r_i * gains.k_s)
 
-def _ctg_laws(p: PlatoonParams) -> tuple[VehicleLaw, ...]:
-    phi, g, known, gains = p.vehicle.actuation_lag_s, p.delays.g_s, p.exogenous_acceleration_known, p.ctg
-    laws = []
-    for i in range(1, p.size + 1):
-        r_i = min(p.predecessors, i)
-        # sum over j of H_ij = sum_{m<j} h_{i-m}: the time-gap terms of all r_i spacing errors
-        h_sum = sum(ctg_time_gap_s(p, i - m) for j in range(1, r_i + 1) for m in range(j))
-
-        def own(w, r_i=r_i, h_sum=h_sum):
-            z = tf.jw(w)
-            return (phi * z**3 + (1.0 + r_i * gains.k_a) * z**2
-                    + (r_i * gains.k_v + gains.k_s * h_sum) * z + r_i * gains.k_s)
-
-        terms = tuple(
-            Term(i - j, lambda w, k=(known or i - j != 0): tf.controller_k(w, gains, k), j * g)
-            for j in range(1, r_i + 1)
-        )
-        laws.append(VehicleLaw(i, own, terms))
-    return tuple(laws)
+    known = law.accel_weights(p.exogenous_acceleration_known)
+    terms = tuple(Term(t, lambda w, k=(w_a == 1.0): tf.controller_k(w, gains, k), hops * g)
+                  for t, hops, w_a in zip(law.targets, law.hops, known, strict=True))
+    return VehicleLaw(law.member, own, terms)
 
 
 def position_ratios(params: PlatoonParams, w_rad_s: np.ndarray, with_delays: bool = True) -> np.ndarray:
@@ -143,9 +112,9 @@ def spacing_error_ratios(params: PlatoonParams, w_rad_s: np.ndarray) -> np.ndarr
     errors = []
     for i in range(1, params.size + 1):
         err = delay * ratios[i - 1] - ratios[i]
-        uses_ctg = params.system == "ctg" or (params.system == "hybrid" and i == 1)
-        if uses_ctg:
-            err = err - ctg_time_gap_s(params, i) * z * ratios[i]
+        law = params.member_law(i)
+        if law.law == "ctg":
+            err = err - law.time_gap_s * z * ratios[i]
         errors.append(err)
     errors_arr = np.array(errors)
     return errors_arr[1:] / errors_arr[:-1]
