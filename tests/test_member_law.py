@@ -2,7 +2,7 @@
 and the corridor's topology, the roles and the stability laws built from it.
 
 The expected values are written out by hand from the paper (section 2 and 5.2,
-/work/shared/paper/hybrid_platoon_paper.md) and docs/core.md: in the hybrid
+hybrid_platoon_paper.md) and docs/core.md: in the hybrid
 system vehicle 1 runs CTG (Eq. 6, h = 1.4 s) behind vehicle 0 and vehicles 2..n run CS
 (Eq. 10) with vehicle 1 as leader, sigma_i = (i - 1) g; the CS-based system's vehicle 1
 takes vehicle 0 as leader and predecessor, its followers vehicle 0 (``cs_leader``
@@ -19,10 +19,11 @@ import pytest
 from sumo_platoon.core.roles import ctg_spec
 from sumo_platoon.core.topology import build_topology
 from sumo_platoon.errors import ParameterError
-from sumo_platoon.params import MemberLaw
+from sumo_platoon.params import CSGains, CTGGains, MemberLaw
 from sumo_platoon.presets import preset
+from sumo_platoon.stability.checks import prop1_local_cs, prop2_local_ctg
 from sumo_platoon.stability.comm import comm_vehicle_laws
-from sumo_platoon.stability.local import vehicle_state_matrices
+from sumo_platoon.stability.local import cross_check_local_stability, vehicle_state_matrices
 from sumo_platoon.stability.platoon import vehicle_laws
 
 # member: (law, targets, time gaps h of the member and those ahead in its errors)
@@ -145,3 +146,56 @@ def test_roles_ask_the_member_law():
     ctg3 = preset("ctg-r3-5.2")
     spec = ctg_spec(ctg3, 4, (5.0, 5.0, 5.0), (1.0, 1.0, 1.0))
     assert spec.time_gap_s == ctg3.member_law(4).spacing_time_gaps_s
+
+
+@pytest.mark.parametrize("name", ["cs-5.2", "hybrid-5.2", "ctg-r3-5.2"])
+def test_topology_weights_drop_an_unknown_vehicle_0_where_the_member_law_reads_it(name):
+    params = preset(name).with_(exogenous_acceleration_known=False)
+    top = build_topology([params], chained=False)
+    for k in top.controlled:
+        law = params.member_law(int(top.member[k]))
+        weights = law.accel_weights(False)
+        if law.law == "ctg":
+            row = int(np.flatnonzero(top.ctg.vehicle == k)[0])
+            assert top.ctg.accel_weight[row, : law.predecessors].tolist() == list(weights)
+        else:
+            row = int(np.flatnonzero(top.cs.vehicle == k)[0])
+            got = (float(top.cs.pred_accel_weight[row]), float(top.cs.leader_accel_weight[row]))
+            assert got == weights
+    if name == "cs-5.2":  # by hand: member 3 senses vehicle 2 (1.0), leader vehicle 0 (0.0)
+        row = int(np.flatnonzero(top.cs.vehicle == 3)[0])
+        assert (top.cs.pred_accel_weight[row], top.cs.leader_accel_weight[row]) == (1.0, 0.0)
+
+
+def test_local_cross_check_covers_the_members_that_run_each_law():
+    def pattern(params):
+        cc = cross_check_local_stability(params)
+        return cc.prop1_holds is not None, cc.prop2_holds is not None
+
+    hybrid, cs = preset("hybrid-5.2"), preset("cs-5.2")
+    assert pattern(hybrid) == (True, True) and pattern(hybrid.with_(size=2)) == (True, True)
+    assert pattern(hybrid.with_(size=1)) == (False, True)  # the CTG head alone
+    assert pattern(cs) == (True, False) and pattern(cs.with_(size=1)) == (True, False)
+    assert pattern(preset("ctg-r3-5.2")) == (False, True)
+    # Prop. 2 is vehicle 1's: its h_leader 0.5 s holds (slack 1 x 0.6 - 0.5 x 1 = 0.1),
+    # the followers' 0.2 s would not (0.3 - 0.5 = -0.2)
+    cc = cross_check_local_stability(BINDING_H)
+    assert cc.prop2_holds is True and cc.ctg_eigen_holds is True
+    # lambda = 0: Eq. 11's second slack (q1 + q4) lambda is 0 and M has a pole at 0
+    flat = cross_check_local_stability(cs.with_(cs=CSGains(q1=0.4, q3=0.9, q4=0.6, lam=0.0)))
+    assert flat.prop1_holds is False and flat.cs_eigen_holds is False
+
+
+# a CTG platoon whose Prop. 2 slack (1 + k_a)(k_v + h k_s) - phi k_s binds on h
+BINDING_H = preset("ctg-r2-5.2").with_(
+    size=2, ctg=CTGGains(k_s=1.0, k_v=0.1, k_a=0.0, time_gap_s=0.5), follower_time_gap_s=0.2)
+
+
+def test_prop2_is_vehicle_1s_check_with_its_h_leader():
+    p2 = prop2_local_ctg(BINDING_H)
+    assert p2.holds and p2.margin == pytest.approx(0.1, abs=1e-12)
+    hybrid = prop2_local_ctg(preset("hybrid-5.2"))  # vehicle 1 of a hybrid runs CTG
+    assert hybrid.applicable and hybrid.margin == pytest.approx(0.1, abs=1e-12)  # k_s binds
+    assert prop2_local_ctg(preset("cs-5.2")).status == "n/a"
+    assert prop1_local_cs(preset("hybrid-5.2").with_(size=1)).status == "n/a"
+    assert prop1_local_cs(preset("hybrid-5.2").with_(size=2)).applicable

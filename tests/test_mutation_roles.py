@@ -1,5 +1,5 @@
-"""core/roles.py by hand through its public functions: the law and CTG time gap of each
-member, the specs' delays, spacings and time gaps, and a role's layout against the pure laws
+"""core/roles.py by hand through its public functions: the CTG spec of a member asking
+its member law (refusing another law), the sensor-only spec, the specs' delays, spacings and time gaps, and a role's layout against the pure laws
 evaluated directly (commands, spacing errors and the sensitivity to the desired spacing)."""
 
 from __future__ import annotations

@@ -91,7 +91,7 @@ def _frequency_check(name: str, equation: str, description: str, margin_fn, valu
 def prop1_local_cs(params: PlatoonParams) -> CheckResult:
     name, eq = "prop1_local_cs", "Eq. 11"
     desc = "Prop. 1 (Eq. 11): CS followers locally stable on spacing error (Routh-Hurwitz on A(z))"
-    if params.system == "ctg" or (params.system == "hybrid" and params.size < 2):
+    if all(params.member_law(i).law != "cs" for i in range(1, params.size + 1)):
         return _not_applicable(name, eq, desc, "no vehicle runs the CS law")
     slacks = local.prop1_slacks(params.cs, params.vehicle.actuation_lag_s)
     margin = min(slacks)
@@ -102,9 +102,9 @@ def prop1_local_cs(params: PlatoonParams) -> CheckResult:
 def prop2_local_ctg(params: PlatoonParams) -> CheckResult:
     name, eq = "prop2_local_ctg", "Eq. 12"
     desc = "Prop. 2 (Eq. 12, k_p = k_s): vehicle 1 (CTG) locally stable on acceleration"
-    if params.system == "cs":
+    if params.member_law(1).law != "ctg":
         return _not_applicable(name, eq, desc, "no vehicle runs the single-predecessor CTG law")
-    slacks = local.prop2_slacks(params.ctg, params.vehicle.actuation_lag_s, params.ctg.time_gap_s)
+    slacks = local.prop2_slacks(params.ctg, params.vehicle.actuation_lag_s, params.member_law(1).time_gap_s)
     margin = min(slacks)
     note = "smallest slack of the four inequalities"
     if params.system == "ctg" and params.size >= 2 and params.predecessors >= 2:
