@@ -22,9 +22,9 @@ from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import CSGains, CTGGains, MemberLaw
 from sumo_platoon.presets import preset
 from sumo_platoon.stability.checks import prop1_local_cs, prop2_local_ctg
-from sumo_platoon.stability.comm import comm_vehicle_laws
+from sumo_platoon.stability.comm import comm_position_ratios, comm_vehicle_laws
 from sumo_platoon.stability.local import cross_check_local_stability, vehicle_state_matrices
-from sumo_platoon.stability.platoon import vehicle_laws
+from sumo_platoon.stability.platoon import position_ratios, spacing_error_ratios, vehicle_laws
 
 # member: (law, targets, time gaps h of the member and those ahead in its errors)
 EXPECTED = {
@@ -199,3 +199,53 @@ def test_prop2_is_vehicle_1s_check_with_its_h_leader():
     assert prop2_local_ctg(preset("cs-5.2")).status == "n/a"
     assert prop1_local_cs(preset("hybrid-5.2").with_(size=1)).status == "n/a"
     assert prop1_local_cs(preset("hybrid-5.2").with_(size=2)).applicable
+
+
+def test_spacing_error_ratios_add_the_time_gap_term_of_ctg_members_only():
+    w = np.array([0.05, 0.4, 2.0])
+    z = 1j * w
+    for name, size in (("hybrid-5.2", 3), ("ctg-r2-5.2", 3)):
+        params = preset(name).with_(size=size)
+        t = position_ratios(params, w)
+        delay = np.exp(-params.delays.g_s * z)
+        # Eq. 5 (CTG, with h_i) and Eq. 8 (CS): e^{-g z} T_{i-1} - T_i [- h_i z T_i]
+        h = {"hybrid-5.2": (1.4, 0.0, 0.0), "ctg-r2-5.2": (0.594, 0.262, 0.262)}[name]
+        errors = [delay * t[i - 1] - t[i] - h[i - 1] * z * t[i] for i in (1, 2, 3)]
+        expected = np.array([errors[1] / errors[0], errors[2] / errors[1]])
+        assert np.allclose(spacing_error_ratios(params, w), expected, rtol=1e-12, atol=0)
+
+
+def test_a_degraded_member_reads_its_predecessor_sensed_at_g():
+    params = preset("hybrid-5.2")
+    laws = comm_vehicle_laws(params, 0.3, frozenset({2}), 1.7)
+    (term,) = laws[1].terms  # member 2: Eq. 6 on vehicle 1 alone, no communicated term
+    assert (term.source, term.delay_s) == (1, params.delays.g_s)
+    assert [t.source for t in laws[2].terms] == [2, 2, 1]  # member 3 keeps its CS law
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_the_communication_form_at_age_0_is_the_platoons_with_vehicle_0_unknown(name):
+    params = preset(name).with_(exogenous_acceleration_known=False)
+    w = np.array([0.05, 0.4, 2.0])
+    assert np.allclose(comm_position_ratios(params, w, 0.0), position_ratios(params, w),
+                       rtol=1e-12, atol=1e-15)
+
+
+def test_the_communication_forms_sources_and_ages_by_hand():
+    x, g = 0.3, 0.1
+
+    def looked_at(name, member):
+        law = comm_vehicle_laws(preset(name), x)[member - 1]
+        return [(t.source, round(t.delay_s, 9)) for t in law.terms]
+
+    def ages(*pairs):
+        return [(source, round(age_s, 9)) for source, age_s in pairs]
+
+    # the predecessor's position and speed sensed at g, its acceleration received x older;
+    # the others received: j g + x (CTG), sigma_i + x (CS leader)
+    assert looked_at("hybrid-5.2", 3) == ages((2, g), (2, g + x), (1, 2 * g + x))
+    assert looked_at("ctg-r3-5.2", 3) == ages((2, g), (2, g + x), (1, 2 * g + x),
+                                                 (0, 3 * g + x))
+    assert looked_at("cs-5.2", 4) == ages((3, g), (3, g + x), (0, 4 * g + x))
+    # CS vehicle 1: vehicle 0 is leader and predecessor, its position and speed sensed
+    assert looked_at("cs-5.2", 1) == ages((0, g), (0, g + x), (0, g), (0, g + x))

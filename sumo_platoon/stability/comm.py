@@ -156,7 +156,7 @@ def comm_vehicle_laws(p: PlatoonParams, extra_age_s: float = 0.0,
         if law.law == "ctg":
             r_i = law.predecessors
             gains = p.ctg
-            h_sum = sum(law.time_gaps_s[m] for j in range(1, r_i + 1) for m in range(j))
+            h_sum = sum(h for j in range(r_i) for h in law.time_gaps_s[: j + 1])
 
             def own(w, r_i=r_i, h_sum=h_sum, gains=gains):
                 z = tf.jw(w)

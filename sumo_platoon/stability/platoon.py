@@ -68,7 +68,7 @@ def _ctg_law(p: PlatoonParams, law: MemberLaw) -> VehicleLaw:
     phi, g, gains = p.vehicle.actuation_lag_s, p.delays.g_s, p.ctg
     r_i = law.predecessors
     # sum over j of H_ij = sum_{m<j} h_{i-m}: the time-gap terms of all r_i spacing errors
-    h_sum = sum(law.time_gaps_s[m] for j in range(1, r_i + 1) for m in range(j))
+    h_sum = sum(h for j in range(r_i) for h in law.time_gaps_s[: j + 1])
 
     def own(w):
         z = tf.jw(w)
