@@ -204,6 +204,10 @@ def test_cs_followers_take_the_exogenous_vehicle_as_leader_only_if_it_broadcasts
     assert targets[2] == (ahead if radio else cav[0])
     head_targets = fleet.nominal_role(cav[0])[1]
     assert head_targets[1] == head_targets[2] == ahead  # member 1 follows it either way
+    # member 2: the exogenous vehicle two gaps ahead with a radio, else its head is both
+    # predecessor and leader (and it still has a role)
+    assert fleet.nominal_role(cav[1])[1] == ((cav[1], cav[0], ahead) if radio
+                                             else (cav[1], cav[0], cav[0]))
 
 
 @pytest.mark.parametrize("radio", [False, True])

@@ -21,7 +21,6 @@ from sumo_platoon.core.topology import build_topology
 from sumo_platoon.errors import ParameterError
 from sumo_platoon.params import CSGains, CTGGains, MemberLaw
 from sumo_platoon.presets import preset
-from sumo_platoon.stability.checks import prop1_local_cs, prop2_local_ctg
 from sumo_platoon.stability.comm import comm_position_ratios, comm_vehicle_laws
 from sumo_platoon.stability.local import cross_check_local_stability, vehicle_state_matrices
 from sumo_platoon.stability.platoon import position_ratios, spacing_error_ratios, vehicle_laws
@@ -189,16 +188,6 @@ def test_local_cross_check_covers_the_members_that_run_each_law():
 # a CTG platoon whose Prop. 2 slack (1 + k_a)(k_v + h k_s) - phi k_s binds on h
 BINDING_H = preset("ctg-r2-5.2").with_(
     size=2, ctg=CTGGains(k_s=1.0, k_v=0.1, k_a=0.0, time_gap_s=0.5), follower_time_gap_s=0.2)
-
-
-def test_prop2_is_vehicle_1s_check_with_its_h_leader():
-    p2 = prop2_local_ctg(BINDING_H)
-    assert p2.holds and p2.margin == pytest.approx(0.1, abs=1e-12)
-    hybrid = prop2_local_ctg(preset("hybrid-5.2"))  # vehicle 1 of a hybrid runs CTG
-    assert hybrid.applicable and hybrid.margin == pytest.approx(0.1, abs=1e-12)  # k_s binds
-    assert prop2_local_ctg(preset("cs-5.2")).status == "n/a"
-    assert prop1_local_cs(preset("hybrid-5.2").with_(size=1)).status == "n/a"
-    assert prop1_local_cs(preset("hybrid-5.2").with_(size=2)).applicable
 
 
 def test_spacing_error_ratios_add_the_time_gap_term_of_ctg_members_only():

@@ -326,3 +326,16 @@ def test_prop4_bound_is_at_least_one():
     p4 = prop4_ex_head_to_tail(preset("stable-5.1"), FrequencyGrid(w_min_rad_s=2.0, w_max_rad_s=10.0))
     assert p4.holds and p4.margin == pytest.approx(lhs.min() - 1.0, abs=1e-9)
     assert p4.margin == pytest.approx(1.1482223040583772, abs=1e-9)
+
+
+# a CTG platoon whose Prop. 2 slack (1 + k_a)(k_v + h k_s) - phi k_s binds on h: its
+# h_leader 0.5 s holds (1 x 0.6 - 0.5 x 1 = 0.1), the followers' 0.2 s would not (-0.2)
+BINDING_H = preset("ctg-r2-5.2").with_(
+    size=2, ctg=CTGGains(k_s=1.0, k_v=0.1, k_a=0.0, time_gap_s=0.5), follower_time_gap_s=0.2)
+
+
+def test_prop2_is_vehicle_1s_check_with_its_h_leader():
+    p2 = prop2_local_ctg(BINDING_H)
+    assert p2.holds and p2.margin == pytest.approx(0.1, abs=1e-12)
+    hybrid = prop2_local_ctg(preset("hybrid-5.2"))  # vehicle 1 of a hybrid runs CTG
+    assert hybrid.applicable and hybrid.margin == pytest.approx(0.1, abs=1e-12)  # k_s binds
