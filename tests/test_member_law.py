@@ -116,6 +116,7 @@ def test_topology_rows_are_the_member_laws(name):
             assert top.eq_gap_per_speed_s[k] == pytest.approx(law.time_gap_s + g)
         else:
             row = int(np.flatnonzero(top.cs.vehicle == k)[0])
+            assert int(top.cs.pred[row]) == index[law.targets[0]] == index[law.member - 1]
             assert int(top.cs.leader[row]) == index[law.leader]
             assert top.cs.leader_delay_s[row] == pytest.approx(law.hops[1] * g)
             assert top.cs.leader_spacing_m[row] == pytest.approx(law.hops[1] * hop)
@@ -183,6 +184,10 @@ def test_local_cross_check_covers_the_members_that_run_each_law():
     # lambda = 0: Eq. 11's second slack (q1 + q4) lambda is 0 and M has a pole at 0
     flat = cross_check_local_stability(cs.with_(cs=CSGains(q1=0.4, q3=0.9, q4=0.6, lam=0.0)))
     assert flat.prop1_holds is False and flat.cs_eigen_holds is False
+    # k_s = 0: Eq. 12's slack k_p is 0 and vehicle 1's M has a pole at 0
+    no_ks = BINDING_H.with_(ctg=CTGGains(k_s=0.0, k_v=0.1, k_a=0.0, time_gap_s=0.5))
+    flat = cross_check_local_stability(no_ks)
+    assert flat.prop2_holds is False and flat.ctg_eigen_holds is False
 
 
 # a CTG platoon whose Prop. 2 slack (1 + k_a)(k_v + h k_s) - phi k_s binds on h

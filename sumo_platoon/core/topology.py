@@ -173,7 +173,7 @@ def build_topology(
             lag[index_of[(p, 0)]] = veh.actuation_lag_s
 
         for law in laws[p]:
-            i, k = law.member, index_of[(p, law.member)]
+            k = index_of[(p, law.member)]
             length[k] = veh.length_m
             lag[k] = veh.actuation_lag_s
             gap_const[k] = hop
@@ -195,7 +195,7 @@ def build_topology(
                 cs = params.cs
                 cs_rows.append({
                     "vehicle": k,
-                    "pred": index_of[(p, i - 1)],
+                    "pred": index_of[(p, law.targets[0])],
                     "pred_delay_s": g,
                     "pred_spacing_m": hop,
                     "pred_accel_weight": weights[0],

@@ -5,7 +5,8 @@ Each vehicle's law, Laplace-transformed with Eq. 1-3, reads
     D_i(z) p_i = sum_k N_ik(z) e^{-tau_ik z} p_k       (k < i),
 
 so the ratios T_i = p_i / p_0 follow by forward recursion from T_0 = 1. Since a = z^2 p,
-T_i is also a_i / a_0. The delays tau_ik are those the laws use:
+T_i is also a_i / a_0. Which law each member runs, what it reads and with which time gaps
+is ``PlatoonParams.member_law``'s answer; the delays tau_ik are those the laws use:
 
 - hybrid (Eq. 20-24): vehicle 1 looks at vehicle 0 with g; follower i at its predecessor
   with g and at vehicle 1 with sigma_i = (i - 1) g (``DelayParams.sigma_s``).
