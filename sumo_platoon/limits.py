@@ -72,6 +72,11 @@ MAX_ARRAY_ITEMS = 100_000
 MAX_DETECTORS = 1_000
 # a follower's catch-up allowance above its own limit x speedFactor (simpla's is 1.1)
 MAX_CATCH_UP_SPEED_FACTOR = 2.0
+# SUMO's --seed is a C int: `sumo --seed 2147483648` says "not a valid integer"
+MAX_SEED = 2**31 - 1
+# SUMO's --precision (decimal places of positions and speeds): SUMO takes more, but a
+# double holds 15-17 significant digits, so past 12 places a 1,000 m position prints noise
+MAX_OUTPUT_PRECISION = 12
 
 # --- magnitudes of what enters the laws' matrices and sizes their buffers ----------------------
 # A gain (k_s, k_v, k_a, q1, q3, q4, lambda; the link's gap rates): it enters the transfer

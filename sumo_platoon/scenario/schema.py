@@ -46,10 +46,20 @@ _UNITS = (("_mps2", "m/s^2"), ("_mps", "m/s"), ("_per_hour_per_lane", "veh/h/lan
           ("_s", "s"), ("_m", "m"))
 
 
+# How a value past a key's ``maximum`` is refused: "value" by the key's own check ("expected
+# a number <= 10"); "size" by limits.check_at_most, which names the constant (a count that
+# sizes something; of an array, its length); "owner" by the dataclass that holds it
+# (limits.check_bounded in params and CommParams, so Python callers are bounded too)
+BOUNDS = ("value", "size", "owner")
+
+
 @dataclass(frozen=True)
 class Key:
-    """One leaf of the schema. ``default`` None: no fixed default (required, or derived
-    from other keys: ``doc`` says how); ``maximum`` names a constant of sumo_platoon.limits."""
+    """One leaf of the schema, the one declaration of its type, bounds and choices, which
+    the loader's checks (``scenario/checks.py``) walk. ``default`` None: no fixed default
+    (required, or derived from other keys: ``doc`` says how); ``maximum`` names a constant
+    of sumo_platoon.limits. Of an array, ``minimum`` bounds each item, ``maximum`` the
+    length."""
 
     type: str
     default: Any = None
@@ -58,6 +68,13 @@ class Key:
     minimum: float | None = None
     strict: bool = False  # minimum excluded (> rather than >=)
     maximum: str | None = None  # the name of a limits.MAX_* constant
+    bound: str = "value"  # how ``maximum`` is enforced, one of BOUNDS
+    what: str = ""  # "size": what the value counts, and why the limit is there, for its message
+    why: str = ""
+    nullable: bool = False  # None (from Python; TOML has no null) means unset
+    # not empty: a scenario file refuses the key, which only a user's .sumocfg honours;
+    # the text says what the corridor does instead
+    sumocfg_only: str = ""
     doc: str = ""
 
     def __post_init__(self) -> None:
@@ -65,6 +82,8 @@ class Key:
             raise ValueError(f"Key.type = {self.type!r}: expected one of {', '.join(TYPES)}")
         if self.maximum is not None and self.maximum not in limits.LIMITS:
             raise ValueError(f"Key.maximum = {self.maximum!r}: not a constant of limits")
+        if self.bound not in BOUNDS:
+            raise ValueError(f"Key.bound = {self.bound!r}: expected one of {', '.join(BOUNDS)}")
 
     @property
     def limit(self) -> float | None:
@@ -92,7 +111,8 @@ def _fields(cls: type) -> dict[str, Key]:
     """The float fields of a params dataclass, each with its default, unit and limit (the
     dataclass refuses a value beyond it: ``limits.bound_of``)."""
     return {f.name: Key("float", _default(cls, f.name), unit_of(f.name),
-                        maximum=limits.bound_of(f.name)) for f in dataclasses.fields(cls)}
+                        maximum=limits.bound_of(f.name), bound="owner")
+            for f in dataclasses.fields(cls)}
 
 
 def _scenario(name: str, type_: str, **kw: Any) -> Key:
@@ -112,12 +132,13 @@ def _of(cls: type, name: str, type_: str, **kw: Any) -> Key:
 PLATOON_SCHEMA: dict[str, Any] = {
     "system": Key("str", None, choices=SYSTEMS, doc="the preset's; required without a preset"),
     "n": Key("int", _default(PlatoonParams, "size"), minimum=1, maximum="MAX_PLATOON_SIZE",
-             doc="members 1..n; the preset's if it has one"),
+             bound="size", doc="members 1..n; the preset's if it has one"),
     "r": Key("int", _default(PlatoonParams, "predecessors"), minimum=1,
-             maximum="MAX_PREDECESSORS", doc="2 for hybrid and CS; at most n for CTG"),
+             maximum="MAX_PREDECESSORS", bound="size",
+             doc="2 for hybrid and CS; at most n for CTG"),
     "preset": Key("str", None, choices=tuple(sorted(PRESETS))),
     "follower_time_gap_s": Key("float", None, "s", minimum=0, maximum="MAX_TIME_CONSTANT_S",
-                               doc="h_follower; the CTG time gap h if not set"),
+                               bound="owner", doc="h_follower; the CTG time gap h if not set"),
     "cs_leader": Key("str", _default(PlatoonParams, "cs_leader"), choices=("exogenous", "first")),
     "exogenous_acceleration_known": Key("bool", True),
     "vehicle": _fields(VehicleParams), "delays": _fields(DelayParams),
@@ -135,7 +156,10 @@ SCHEMA: dict[str, Any] = {
         "kind": Key("str", "profile", choices=("profile", "sumo")),
         "profile": FREE, "car_following_model": Key("str", "IDM", choices=CAR_FOLLOWING_MODELS),
         "car_following_params": FREE,
-        "initial_speed_mps": Key("float", 30.0, "m/s", minimum=0, doc="kind sumo"),
+        "initial_speed_mps": Key("float", 30.0, "m/s", minimum=0,
+                                 maximum="MAX_LEADER_SPEED_MPS", bound="size",
+                                 why="the CAV vTypes' maxSpeed: SUMO would cap the followers "
+                                     "there", doc="kind sumo"),
         "acceleration": Key("str", "sensed", choices=("sensed", "profile"),
                             doc="kind profile: vehicle 0's acceleration as the laws receive it"),
     },
@@ -154,36 +178,50 @@ SCHEMA: dict[str, Any] = {
     "step_method": _scenario("step_method", "str", choices=("ballistic", "euler")),
     "interpolate_delays": _scenario("interpolate_delays", "bool"),
     # platoons formed on the road (a user's .sumocfg; the corridor inserts them in formation)
-    "formation_interval_s": _scenario("formation_interval_s", "float", minimum=0,
+    "formation_interval_s": _scenario("formation_interval_s", "float", minimum=0, nullable=True,
                                       doc="leaders asked this often; unset: every step (1 s on the corridor)"),
+    # the rest of the formation keys only a user's .sumocfg honours: the corridor inserts
+    # its platoons in formation and keeps the paper's model (sumo/plan.py compile_corridor)
     "control_lanes": _scenario("control_lanes", "list[str]",
+                               sumocfg_only="the corridor's CAVs are the engine's on their "
+                                            "whole route",
                                doc="lane or edge ids where CAVs are controlled; unset: all"),
     "formation_range_m": _scenario("formation_range_m", "float", minimum=0, strict=True,
+                                   sumocfg_only="the corridor's range follows its platoons' "
+                                                "equilibrium gaps (150 m or twice the widest)",
                                    doc="how far a CAV looks for the vehicle ahead"),
     "free_road": _scenario("free_road", "str", choices=("cruise", "sumo"),
+                           sumocfg_only="every head of the corridor has a vehicle ahead "
+                                        "in range (its vehicle 0 or the platoon in front)",
                            doc="a head with nothing ahead in range: cruise, or SUMO's model"),
-    "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0,
+    "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0, nullable=True,
+                                  sumocfg_only="the corridor's CAVs keep their lane (mode 0)",
                                   doc="of controlled CAVs; unset: 513 (strategic only)"),
-    "speed_mode": _scenario("speed_mode", "int", minimum=0,
+    "speed_mode": _scenario("speed_mode", "int", minimum=0, nullable=True,
+                            sumocfg_only="the corridor's CAVs run the paper's laws unchecked "
+                                         "(speed mode 32)",
                             doc="of controlled CAVs; unset: 25 (SUMO's safe speed, right of "
                                 "way, red lights); 32: every SUMO check off"),
     "catch_up_speed_factor": _scenario("catch_up_speed_factor", "float", minimum=1.0,
                                        maximum="MAX_CATCH_UP_SPEED_FACTOR",
+                                       sumocfg_only="the corridor keeps the paper's model, "
+                                                    "which no speed limit saturates",
                                        doc="a follower may exceed its limit x speedFactor "
                                            "so much to close up; unset: 1.0 (never)"),
-    "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]",
-                                     maximum="MAX_DETECTORS"),
+    "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]", minimum=0,
+                                     maximum="MAX_DETECTORS", bound="size", what="positions"),
                   "interval_s": _of(DetectorSpec, "interval_s", "float", minimum=0,
                                     strict=True)},
     "outputs": {
         "fcd": _of(OutputSpec, "fcd", "bool"),
         "fcd_format": _of(OutputSpec, "fcd_format", "str", choices=("parquet", "xml")),
         "ssm": _of(OutputSpec, "ssm", "bool"),
-        "precision": _of(OutputSpec, "precision", "int", minimum=1),
+        "precision": _of(OutputSpec, "precision", "int", minimum=1,
+                         maximum="MAX_OUTPUT_PRECISION"),
         "engine_log": _of(OutputSpec, "engine_log", "bool"),
     },
     "sumo_args": _scenario("sumo_args", "list[str]"),
-    "seed": _scenario("seed", "int", minimum=0,
+    "seed": _scenario("seed", "int", minimum=0, maximum="MAX_SEED",
                       doc="SUMO's --seed; unset: the sumocfg's or sumo_args' seed, else 42"),
     "conventions": Key("str", "default", choices=tuple(CONVENTION_SETS),
                        doc="a convention set of sumo_platoon/conventions.py"),
@@ -200,7 +238,8 @@ def _comm_key(f: dataclasses.Field) -> Key:
     if f.name == "seed":
         return Key("int", f.default, minimum=0, doc="the link model's random stream")
     doc = 'unset or "none": see docs/communication.md' if f.default is None else ""
-    return Key("float", f.default, unit_of(f.name), maximum=limits.bound_of(f.name), doc=doc)
+    return Key("float", f.default, unit_of(f.name), maximum=limits.bound_of(f.name),
+               bound="owner", doc=doc)
 
 
 SCHEMA["comm"] = {f.name: _comm_key(f) for f in dataclasses.fields(CommParams)}
@@ -265,7 +304,12 @@ def markdown_table() -> str:
         default = _value_text(key.default) or key.doc
         if key.doc and _value_text(key.default):
             default += f" ({key.doc})"
-        limit = f"{key.maximum} = {key.limit:,g}" if key.maximum else ""
+        if key.sumocfg_only:
+            default += "; a user's .sumocfg only"
+        limit = ""
+        if key.maximum:
+            shown = f"{key.limit:,}" if isinstance(key.limit, int) else f"{key.limit:,g}"
+            limit = f"{key.maximum} = {shown}"
         cells = [f"`{dotted}`", _type_text(key), default, key.unit, allowed, limit]
         rows.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     return "\n".join(rows)

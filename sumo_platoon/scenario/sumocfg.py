@@ -23,6 +23,7 @@ apply to it as to a scenario file (``platoon.cs.lam=0.3``, ``detectors.positions
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -31,19 +32,16 @@ from typing import Any
 from lxml import etree
 
 from sumo_platoon.errors import ScenarioError
-from sumo_platoon.limits import MAX_CATCH_UP_SPEED_FACTOR, MAX_PLATOON_SIZE
-from sumo_platoon.params import SYSTEMS
-from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.loader import (
+from sumo_platoon.scenario.checks import (
     Checker,
     StepSource,
-    _platoon,
     check_delay_buffers,
     comm_from_table,
+    platoon_spec,
 )
 from sumo_platoon.scenario.model import DEFAULT_DURATION_S, DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
-from sumo_platoon.scenario.schema import PLATOON_SCHEMA, did_you_mean
+from sumo_platoon.scenario.schema import PLATOON_SCHEMA, SCHEMA, did_you_mean
 
 PREFIX = "platoon."
 ROLES = ("leader", "member")
@@ -54,6 +52,7 @@ PARAM_KEYS: tuple[str, ...] = ("platoon.id", "platoon.role", "platoon.n") + tupl
     for sub in (v if isinstance(v, dict) else [None])
 )
 DEFAULT_MAX_SIZE = 10  # largest platoon a CAV heads unless its vType says platoon.n
+_SIZE = PLATOON_SCHEMA["n"]
 
 
 @dataclass
@@ -212,8 +211,8 @@ def _merge(members: list[_Vehicle], vtypes: dict[str, _VType]) -> dict[str, tupl
 
 
 def _check_names(params: dict[str, tuple[str, _Source]]) -> None:
-    for key, names, what in (("platoon.system", SYSTEMS, "platoon system"),
-                             ("platoon.preset", sorted(PRESETS), "preset")):
+    for key, names, what in (("platoon.system", PLATOON_SCHEMA["system"].choices, "platoon system"),
+                             ("platoon.preset", PLATOON_SCHEMA["preset"].choices, "preset")):
         if key in params:
             value, src = params[key]
             if value not in names:
@@ -291,9 +290,10 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         if "platoon.n" in params:
             text, src = params["platoon.n"]
             n = parse_value(text)
-            if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_PLATOON_SIZE:
-                raise ScenarioError(f"got {text!r}, expected a whole number of vehicles from 1 "
-                                    f"to {MAX_PLATOON_SIZE} (the largest platoon a CAV heads)",
+            low, high = _SIZE.minimum, _SIZE.limit
+            if isinstance(n, bool) or not isinstance(n, int) or not low <= n <= high:
+                raise ScenarioError(f"got {text!r}, expected a whole number of vehicles from "
+                                    f"{low} to {high} (the largest platoon a CAV heads)",
                                     file=str(src.file), key=src.where("platoon.n"))
         tables.append(_platoon_table({k: v for k, v in params.items()
                                       if k not in ("platoon.id", "platoon.role", "platoon.n")}, n))
@@ -309,26 +309,31 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                           and ballistic.lower() in ("true", "1", "on") else "euler")
     raw = apply_overrides(raw, list(overrides), file=str(cfg))
     ck = Checker(str(cfg))
-    step_s = ck.number("step_s", raw["step_s"], minimum=0, strict=True, maximum=10)
-    duration_s = ck.number("duration_s", raw["duration_s"], minimum=0, strict=True)
-    interpolate = ck.boolean("interpolate_delays", raw.get("interpolate_delays", False))
+    step_s = ck.field(raw, "step_s", SCHEMA)
+    duration_s = ck.field(raw, "duration_s", SCHEMA)
+    interpolate = ck.field(raw, "interpolate_delays", SCHEMA)
     step_source = _step_source(step, overrides)
     specs = []
     for k, table in enumerate(raw["platoon"]):
         try:
-            specs.append(_platoon(ck, f"platoon[{k}]", table, step_s, interpolate, step_source))
+            specs.append(platoon_spec(ck, f"platoon[{k}]", table, step_s, interpolate,
+                                      step_source))
         except ScenarioError as exc:
             raise _blame_source(exc, k, sources, vtypes, vehicles) from exc
-    detectors = raw.get("detectors", {}).get("positions_m", [])
+    detectors = raw.get("detectors", {})
     names = [name for name, _ in sources]
     n_types = len(declaring)
+    field = functools.partial(ck.field, raw, schema=SCHEMA)
     scenario = Scenario(
-        name=ck.string("name", raw.get("name", cfg.stem)), source=cfg, network=net_path,
-        platoons=tuple(specs), step_s=step_s, duration_s=duration_s,
-        step_method=raw["step_method"], lag_method=raw.get("lag_method", "zoh"),
+        name=ck.value("name", SCHEMA["name"], raw.get("name", cfg.stem)), source=cfg,
+        network=net_path, platoons=tuple(specs), step_s=step_s, duration_s=duration_s,
+        step_method=field("step_method"), lag_method=field("lag_method"),
         interpolate_delays=interpolate, sumocfg=cfg.resolve(),
-        detectors=DetectorSpec(positions_m=tuple(float(x) for x in detectors)),
-        sumo_args=tuple(raw.get("sumo_args", ())),
+        # none unless asked for (the corridor's default, 3,000 m, may be off a user's road)
+        detectors=DetectorSpec(positions_m=tuple(ck.value(
+            "detectors.positions_m", SCHEMA["detectors"]["positions_m"],
+            detectors.get("positions_m", [])))),
+        sumo_args=tuple(field("sumo_args")),
         cav_types=tuple((names[k], specs[k].params) for k in range(n_types)),
         cav_vehicles=tuple((names[k], specs[k].params) for k in range(n_types, len(names))),
         leader=LeaderSpec(kind="sumo"),
@@ -336,22 +341,13 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         # other: each is checked behind its own leader (chained, a car behind a 12 m bus
         # was refused for a -2 m gap that no road holds)
         chained=False,
-        formation_interval_s=(None if raw.get("formation_interval_s") is None else
-                              ck.number("formation_interval_s", raw["formation_interval_s"],
-                                        minimum=0)),
-        control_lanes=tuple(ck.string(f"control_lanes[{k}]", lane) for k, lane in
-                            enumerate(ck.array("control_lanes", raw.get("control_lanes", [])))),
-        formation_range_m=ck.number("formation_range_m", raw.get("formation_range_m", 150.0),
-                                    minimum=0, strict=True),
-        free_road=ck.string("free_road", raw.get("free_road", "cruise"),
-                            choices=("cruise", "sumo")),
-        lane_change_mode=(None if raw.get("lane_change_mode") is None else
-                          ck.integer("lane_change_mode", raw["lane_change_mode"], minimum=0)),
-        speed_mode=(None if raw.get("speed_mode") is None else
-                    ck.integer("speed_mode", raw["speed_mode"], minimum=0)),
-        catch_up_speed_factor=ck.number("catch_up_speed_factor",
-                                        raw.get("catch_up_speed_factor", 1.0), minimum=1.0,
-                                        maximum=MAX_CATCH_UP_SPEED_FACTOR),
+        formation_interval_s=field("formation_interval_s"),
+        control_lanes=tuple(field("control_lanes")),
+        formation_range_m=field("formation_range_m"),
+        free_road=field("free_road"),
+        lane_change_mode=field("lane_change_mode"),
+        speed_mode=field("speed_mode"),
+        catch_up_speed_factor=field("catch_up_speed_factor"),
         comm=comm_from_table(ck, raw.get("comm"), step_s, step_source),
     )
     check_delay_buffers(ck, [s.params for s in specs], step_s, scenario.comm, 0)
