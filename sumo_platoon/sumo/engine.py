@@ -829,12 +829,9 @@ def _sumo_counts(plan: Plan, run_dir: Path) -> dict | None:
 
 
 def _compute_moe(run_dir: Path) -> dict:
-    """The measures of effectiveness, when the measures package offers them."""
-    try:
-        from sumo_platoon.measures.run import moe_for_run
-    except ImportError:
-        return {}
+    """The measures of effectiveness of a finished run."""
     from sumo_platoon.measures.platoons import platoon_measures_for_run
+    from sumo_platoon.measures.run import moe_for_run
 
     out: dict = {}
     try:
