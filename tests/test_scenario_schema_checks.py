@@ -21,7 +21,7 @@ import pytest
 from sumo_platoon import limits
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.scenario import load_scenario, scenario_from_dict
-from sumo_platoon.scenario.schema import FREE, PLATOON_SCHEMA, SCHEMA, Key, leaves
+from sumo_platoon.scenario.schema import FREE, ONLY_IN, PLATOON_SCHEMA, SCHEMA, Key, leaves
 from sumo_platoon.scenario.sumocfg import load_sumocfg
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -34,8 +34,8 @@ BASE = {
     "platoon": [{"system": "hybrid", "preset": "hybrid-5.2"}, {"system": "cs"}],
     "leader": {"kind": "profile", "profile": {"name": "scenario2"}},
 }
-SUMOCFG_ONLY = [name for name, key in SCHEMA.items()
-                if isinstance(key, Key) and key.sumocfg_only]
+SUMOCFG_ONLY = [name for name, (reader, _) in ONLY_IN.items() if reader == "sumocfg"]
+TOML_ONLY = [name for name, (reader, _) in ONLY_IN.items() if reader == "toml"]
 
 
 def _raw(dotted: str, value, base: dict = BASE) -> dict:
@@ -92,8 +92,8 @@ def _read(dotted: str, scenario):
 
 # the TOML loader's leaves that carry a rule (FREE tables, .sumocfg-only keys and the
 # [comm] table, which CommParams checks itself, apart)
-TOML_LEAVES = [(dotted, key) for dotted, key in leaves()
-               if key != FREE and not key.sumocfg_only and not dotted.startswith("comm.")]
+TOML_LEAVES = [(dotted, key) for dotted, key in leaves() if key != FREE
+               and dotted.split(".")[0] not in SUMOCFG_ONLY and not dotted.startswith("comm.")]
 CHOICE_LEAVES = [(d, k) for d, k in TOML_LEAVES if k.choices]
 MINIMUM_LEAVES = [(d, k) for d, k in TOML_LEAVES if k.minimum is not None]
 LIMIT_LEAVES = [(d, k) for d, k in TOML_LEAVES if k.maximum is not None]
@@ -226,8 +226,8 @@ def test_a_scenario_file_refuses_a_sumocfg_only_key_and_a_sumocfg_honours_it(nam
     value = SUMOCFG_VALUES[name]
     err = _refusal(_raw(name, value))
     assert err.file == FILE and err.key == name
-    assert str(err).startswith(f"{FILE}: {name}: only a user's .sumocfg takes it")
-    assert SCHEMA[name].sumocfg_only in str(err)
+    assert str(err) == (f"{FILE}: {name}: only a user's .sumocfg (where CAVs form platoons on "
+                        f"the road) takes it; {ONLY_IN[name][1]}")
     # the command line's --set on a scenario file: the same refusal, naming the file
     toml = ROOT / "scenarios" / "scenario2-hybrid.toml"
     with pytest.raises(ScenarioError, match=f"scenario2-hybrid.toml: {name}: only a user's"):
@@ -236,6 +236,41 @@ def test_a_scenario_file_refuses_a_sumocfg_only_key_and_a_sumocfg_honours_it(nam
     expected = tuple(value) if isinstance(value, list) else value
     assert getattr(honoured, name) == expected
     assert getattr(load_sumocfg(CFG, (), check_with_sumo=False), name) != expected
+
+
+# the keys only a scenario file takes, as a user's .sumocfg is given them by --set
+TOML_VALUES = {"network": "other.net.xml", "route_edges": ["corridor"], "cav_lane_index": 0,
+               "chained": True, "start_position_m": 300.0, "leader.kind": "profile",
+               "background.speed_mps": 20.0, "description": "text", "conventions": "paper"}
+
+
+def test_the_scenario_file_only_keys_are_those_a_sumocfg_has_no_use_for():
+    assert sorted(TOML_ONLY) == sorted(k.split(".")[0] for k in TOML_VALUES)
+
+
+@pytest.mark.parametrize("dotted", sorted(TOML_VALUES))
+def test_a_sumocfg_refuses_a_scenario_file_only_key_and_a_scenario_file_takes_it(dotted):
+    name = dotted.split(".")[0]
+    with pytest.raises(ScenarioError) as info:
+        load_sumocfg(CFG, [(dotted, TOML_VALUES[dotted])], check_with_sumo=False)
+    assert info.value.file == str(CFG) and info.value.key == name
+    assert str(info.value) == (f"{CFG}: {name}: only a scenario file (whose corridor the "
+                               f"project builds) takes it; {ONLY_IN[name][1]}")
+    if name != "network":  # the scenario file's side: taken (a network it must find)
+        assert _load(_raw(dotted, TOML_VALUES[dotted])) is not None
+
+
+def test_a_sumocfg_takes_the_seed_outputs_and_detector_interval_it_ignored():
+    """The run layer (sumo/options.py) already wrote them into SUMO's options for a
+    .sumocfg's Scenario; the reader dropped them, so --set seed=7 ran with the cfg's seed."""
+    default = load_sumocfg(CFG, (), check_with_sumo=False)
+    assert (default.seed, default.outputs.fcd, default.detectors.interval_s) == (None, True, 10.0)
+    given = load_sumocfg(CFG, [("seed", 7), ("outputs.fcd", False), ("outputs.precision", 3),
+                               ("detectors.interval_s", 5.0)], check_with_sumo=False)
+    assert (given.seed, given.outputs.fcd, given.outputs.precision) == (7, False, 3)
+    assert given.detectors.interval_s == 5.0
+    with pytest.raises(ScenarioError, match=r"seed: got 2147483648, expected a whole number <= 2147483647"):
+        load_sumocfg(CFG, [("seed", 2**31)], check_with_sumo=False)
 
 
 # --- no rule declared outside the schema ---------------------------------------------------------

@@ -21,12 +21,14 @@ from sumo_platoon.comm.params import COMM_KEYS, CommParams, comm_params_from_dic
 from sumo_platoon.errors import ParameterError, ScenarioError
 from sumo_platoon.params import PlatoonParams
 from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.model import PlatoonSpec
+from sumo_platoon.scenario.model import OutputSpec, PlatoonSpec
 from sumo_platoon.scenario.schema import (
     KEY_OF_PLATOON_FIELD,
+    ONLY_IN,
     PLATOON_FIELD_OF_KEY,
     PLATOON_SCHEMA,
     PLATOON_TABLES,
+    READERS,
     SCHEMA,
     Key,
     did_you_mean,
@@ -343,3 +345,19 @@ def check_delay_buffers(ck: Checker, params: list, step_s: float, comm: CommPara
                          what=f"the state history (look-ups of up to {worst_s:g} s"
                               + (f" plus the link's timeout, {comm.timeout_s:g} s" if comm else "")
                               + ")")
+
+
+def outputs_spec(ck: Checker, table: Any) -> OutputSpec:
+    """The ``[outputs]`` table, each key as the schema says (both readers write them)."""
+    schema = SCHEMA["outputs"]
+    ck.keys("outputs", table, schema)
+    return OutputSpec(**{name: ck.field(table, name, schema, "outputs") for name in schema})
+
+
+def refuse_keys_of_the_other_reader(ck: Checker, raw: Mapping[str, Any], reader: str) -> None:
+    """The top-level keys ``schema.ONLY_IN`` gives to the other reader, refused with what
+    this one does instead (docs/scenarios.md)."""
+    for name in raw:
+        only = ONLY_IN.get(name)
+        if only is not None and only[0] != reader:
+            raise ck.fail(name, f"only {READERS[only[0]]} takes it; {only[1]}")

@@ -29,7 +29,9 @@ from sumo_platoon.scenario.checks import (  # noqa: F401 - re-exported for their
     StepSource,
     check_delay_buffers,
     comm_from_table,
+    outputs_spec,
     platoon_spec,
+    refuse_keys_of_the_other_reader,
     suggested_step_s,
     type_name,
 )
@@ -37,7 +39,6 @@ from sumo_platoon.scenario.model import (
     BackgroundTraffic,
     DetectorSpec,
     LeaderSpec,
-    OutputSpec,
     PlatoonSpec,
     Scenario,
 )
@@ -46,7 +47,6 @@ from sumo_platoon.scenario.schema import (  # noqa: F401 - FREE, PROFILE_NAMES r
     FREE,
     PROFILE_NAMES,
     SCHEMA,
-    Key,
     did_you_mean,
 )
 from sumo_platoon.scenario.vtype_attributes import check_car_following_params
@@ -158,12 +158,6 @@ def _detectors(ck: Checker, table: Any, net: NetworkInfo) -> DetectorSpec:
     return DetectorSpec(positions_m=tuple(sorted(positions)), interval_s=interval)
 
 
-def _outputs(ck: Checker, table: Any) -> OutputSpec:
-    schema = SCHEMA["outputs"]
-    ck.keys("outputs", table, schema)
-    return OutputSpec(**{name: ck.field(table, name, schema, "outputs") for name in schema})
-
-
 def _sumo_args(ck: Checker, value: Any, file: str | None = None) -> tuple[str, ...]:
     args = []
     for key, a in ck.items("sumo_args", SCHEMA["sumo_args"], value):
@@ -201,16 +195,6 @@ def _check_start(ck: Checker, start_m: float, platoons: list[PlatoonSpec], chain
         )
 
 
-def _refuse_sumocfg_only(ck: Checker, raw: dict) -> None:
-    """The keys the schema marks ``sumocfg_only``: a scenario file's corridor has no use for
-    them, and accepting them would run something other than what the file says."""
-    for name in raw:
-        spec = SCHEMA[name]
-        if isinstance(spec, Key) and spec.sumocfg_only:
-            raise ck.fail(name, f"only a user's .sumocfg takes it, where CAVs form platoons "
-                          f"on the road; {spec.sumocfg_only} (docs/engine.md)")
-
-
 def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | None = None,
                        default_name: str = "scenario", check_start: bool = True) -> Scenario:
     """Validate a raw scenario dict (a parsed TOML file, overrides applied) into a Scenario.
@@ -221,7 +205,7 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
     ck = Checker(file)
     limits.check_tree(raw, None, ck.fail)  # depth and digits, before anything recurses
     ck.keys("", raw, SCHEMA)
-    _refuse_sumocfg_only(ck, raw)
+    refuse_keys_of_the_other_reader(ck, raw, "toml")
     conventions = ck.field(raw, "conventions", SCHEMA)
     raw = expand_conventions(raw)
     base_dir = base_dir or Path.cwd()
@@ -287,7 +271,7 @@ def scenario_from_dict(raw: dict, *, base_dir: Path | None = None, file: str | N
         lag_method=lag_method,
         step_method=ck.field(raw, "step_method", SCHEMA),
         detectors=_detectors(ck, raw.get("detectors", {}), net),
-        outputs=_outputs(ck, raw.get("outputs", {})),
+        outputs=outputs_spec(ck, raw.get("outputs", {})),
         sumo_args=_sumo_args(ck, raw.get("sumo_args", []), file),
         seed=ck.field(raw, "seed", SCHEMA),
         interpolate_delays=interpolate,

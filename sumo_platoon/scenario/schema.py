@@ -72,9 +72,6 @@ class Key:
     what: str = ""  # "size": what the value counts, and why the limit is there, for its message
     why: str = ""
     nullable: bool = False  # None (from Python; TOML has no null) means unset
-    # not empty: a scenario file refuses the key, which only a user's .sumocfg honours;
-    # the text says what the corridor does instead
-    sumocfg_only: str = ""
     doc: str = ""
 
     def __post_init__(self) -> None:
@@ -180,32 +177,19 @@ SCHEMA: dict[str, Any] = {
     # platoons formed on the road (a user's .sumocfg; the corridor inserts them in formation)
     "formation_interval_s": _scenario("formation_interval_s", "float", minimum=0, nullable=True,
                                       doc="leaders asked this often; unset: every step (1 s on the corridor)"),
-    # the rest of the formation keys only a user's .sumocfg honours: the corridor inserts
-    # its platoons in formation and keeps the paper's model (sumo/plan.py compile_corridor)
     "control_lanes": _scenario("control_lanes", "list[str]",
-                               sumocfg_only="the corridor's CAVs are the engine's on their "
-                                            "whole route",
                                doc="lane or edge ids where CAVs are controlled; unset: all"),
     "formation_range_m": _scenario("formation_range_m", "float", minimum=0, strict=True,
-                                   sumocfg_only="the corridor's range follows its platoons' "
-                                                "equilibrium gaps (150 m or twice the widest)",
                                    doc="how far a CAV looks for the vehicle ahead"),
     "free_road": _scenario("free_road", "str", choices=("cruise", "sumo"),
-                           sumocfg_only="every head of the corridor has a vehicle ahead "
-                                        "in range (its vehicle 0 or the platoon in front)",
                            doc="a head with nothing ahead in range: cruise, or SUMO's model"),
     "lane_change_mode": _scenario("lane_change_mode", "int", minimum=0, nullable=True,
-                                  sumocfg_only="the corridor's CAVs keep their lane (mode 0)",
                                   doc="of controlled CAVs; unset: 513 (strategic only)"),
     "speed_mode": _scenario("speed_mode", "int", minimum=0, nullable=True,
-                            sumocfg_only="the corridor's CAVs run the paper's laws unchecked "
-                                         "(speed mode 32)",
                             doc="of controlled CAVs; unset: 25 (SUMO's safe speed, right of "
                                 "way, red lights); 32: every SUMO check off"),
     "catch_up_speed_factor": _scenario("catch_up_speed_factor", "float", minimum=1.0,
                                        maximum="MAX_CATCH_UP_SPEED_FACTOR",
-                                       sumocfg_only="the corridor keeps the paper's model, "
-                                                    "which no speed limit saturates",
                                        doc="a follower may exceed its limit x speedFactor "
                                            "so much to close up; unset: 1.0 (never)"),
     "detectors": {"positions_m": _of(DetectorSpec, "positions_m", "list[float]", minimum=0,
@@ -243,6 +227,37 @@ def _comm_key(f: dataclasses.Field) -> Key:
 
 
 SCHEMA["comm"] = {f.name: _comm_key(f) for f in dataclasses.fields(CommParams)}
+
+# The top-level keys only one reader takes, and what the other does instead; the other
+# refuses them, since accepting them would run something else than the input says. A
+# scenario file's corridor inserts its platoons in formation and keeps the paper's model
+# (sumo/plan.py compile_corridor); a user's .sumocfg brings its own network, demand and
+# vehicles.
+READERS = {"toml": "a scenario file (whose corridor the project builds)",
+           "sumocfg": "a user's .sumocfg (where CAVs form platoons on the road)"}
+ONLY_IN: dict[str, tuple[str, str]] = {
+    "control_lanes": ("sumocfg", "the corridor's CAVs are the engine's on their whole route"),
+    "formation_range_m": ("sumocfg", "the corridor's range follows its platoons' equilibrium "
+                                     "gaps (150 m or twice the widest)"),
+    "free_road": ("sumocfg", "every head of the corridor has a vehicle ahead in range (its "
+                             "vehicle 0 or the platoon in front)"),
+    "lane_change_mode": ("sumocfg", "the corridor's CAVs keep their lane (mode 0)"),
+    "speed_mode": ("sumocfg", "the corridor's CAVs run the paper's laws unchecked (speed "
+                              "mode 32)"),
+    "catch_up_speed_factor": ("sumocfg", "the corridor keeps the paper's model, which no "
+                                         "speed limit saturates"),
+    "network": ("toml", "the configuration's net-file is the network"),
+    "route_edges": ("toml", "each vehicle drives its own route"),
+    "cav_lane_index": ("toml", "CAVs are the vehicles whose vType declares platoon.*; "
+                               "control_lanes says where the engine drives them"),
+    "chained": ("toml", "each platoon formed on the road is checked behind its own leader"),
+    "start_position_m": ("toml", "SUMO inserts the vehicles where the demand puts them"),
+    "leader": ("toml", "a platoon's leader is a vehicle of the demand "
+                       "(<param key=\"platoon.role\" value=\"leader\"/>), driven by SUMO"),
+    "background": ("toml", "the demand of the route files is the traffic"),
+    "description": ("toml", "the reader writes its own (whether the configuration has an end)"),
+    "conventions": ("toml", "the convention sets are choices of the paper's corridor runs"),
+}
 # TOML key -> PlatoonParams field, where they differ
 PLATOON_FIELD_OF_KEY = {"n": "size", "r": "predecessors"}
 KEY_OF_PLATOON_FIELD = {v: k for k, v in PLATOON_FIELD_OF_KEY.items()}
@@ -291,12 +306,20 @@ def _value_text(value: Any) -> str:
     return f"{value!r}" if not isinstance(value, float) else f"{value:g}"
 
 
+def _only_text(dotted: str) -> str:
+    only = ONLY_IN.get(dotted.split(".")[0])
+    if only is None:
+        return ""
+    return "; a scenario file only" if only[0] == "toml" else "; a user's .sumocfg only"
+
+
 def markdown_table() -> str:
     """The key reference of docs/scenarios.md (its test regenerates and compares it)."""
     rows = ["| key | type | default | unit | allowed | limit |", "|---|---|---|---|---|---|"]
     for dotted, key in leaves():
         if key == FREE:
-            rows.append(f"| `{dotted}` | table | | | any keys (see below) | |")
+            rows.append(f"| `{dotted}` | table | {_only_text(dotted).removeprefix('; ')} | | "
+                        "any keys (see below) | |")
             continue
         allowed = ", ".join(f"`{c}`" for c in key.choices)
         if key.minimum is not None:
@@ -304,8 +327,7 @@ def markdown_table() -> str:
         default = _value_text(key.default) or key.doc
         if key.doc and _value_text(key.default):
             default += f" ({key.doc})"
-        if key.sumocfg_only:
-            default += "; a user's .sumocfg only"
+        default += _only_text(dotted)
         limit = ""
         if key.maximum:
             shown = f"{key.limit:,}" if isinstance(key.limit, int) else f"{key.limit:,g}"

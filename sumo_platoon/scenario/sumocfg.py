@@ -37,7 +37,9 @@ from sumo_platoon.scenario.checks import (
     StepSource,
     check_delay_buffers,
     comm_from_table,
+    outputs_spec,
     platoon_spec,
+    refuse_keys_of_the_other_reader,
 )
 from sumo_platoon.scenario.model import DEFAULT_DURATION_S, DetectorSpec, LeaderSpec, Scenario
 from sumo_platoon.scenario.overrides import apply_overrides, parse_value
@@ -309,6 +311,7 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
                           and ballistic.lower() in ("true", "1", "on") else "euler")
     raw = apply_overrides(raw, list(overrides), file=str(cfg))
     ck = Checker(str(cfg))
+    refuse_keys_of_the_other_reader(ck, raw, "sumocfg")
     step_s = ck.field(raw, "step_s", SCHEMA)
     duration_s = ck.field(raw, "duration_s", SCHEMA)
     interpolate = ck.field(raw, "interpolate_delays", SCHEMA)
@@ -332,8 +335,11 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
         # none unless asked for (the corridor's default, 3,000 m, may be off a user's road)
         detectors=DetectorSpec(positions_m=tuple(ck.value(
             "detectors.positions_m", SCHEMA["detectors"]["positions_m"],
-            detectors.get("positions_m", [])))),
+            detectors.get("positions_m", []))),
+            interval_s=ck.field(detectors, "interval_s", SCHEMA["detectors"], "detectors")),
+        outputs=outputs_spec(ck, raw.get("outputs", {})),
         sumo_args=tuple(field("sumo_args")),
+        seed=field("seed"),
         cav_types=tuple((names[k], specs[k].params) for k in range(n_types)),
         cav_vehicles=tuple((names[k], specs[k].params) for k in range(n_types, len(names))),
         leader=LeaderSpec(kind="sumo"),
