@@ -13,7 +13,10 @@ from __future__ import annotations
 import ast
 import copy
 import dataclasses
+import json
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -290,3 +293,19 @@ def test_the_readers_declare_no_choice_or_bound_of_their_own(module):
         and not (isinstance(kw.value, ast.Constant) and kw.value.value is None)
     ]
     assert literals == []
+
+
+def test_a_sumocfg_run_uses_the_seed_and_outputs_it_is_given(tmp_path):
+    """Real SUMO on the example configuration (5 s): --set seed and [outputs] reach SUMO's
+    options, where the reader used to drop them (seed 42 and an FCD file either way)."""
+    out = tmp_path / "run"
+    proc = subprocess.run(
+        [sys.executable, "-m", "sumo_platoon", "run", str(CFG), "--out", str(out), "--no-moe",
+         "--set", "duration_s=5", "--set", "seed=7", "--set", "outputs.fcd=false",
+         "--set", "outputs.precision=3"], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "ok" and manifest["seed"] == 7
+    assert not list(out.glob("fcd*"))
+    options = "".join(p.read_text() for p in out.glob("*.sumocfg"))
+    assert '<seed value="7"/>' in options and '<precision value="3"/>' in options
