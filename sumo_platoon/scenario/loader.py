@@ -106,14 +106,15 @@ def _leader(ck: Checker, table: Any, base_dir: Path | None, duration_s: float,
             if k in table:
                 raise ck.fail(f"leader.{k}", "only with leader.kind = 'sumo' (a profile "
                               "leader's speed comes from its profile)")
-        profile, speed = _profile(ck, table.get("profile", {"name": "scenario2"}), base_dir,
+        profile, speed = _profile(ck, table.get("profile", LeaderSpec().profile), base_dir,
                                   duration_s, step_s)
         accel = ck.field(table, "acceleration", LEADER, "leader")
         return LeaderSpec(kind="profile", profile=profile, acceleration=accel), speed
     if "profile" in table:
         raise ck.fail("leader.profile", "only with leader.kind = 'profile' (a SUMO-driven "
                       "leader follows its car-following model)")
-    if table.get("acceleration", "sensed") != "sensed":
+    sensed = LEADER["acceleration"].default
+    if table.get("acceleration", sensed) != sensed:
         raise ck.fail("leader.acceleration", f"got {table['acceleration']!r}: a SUMO-driven "
                       "leader's acceleration can only be sensed (use leader.kind = 'profile')")
     model = ck.field(table, "car_following_model", LEADER, "leader")

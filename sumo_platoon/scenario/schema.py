@@ -22,6 +22,7 @@ from typing import Any
 from sumo_platoon import limits
 from sumo_platoon.comm.params import LOSS_MODELS, CommParams
 from sumo_platoon.conventions import CONVENTION_SETS
+from sumo_platoon.core.profiles import PROFILES
 from sumo_platoon.params import (
     SYSTEMS,
     CSGains,
@@ -31,10 +32,16 @@ from sumo_platoon.params import (
     VehicleParams,
 )
 from sumo_platoon.presets import PRESETS
-from sumo_platoon.scenario.model import BackgroundTraffic, DetectorSpec, OutputSpec, Scenario
+from sumo_platoon.scenario.model import (
+    BackgroundTraffic,
+    DetectorSpec,
+    LeaderSpec,
+    OutputSpec,
+    Scenario,
+)
 
 FREE = "free table"  # a table whose keys the schema does not fix (profile, vType attributes)
-PROFILE_NAMES = ("constant", "sinusoid", "scenario1", "scenario2", "csv")
+PROFILE_NAMES = tuple(PROFILES)  # the leader profiles core/profiles.py builds
 # SUMO 1.28 car-following models (carFollowModel attribute of a vType)
 CAR_FOLLOWING_MODELS = (
     "Krauss", "KraussOrig1", "KraussPS", "KraussX", "EIDM", "IDM", "IDMM", "Kerner", "BKerner",
@@ -150,14 +157,16 @@ SCHEMA: dict[str, Any] = {
     "platoon": [PLATOON_SCHEMA],
     "chained": _scenario("chained", "bool"),
     "leader": {
-        "kind": Key("str", "profile", choices=("profile", "sumo")),
-        "profile": FREE, "car_following_model": Key("str", "IDM", choices=CAR_FOLLOWING_MODELS),
+        "kind": _of(LeaderSpec, "kind", "str", choices=("profile", "sumo")),
+        "profile": FREE,
+        "car_following_model": _of(LeaderSpec, "car_following_model", "str",
+                                   choices=CAR_FOLLOWING_MODELS),
         "car_following_params": FREE,
         "initial_speed_mps": Key("float", 30.0, "m/s", minimum=0,
                                  maximum="MAX_LEADER_SPEED_MPS", bound="size",
                                  why="the CAV vTypes' maxSpeed: SUMO would cap the followers "
                                      "there", doc="kind sumo"),
-        "acceleration": Key("str", "sensed", choices=("sensed", "profile"),
+        "acceleration": _of(LeaderSpec, "acceleration", "str", choices=("sensed", "profile"),
                             doc="kind profile: vehicle 0's acceleration as the laws receive it"),
     },
     "background": {
