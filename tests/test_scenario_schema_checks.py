@@ -26,17 +26,13 @@ from sumo_platoon.errors import ScenarioError
 from sumo_platoon.scenario import load_scenario, scenario_from_dict
 from sumo_platoon.scenario.schema import FREE, ONLY_IN, PLATOON_SCHEMA, SCHEMA, Key, leaves
 from sumo_platoon.scenario.sumocfg import load_sumocfg
+from tests.test_scenario_errors import BASE as ERRORS_BASE
 
 ROOT = Path(__file__).resolve().parent.parent
 CFG = ROOT / "scenarios" / "user_sumocfg_example" / "example.sumocfg"
 FILE = "schema.toml"
-BASE = {
-    "name": "schema",
-    "network": "networks/corridor.net.xml",
-    "start_position_m": 500.0,
-    "platoon": [{"system": "hybrid", "preset": "hybrid-5.2"}, {"system": "cs"}],
-    "leader": {"kind": "profile", "profile": {"name": "scenario2"}},
-}
+# the good scenario the bad-input cases change: a hybrid preset and a cs platoon
+BASE = {**ERRORS_BASE, "name": "schema"}
 SUMOCFG_ONLY = [name for name, (reader, _) in ONLY_IN.items() if reader == "sumocfg"]
 TOML_ONLY = [name for name, (reader, _) in ONLY_IN.items() if reader == "toml"]
 

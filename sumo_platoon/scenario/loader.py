@@ -56,7 +56,6 @@ OWNED_SUMO_OPTIONS = {
     "-n": "network", "--net-file": "network", "--step-length": "step_s",
     "--step-method.ballistic": "step_method", "-e": "duration_s", "--end": "duration_s",
 }
-_platoon = platoon_spec  # its old name
 
 
 def _profile(ck: Checker, table: Any, base_dir: Path | None, duration_s: float,
