@@ -17,7 +17,7 @@ import dataclasses
 import difflib
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, get_args
 
 from sumo_platoon import limits
 from sumo_platoon.comm.params import LOSS_MODELS, CommParams
@@ -26,6 +26,7 @@ from sumo_platoon.core.profiles import PROFILES
 from sumo_platoon.params import (
     SYSTEMS,
     CSGains,
+    CsLeader,
     CTGGains,
     DelayParams,
     PlatoonParams,
@@ -76,7 +77,8 @@ class Key:
     strict: bool = False  # minimum excluded (> rather than >=)
     maximum: str | None = None  # the name of a limits.MAX_* constant
     bound: str = "value"  # how ``maximum`` is enforced, one of BOUNDS
-    what: str = ""  # "size": what the value counts, and why the limit is there, for its message
+    # "size": what the value counts and why the limit is there, for its message
+    what: str = ""
     why: str = ""
     nullable: bool = False  # None (from Python; TOML has no null) means unset
     doc: str = ""
@@ -143,7 +145,8 @@ PLATOON_SCHEMA: dict[str, Any] = {
     "preset": Key("str", None, choices=tuple(sorted(PRESETS))),
     "follower_time_gap_s": Key("float", None, "s", minimum=0, maximum="MAX_TIME_CONSTANT_S",
                                bound="owner", doc="h_follower; the CTG time gap h if not set"),
-    "cs_leader": Key("str", _default(PlatoonParams, "cs_leader"), choices=("exogenous", "first")),
+    # PlatoonParams checks its own (params.CsLeader): a choice is a law the fleet runs
+    "cs_leader": Key("str", _default(PlatoonParams, "cs_leader"), choices=get_args(CsLeader)),
     "exogenous_acceleration_known": Key("bool", True),
     "vehicle": _fields(VehicleParams), "delays": _fields(DelayParams),
     "ctg": _fields(CTGGains), "cs": _fields(CSGains),
