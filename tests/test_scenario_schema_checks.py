@@ -129,11 +129,17 @@ def test_every_declared_limit_refuses_past_it(dotted, key):
         value = key.limit * 2
     err = _refusal(_raw(dotted, value))
     assert err.key == _error_key(dotted), str(err)
+    text = str(err)
     if key.bound == "value":  # the key's own wording
         shown = f"{key.limit}" if key.type == "int" else f"{key.limit:g}"
-        assert f"<= {shown}" in str(err), str(err)
-    else:  # the constant named (limits.check_at_most, or the dataclass's check_bounded)
-        assert f"(limits.{key.maximum})" in str(err), str(err)
+        whole = "whole number" if key.type == "int" else "number"
+        assert text.endswith(f"got {value!r}, expected a {whole} <= {shown}"), text
+    elif key.bound == "size":  # limits.check_at_most, naming the constant
+        assert f"; expected at most {key.limit:,.0f} (limits.{key.maximum})" in text, text
+    else:  # the dataclass's own check (limits.check_bounded), not the loader's
+        name = dotted.rsplit(".", 1)[1]
+        assert f".{name} = {value!r}: expected |{name}| <= " in text, text
+        assert text.endswith(f"(limits.{key.maximum})"), text
 
 
 def test_the_accepted_side_of_the_limits_is_the_limit_itself():
