@@ -311,3 +311,16 @@ def test_a_sumocfg_run_uses_the_seed_and_outputs_it_is_given(tmp_path):
     assert not list(out.glob("fcd*"))
     options = "".join(p.read_text() for p in out.glob("*.sumocfg"))
     assert '<seed value="7"/>' in options and '<precision value="3"/>' in options
+
+
+def test_a_key_whose_bound_cannot_be_checked_is_refused_when_declared():
+    assert Key("list[float]", maximum="MAX_DETECTORS", bound="size").limit == 1000
+    assert Key("int", maximum="MAX_SEED").limit == 2**31 - 1
+    with pytest.raises(ValueError, match="an array's maximum is its length"):
+        Key("list[float]", maximum="MAX_DETECTORS")
+    with pytest.raises(ValueError, match="'size' needs a maximum"):
+        Key("int", bound="size")
+    with pytest.raises(ValueError, match="Key.bound = 'cap'"):
+        Key("int", maximum="MAX_SEED", bound="cap")
+    with pytest.raises(ValueError, match="not a constant of limits"):
+        Key("int", maximum="MAX_SEEDS")

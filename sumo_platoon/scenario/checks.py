@@ -77,7 +77,7 @@ class Checker:
                                   maximum=own_limit)
         else:
             return [item for _key, item in self.items(key, spec, value)]
-        if spec.bound == "size" and spec.maximum is not None:
+        if spec.bound == "size":
             limits.check_at_most(key, checked, spec.limit, spec.maximum, self.fail,
                                  what=spec.what, why=spec.why)
         return checked
@@ -87,7 +87,7 @@ class Checker:
         each item as it is reached (so a caller's own check of item k comes before item
         k + 1's type)."""
         items = self.array(key, value)
-        if spec.bound == "size" and spec.maximum is not None:
+        if spec.maximum is not None:  # an array's limit is its length (schema.Key)
             limits.check_at_most(key, len(items), spec.limit, spec.maximum, self.fail,
                                  what=spec.what, why=spec.why)
         item = Key(spec.type.removeprefix("list[").removesuffix("]"), minimum=spec.minimum,
@@ -103,7 +103,7 @@ class Checker:
             return spec.default
         return self.value(f"{prefix}.{name}" if prefix else name, spec, table[name])
 
-    def keys(self, key: str, table: Any, schema: Mapping[str, Any]) -> dict:
+    def keys(self, key: str, table: Any, schema: Mapping[str, Any]) -> None:
         where = f"in [{key}]" if key else "at the top level"
         if not isinstance(table, dict):
             raise self.fail(key, f"got {limits.show(table)} ({type_name(table)}), expected a table")
@@ -114,7 +114,6 @@ class Checker:
                     f"unknown key {k!r} {where}{did_you_mean(k, schema)} "
                     f"(known keys: {', '.join(schema)})",
                 )
-        return table
 
     def number(self, key: str, value: Any, *, minimum: float | None = None,
                strict: bool = False, maximum: float | None = None) -> float:
@@ -179,18 +178,16 @@ def _params(ck: Checker, key: str, table: Any, base: Any, schema: Mapping[str, K
         raise _rewrap(ck, key, exc) from exc
 
 
-_PARAM_ERROR_RE = re.compile(r"^(\w+)\.(\w+) = ")
-_TABLE_OF_CLASS = {cls.__name__: name for name, cls in PLATOON_TABLES.items()}
+_PARAM_ERROR_RE = re.compile(r"^\w+\.(\w+) = ")
 
 
 def _rewrap(ck: Checker, key: str, exc: ParameterError) -> ScenarioError:
+    """A params dataclass's ParameterError (``CSGains.q3 = ...``) as a ScenarioError naming
+    the key: ``key`` is the table whose replace raised it (``platoon[1].cs``, or the
+    platoon for PlatoonParams' own fields, whose TOML names may differ: size is n)."""
     match = _PARAM_ERROR_RE.match(str(exc))
     if match:
-        name = KEY_OF_PLATOON_FIELD.get(match.group(2), match.group(2))
-        sub = _TABLE_OF_CLASS.get(match.group(1))
-        if sub and not key.endswith(f".{sub}"):
-            key = f"{key}.{sub}"
-        key = f"{key}.{name}"
+        key = f"{key}.{KEY_OF_PLATOON_FIELD.get(match.group(1), match.group(1))}"
     return ck.fail(key, str(exc))
 
 

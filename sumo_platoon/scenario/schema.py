@@ -90,6 +90,10 @@ class Key:
             raise ValueError(f"Key.maximum = {self.maximum!r}: not a constant of limits")
         if self.bound not in BOUNDS:
             raise ValueError(f"Key.bound = {self.bound!r}: expected one of {', '.join(BOUNDS)}")
+        if self.bound == "size" and self.maximum is None:
+            raise ValueError("Key.bound = 'size' needs a maximum")
+        if self.type.startswith("list") and self.maximum is not None and self.bound != "size":
+            raise ValueError("an array's maximum is its length: Key.bound must be 'size'")
 
     @property
     def limit(self) -> float | None:
