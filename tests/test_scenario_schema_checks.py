@@ -211,6 +211,9 @@ def test_the_sumocfg_reader_refuses_what_it_used_to_take_or_crash_on():
             ("detectors.positions_m", [-5.0], "positions_m[0]: got -5.0, expected a number >= 0")):
         with pytest.raises(ScenarioError, match=f"example.sumocfg: .*{re.escape(message)}"):
             load_sumocfg(CFG, [(key, value)], check_with_sumo=False)
+    with pytest.raises(ScenarioError, match=r"platoon: got \{\}: the platoons come from the "
+                                            r"configuration's vTypes"):
+        load_sumocfg(CFG, [("platoon", {})], check_with_sumo=False)  # an IndexError before
     ok = load_sumocfg(CFG, [("lag_method", "euler"), ("detectors.positions_m", [100.0])],
                       check_with_sumo=False)
     assert ok.lag_method == "euler" and ok.detectors.positions_m == (100.0,)

@@ -312,6 +312,11 @@ def load_sumocfg(path: str | Path, overrides: list[str] | tuple[str, ...] = (),
     raw = apply_overrides(raw, list(overrides), file=str(cfg))
     ck = Checker(str(cfg))
     refuse_keys_of_the_other_reader(ck, raw, "sumocfg")
+    if not isinstance(raw["platoon"], list) or len(raw["platoon"]) != len(tables):
+        # --set platoon={...}: the platoons are the configuration's vTypes, one table each
+        raise ck.fail("platoon", f"got {raw['platoon']!r}: the platoons come from the "
+                      f"configuration's vTypes and vehicles; set their keys instead "
+                      f"(platoon.X, or platoon[k].X for the k-th)")
     step_s = ck.field(raw, "step_s", SCHEMA)
     duration_s = ck.field(raw, "duration_s", SCHEMA)
     interpolate = ck.field(raw, "interpolate_delays", SCHEMA)
