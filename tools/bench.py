@@ -10,7 +10,9 @@ same vehicles over the same simulated time:
   c         the engine's SUMO I/O alone (RunOptions(io_only=True)): sense odometer and
             speed, setSpeed, step, collisions and arrivals, no control law (the coupling)
   d         the reference integrator (core.integrator.integrate), same platoons
-  e         core.loop.ControlLoop.step alone on fixed arrays (the law's share, directly)
+  e         core.loop.ControlLoop.step alone on fixed arrays: the reference integrator's loop,
+            not the engine's (the engine runs the fleet; tools/bench_fleet_step.py times
+            Fleet.step alone)
 
 The time is that of the step loop only (SUMO start-up, route parsing and file writing
 excluded; they are reported separately as total_s): microseconds per vehicle-step =
@@ -96,7 +98,7 @@ MODE_LABELS = {
     "b-cs": "engine, CS",
     "c": "engine SUMO I/O only",
     "d": "reference integrator",
-    "e": "ControlLoop.step alone",
+    "e": "ControlLoop.step alone (the integrator's loop)",
 }
 LANE_SPEED_MPS = 40.0
 START_MARGIN_M = 100.0

@@ -5,9 +5,10 @@ evaluated directly, each look-up at its own delay: sensed quantities (the predec
 position and speed) at the planned delay, communicated ones (accelerations, a
 non-adjacent leader, the j >= 2 predecessors of a CTG law) at the planned delay plus the
 link's extra age. It moves the vehicles with the same lag and position rules, so with a
-perfect link it reproduces ``integrator.integrate`` to rounding (tested). It exists
-because the SUMO engine's controller is being rewritten; docs/communication.md says what
-that controller needs to do the same.
+perfect link it reproduces ``integrator.integrate`` to rounding (tested). It is the
+oracle of the fleet's link model (core/fleet_comm.py, comm/fleet_links.py): with an outage
+shorter than the timeout the fleet drives a platoon as this loop does, to 1e-9 m
+(tests/test_comm_fleet.py).
 """
 
 from __future__ import annotations

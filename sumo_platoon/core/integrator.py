@@ -1,8 +1,10 @@
 """The reference integrator: the platoons behind a profile, in pure numpy, no SUMO.
 
-It runs the very ``ControlLoop`` the SUMO engine runs and moves the vehicles with the
-position rule of SUMO's step method, so a SUMO run and this integration give the same
-trajectories (the SUMO engine's tests hold it to that). It is the oracle for the engine
+It runs ``ControlLoop`` (core/loop.py: the static controller of a fixed topology) and moves
+the vehicles with the position rule of SUMO's step method. The SUMO engine runs the fleet
+instead (core/fleet.py, its compiled stages in core/step_kernels.py), which builds the same
+laws from each member's role, an independent implementation: the engine's tests hold a
+SUMO corridor run equal to this integration (1e-12 m). It is the oracle for the engine
 and the fast path for sweeps, not a substitute for SUMO.
 """
 

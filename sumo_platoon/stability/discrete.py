@@ -15,7 +15,8 @@ z-transform of exactly that, with V_i the transform of vehicle i's speed samples
 At z = exp(j w dt) the ratios V_i / V_0 are a_i / a_0 of the sampled loop in a sinusoidal
 steady state (the sensed accelerations share the factor (z - 1)/(dt z)); a profile leader
 whose acceleration is broadcast contributes its own A_0 = j w V_0 instead. The layout is
-read off the very ``ControlLoop`` the engine runs, so the analysis cannot drift from it.
+read off ``ControlLoop``, the reference integrator's loop, which the engine's tests hold
+equal to the fleet SUMO runs, so the analysis cannot drift from what runs.
 """
 
 from __future__ import annotations
