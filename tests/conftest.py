@@ -12,6 +12,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -124,26 +125,43 @@ _CLI_PRELOAD = ("sumo_platoon.cli.main", "sumo_platoon.cli.run_cmd", "sumo_plato
                 "sumo_platoon.outputs.verify", "sumo_platoon.outputs.fcd", "libsumo",
                 "pyarrow.parquet", "pandas", "conftest")
 _forkserver = None
+# SUMO_PLATOON_RUN_LOG=FILE: each run_cli run appends a JSON line (argv, wall and CPU
+# seconds, the test that asked): how the suite's SUMO time is spent, and which runs repeat.
+RUN_LOG = os.environ.get("SUMO_PLATOON_RUN_LOG")
 
 
-def _cli_in_child(argv: list[str], cwd: str, out: str, err: str) -> None:
+def _log_run(argv: list[str], started_s: float, test: str) -> None:
+    cpu = os.times()
+    line = json.dumps({"argv": argv, "wall_s": round(time.perf_counter() - started_s, 3),
+                       "cpu_s": round(cpu.user + cpu.system + cpu.children_user + cpu.children_system, 3),
+                       "test": test})
+    with open(RUN_LOG, "a", encoding="utf-8") as f:
+        f.write(line + "\n")
+
+
+def _cli_in_child(argv: list[str], cwd: str, out: str, err: str, test: str = "") -> None:
     """The body of ``python -m sumo_platoon ARGV`` in a process forked from the server."""
     os.chdir(cwd)
     for fd, path in ((1, out), (2, err)):
         os.dup2(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644), fd)
     from sumo_platoon.cli.main import main
 
+    started_s = time.perf_counter()
     try:
         code = main(argv)
     except SystemExit as exc:
         code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     sys.stdout.flush()
     sys.stderr.flush()
+    if RUN_LOG:
+        _log_run(argv, started_s, test)
     os._exit(code)
 
 
-def run_cli(argv: list[str], timeout_s: float = 120.0) -> subprocess.CompletedProcess:
-    """``python -m sumo_platoon ARGV`` (cwd: the repository) in a process of its own."""
+def run_cli(argv: list[str], timeout_s: float = 120.0,
+            cwd: Path | str = REPO) -> subprocess.CompletedProcess:
+    """``python -m sumo_platoon ARGV`` in ``cwd`` (the repository unless told), in a process
+    of its own."""
     global _forkserver
     import multiprocessing
     import tempfile
@@ -155,7 +173,8 @@ def run_cli(argv: list[str], timeout_s: float = 120.0) -> subprocess.CompletedPr
         _forkserver.set_forkserver_preload(list(_CLI_PRELOAD))
     with tempfile.TemporaryDirectory(prefix="sumo-platoon-cli-") as tmp:
         out, err = os.path.join(tmp, "stdout"), os.path.join(tmp, "stderr")
-        proc = _forkserver.Process(target=_cli_in_child, args=(list(argv), str(REPO), out, err))
+        proc = _forkserver.Process(target=_cli_in_child, args=(list(argv), str(cwd), out, err,
+                                                             os.environ.get("PYTEST_CURRENT_TEST", "")))
         proc.start()
         proc.join(timeout_s)
         if proc.exitcode is None:
@@ -176,6 +195,16 @@ def run_engine(scenario: Path, run_dir: Path, overrides=(), args=("--no-moe",),
     if check and proc.returncode != 0:
         raise AssertionError(f"run failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
     return result
+
+
+@pytest.fixture(scope="session")
+def flow_corridor_150(tmp_path_factory) -> EngineRun:
+    """scenarios/flow_corridor run for 150 s with the measures: one run for the files that
+    only read it (test_engine_dynamic.py, test_measures_streaming.py: one xdist group,
+    SHARED_RUNS). Not checked here: each file asserts its exit code itself."""
+    return run_engine(SCENARIOS / "flow_corridor" / "flow.sumocfg",
+                      tmp_path_factory.mktemp("flow150") / "run", overrides=("duration_s=150",),
+                      args=(), timeout_s=600, check=False)
 
 
 def run_python(code: str, timeout_s: float = 120.0) -> subprocess.CompletedProcess:

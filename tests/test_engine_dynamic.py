@@ -4,24 +4,20 @@ time on a shared three-lane road (scenarios/flow_corridor), formed from SUMO's l
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
+from conftest import run_engine
 
 ROOT = Path(__file__).resolve().parents[1]
 CFG = ROOT / "scenarios" / "flow_corridor" / "flow.sumocfg"
 
 
 @pytest.fixture(scope="module")
-def flow_run(tmp_path_factory):
-    out = tmp_path_factory.mktemp("flow") / "run"
-    proc = subprocess.run([sys.executable, "-m", "sumo_platoon", "run", str(CFG), "--out", str(out),
-                           "--set", "duration_s=150"],
-                          capture_output=True, text=True, timeout=600, cwd=ROOT)
-    return proc, out
+def flow_run(flow_corridor_150):
+    """The corridor run for 150 s (conftest: shared with test_measures_streaming.py)."""
+    return flow_corridor_150, flow_corridor_150.run_dir
 
 
 def test_a_flow_of_cavs_runs_to_the_end_and_every_arrival_is_a_leave(flow_run):
@@ -100,9 +96,7 @@ def test_cavs_a_calibrator_inserts_are_taken_over_until_the_configuration_s_end(
     """SUMO does not count a calibrator's vehicles as expected: a run that stopped when
     SUMO's demand looked exhausted ended at t = 0.1 s (measured before the fix)."""
     cfg = ROOT / "tests" / "data" / "calibrator" / "calib.sumocfg"
-    proc = subprocess.run([sys.executable, "-m", "sumo_platoon", "run", str(cfg), "--out",
-                           str(tmp_path / "run"), "--no-moe"],
-                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    proc = run_engine(cfg, tmp_path / "run", timeout_s=300, check=False)
     assert proc.returncode == 0, proc.stderr
     manifest = json.loads((tmp_path / "run" / "manifest.json").read_text())
     assert manifest["steps"] == 1500 and manifest["n_collisions"] == 0
@@ -121,9 +115,8 @@ def test_control_lanes_keep_the_engine_to_its_lanes(tmp_path):
     SUMO lowered a command the run's authority says how often."""
     cfg = ROOT / "tests" / "data" / "lanes" / "lanes.sumocfg"
     out = tmp_path / "run"
-    proc = subprocess.run([sys.executable, "-m", "sumo_platoon", "run", str(cfg), "--out",
-                           str(out), "--no-moe", "--set", 'control_lanes=["hw_a_0", "hw_b_0"]'],
-                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    proc = run_engine(cfg, out, overrides=['control_lanes=["hw_a_0", "hw_b_0"]'], timeout_s=300,
+                      check=False)
     assert proc.returncode == 0, proc.stderr
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["n_collisions"] == 0

@@ -8,12 +8,11 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from conftest import REPO, SCENARIOS, _env, run_engine, run_python, write_scenario
+from conftest import SCENARIOS, run_cli, run_engine, run_python, write_scenario
 from test_engine_collision import BODY as COLLIDING_CS
 
 from sumo_platoon.sumo.incidents import IncidentWatch, emergency_bound_mps2
@@ -22,8 +21,7 @@ CTG = SCENARIOS / "scenario1-ctg-r2.toml"
 
 
 def _cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "sumo_platoon", *args], capture_output=True,
-                          text=True, timeout=300, env=_env(), cwd=str(REPO))
+    return run_cli(list(args), timeout_s=300)
 
 
 @pytest.fixture(scope="module")

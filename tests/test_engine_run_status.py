@@ -9,11 +9,9 @@ outside [begin, end].
 from __future__ import annotations
 
 import shutil
-import subprocess
-import sys
 
 import pytest
-from conftest import REPO, _env, run_engine
+from conftest import REPO, run_cli, run_engine
 
 from sumo_platoon.api import load_scenario
 from sumo_platoon.errors import ScenarioError
@@ -56,9 +54,7 @@ def test_sumos_default_step_is_refused_naming_the_vtype_the_step_length_and_the_
             "in the configuration's <time>)") in text
     assert "interpolate_delays = true" in text
     # the CLI: one line, exit 2, before any run folder
-    proc = subprocess.run([sys.executable, "-m", "sumo_platoon", "run", str(cfg), "--out",
-                           str(tmp_path / "run"), "--quiet"], capture_output=True, text=True,
-                          env=_env(), timeout=120)
+    proc = run_cli(["run", str(cfg), "--out", str(tmp_path / "run"), "--quiet"])
     assert proc.returncode == 2
     assert "vType 'cav'" in proc.stderr and "--set step_s=0.1" in proc.stderr
     assert "Traceback" not in proc.stderr and not (tmp_path / "run").exists()

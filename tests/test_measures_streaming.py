@@ -27,18 +27,17 @@ from sumo_platoon.measures.run import (
 )
 from sumo_platoon.outputs.fcd import FCD_COLUMNS, read_fcd
 from sumo_platoon.outputs.fcd_chunks import file_columns, iter_fcd_chunks
-from tests.conftest import run_engine
 
 ROOT = Path(__file__).resolve().parents[1]
-CFG = ROOT / "scenarios" / "flow_corridor" / "flow.sumocfg"
 TIDY_TO_SUMO = {"time_s": "timestep_time", **{v: f"vehicle_{k}" for k, v in FCD_COLUMNS.items()}}
 
 
 @pytest.fixture(scope="module")
-def flow_run(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("stream") / "run"
-    run_engine(CFG, out, overrides=("duration_s=150",), args=(), timeout_s=300)
-    return out
+def flow_run(flow_corridor_150) -> Path:
+    """The corridor run for 150 s (conftest: shared with test_engine_dynamic.py)."""
+    run = flow_corridor_150
+    assert run.returncode == 0, f"run failed ({run.returncode}):\n{run.stderr[-3000:]}"
+    return run.run_dir
 
 
 def _old_moe(run_dir: Path, **kw) -> pd.DataFrame:

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import check_doc_block
+from conftest import check_doc_block, run_cli
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs" / "robustness.md"
@@ -49,9 +49,13 @@ def _env() -> dict[str, str]:
 
 
 def cli(cwd: Path, *argv: str, code: str | None = None) -> tuple[int, str]:
-    """``sumo-platoon ARGV`` in ``cwd`` (or the Python ``code`` there); (exit, stderr)."""
-    cmd = [sys.executable, "-c", code, *argv] if code else [sys.executable, "-m", "sumo_platoon", *argv]
-    proc = subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True, timeout=300)
+    """``sumo-platoon ARGV`` in ``cwd`` (or the Python ``code`` there, in a fresh
+    interpreter); (exit, stderr)."""
+    if code is None:
+        proc = run_cli(list(argv), timeout_s=300, cwd=cwd)
+        return proc.returncode, proc.stderr
+    proc = subprocess.run([sys.executable, "-c", code, *argv], cwd=cwd, env=_env(),
+                          capture_output=True, text=True, timeout=300)
     return proc.returncode, proc.stderr
 
 

@@ -11,16 +11,14 @@ docs/robustness.md is generated from these cases; to rewrite it:
 
 from __future__ import annotations
 
-import os
 import resource
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import check_doc_block
+from conftest import check_doc_block, run_cli
 from test_robustness_table import GOOD, C, Case, message_of, problems, run_in_process
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -157,9 +155,7 @@ def test_the_refusals_stayed_small_in_memory(outcomes):
 
 
 def _sweep(ws: Path, *argv: str) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}  # this tree's package, not an installed one
-    return subprocess.run([sys.executable, "-m", "sumo_platoon", "sweep", *argv], cwd=ws,
-                          capture_output=True, text=True, timeout=300, env=env)
+    return run_cli(["sweep", *argv], timeout_s=300, cwd=ws)  # this tree's package (conftest)
 
 
 def test_a_sweep_point_past_a_limit_fails_alone_and_the_others_run(workspace):
