@@ -23,23 +23,32 @@ NETWORKS = REPO / "networks"
 SCENARIOS = REPO / "scenarios"
 
 # The files that take longest (module set-ups of several SUMO runs, sweeps, Dask clusters),
-# longest first (measured, --durations). They are marked ``slow`` (``-m "not slow"`` is the
-# quick loop; the default suite runs them), and under xdist (the README's ``-n 2 --dist
-# loadfile``: a file's tests, and so its module fixtures, stay on one worker) they are sent
-# out first, so that none of them starts last and ends the suite alone.
+# longest first (measured: tools/suite_time.py over a whole suite's SUMO_PLATOON_RUN_LOG;
+# the files of one shared run side by side, they are one xdist group). They are marked
+# ``slow`` (``-m "not slow"`` is the quick loop; the default suite runs them), and under
+# xdist they are sent out first, so that none of them starts last and ends the suite alone.
 SLOW_FILES = (
-    "test_safety_set.py", "test_engine_safety.py", "test_studies_dask.py",
-    "test_studies_sweep.py", "test_engine_run_status.py", "test_engine_integrator.py",
-    "test_engine_faults.py", "test_studies_backends.py", "test_robustness_rundir.py",
-    "test_engine_comm.py", "test_engine_dynamic.py", "test_robustness_limits.py",
-    "test_studies_reproduce.py", "test_api_notebook.py", "test_engine_traci.py",
-    "test_sumo_counts.py", "test_bench_smoke.py",
+    "test_safety_set.py", "test_robustness_escapes.py", "test_studies_dask.py",
+    "test_engine_dynamic.py", "test_measures_streaming.py", "test_engine_safety.py",
+    "test_robustness_rundir.py", "test_studies_sweep.py", "test_studies_backends.py",
+    "test_engine_comm.py", "test_api_notebook.py", "test_robustness_table.py",
+    "test_engine_traci.py", "test_comm_sim.py", "test_engine_faults.py",
+    "test_stability_timedomain.py", "test_bench_smoke.py", "test_engine_incidents.py",
+    "test_robustness_atomic.py", "test_engine_run_status.py",
 )
 
 
 def _distributed(config) -> bool:
-    return getattr(config.option, "dist", "no") != "no" and bool(
-        getattr(config.option, "numprocesses", None) or getattr(config.option, "tx", None))
+    """An xdist run: its controller (-n N), or one of its workers (which xdist gives
+    ``dist = "no"``, but ``workerinput``): the workers collect, so they order the items."""
+    return hasattr(config, "workerinput") or (
+        getattr(config.option, "dist", "no") != "no" and bool(
+            getattr(config.option, "numprocesses", None) or getattr(config.option, "tx", None)))
+
+
+def _loadgroup(config) -> bool:
+    return bool(getattr(config.option, "loadgroup", False)) or (
+        getattr(config.option, "dist", "no") == "loadgroup")
 
 
 def pytest_configure(config):
@@ -50,11 +59,24 @@ def pytest_configure(config):
         config.option.loadscopereorder = False  # keep the order below, not xdist's by count
 
 
+# Files that read one suite-wide run (the session fixtures below) -> the run. Under the
+# README's ``--dist loadgroup`` each file is an xdist group of its own (its module fixtures
+# stay on one worker, as under loadfile), and the files of one shared run are one group, so
+# that the run is made once in the suite, not once on each worker.
+SHARED_RUNS = {
+    "test_engine_dynamic.py": "flow_corridor_150",
+    "test_measures_streaming.py": "flow_corridor_150",
+}
+
+
 def pytest_collection_modifyitems(config, items):
     rank = {name: k for k, name in enumerate(SLOW_FILES)}
     for item in items:
         if item.path.name in rank:
             item.add_marker(pytest.mark.slow)
+        if _loadgroup(config):
+            name = item.path.name
+            item.add_marker(pytest.mark.xdist_group(SHARED_RUNS.get(name, name)))
     if _distributed(config):
         items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable
 
@@ -128,6 +150,29 @@ _forkserver = None
 # SUMO_PLATOON_RUN_LOG=FILE: each run_cli run appends a JSON line (argv, wall and CPU
 # seconds, the test that asked): how the suite's SUMO time is spent, and which runs repeat.
 RUN_LOG = os.environ.get("SUMO_PLATOON_RUN_LOG")
+
+
+def _process_cpu_s() -> float:
+    import resource
+
+    return sum(u.ru_utime + u.ru_stime for u in (resource.getrusage(resource.RUSAGE_SELF),
+                                                 resource.getrusage(resource.RUSAGE_CHILDREN)))
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """With SUMO_PLATOON_RUN_LOG: each test's own CPU (the pytest process and the processes
+    it waited for, not the forked runs: those log their own line) and wall seconds."""
+    if not RUN_LOG:
+        return (yield)
+    cpu_s, wall_s = _process_cpu_s(), time.perf_counter()
+    try:
+        return (yield)
+    finally:
+        line = json.dumps({"test": item.nodeid, "cpu_s": round(_process_cpu_s() - cpu_s, 3),
+                           "wall_s": round(time.perf_counter() - wall_s, 3)})
+        with open(RUN_LOG, "a", encoding="utf-8") as f:
+            f.write(line + "\n")
 
 
 def _log_run(argv: list[str], started_s: float, test: str) -> None:

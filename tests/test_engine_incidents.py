@@ -7,6 +7,7 @@ sweep's results; --strict makes it a failure. Real SUMO runs of the paper's Scen
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 from types import SimpleNamespace
 
@@ -62,9 +63,14 @@ def test_five_collisions_are_an_incident(tmp_path):
     assert m["incidents"]["first"]["time_s"] <= first_collision + 1e-9
 
 
-def test_the_shipped_scenario_stays_plain_ok(tmp_path):
-    run = run_engine(CTG, tmp_path / "run")
-    m = run.manifest
+@pytest.fixture(scope="module")
+def shipped(tmp_path_factory):
+    """The scenario as it ships: one run for the tests that read it (or damage a copy)."""
+    return run_engine(CTG, tmp_path_factory.mktemp("shipped") / "run")
+
+
+def test_the_shipped_scenario_stays_plain_ok(shipped):
+    m = shipped.manifest
     assert m["status"] == "ok" and "incidents" not in m and m["n_collisions"] == 0
 
 
@@ -115,12 +121,13 @@ def test_a_sweep_shows_each_points_run_status(tmp_path):
     assert "1 point(s) with incidents" in proc.stderr
 
 
-def test_metrics_on_a_manifest_with_a_word_for_a_platoon_is_one_line(tmp_path):
-    run = run_engine(CTG, tmp_path / "run")
-    manifest = json.loads((run.run_dir / "manifest.json").read_text())
+def test_metrics_on_a_manifest_with_a_word_for_a_platoon_is_one_line(shipped, tmp_path):
+    run_dir = tmp_path / "run"
+    shutil.copytree(shipped.run_dir, run_dir)  # the shared run stays whole
+    manifest = json.loads((run_dir / "manifest.json").read_text())
     manifest["vehicles"][0]["platoon"] = "x"
-    (run.run_dir / "manifest.json").write_text(json.dumps(manifest))
-    proc = _cli("metrics", str(run.run_dir))
+    (run_dir / "manifest.json").write_text(json.dumps(manifest))
+    proc = _cli("metrics", str(run_dir))
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert "vehicles[0].platoon = 'x': expected an integer" in proc.stderr

@@ -23,6 +23,7 @@ from pathlib import Path
 import pandas as pd
 import pyarrow.parquet as pq
 import pytest
+from conftest import run_cli
 from lxml import etree
 
 from sumo_platoon.atomic import write_text_atomic as write_atomic
@@ -96,8 +97,8 @@ def ws(tmp_path) -> Path:
 def test_sigkill_mid_run_keeps_the_earlier_run_and_the_next_run_names_the_stale_one(ws):
     run_dir = ws / "run"
     # a completed run first: a killed rerun must neither spoil it nor pass for it
-    first = _cli(ws, "run", "atomic.toml", "--out", "run", "--quiet")
-    assert first.wait(timeout=120) == 0, first.communicate()
+    first = run_cli(["run", "atomic.toml", "--out", "run", "--quiet"], cwd=ws)
+    assert first.returncode == 0, first.stderr
     assert json.loads((run_dir / "manifest.json").read_text())["status"] == "ok"
     before = {p.name: p.read_bytes() for p in _final_files(run_dir)}
     assert "fcd.parquet" in before
@@ -130,10 +131,9 @@ def test_sigkill_mid_run_keeps_the_earlier_run_and_the_next_run_names_the_stale_
 
     # the next run into the folder marks the dead attempt failed, moves it aside, and
     # publishes whole files
-    again = _cli(ws, "run", "atomic.toml", "--out", "run", "--quiet")
-    out, errtext = again.communicate(timeout=120)
-    assert again.returncode == 0, errtext
-    assert f"stale run (process {proc.pid} gone)" in errtext.decode(), errtext
+    again = run_cli(["run", "atomic.toml", "--out", "run", "--quiet"], cwd=ws)
+    assert again.returncode == 0, again.stderr
+    assert f"stale run (process {proc.pid} gone)" in again.stderr, again.stderr
     failed = sorted(ws.glob("run.failed-*"))
     assert len(failed) == 1 and not build.exists()
     stale = json.loads((failed[0] / "manifest.json").read_text())
@@ -180,8 +180,8 @@ def test_write_atomic_that_fails_leaves_the_old_file_and_no_temporary(tmp_path):
 
 
 def test_moe_files_are_as_readable_as_the_other_outputs(ws):
-    proc = _cli(ws, "run", "atomic.toml", "--out", "perm", "--quiet")
-    assert proc.wait(timeout=120) == 0, proc.communicate()
+    proc = run_cli(["run", "atomic.toml", "--out", "perm", "--quiet"], cwd=ws)
+    assert proc.returncode == 0, proc.stderr
     run_dir = ws / "perm"
     mode = {p.name: stat.S_IMODE(p.stat().st_mode) for p in _final_files(run_dir)}
     reference = mode["manifest.json"]  # written by write_atomic, which makes it 0644

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import check_doc_block
+from conftest import check_doc_block, run_cli
 
 from sumo_platoon.cli.main import main
 from sumo_platoon.rundir import (
@@ -77,6 +77,12 @@ def _cli(ws: Path, *argv: str, **kw) -> subprocess.Popen:
 def _done(proc: subprocess.Popen, timeout: float = 120) -> tuple[int, str]:
     _out, err = proc.communicate(timeout=timeout)
     return proc.returncode, err
+
+
+def _run(ws: Path, *argv: str) -> tuple[int, str]:
+    """A run that is neither signalled nor limited: forked from conftest's warm server."""
+    proc = run_cli(list(argv), cwd=ws)
+    return proc.returncode, proc.stderr
 
 
 def _snapshot(folder: Path) -> dict[str, bytes]:
@@ -144,12 +150,12 @@ def test_a_foreign_folder_is_refused_and_left_byte_for_byte(ws):
 
 
 def test_a_failing_rerun_keeps_the_earlier_run_and_keeps_the_attempt_aside(ws):
-    assert _done(_cli(ws, "run", "rd.toml", "--out", "run", "--quiet"))[0] == 0
+    assert _run(ws, "run", "rd.toml", "--out", "run", "--quiet")[0] == 0
     run = ws / "run"
     (run / "notes.txt").write_text("my notes on this run\n")  # the user's, inside the folder
     before = _snapshot(run)
-    code, err = _done(_cli(ws, "run", "rd.toml", "--out", "run", "--quiet",
-                           "--set", 'sumo_args=["--default.carfollowmodel", "Nonsense"]'))
+    code, err = _run(ws, "run", "rd.toml", "--out", "run", "--quiet",
+                     "--set", 'sumo_args=["--default.carfollowmodel", "Nonsense"]')
     assert code == 1, err
     assert _snapshot(run) == before  # every byte of the earlier run, and the user's notes
     failed = sorted(ws.glob("run.failed-*"))
@@ -165,8 +171,7 @@ def test_a_failing_rerun_keeps_the_earlier_run_and_keeps_the_attempt_aside(ws):
             "\n".join(err.splitlines()[-2:]).replace(failed[0].name, "run.failed-<UTC time>"), ws)
 
     # a rerun that succeeds replaces the run, and carries the user's file over
-    code, err = _done(_cli(ws, "run", "rd.toml", "--out", "run", "--quiet",
-                           "--set", "duration_s=6"))
+    code, err = _run(ws, "run", "rd.toml", "--out", "run", "--quiet", "--set", "duration_s=6")
     assert code == 0, err
     assert _manifest(run)["status"] == "ok" and _manifest(run)["steps"] == 60
     assert (run / "notes.txt").read_text() == "my notes on this run\n"
@@ -177,7 +182,7 @@ def test_a_failing_rerun_keeps_the_earlier_run_and_keeps_the_attempt_aside(ws):
 def test_a_second_concurrent_run_is_refused_and_sigterm_ends_the_first_failed(ws):
     first = _cli(ws, "run", "rd.toml", "--out", "run", "--quiet", *SLOW)
     build = _wait_building(ws, "run", first)
-    second_code, second_err = _done(_cli(ws, "run", "rd.toml", "--out", "run", "--quiet"))
+    second_code, second_err = _run(ws, "run", "rd.toml", "--out", "run", "--quiet")
     assert second_code == 2, second_err
     line = second_err.strip().splitlines()[-1]  # after the pre-check's warnings, if any
     assert f"another run is writing into this folder (process {first.pid} on" in line, line
