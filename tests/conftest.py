@@ -12,6 +12,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,23 +23,32 @@ NETWORKS = REPO / "networks"
 SCENARIOS = REPO / "scenarios"
 
 # The files that take longest (module set-ups of several SUMO runs, sweeps, Dask clusters),
-# longest first (measured, --durations). They are marked ``slow`` (``-m "not slow"`` is the
-# quick loop; the default suite runs them), and under xdist (the README's ``-n 2 --dist
-# loadfile``: a file's tests, and so its module fixtures, stay on one worker) they are sent
-# out first, so that none of them starts last and ends the suite alone.
+# longest first (measured: tools/suite_time.py over a whole suite's SUMO_PLATOON_RUN_LOG;
+# the files of one shared run side by side, they are one xdist group). They are marked
+# ``slow`` (``-m "not slow"`` is the quick loop; the default suite runs them), and under
+# xdist they are sent out first, so that none of them starts last and ends the suite alone.
 SLOW_FILES = (
-    "test_safety_set.py", "test_engine_safety.py", "test_studies_dask.py",
-    "test_studies_sweep.py", "test_engine_run_status.py", "test_engine_integrator.py",
-    "test_engine_faults.py", "test_studies_backends.py", "test_robustness_rundir.py",
-    "test_engine_comm.py", "test_engine_dynamic.py", "test_robustness_limits.py",
-    "test_studies_reproduce.py", "test_api_notebook.py", "test_engine_traci.py",
-    "test_sumo_counts.py", "test_bench_smoke.py",
+    "test_safety_set.py", "test_robustness_escapes.py", "test_studies_dask.py",
+    "test_engine_dynamic.py", "test_measures_streaming.py", "test_engine_safety.py",
+    "test_robustness_rundir.py", "test_studies_sweep.py", "test_studies_backends.py",
+    "test_engine_comm.py", "test_api_notebook.py", "test_robustness_table.py",
+    "test_engine_traci.py", "test_comm_sim.py", "test_engine_faults.py",
+    "test_stability_timedomain.py", "test_bench_smoke.py", "test_engine_incidents.py",
+    "test_robustness_atomic.py", "test_engine_run_status.py",
 )
 
 
 def _distributed(config) -> bool:
-    return getattr(config.option, "dist", "no") != "no" and bool(
-        getattr(config.option, "numprocesses", None) or getattr(config.option, "tx", None))
+    """An xdist run: its controller (-n N), or one of its workers (which xdist gives
+    ``dist = "no"``, but ``workerinput``): the workers collect, so they order the items."""
+    return hasattr(config, "workerinput") or (
+        getattr(config.option, "dist", "no") != "no" and bool(
+            getattr(config.option, "numprocesses", None) or getattr(config.option, "tx", None)))
+
+
+def _loadgroup(config) -> bool:
+    return bool(getattr(config.option, "loadgroup", False)) or (
+        getattr(config.option, "dist", "no") == "loadgroup")
 
 
 def pytest_configure(config):
@@ -49,11 +59,24 @@ def pytest_configure(config):
         config.option.loadscopereorder = False  # keep the order below, not xdist's by count
 
 
+# Files that read one suite-wide run (the session fixtures below) -> the run. Under the
+# README's ``--dist loadgroup`` each file is an xdist group of its own (its module fixtures
+# stay on one worker, as under loadfile), and the files of one shared run are one group, so
+# that the run is made once in the suite, not once on each worker.
+SHARED_RUNS = {
+    "test_engine_dynamic.py": "flow_corridor_150",
+    "test_measures_streaming.py": "flow_corridor_150",
+}
+
+
 def pytest_collection_modifyitems(config, items):
     rank = {name: k for k, name in enumerate(SLOW_FILES)}
     for item in items:
         if item.path.name in rank:
             item.add_marker(pytest.mark.slow)
+        if _loadgroup(config):
+            name = item.path.name
+            item.add_marker(pytest.mark.xdist_group(SHARED_RUNS.get(name, name)))
     if _distributed(config):
         items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable
 
@@ -124,26 +147,66 @@ _CLI_PRELOAD = ("sumo_platoon.cli.main", "sumo_platoon.cli.run_cmd", "sumo_plato
                 "sumo_platoon.outputs.verify", "sumo_platoon.outputs.fcd", "libsumo",
                 "pyarrow.parquet", "pandas", "conftest")
 _forkserver = None
+# SUMO_PLATOON_RUN_LOG=FILE: each run_cli run appends a JSON line (argv, wall and CPU
+# seconds, the test that asked): how the suite's SUMO time is spent, and which runs repeat.
+RUN_LOG = os.environ.get("SUMO_PLATOON_RUN_LOG")
 
 
-def _cli_in_child(argv: list[str], cwd: str, out: str, err: str) -> None:
+def _process_cpu_s() -> float:
+    import resource
+
+    return sum(u.ru_utime + u.ru_stime for u in (resource.getrusage(resource.RUSAGE_SELF),
+                                                 resource.getrusage(resource.RUSAGE_CHILDREN)))
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """With SUMO_PLATOON_RUN_LOG: each test's own CPU (the pytest process and the processes
+    it waited for, not the forked runs: those log their own line) and wall seconds."""
+    if not RUN_LOG:
+        return (yield)
+    cpu_s, wall_s = _process_cpu_s(), time.perf_counter()
+    try:
+        return (yield)
+    finally:
+        line = json.dumps({"test": item.nodeid, "cpu_s": round(_process_cpu_s() - cpu_s, 3),
+                           "wall_s": round(time.perf_counter() - wall_s, 3)})
+        with open(RUN_LOG, "a", encoding="utf-8") as f:
+            f.write(line + "\n")
+
+
+def _log_run(argv: list[str], started_s: float, test: str) -> None:
+    cpu = os.times()
+    line = json.dumps({"argv": argv, "wall_s": round(time.perf_counter() - started_s, 3),
+                       "cpu_s": round(cpu.user + cpu.system + cpu.children_user + cpu.children_system, 3),
+                       "test": test})
+    with open(RUN_LOG, "a", encoding="utf-8") as f:
+        f.write(line + "\n")
+
+
+def _cli_in_child(argv: list[str], cwd: str, out: str, err: str, test: str = "") -> None:
     """The body of ``python -m sumo_platoon ARGV`` in a process forked from the server."""
     os.chdir(cwd)
     for fd, path in ((1, out), (2, err)):
         os.dup2(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644), fd)
     from sumo_platoon.cli.main import main
 
+    started_s = time.perf_counter()
     try:
         code = main(argv)
     except SystemExit as exc:
         code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     sys.stdout.flush()
     sys.stderr.flush()
+    if RUN_LOG:
+        _log_run(argv, started_s, test)
     os._exit(code)
 
 
-def run_cli(argv: list[str], timeout_s: float = 120.0) -> subprocess.CompletedProcess:
-    """``python -m sumo_platoon ARGV`` (cwd: the repository) in a process of its own."""
+def run_cli(argv: list[str], timeout_s: float = 120.0,
+            cwd: Path | str = REPO) -> subprocess.CompletedProcess:
+    """``python -m sumo_platoon ARGV`` in ``cwd`` (the repository unless told), in a process
+    of its own."""
     global _forkserver
     import multiprocessing
     import tempfile
@@ -155,7 +218,8 @@ def run_cli(argv: list[str], timeout_s: float = 120.0) -> subprocess.CompletedPr
         _forkserver.set_forkserver_preload(list(_CLI_PRELOAD))
     with tempfile.TemporaryDirectory(prefix="sumo-platoon-cli-") as tmp:
         out, err = os.path.join(tmp, "stdout"), os.path.join(tmp, "stderr")
-        proc = _forkserver.Process(target=_cli_in_child, args=(list(argv), str(REPO), out, err))
+        proc = _forkserver.Process(target=_cli_in_child, args=(list(argv), str(cwd), out, err,
+                                                             os.environ.get("PYTEST_CURRENT_TEST", "")))
         proc.start()
         proc.join(timeout_s)
         if proc.exitcode is None:
@@ -176,6 +240,16 @@ def run_engine(scenario: Path, run_dir: Path, overrides=(), args=("--no-moe",),
     if check and proc.returncode != 0:
         raise AssertionError(f"run failed ({proc.returncode}):\n{proc.stderr[-3000:]}")
     return result
+
+
+@pytest.fixture(scope="session")
+def flow_corridor_150(tmp_path_factory) -> EngineRun:
+    """scenarios/flow_corridor run for 150 s with the measures: one run for the files that
+    only read it (test_engine_dynamic.py, test_measures_streaming.py: one xdist group,
+    SHARED_RUNS). Not checked here: each file asserts its exit code itself."""
+    return run_engine(SCENARIOS / "flow_corridor" / "flow.sumocfg",
+                      tmp_path_factory.mktemp("flow150") / "run", overrides=("duration_s=150",),
+                      args=(), timeout_s=600, check=False)
 
 
 def run_python(code: str, timeout_s: float = 120.0) -> subprocess.CompletedProcess:
