@@ -52,6 +52,14 @@ def _loadgroup(config) -> bool:
 
 
 def pytest_configure(config):
+    if not hasattr(config, "workerinput"):
+        # the fleet's kernels compiled into numba's on-disk cache once, before any worker
+        # or subprocess starts: on a fresh checkout (CI) every process that built a fleet
+        # compiled them at once otherwise, ~6 s CPU each, long enough under load that a
+        # sweep signalled during its workers' warm-up missed its 30 s exit deadline
+        from sumo_platoon.core.jit import kernels
+
+        kernels().warm()
     if _distributed(config):
         if os.environ.get("SUMO_PLATOON_REGENERATE_DOCS") == "1":
             # three files rewrite parts of docs/robustness.md: one process at a time

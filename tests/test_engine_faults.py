@@ -124,9 +124,12 @@ def test_scenario_refused_before_sumo_starts_exits_2(tmp_path):
     assert not (tmp_path / "run").exists()
 
 
+# 500 s: the leader at 10 m/s from 2,600 m stays on the 8 km corridor, and the loop lasts
+# long enough that a SIGINT 1 s in still finds it running (300 s ended first once the
+# fleet's step was compiled, on a loaded machine: exit 0, the flag set after the loop)
 LONG = """
 network = "{networks}/corridor.net.xml"
-duration_s = 300.0
+duration_s = 500.0
 start_position_m = 2600.0
 %(platoons)s
 [leader]
