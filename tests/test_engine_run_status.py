@@ -15,7 +15,7 @@ from conftest import REPO, run_cli, run_engine
 
 from sumo_platoon.api import load_scenario
 from sumo_platoon.errors import ScenarioError
-from sumo_platoon.scenario.loader import suggested_step_s
+from sumo_platoon.scenario.checks import suggested_step_s
 from sumo_platoon.scenario.sumocfg import load_sumocfg
 from sumo_platoon.sumo.run_status import status_line
 

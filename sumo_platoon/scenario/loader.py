@@ -22,17 +22,13 @@ from sumo_platoon.core import profiles as core_profiles
 from sumo_platoon.core.topology import build_topology
 from sumo_platoon.core.vehicle import lag_factor
 from sumo_platoon.errors import ParameterError, ScenarioError, SumoPlatoonError
-from sumo_platoon.scenario.checks import (  # noqa: F401 - re-exported for their callers
-    FLEET_START_CAPACITY,
-    SCENARIO_STEP,
+from sumo_platoon.scenario.checks import (
     Checker,
-    StepSource,
     check_delay_buffers,
     comm_from_table,
     outputs_spec,
     platoon_spec,
     refuse_keys_of_the_other_reader,
-    suggested_step_s,
     type_name,
 )
 from sumo_platoon.scenario.model import (
