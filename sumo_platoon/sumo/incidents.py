@@ -91,17 +91,19 @@ class IncidentWatch:
         """Compare the CAV speeds the engine sensed at ``time_s`` with the step before."""
         if time_s == self._time_s:
             return
-        ids, speeds = state.cav_ids, state.fleet.speed_mps[state.cav_slots].copy()
-        if self._ids is not None and ids and not np.isnan(self._time_s):
+        # every step, after SUMO's: each numpy call here costs 5-10 us on cold caches, so
+        # as few as there can be (fancy indexing copies already; NaN - x raises nothing)
+        ids, speeds = state.cav_ids, state.fleet.speed_mps[state.cav_slots]
+        if self._ids is not None and ids and self._time_s == self._time_s:  # not NaN
             dt = time_s - self._time_s
             if ids is self._ids:
                 before = self._speeds
             else:
                 old = dict(zip(self._ids, self._speeds.tolist(), strict=True))
                 before = np.array([old.get(v, np.nan) for v in ids])
-            with np.errstate(invalid="ignore"):
-                decel = (before - speeds) / dt
-            for j in np.flatnonzero(decel > 1.0):  # the few braking hard: look at their bound
+            decel = (before - speeds) / dt
+            hard = (decel > 1.0).nonzero()[0]
+            for j in hard.tolist() if hard.size else ():  # the few braking hard: their bound
                 vid = ids[j]
                 if vid not in self._bound:
                     self._bound[vid] = emergency_bound_mps2(engine.adapter.emergency_decel_mps2(vid))
