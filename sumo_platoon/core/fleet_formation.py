@@ -63,15 +63,13 @@ class FleetFormation:
         the front-to-front distance to it; re-forms and re-plans what changed. Returns the
         events and the non-members no CAV has ahead any more (the engine may let them go)."""
         events: list[Event] = []
-        # finite odometers: the NaNs below (no vehicle ahead) raise no floating-point warning
-        nothing = ahead == NO_VEHICLE
-        link = front_to_front_m - (self.odometer_m[ahead] - self.odometer_m[cav_slots])
-        link[nothing] = np.nan
-        moved = ~(np.abs(link - self.link_m[cav_slots]) <= LINK_DRIFT_TOLERANCE_M)  # NaN: moved
-        moved &= ~nothing
-        moved |= ahead != self.ahead[cav_slots]
+        # one compiled call (core/step_kernels.py): NaN links where nothing is ahead
+        link, moved = np.empty(cav_slots.size), np.empty(cav_slots.size, dtype=np.bool_)
+        n_moved = self._kernels.links_moved(cav_slots, ahead, front_to_front_m,
+                                            self.odometer_m, self.link_m, self.ahead,
+                                            LINK_DRIFT_TOLERANCE_M, link, moved)
         near = self._now_near()
-        if not np.count_nonzero(moved) and not self._unplaced and not near:  # the usual step
+        if not n_moved and not self._unplaced and not near:  # the usual step
             return events, []
         changed = moved.nonzero()[0]
         slots = cav_slots[changed]

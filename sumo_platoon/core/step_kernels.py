@@ -395,6 +395,54 @@ def shape_and_actuate(command, error, cruising, controlled, check_urgent, collis
     return told_sumo, finite, n_collision, n_stop
 
 
+# -- sense: who is ahead (the engine's formation step, every formation step) -----------
+# Each numpy call there costs 5-10 us on the caches SUMO's step left cold, and the usual
+# step changes nothing: one call each instead of about six numpy calls.
+@njit
+def leaders_ahead(gaps, range_m, ahead, unknown):
+    """SUMO's leaders beyond ``range_m`` (a gap past it) are none (-1 in ``ahead``); the
+    indices of those still -2 (no leader, or one the fleet does not hold) into
+    ``unknown``; returns how many."""
+    n = 0
+    for j in range(ahead.size):
+        if gaps[j] > range_m:
+            ahead[j] = -1
+        elif ahead[j] == -2:
+            unknown[n] = j
+            n += 1
+    return n
+
+
+@njit
+def front_to_front(gaps, ahead, cav_slots, min_gap, length, out):
+    """out[j] = gaps[j] + min_gap[cav j] + length[vehicle ahead] (slot 0's length where
+    nothing is ahead): SUMO's gap less the follower's minGap, back to front to front."""
+    for j in range(gaps.size):
+        a = ahead[j]
+        out[j] = gaps[j] + min_gap[cav_slots[j]] + length[a if a >= 0 else 0]
+
+
+@njit
+def links_moved(cav_slots, ahead, front_to_front_m, position, link_before, ahead_before,
+                tolerance_m, link, moved):
+    """Each CAV's link (front-to-front less the odometer difference; NaN with nothing
+    ahead) and whether it moved: past ``tolerance_m`` of the one held, or another vehicle
+    ahead than before; returns how many moved (0: the usual step)."""
+    n = 0
+    for j in range(cav_slots.size):
+        s, a = cav_slots[j], ahead[j]
+        if a == -1:
+            link[j] = np.nan
+            m = False
+        else:
+            link[j] = front_to_front_m[j] - (position[a] - position[s])
+            m = not (abs(link[j] - link_before[s]) <= tolerance_m)  # NaN: moved
+        m = m or a != ahead_before[s]
+        moved[j] = m
+        n += m
+    return n
+
+
 _warm = False
 
 
@@ -423,4 +471,7 @@ def warm() -> None:
                       np.zeros(0, dtype=np.bool_), np.zeros(0, dtype=np.bool_), False, none_f,
                       b.copy(), none_i, none_f, b.copy(), b, none_i, none_f, f, f,
                       none_i, f, f, f, f, f, f.copy(), f.copy(), told)
+    leaders_ahead(f, 1.0, i.copy(), i.copy())
+    front_to_front(f, i, i, f, f, f.copy())
+    links_moved(i, i, f, f, f, i, 0.01, f.copy(), b.copy())
     _warm = True

@@ -19,6 +19,7 @@ from itertools import repeat
 import numpy as np
 
 from sumo_platoon.core.fleet import VehicleInfo
+from sumo_platoon.core.jit import kernels as compiled
 from sumo_platoon.errors import ScenarioError
 from sumo_platoon.scenario.model import Scenario
 from sumo_platoon.sumo.adapter import LANE_CHANGE_MODE_NONE, SumoAdapter
@@ -42,6 +43,7 @@ class Membership:
         self.adapter = adapter
         self.scenario = scenario
         self.road = RoadRules(adapter, self)
+        self._kernels = None  # core/step_kernels.py, on the first formation step
 
     # -- who is in the fleet ----------------------------------------------------------
     def update(self, state: RunState, events: PlatoonEventLog, t: float) -> bool:
@@ -173,17 +175,22 @@ class Membership:
             self.refresh_controlled(state)  # the last CAV may just have left
             return
         found = ad.leaders(state.cav_ids, plan.range_m)
+        kernels = self._kernels or compiled()
+        self._kernels = kernels
         slot_of = fleet.slot_of
         # C-level passes only (map, zip): no Python line runs per CAV here
         leader_ids, gap_list = zip(*found, strict=True)
         gaps = np.array(gap_list, dtype=float)
-        ahead = np.array(list(map(slot_of.get, leader_ids, repeat(-2, len(found)))), np.intp)
-        ahead[gaps > plan.range_m] = -1
+        n = len(found)
+        ahead = np.fromiter(map(slot_of.get, leader_ids, repeat(-2, n)), np.intp, n)
+        # one compiled call: those beyond range none (-1), the rest still -2 counted
+        unknown = np.empty(n, dtype=np.intp)
+        unknown = unknown[:kernels.leaders_ahead(gaps, plan.range_m, ahead, unknown)]
         if state.stop_leaders:
             self.road.mask_stop_leaders(state, leader_ids, ahead)
-        # no leader (''), or one not tracked yet; .nonzero(): np.flatnonzero's wrapper
-        # costs more than the test on ~100 CAVs
-        unknown = (ahead == -2).nonzero()[0].tolist()
+            unknown = (ahead == -2).nonzero()[0]
+        # no leader (''), or one not tracked yet
+        unknown = unknown.tolist()
         for j in unknown:
             vid = leader_ids[j]
             if not vid:
@@ -195,8 +202,9 @@ class Membership:
             ahead[j] = slot_of[vid]
         if state.membership_changed:
             self._refresh_views(state)
-        safe = np.where(ahead >= 0, ahead, 0)
-        ftf = gaps + fleet.min_gap_m[state.cav_slots] + fleet.length_m[safe]
+        ftf = np.empty(n)
+        kernels.front_to_front(gaps, ahead, state.cav_slots, fleet.min_gap_m, fleet.length_m,
+                               ftf)
         new_events, orphans = fleet.observe(state.cav_slots, ahead, ftf)
         for slot in orphans:
             vid = fleet.ids[slot]
