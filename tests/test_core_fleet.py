@@ -15,15 +15,14 @@ import numpy as np
 import pytest
 
 from sumo_platoon.comm.params import CommParams
-from sumo_platoon.core.fleet import (
+from sumo_platoon.core.fleet import Fleet, VehicleInfo
+from sumo_platoon.core.fleet_formation import LINK_DRIFT_TOLERANCE_M
+from sumo_platoon.core.fleet_safety import (
     EMERGENCY_GAP_M,
     EMERGENCY_TTC_S,
     OVERSPEED_DECEL_MPS2,
     TOP_SPEED_TOLERANCE_MPS,
-    Fleet,
-    VehicleInfo,
 )
-from sumo_platoon.core.fleet_formation import LINK_DRIFT_TOLERANCE_M
 from sumo_platoon.core.formation import NO_VEHICLE
 from sumo_platoon.core.integrator import integrate
 from sumo_platoon.core.profiles import LargeDecelAccel
@@ -123,7 +122,7 @@ def _cruising_pair(max_speed_mps=30.0):
 
 
 def test_a_cav_brakes_for_its_stop_at_a_constant_deceleration_once_it_needs_1_5():
-    from sumo_platoon.core.fleet import STOP_DECEL_MPS2, STOP_SHORT_M
+    from sumo_platoon.core.fleet_safety import STOP_DECEL_MPS2, STOP_SHORT_M
 
     fleet, cav = _cruising_pair()
     head = cav[0]
@@ -177,7 +176,7 @@ def test_a_released_slot_reused_by_the_same_vehicle_is_a_change_for_those_behind
 
 
 def test_a_new_speed_limit_re_plans_a_cruising_head_and_bounds_its_followers():
-    from sumo_platoon.core.fleet import CRUISE_ACCEL_MPS2
+    from sumo_platoon.core.fleet_safety import CRUISE_ACCEL_MPS2
 
     fleet, cav = _cruising_pair(max_speed_mps=25.0)
     head, follower = cav
@@ -810,7 +809,7 @@ def test_a_top_speed_change_of_exactly_the_tolerance_is_none():
 
 
 def test_stop_braking_engages_at_exactly_1_5_and_floors_the_divisor_at_0_1_m():
-    from sumo_platoon.core.fleet import STOP_DECEL_MPS2, STOP_SHORT_M
+    from sumo_platoon.core.fleet_safety import STOP_DECEL_MPS2, STOP_SHORT_M
 
     assert (STOP_DECEL_MPS2, STOP_SHORT_M) == (1.5, 0.1)
     # a standing human 10 m front to front ahead (member 1's equilibrium at v = 0), the CAV

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from sumo_platoon.core.fleet import EMERGENCY_TTC_S, Fleet, VehicleInfo
+from sumo_platoon.core.fleet import Fleet, VehicleInfo
+from sumo_platoon.core.fleet_safety import EMERGENCY_TTC_S
 from sumo_platoon.core.formation import NO_VEHICLE
 from sumo_platoon.core.transition import TransitionParams
 from sumo_platoon.params import DelayParams

@@ -14,19 +14,19 @@ import os
 import numpy as np
 import pytest
 
-from sumo_platoon.core import authority, fleet
+from sumo_platoon.core import authority, fleet_safety
 from sumo_platoon.core import step_kernels as k
 
 NAN = np.nan
 
 
 def test_the_kernels_constants_are_the_fleets():
-    assert k.EMERGENCY_TTC_S == fleet.EMERGENCY_TTC_S
-    assert k.EMERGENCY_GAP_M == fleet.EMERGENCY_GAP_M
-    assert k.STOP_DECEL_MPS2 == fleet.STOP_DECEL_MPS2
-    assert k.STOP_SHORT_M == fleet.STOP_SHORT_M
-    assert k.CRUISE_ACCEL_MPS2 == fleet.CRUISE_ACCEL_MPS2
-    assert k.OVERSPEED_DECEL_MPS2 == fleet.OVERSPEED_DECEL_MPS2
+    assert k.EMERGENCY_TTC_S == fleet_safety.EMERGENCY_TTC_S
+    assert k.EMERGENCY_GAP_M == fleet_safety.EMERGENCY_GAP_M
+    assert k.STOP_DECEL_MPS2 == fleet_safety.STOP_DECEL_MPS2
+    assert k.STOP_SHORT_M == fleet_safety.STOP_SHORT_M
+    assert k.CRUISE_ACCEL_MPS2 == fleet_safety.CRUISE_ACCEL_MPS2
+    assert k.OVERSPEED_DECEL_MPS2 == fleet_safety.OVERSPEED_DECEL_MPS2
     assert k.OVERRULE_TOLERANCE_MPS == authority.OVERRULE_TOLERANCE_MPS
 
 

@@ -109,11 +109,11 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/core/fleet.py": ["tests/test_core_fleet.py",
                                    "tests/test_core_fleet_closing_plan.py",
                                    "tests/test_comm_fleet.py"],
-    # the fleet's mixins (its slots, its observation, its links): the fleet's tests
+    # the fleet's mixins (its slots, observation, roles, links, safety): the fleet's tests
     **{f"sumo_platoon/core/fleet_{part}.py": ["tests/test_core_fleet.py",
                                               "tests/test_core_fleet_closing_plan.py",
                                               "tests/test_comm_fleet.py"]
-       for part in ("slots", "formation", "comm")},
+       for part in ("slots", "formation", "roles", "comm", "safety")},
     "sumo_platoon/sumo/road_rules.py": ["tests/test_sumo_road_rules.py",
                                         "tests/test_engine_stops.py", "tests/test_engine_lights.py",
                                         "tests/test_engine_limits.py"],

@@ -28,7 +28,7 @@ import numpy as np
 
 from sumo_platoon.core.jit import njit
 
-# The constants of core/fleet.py and core/authority.py, copied: numba freezes a global
+# The constants of core/fleet_safety.py and core/authority.py, copied: numba freezes a global
 # into the compiled code, and its on-disk cache is invalidated only by an edit of this
 # file, so an import from there would keep a stale value after an edit there
 # (tests/test_core_step_kernels.py checks that they agree).

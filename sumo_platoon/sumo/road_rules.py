@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-# A CAV with a <stop> brakes for it under the engine (core/fleet.py, STOP_DECEL_MPS2) down
+# A CAV with a <stop> brakes for it under the engine (core/fleet_safety.py, STOP_DECEL_MPS2) down
 # to a standstill inside the stop, where SUMO registers the stop (its stop-starting list)
 # and holds it; then the engine lets it go until the stop ends. The laws know nothing of
 # stops, and under speed mode 32 SUMO lets a CAV drive past its stop (measured: it ran on
