@@ -138,3 +138,15 @@ def test_control_lanes_keep_the_engine_to_its_lanes(tmp_path):
     assert authority["run"] == pytest.approx(
         1 - authority["overruled_vehicle_steps"] / authority["commanded_vehicle_steps"])
     assert 0.9 < authority["run"] <= 1.0
+
+
+def test_the_stage_clock_times_each_stage_of_the_loop_and_no_more_than_the_run(flow_run):
+    _, out = flow_run
+    manifest = json.loads((out / "manifest.json").read_text())
+    timing = manifest["timing_s"]
+    assert list(timing) == ["sense", "form", "decide", "actuate", "sumo_step", "after_step"]
+    # every stage ran on each of the 1,500 steps (SUMO's step alone is well over 1 ms here)
+    assert all(seconds > 0 for seconds in timing.values()), timing
+    assert timing["sumo_step"] > 1500 * 1e-4
+    # the stages are parts of the loop: together less than the run's wall time, and most of it
+    assert 0.5 * manifest["wall_time_s"] < sum(timing.values()) < manifest["wall_time_s"]

@@ -13,8 +13,8 @@
                     Both membership steps are sumo/membership.py's
         decide      Fleet.step: history, slot controller, transitions, lag -> v[k+1]
         actuate     setSpeed on the controlled CAVs; a profile leader gets profile(t_{k+1})
-        advance     simulationStep; collisions; step observers (sumo/observers.py; the
-                    seconds spent in each stage are a StageClock's)
+        advance     simulationStep; collisions; step observers (sumo/observers.py: each
+                    may wrap the stages; the StageClock's wrappers time them)
     finish   : close SUMO (it flushes), publish its files, write the manifest and measures
 
 On the paper's corridor SUMO moves a vehicle whose speed was set to v[k+1] by its step
@@ -50,7 +50,7 @@ from sumo_platoon.sumo.adapter import (
 from sumo_platoon.sumo.gap_opening import GapOpening
 from sumo_platoon.sumo.incidents import INCIDENTS, IncidentWatch, first_line
 from sumo_platoon.sumo.membership import Membership
-from sumo_platoon.sumo.observers import StageClock, StepObserver
+from sumo_platoon.sumo.observers import STAGES, StageClock, StepObserver
 from sumo_platoon.sumo.overrules import OVERRULES_CSV, OverruleLog
 from sumo_platoon.sumo.plan import (
     Plan,
@@ -232,31 +232,25 @@ class Engine:
 
     def _loop(self, state: RunState, log: EngineLog, events: PlatoonEventLog) -> None:
         """Each step: sense -> form -> decide -> actuate -> SUMO's step -> after it."""
-        step_s, n_steps, clock = self.scenario.step_s, state.n_steps, self.clock
+        step_s, n_steps = self.scenario.step_s, state.n_steps
         progress = self.options.progress
         # a new speed limit where a CAV drives now (user files: their free-road speeds)
         self._limits_every = (max(1, int(round(SPEED_LIMIT_REFRESH_S / step_s)))
                               if state.plan.saturate else 0)
+        sense, form, decide, actuate, sumo_step, after_step = self._stages()
         for k in range(n_steps + 1):
             t = state.start_time_s + k * step_s
-            clock.mark()
-            fleet_changed = self._sense(state, events, t)
-            clock.lap("sense")
-            self._form(state, events, t, k, fleet_changed)
-            clock.lap("form")
-            target = self._decide(state, log, events, t, k)
-            clock.lap("decide")
+            fleet_changed = sense(state, events, t)
+            form(state, events, t, k, fleet_changed)
+            target = decide(state, log, events, t, k)
             state.steps_done = k
             if progress is not None and k % 50 == 0:
                 progress(k, n_steps)
             if k == n_steps:
                 break
-            self._actuate(state, target, k)
-            clock.lap("actuate")
-            self.adapter.step()
-            clock.lap("sumo_step")
-            self._after_step(state)
-            clock.lap("after_step")
+            actuate(state, target, k)
+            sumo_step()
+            after_step(state)
             for observer in self.observers:
                 observer.stepped(self, state, k)
             if state.plan.stop_when_empty and self.adapter.vehicles_expected() == 0:
@@ -264,6 +258,20 @@ class Engine:
                 state.warnings.append(f"SUMO's demand ended at t = {t + step_s:g} s, "
                                       f"before the planned {n_steps} steps")
                 break
+
+    def _stages(self) -> list[Callable]:
+        """The loop's stages in the order of ``STAGES``, each as every observer wraps it
+        (the stage clock first, innermost: it times the stage alone)."""
+        stages = []
+        for name, run_stage in zip(STAGES, (self._sense, self._form, self._decide,
+                                            self._actuate, self.adapter.step,
+                                            self._after_step), strict=True):
+            for observer in (self.clock, *self.observers):
+                wrap = getattr(observer, "wrap", None)  # an observer of the hooks alone
+                if wrap is not None:
+                    run_stage = wrap(name, run_stage)
+            stages.append(run_stage)
+        return stages
 
     def _sense(self, state: RunState, events: PlatoonEventLog, t: float) -> bool:
         """Who came and went, then the odometer and speed of every vehicle the fleet holds;

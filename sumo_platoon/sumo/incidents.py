@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sumo_platoon.sumo.observers import StepObserver
 from sumo_platoon.sumo.outputs_setup import CAV_DECEL_MPS2, CAV_EMERGENCY_DECEL_MPS2
 
 INCIDENTS = "incidents"
@@ -40,8 +41,8 @@ def emergency_bound_mps2(emergency_decel_mps2: float) -> float:
 
 
 @dataclass
-class IncidentWatch:
-    """A step observer (engine.StepObserver's hooks) collecting the incidents of a run."""
+class IncidentWatch(StepObserver):
+    """A step observer collecting the incidents of a run."""
 
     counts: dict[str, int] = field(default_factory=lambda: dict.fromkeys(KINDS, 0))
     first: dict | None = None

@@ -11,8 +11,16 @@ if TYPE_CHECKING:
     from sumo_platoon.sumo.run_state import RunState
 
 
+STAGES = ("sense", "form", "decide", "actuate", "sumo_step", "after_step")  # the loop's order
+
+
 class StepObserver:
     """A hook into the step loop (timing, tracing, probes): override what you need."""
+
+    def wrap(self, stage: str, run_stage: Callable) -> Callable:  # once, before the loop
+        """The function the loop calls for ``stage`` (one of STAGES): ``run_stage`` itself,
+        or a wrapper around it that times, traces or probes it."""
+        return run_stage
 
     def started(self, engine: Engine, state: RunState) -> None:  # after SUMO's first step
         pass
@@ -27,24 +35,27 @@ class StepObserver:
         pass
 
 
-STAGES = ("sense", "form", "decide", "actuate", "sumo_step", "after_step")
-
-
 class StageClock(StepObserver):
-    """Wall-clock seconds spent in each stage of the step loop (the manifest's
-    ``timing_s``): the loop marks where a step begins and names each stage as it ends.
-    What lies between stages (progress, the other observers) is counted in the next one;
-    what follows the last stage of a step, in none."""
+    """Seconds spent in each stage of the step loop, summed over the steps (the manifest's
+    ``timing_s``), by wrapping each stage: the loop itself reads no clock. What lies
+    between the stages (the progress callback, the other observers' ``stepped``) is in
+    none; the engine wraps the stages with this clock first, so another observer's own
+    wrapper is outside it."""
 
     def __init__(self, clock: Callable[[], float] = time.perf_counter):
         self.spent_s: dict[str, float] = dict.fromkeys(STAGES, 0.0)
         self._clock = clock
-        self._last = 0.0
 
-    def mark(self) -> None:
-        self._last = self._clock()
+    def wrap(self, stage: str, run_stage: Callable) -> Callable:
+        if stage not in self.spent_s:
+            raise ValueError(f"stage {stage!r}: the loop's stages are {', '.join(STAGES)}")
+        spent, clock = self.spent_s, self._clock
 
-    def lap(self, stage: str) -> None:
-        now = self._clock()
-        self.spent_s[stage] += now - self._last
-        self._last = now
+        def timed(*args):
+            start = clock()
+            out = run_stage(*args)
+            spent[stage] += clock() - start
+            return out
+
+        timed.__name__ = timed.__qualname__ = f"timed_{stage}"
+        return timed
