@@ -156,6 +156,23 @@ def test_a_cav_brakes_for_its_stop_at_a_constant_deceleration_once_it_needs_1_5(
     assert fleet.stop_brakings == 3
 
 
+def test_a_stop_target_at_most_1_m_farther_than_a_step_ago_keeps_the_braking_engaged():
+    from sumo_platoon.core.fleet_safety import STOP_TARGET_MOVED_M
+
+    assert STOP_TARGET_MOVED_M == 1.0
+    for moved_m, engaged in ((-0.5, True),  # approaching, as every step does
+                             (0.9, True),  # a stop position re-read a little farther
+                             (1.0, True),  # exactly the tolerance: still the same target
+                             (1.01, False)):  # a new target further on: braking released
+        fleet, cav = _cruising_pair()
+        head = cav[0]
+        fleet.set_stop_distances(np.array([head]), np.array([200.0]))  # needs 1.563 >= 1.5
+        fleet.step()
+        assert fleet._stop_engaged[head], moved_m
+        fleet.set_stop_distances(np.array([head]), np.array([200.0 + moved_m]))
+        assert bool(fleet._stop_engaged[head]) is engaged, moved_m
+
+
 def test_a_released_slot_reused_by_the_same_vehicle_is_a_change_for_those_behind():
     fleet, cav = _cruising_pair()
     head, follower = cav
@@ -882,3 +899,20 @@ def test_a_command_already_at_the_stop_braking_is_not_a_stop_braking():
     fleet.set_stop_distances(cav, np.array([3.1]))
     assert fleet.step().command_mps2[cav[0]] == -1.5
     assert fleet._stop_engaged[cav[0]] and fleet.stop_brakings == 0
+
+
+@pytest.mark.parametrize("ftf_m, hidden", [(38.5, False), (37.5, True)])
+def test_a_new_ctg_role_hides_a_too_close_spacing_error_but_never_a_too_far_one(ftf_m, hidden):
+    # member 1 (CTG) at 20 m/s behind a human at 20 m/s: its spacing error is
+    # ftf - 5 - 5 - 1.4 x 20 = ftf - 38, so +0.5 m (too far back) and -0.5 m (too close)
+    fleet = Fleet(STEP_S)  # the default transitions: errors above 0.05 m start one
+    _, cav = _line(fleet, 20.0, [(ftf_m, 20.0)])
+    got = fleet.step()
+    law = _ctg_member1_mps2(ftf_m, 20.0, 20.0)
+    assert law == pytest.approx(0.1 * (ftf_m - 38.0))
+    assert fleet.transitions.any_active is hidden
+    if hidden:  # too close: handed to the law at the gap's rate, the law sees less of it
+        assert -0.5 < fleet.transitions.offset_of(cav[0])[0] < -0.3  # one target: the human
+        assert abs(got.command_mps2[cav[0]]) < abs(law)
+    else:  # too far back: the law closes it at its own pace from the first step
+        assert got.command_mps2[cav[0]] == pytest.approx(law, rel=1e-9)
