@@ -108,10 +108,13 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/core/history.py": ["tests/test_core_history.py", "tests/test_core_control.py"],
     "sumo_platoon/core/fleet.py": ["tests/test_core_fleet.py",
                                    "tests/test_core_fleet_closing_plan.py",
+                                   "tests/test_fleet_handovers.py",
                                    "tests/test_comm_fleet.py"],
     # the fleet's mixins (its slots, observation, roles, links, safety): the fleet's tests
     **{f"sumo_platoon/core/fleet_{part}.py": ["tests/test_core_fleet.py",
                                               "tests/test_core_fleet_closing_plan.py",
+                                              "tests/test_fleet_handovers.py",
+                                              "tests/test_core_authority_merging.py",
                                               "tests/test_comm_fleet.py"]
        for part in ("slots", "formation", "roles", "comm", "safety")},
     "sumo_platoon/sumo/road_rules.py": ["tests/test_sumo_road_rules.py",
