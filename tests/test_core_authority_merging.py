@@ -102,3 +102,25 @@ def test_after_an_overrule_the_model_continues_from_what_sumo_did():
     assert fleet.authority_of("c") == (1, 1, 1)
     fleet.release("c")
     assert fleet.authority_of("c") == (1, 1, 1)  # kept for the vehicle's record
+
+
+def test_a_vehicles_authority_counts_add_up_over_every_slot_it_held():
+    """A CAV handed to SUMO and taken back (a bus at its stops) gets a new slot each time:
+    its record is the sum of each count over all of them, each count in its own place."""
+    from sumo_platoon.core.fleet import Fleet, VehicleInfo
+    from sumo_platoon.presets import preset
+
+    fleet = Fleet(0.1)
+    a = fleet.authority
+    slot = fleet.admit_cav("bus", preset("hybrid-5.2"), VehicleInfo(length_m=12.0), 10.0, 0.0)
+    a.commanded[slot], a.overruled[slot], a.emergencies[slot] = 4, 0, 0  # never overruled
+    fleet.release("bus")
+    assert fleet.authority_of("bus") == (4, 0, 0)
+    slot = fleet.admit_cav("bus", preset("hybrid-5.2"), VehicleInfo(length_m=12.0), 0.0, 50.0)
+    a.commanded[slot], a.overruled[slot], a.emergencies[slot] = 7, 3, 1
+    assert fleet.authority_of("bus") == (11, 3, 1)  # the slot held now included
+    fleet.release("bus")
+    slot = fleet.admit_cav("bus", preset("hybrid-5.2"), VehicleInfo(length_m=12.0), 0.0, 90.0)
+    a.commanded[slot], a.overruled[slot], a.emergencies[slot] = 20, 5, 2
+    assert fleet.authority_of("bus") == (31, 8, 3)
+    assert fleet.authority_of("nobody") == (0, 0, 0)

@@ -96,3 +96,28 @@ def test_the_fleet_joins_within_its_standstill_gap_two_seconds_and_ten_metres():
             fleet.odometer_m[tail] += 1.0
             fleet.observe(np.array([head, tail]), np.array([-1, head]), np.array([0.0, ftf - 1.0]))
             assert fleet.place_of(tail)[1] == 2
+
+
+def test_a_cav_exactly_at_the_join_gap_joins_at_once_or_when_it_closes_to_it():
+    import numpy as np
+
+    from sumo_platoon.core.fleet import Fleet, VehicleInfo
+    from sumo_platoon.presets import preset
+
+    info = VehicleInfo(length_m=5.0)
+    # 10 m/s, d = 5 m: the join gap is 5 + 2 x 10 + 10 = 35 m bumper to bumper, and a
+    # front-to-front distance of 40 m (odometers 100 and 60, link 0) is exactly that
+    fleet = Fleet(0.1)
+    head = fleet.admit_cav("a", preset("hybrid-5.2"), info, 10.0, 100.0)
+    tail = fleet.admit_cav("b", preset("hybrid-5.2"), info, 10.0, 60.0)
+    fleet.observe(np.array([head, tail]), np.array([-1, head]), np.array([0.0, 40.0]))
+    assert fleet.place_of(tail)[1] == 2  # at the gap is within it
+    # 36 m back it waits; closed to exactly 35 m, it joins at that look
+    fleet = Fleet(0.1)
+    head = fleet.admit_cav("a", preset("hybrid-5.2"), info, 10.0, 100.0)
+    tail = fleet.admit_cav("b", preset("hybrid-5.2"), info, 10.0, 59.0)
+    fleet.observe(np.array([head, tail]), np.array([-1, head]), np.array([0.0, 41.0]))
+    assert fleet.place_of(tail)[1] == 1 and fleet.link_m[tail] == 0.0
+    fleet.odometer_m[tail] = 60.0
+    fleet.observe(np.array([head, tail]), np.array([-1, head]), np.array([0.0, 40.0]))
+    assert fleet.place_of(tail)[1] == 2

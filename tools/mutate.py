@@ -115,6 +115,7 @@ TESTS: dict[str, list[str]] = {
                                               "tests/test_core_fleet_closing_plan.py",
                                               "tests/test_fleet_handovers.py",
                                               "tests/test_core_authority_merging.py",
+                                              "tests/test_core_formation_merge.py",
                                               "tests/test_comm_fleet.py"]
        for part in ("slots", "formation", "roles", "comm", "safety")},
     "sumo_platoon/sumo/road_rules.py": ["tests/test_sumo_road_rules.py",
