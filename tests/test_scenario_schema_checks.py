@@ -327,3 +327,224 @@ def test_a_key_whose_bound_cannot_be_checked_is_refused_when_declared():
         Key("int", maximum="MAX_SEED", bound="cap")
     with pytest.raises(ValueError, match="not a constant of limits"):
         Key("int", maximum="MAX_SEEDS")
+
+
+# --- the step a message suggests (checks.suggested_step_s), by hand ------------------------------
+
+def test_the_suggested_step_is_the_largest_listed_step_that_divides_the_delay():
+    from sumo_platoon.scenario.checks import suggested_step_s
+
+    assert suggested_step_s(0.3, 0.1) == 0.1  # 3 steps of 0.1
+    assert suggested_step_s(0.15, 0.1) == 0.05  # 1.5 of 0.1, 3 of 0.05
+    assert suggested_step_s(0.06, 0.05) == 0.02  # 1.2 of 0.05, 3 of 0.02
+    assert suggested_step_s(0.03, 0.05) == 0.01  # 0.6, 1.5, then 3 of 0.01
+    assert suggested_step_s(0.015, 0.1) == 0.015  # 0.15, 0.3, 0.75, 1.5: none, the delay
+    assert suggested_step_s(0.3, 0.05) == 0.05  # 0.1 is longer than the run's step
+
+
+def test_the_suggested_step_may_exceed_the_runs_step_by_1e_12():
+    from sumo_platoon.scenario.checks import suggested_step_s
+
+    step = 0.1 - 1e-12
+    assert step + 1e-12 == 0.1  # exactly at the tolerance: 0.1 still allowed
+    assert suggested_step_s(0.2, step) == 0.1
+    assert suggested_step_s(0.2, 0.1 - 0.995e-12) == 0.1
+    assert suggested_step_s(0.2, 0.1 - 1.005e-12) == 0.05  # past it: the next one
+
+
+def test_the_suggested_step_divides_the_delay_to_1e_9_of_the_steps_or_of_one_step():
+    from sumo_platoon.scenario.checks import suggested_step_s
+
+    # relative above one step: 3 steps off by 0.995e-9 x 3 divide, by 1.005e-9 x 3 not (and
+    # then no listed step does: 6, 15, 30 steps are off by as much relatively)
+    assert suggested_step_s(0.3 * (1 + 0.995e-9), 0.1) == 0.1
+    off = 0.3 * (1 + 1.005e-9)
+    assert suggested_step_s(off, 0.1) == off
+    # absolute 1e-9 of a step at or below one step: 1 step off by 1.5e-9 does not divide
+    # (relative to 1, not to 2), 0.5e-9 does
+    off = 0.1 * (1 + 1.5e-9)
+    assert suggested_step_s(off, 0.1) == off
+    assert suggested_step_s(0.1 * (1 + 0.5e-9), 0.1) == 0.1
+    # below one step the tolerance is still 1e-9 steps (not 1e-9 of the ratio): a delay of
+    # 0.5e-9 steps rounds to 0 steps, and one of exactly 1e-9 steps too
+    assert suggested_step_s(0.5e-10, 0.1) == 0.1
+    assert 1e-10 / 0.1 == 1e-9
+    assert suggested_step_s(1e-10, 0.1) == 0.1
+
+
+# --- the delays on the step grid, the [comm] table and the delay buffers (scenario/checks.py) ----
+
+def _g(g_s: float):
+    from types import SimpleNamespace
+
+    return SimpleNamespace(delays=SimpleNamespace(g_s=g_s))
+
+
+def _delay_steps_refusal(g_s: float, step_s: float) -> str | None:
+    from sumo_platoon.scenario.checks import Checker, _check_delay_steps
+
+    try:
+        _check_delay_steps(Checker(FILE), "platoon[0]", _g(g_s), step_s, False, {})
+    except ScenarioError as err:
+        assert err.key == "platoon[0].delays.compensation_delay_s"
+        return str(err)
+    return None
+
+
+def test_g_is_a_whole_number_of_steps_to_1e_9_of_its_steps_or_of_one_step():
+    # 3 steps of 0.1 s off by 0.995e-9 x 3 accepted, by 1.005e-9 x 3 refused
+    assert _delay_steps_refusal(0.3 * (1 + 0.995e-9), 0.1) is None
+    refused = _delay_steps_refusal(0.3 * (1 + 1.005e-9), 0.1)
+    assert refused is not None and "is 3 steps of 0.1 s" in refused
+    # one step: the tolerance is 1e-9 of a step (not 2e-9): 1.5e-9 off refused, 0.5e-9 not
+    assert _delay_steps_refusal(0.1 * (1 + 1.5e-9), 0.1) is not None
+    assert _delay_steps_refusal(0.1 * (1 + 0.5e-9), 0.1) is None
+    # below one step, still 1e-9 of a step: 0.5e-9 and exactly 1e-9 steps round to 0 steps
+    assert _delay_steps_refusal(0.5e-10, 0.1) is None
+    assert 1e-10 / 0.1 == 1e-9 and _delay_steps_refusal(1e-10, 0.1) is None
+    assert _delay_steps_refusal(0.15, 0.1) is not None  # 1.5 steps
+    from sumo_platoon.scenario.checks import Checker, _check_delay_steps
+
+    _check_delay_steps(Checker(FILE), "platoon[0]", _g(0.15), 0.1, True, {})  # interpolated
+
+
+def _comm(table: dict, step_s: float = 0.1):
+    from sumo_platoon.scenario.checks import Checker, comm_from_table
+
+    return comm_from_table(Checker(FILE), table, step_s)
+
+
+def _comm_refusal(table: dict, step_s: float = 0.1) -> ScenarioError:
+    with pytest.raises(ScenarioError) as info:
+        _comm(table, step_s)
+    return info.value
+
+
+def test_a_loss_probability_without_a_loss_model_means_independent_loss():
+    assert _comm({}).loss_model == "none"  # neither given: no loss
+    assert _comm({"loss_probability": 0}).loss_model == "none"
+    assert _comm({"loss_probability": 0.0}).loss_model == "none"
+    given = _comm({"loss_probability": 0.2})
+    assert (given.loss_model, given.loss_probability) == ("bernoulli", 0.2)
+    # 1 is a loss probability too (Bernoulli's refusal, not loss model none's)
+    err = _comm_refusal({"loss_probability": 1.0})
+    assert err.key == "comm.loss_probability" and "must be in [0, 1)" in str(err)
+    err = _comm_refusal({"loss_probability": 1})
+    assert "must be in [0, 1)" in str(err)
+    # a loss model given is kept: none with a probability is refused, not made Bernoulli
+    err = _comm_refusal({"loss_model": "none", "loss_probability": 0.1})
+    assert err.key == "comm.loss_probability" and "loss_model 'none' loses nothing" in str(err)
+
+
+def test_a_comm_error_without_a_field_names_the_comm_table():
+    err = _comm_refusal({}, step_s=0.0)  # CommParams.steps' own refusal of the step
+    assert err.key == "comm" and str(err) == f"{FILE}: comm: step_s = 0.0: must be finite and > 0"
+
+
+def test_only_a_beacon_between_two_steps_gets_the_suggested_step():
+    err = _comm_refusal({"beacon_period_s": 0.15})
+    assert err.key == "comm.beacon_period_s"
+    assert str(err).endswith(
+        "must be a whole number (>= 1) of steps of 0.1 s; the run's step is 0.1 s: run at a "
+        "step that divides it (--set step_s=0.05, or step_s = 0.05 in the scenario file)")
+    err = _comm_refusal({"beacon_period_s": -0.1})  # another beacon error: no step to suggest
+    assert err.key == "comm.beacon_period_s"
+    assert str(err).endswith("must be > 0 (or none: every step)")
+    err = _comm_refusal({"timeout_s": 0.1, "beacon_period_s": 0.2})  # another key
+    assert err.key == "comm.timeout_s" and "run at a step" not in str(err)
+
+
+def _params(size: int, g_s: float):
+    from types import SimpleNamespace
+
+    return SimpleNamespace(size=size, predecessors=1, delays=SimpleNamespace(g_s=g_s))
+
+
+def test_the_delay_buffers_count_at_least_the_fleets_first_64_slots():
+    import inspect
+
+    from sumo_platoon.core.fleet import Fleet
+    from sumo_platoon.scenario.checks import FLEET_START_CAPACITY, Checker, check_delay_buffers
+
+    assert FLEET_START_CAPACITY == inspect.signature(Fleet).parameters["capacity"].default == 64
+    ck = Checker(FILE)
+    # 64 slots x (156,249 s / 0.5 s + 2) steps = 20,000,000 cells: exactly the limit
+    check_delay_buffers(ck, [_params(1, 156_249.0)], 0.5, None, vehicles=1)
+    with pytest.raises(ScenarioError, match=r"would hold 64 vehicles x 312,501 steps = "
+                                            r"20,000,064 cells"):
+        check_delay_buffers(ck, [_params(1, 156_249.5)], 0.5, None, vehicles=1)
+    with pytest.raises(ScenarioError, match=r"would hold 65 vehicles x 312,500 steps"):
+        check_delay_buffers(ck, [_params(1, 156_249.0)], 0.5, None, vehicles=65)
+
+
+def test_the_delay_buffers_without_a_platoon_hold_two_steps():
+    from sumo_platoon.scenario.checks import Checker, check_delay_buffers
+
+    ck = Checker(FILE)
+    check_delay_buffers(ck, [], 1.0, None, vehicles=10_000_000)  # 2 steps: 20,000,000 cells
+    with pytest.raises(ScenarioError) as info:
+        check_delay_buffers(ck, [], 1.0, None, vehicles=10_000_001)
+    assert info.value.key == "platoon[0].delays.compensation_delay_s"
+    assert ("the state history (look-ups of up to 0 s) would hold 10,000,001 vehicles x 2 "
+            "steps = 20,000,002 cells") in str(info.value)
+
+
+def test_the_delay_buffers_round_a_look_up_up_past_1e_9_of_a_step():
+    from sumo_platoon.scenario.checks import Checker, check_delay_buffers
+
+    ck = Checker(FILE)
+    # 1 + 0.995e-9 steps is one step (3 rows with the 2 spare): 6,000,000 x 3 = 18,000,000
+    check_delay_buffers(ck, [_params(1, 1 + 0.995e-9)], 1.0, None, vehicles=6_000_000)
+    # 1 + 1.005e-9 steps needs a second one: 6,000,000 x 4 = 24,000,000, refused
+    with pytest.raises(ScenarioError, match=r"6,000,000 vehicles x 4 steps"):
+        check_delay_buffers(ck, [_params(1, 1 + 1.005e-9)], 1.0, None, vehicles=6_000_000)
+
+
+def test_the_delay_buffers_add_the_links_timeout_and_two_steps():
+    from sumo_platoon.comm.params import CommParams
+    from sumo_platoon.scenario.checks import Checker, check_delay_buffers
+
+    ck, comm = Checker(FILE), CommParams()  # timeout 0.5 s: 5 steps of 0.1 s
+    # g = 1 s: 10 steps + 2, and the timeout's 5 + 2: 19 steps
+    check_delay_buffers(ck, [_params(1, 1.0)], 0.1, comm, vehicles=1_052_631)  # 19,999,989
+    with pytest.raises(ScenarioError) as info:
+        check_delay_buffers(ck, [_params(1, 1.0)], 0.1, comm, vehicles=1_052_632)
+    assert info.value.key == "platoon[0].delays.compensation_delay_s"
+    assert ("(look-ups of up to 1 s plus the link's timeout, 0.5 s) would hold 1,052,632 "
+            "vehicles x 19 steps = 20,000,008 cells") in str(info.value)
+
+
+def test_the_link_ring_holds_two_links_a_slot_for_the_largest_latency_and_one_step():
+    from sumo_platoon.comm.params import CommParams
+    from sumo_platoon.scenario.checks import Checker, check_delay_buffers
+
+    ck = Checker(FILE)
+
+    def comm(latency_s):  # at 0.01 s: 156,249 and 156,250 steps of latency, 156,300 timeout
+        return CommParams(latency_max_s=latency_s, timeout_s=1563.0)
+
+    # 2 x 64 links x (156,249 + 1) steps = 20,000,000 cells: exactly the limit
+    check_delay_buffers(ck, [_params(1, 1.0)], 0.01, comm(1562.49), vehicles=1)
+    with pytest.raises(ScenarioError) as info:
+        check_delay_buffers(ck, [_params(1, 1.0)], 0.01, comm(1562.5), vehicles=1)
+    assert info.value.key == "comm.latency_max_s"
+    assert ("the link model's ring of messages in flight would hold 128 links x 156,251 steps "
+            "= 20,000,128 cells") in str(info.value)
+
+
+def test_the_history_refusal_names_the_timeout_only_when_it_needs_more_steps_than_the_delays():
+    from sumo_platoon.comm.params import CommParams
+    from sumo_platoon.scenario.checks import Checker, check_delay_buffers
+
+    ck = Checker(FILE)
+    # g = 1 s: 10 + 2 steps; a 1 s timeout: 10 + 2 as many, so the platoon's delay is named
+    with pytest.raises(ScenarioError) as info:
+        check_delay_buffers(ck, [_params(1, 1.0)], 0.1, CommParams(timeout_s=1.0),
+                            vehicles=833_334)
+    assert info.value.key == "platoon[0].delays.compensation_delay_s"
+    assert "833,334 vehicles x 24 steps" in str(info.value)
+    with pytest.raises(ScenarioError) as info:  # 1.1 s: 11 + 2 steps, more than 12
+        check_delay_buffers(ck, [_params(1, 1.0)], 0.1, CommParams(timeout_s=1.1),
+                            vehicles=833_334)
+    assert info.value.key == "comm.timeout_s"
+    assert "833,334 vehicles x 25 steps" in str(info.value)

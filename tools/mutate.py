@@ -121,12 +121,20 @@ TESTS: dict[str, list[str]] = {
                                    "tests/test_comm_surface.py", "tests/test_core_fleet.py"],
     # the fleet's step, compiled: the stages' own tests and the fleet's and transitions'
     "sumo_platoon/core/step_kernels.py": ["tests/test_core_step_kernels.py",
-                                          "tests/test_mutation_fleet.py",
+                                          "tests/test_core_formation_kernels.py",
+                                          "tests/test_core_control.py",
+                                          "tests/test_core_transition.py",
+                                          "tests/test_core_history.py",
                                           "tests/test_core_fleet.py",
                                           "tests/test_core_fleet_closing_plan.py",
-                                          "tests/test_mutation_transition.py",
-                                          "tests/test_mutation_transition_done.py",
                                           "tests/test_core_authority_merging.py"],
+    # the checks both scenario readers share: the schema's rules walked, then the readers'
+    "sumo_platoon/scenario/checks.py": ["tests/test_scenario_schema_checks.py",
+                                        "tests/test_scenario_loader.py",
+                                        "tests/test_scenario_overrides.py",
+                                        "tests/test_scenario_sumocfg.py",
+                                        "tests/test_scenario_errors.py",
+                                        "tests/test_robustness_limits.py"],
 }
 
 # (AST operator class, its text, the class it becomes)
