@@ -135,6 +135,10 @@ TESTS: dict[str, list[str]] = {
                                         "tests/test_scenario_sumocfg.py",
                                         "tests/test_scenario_errors.py",
                                         "tests/test_robustness_limits.py"],
+    # the run's manifest summary and its entry: hand-made states and stand-ins, no SUMO
+    "sumo_platoon/sumo/run_summary.py": ["tests/test_sumo_run_summary.py"],
+    "sumo_platoon/sumo/run_entry.py": ["tests/test_sumo_run_entry.py",
+                                       "tests/test_sumo_conventions_small.py"],
 }
 
 # (AST operator class, its text, the class it becomes)
