@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+from types import SimpleNamespace as NS
 
 import numpy as np
 import pytest
@@ -335,3 +336,56 @@ def test_the_compiled_step_and_the_pure_python_one_agree_to_the_bit():
     assert compiled == python
     commands = np.array(compiled["commands"])
     assert np.isfinite(commands).all() and np.ptp(commands) > 1.0  # it braked and recovered
+
+
+# --- the tolerances of the overrule check, on both sides ------------------------------------
+
+def test_a_speed_exactly_the_tolerance_off_what_was_told_is_not_overruled():
+    speed = np.array([0.001, 0.00101, 0.00099])  # told 0: off by 1e-3 exactly, more, less
+    told = np.zeros(3)
+    commanded = np.zeros(3, dtype=np.int64)
+    off = np.zeros(3, dtype=bool)
+    assert k.overrule_check(speed, told, commanded, off) == (3, 1)
+    assert off.tolist() == [False, True, False]
+
+
+def test_an_emergency_is_a_braking_past_the_vehicles_deceleration_by_more_than_1e_9():
+    # (10 - 12.25) / 0.5 = -4.5 m/s^2 realised by each slot
+    speed, previous = np.full(4, 10.0), np.full(4, 12.25)
+    told = np.full(4, 12.0)
+    off = np.ones(4, dtype=bool)
+    exactly = 4.5 - 1e-9
+    assert exactly + 1e-9 == 4.5
+    max_decel = np.array([4.5, exactly, 4.5 - 1.005e-9, 4.5 - 0.995e-9])
+    overruled, emergencies = np.zeros(4, dtype=np.int64), np.zeros(4, dtype=np.int64)
+    told[3] = 11.0
+    slots, told_at, _, emergency = k.overruled_slots(off, 4, speed, previous, 0.5, told,
+                                                     max_decel, overruled, emergencies)
+    assert slots.tolist() == [0, 1, 2, 3] and told_at.tolist() == [12.0, 12.0, 12.0, 11.0]
+    # at its deceleration, at exactly 1e-9 past it and 0.995e-9 past: none; 1.005e-9: one
+    assert emergency.tolist() == [False, False, True, False]
+    assert emergencies.tolist() == [0, 0, 1, 0] and overruled.tolist() == [1, 1, 1, 1]
+
+
+def _transition(offset, rate, sensitivity, command, previous, *, urgent=False, ceiling=None,
+                max_decel=4.0, limits=(2.5, 2.0, 2.0, 0.5, 0.1)):
+    """One limiter step on one slot in transition; returns its arrays after it."""
+    offset = np.array(offset, dtype=float).reshape(-1, 1)
+    rate = np.array(rate, dtype=float).reshape(-1, 1)
+    sensitivity = np.array(sensitivity, dtype=float).reshape(-1, 1)
+    command, error = np.array([command], dtype=float), np.array([0.0])
+    previous = np.array([previous], dtype=float)
+    done = np.zeros(1, dtype=bool)
+    k.transition(command, error, np.array([0]), offset, rate, sensitivity, previous,
+                 np.array([max_decel]), np.array([urgent]), ceiling is not None,
+                 np.array([ceiling if ceiling is not None else 0.0]), *limits, done)
+    return NS(offset=offset[:, 0], rate=rate[:, 0], command=command[0], error=error[0],
+              previous=previous[0], done=bool(done[0]))
+
+
+def test_a_nan_hidden_gap_is_dropped_after_one_step_as_numpys_sign_rule_did():
+    # np.sign(NaN) is NaN, and NaN != NaN: the step the numpy limiter took counted a NaN gap
+    # as crossed, so it was zero from the next step on
+    after = _transition([NAN], [0.0], [0.5], 1.0, 0.0)
+    assert after.offset.tolist() == [0.0] and after.rate.tolist() == [0.0]
+    assert math.isnan(after.command) and math.isnan(after.error) and not after.done
