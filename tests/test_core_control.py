@@ -332,3 +332,23 @@ def test_terms_of_zero_weight_take_no_slot():
     assert controller.terms.row.size == every.row.size - 3
     kept = controller.terms
     assert np.all((kept.command_weight != 0) | (kept.error_weight != 0))
+
+
+def test_padding_grown_into_a_column_is_not_aged_by_a_link():
+    # slot 2 cruises (its one own-speed term); a CTG column laid out after it grows every
+    # column's room, so slot 2 gains padding terms: they read its newest position, never one
+    # aged by link slot 0's extra age (one step back its position is NaN)
+    history = _history(4)
+    n = 4
+    history.push(np.array([300.0, 270.0, np.nan, np.nan]), np.full(n, 20.0), np.zeros(n))
+    history.push(np.array([300.0, 270.0, 240.0, 210.0]), np.full(n, 20.0), np.zeros(n))
+    controller = SlotController(history, n_positions=1, n_others=1)
+    specs = _specs()
+    controller.assign(2, row_layout(specs["cruise"], STEP, False), np.array([2]), np.zeros(1))
+    ctg = row_layout(specs["ctg"], STEP, False)
+    assert ctg.n_positions > 1 and ctg.target.size - ctg.n_positions > 1  # the room grows
+    controller.assign(0, ctg, np.array([0, 1, 1]), np.zeros(3))
+    want = specs["cruise"].params.ctg.k_v * (27.0 - 20.0)
+    for extra in (None, np.array([1]), np.array([2])):
+        u = controller(extra)[0]
+        assert u[2] == pytest.approx(want, rel=1e-12) and np.isfinite(u[0])

@@ -389,3 +389,69 @@ def test_a_nan_hidden_gap_is_dropped_after_one_step_as_numpys_sign_rule_did():
     after = _transition([NAN], [0.0], [0.5], 1.0, 0.0)
     assert after.offset.tolist() == [0.0] and after.rate.tolist() == [0.0]
     assert math.isnan(after.command) and math.isnan(after.error) and not after.done
+
+
+def test_collision_braking_counts_the_link_in_the_gap():
+    # 100 - 80 odometers, link 3 m, length 5 m ahead: a bumper gap of 18 m; closing 10 m/s:
+    # 100 / (2 x (18 - 2)) = 3.125 m/s^2 (a link taken off instead: 12 m, 5 m/s^2)
+    position, ahead = np.array([100.0, 80.0]), np.array([-1, 0])
+    link, length = np.array([NAN, 3.0]), np.array([5.0, 5.0])
+    command = np.array([0.0, 0.0])
+    n = k.collision_braking(command, np.array([1]), np.array([False, True]), ahead, position,
+                            link, length, np.array([10.0, 20.0]))
+    assert n == 1 and command[1] == -3.125
+
+
+def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlled=(False, True),
+              position=(100.0, 0.0), speed=(20.0, 20.0), previous=0.0, offset=0.0, rate=0.0,
+              sensitivity=0.0):
+    """shape_and_actuate on two slots: 0 a leader, 1 a CAV in transition behind it (one
+    hidden gap ``offset`` at ``rate``, its limiter's last command ``previous``; jerk 2.5
+    m/s^3, accel 2 m/s^2, gap rate 2 m/s and accel 0.5 m/s^2 at 0.1 s), no ceiling, stop,
+    merge or top speed; returns (command, urgent, offset, rate) after it."""
+    i = np.intp
+    command = np.array(command, dtype=float)
+    urgent = np.array(urgent, dtype=bool)
+    tr_offset, tr_rate = np.array([[offset]]), np.array([[rate]])
+    none_i, none_f = np.zeros(0, dtype=i), np.zeros(0)
+    k.shape_and_actuate(
+        command, np.zeros(2), none_i, np.array([1], dtype=i), check_urgent, False, urgent,
+        np.array([-1, 0], dtype=i), np.array(position), np.array([NAN, 0.0]), np.full(2, 5.0),
+        np.array(speed),
+        np.array([1], dtype=i), tr_offset, tr_rate, np.array([[sensitivity]]),
+        np.array([previous]), np.full(2, 4.5), np.array([2.5, 2.0, 2.0, 0.5, 0.1]),
+        np.zeros(1, dtype=bool), np.zeros(1, dtype=bool), False, none_f, np.zeros(2, dtype=bool),
+        none_i, none_f, np.zeros(2, dtype=bool), np.array(is_controlled, dtype=bool),
+        none_i, none_f, np.full(2, -4.5), np.full(2, 2.6),
+        none_i, np.full(2, 30.0), np.ones(2), np.full(2, 0.05), np.zeros(2), np.full(2, 0.05),
+        np.zeros(2), np.array(speed), np.full(2, NAN))
+    return command, urgent, tr_offset[0, 0], tr_rate[0, 0]
+
+
+def test_a_transition_brakes_at_once_only_where_the_step_found_it_closing_fast():
+    # 95 m behind at the same speed: not urgent, so the law's -3 comes at bounded jerk
+    command, urgent, *_ = _pipeline([NAN, -3.0])
+    assert command[1] == -0.25 and not urgent[1]
+    # 5 m behind (a bumper gap of 0 m): urgent, the -3 at once
+    command, urgent, *_ = _pipeline([NAN, -3.0], position=(100.0, 95.0))
+    assert command[1] == -3.0 and urgent[1]
+    # the step did not check (no collision watch, no transition urgency): a stale urgent flag
+    # is not read
+    command, *_ = _pipeline([NAN, -3.0], check_urgent=False, urgent=(False, True))
+    assert command[1] == -0.25
+    # nor is one of a slot SUMO drives (not controlled)
+    command, *_ = _pipeline([NAN, -3.0], position=(100.0, 95.0), is_controlled=(False, False))
+    assert command[1] == -0.25
+
+
+def test_the_pipeline_hands_the_transition_its_limits_in_order():
+    # jerk: 0.25 a step up from 1.0; accel: 2.0 m/s^2 caps 1.9 + 0.25 (before the vType's 2.6)
+    assert _pipeline([NAN, 3.0], previous=1.0)[0][1] == 1.25
+    assert _pipeline([NAN, 3.0], previous=1.9)[0][1] == 2.0
+    # a 10 m hidden gap at -1.98 m/s: the curve's sqrt(2 x 0.5 x 10) = 3.16 is above the
+    # 2 m/s gap rate, reached within the 0.05 m/s a step of 0.5 m/s^2: -2.0, 10 - 0.2 m
+    *_, offset, rate = _pipeline([NAN, 0.0], offset=10.0, rate=-1.98)
+    assert rate == -2.0 and offset == pytest.approx(9.8, abs=1e-12)
+    # from rest: 0.05 m/s a step, 0.005 m moved
+    *_, offset, rate = _pipeline([NAN, 0.0], offset=10.0)
+    assert rate == -0.05 and offset == pytest.approx(9.995, abs=1e-12)
