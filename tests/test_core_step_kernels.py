@@ -407,7 +407,7 @@ def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlle
               sensitivity=0.0):
     """shape_and_actuate on two slots: 0 a leader, 1 a CAV in transition behind it (one
     hidden gap ``offset`` at ``rate``, its limiter's last command ``previous``; jerk 2.5
-    m/s^3, accel 2 m/s^2, gap rate 2 m/s and accel 0.5 m/s^2 at 0.1 s), no ceiling, stop,
+    m/s^3, accel 2 m/s^2, gap rate 1.5 m/s and accel 0.5 m/s^2 at 0.1 s), no ceiling, stop,
     merge or top speed; returns (command, urgent, offset, rate) after it."""
     i = np.intp
     command = np.array(command, dtype=float)
@@ -419,7 +419,7 @@ def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlle
         np.array([-1, 0], dtype=i), np.array(position), np.array([NAN, 0.0]), np.full(2, 5.0),
         np.array(speed),
         np.array([1], dtype=i), tr_offset, tr_rate, np.array([[sensitivity]]),
-        np.array([previous]), np.full(2, 4.5), np.array([2.5, 2.0, 2.0, 0.5, 0.1]),
+        np.array([previous]), np.full(2, 4.5), np.array([2.5, 2.0, 1.5, 0.5, 0.1]),
         np.zeros(1, dtype=bool), np.zeros(1, dtype=bool), False, none_f, np.zeros(2, dtype=bool),
         none_i, none_f, np.zeros(2, dtype=bool), np.array(is_controlled, dtype=bool),
         none_i, none_f, np.full(2, -4.5), np.full(2, 2.6),
@@ -448,10 +448,10 @@ def test_the_pipeline_hands_the_transition_its_limits_in_order():
     # jerk: 0.25 a step up from 1.0; accel: 2.0 m/s^2 caps 1.9 + 0.25 (before the vType's 2.6)
     assert _pipeline([NAN, 3.0], previous=1.0)[0][1] == 1.25
     assert _pipeline([NAN, 3.0], previous=1.9)[0][1] == 2.0
-    # a 10 m hidden gap at -1.98 m/s: the curve's sqrt(2 x 0.5 x 10) = 3.16 is above the
-    # 2 m/s gap rate, reached within the 0.05 m/s a step of 0.5 m/s^2: -2.0, 10 - 0.2 m
-    *_, offset, rate = _pipeline([NAN, 0.0], offset=10.0, rate=-1.98)
-    assert rate == -2.0 and offset == pytest.approx(9.8, abs=1e-12)
+    # a 10 m hidden gap at -1.48 m/s: the curve's sqrt(2 x 0.5 x 10) = 3.16 is above the
+    # 1.5 m/s gap rate, reached within the 0.05 m/s a step of 0.5 m/s^2: -1.5, 10 - 0.15 m
+    *_, offset, rate = _pipeline([NAN, 0.0], offset=10.0, rate=-1.48)
+    assert rate == pytest.approx(-1.5, abs=1e-15) and offset == pytest.approx(9.85, abs=1e-12)
     # from rest: 0.05 m/s a step, 0.005 m moved
     *_, offset, rate = _pipeline([NAN, 0.0], offset=10.0)
     assert rate == -0.05 and offset == pytest.approx(9.995, abs=1e-12)
