@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+from types import SimpleNamespace as NS
 
 import numpy as np
 import pytest
@@ -335,3 +336,122 @@ def test_the_compiled_step_and_the_pure_python_one_agree_to_the_bit():
     assert compiled == python
     commands = np.array(compiled["commands"])
     assert np.isfinite(commands).all() and np.ptp(commands) > 1.0  # it braked and recovered
+
+
+# --- the tolerances of the overrule check, on both sides ------------------------------------
+
+def test_a_speed_exactly_the_tolerance_off_what_was_told_is_not_overruled():
+    speed = np.array([0.001, 0.00101, 0.00099])  # told 0: off by 1e-3 exactly, more, less
+    told = np.zeros(3)
+    commanded = np.zeros(3, dtype=np.int64)
+    off = np.zeros(3, dtype=bool)
+    assert k.overrule_check(speed, told, commanded, off) == (3, 1)
+    assert off.tolist() == [False, True, False]
+
+
+def test_an_emergency_is_a_braking_past_the_vehicles_deceleration_by_more_than_1e_9():
+    # (10 - 12.25) / 0.5 = -4.5 m/s^2 realised by each slot
+    speed, previous = np.full(4, 10.0), np.full(4, 12.25)
+    told = np.full(4, 12.0)
+    off = np.ones(4, dtype=bool)
+    exactly = 4.5 - 1e-9
+    assert exactly + 1e-9 == 4.5
+    max_decel = np.array([4.5, exactly, 4.5 - 1.005e-9, 4.5 - 0.995e-9])
+    overruled, emergencies = np.zeros(4, dtype=np.int64), np.zeros(4, dtype=np.int64)
+    told[3] = 11.0
+    slots, told_at, _, emergency = k.overruled_slots(off, 4, speed, previous, 0.5, told,
+                                                     max_decel, overruled, emergencies)
+    assert slots.tolist() == [0, 1, 2, 3] and told_at.tolist() == [12.0, 12.0, 12.0, 11.0]
+    # at its deceleration, at exactly 1e-9 past it and 0.995e-9 past: none; 1.005e-9: one
+    assert emergency.tolist() == [False, False, True, False]
+    assert emergencies.tolist() == [0, 0, 1, 0] and overruled.tolist() == [1, 1, 1, 1]
+
+
+def _transition(offset, rate, sensitivity, command, previous, *, urgent=False, ceiling=None,
+                max_decel=4.0, limits=(2.5, 2.0, 2.0, 0.5, 0.1)):
+    """One limiter step on one slot in transition; returns its arrays after it."""
+    offset = np.array(offset, dtype=float).reshape(-1, 1)
+    rate = np.array(rate, dtype=float).reshape(-1, 1)
+    sensitivity = np.array(sensitivity, dtype=float).reshape(-1, 1)
+    command, error = np.array([command], dtype=float), np.array([0.0])
+    previous = np.array([previous], dtype=float)
+    done = np.zeros(1, dtype=bool)
+    k.transition(command, error, np.array([0]), offset, rate, sensitivity, previous,
+                 np.array([max_decel]), np.array([urgent]), ceiling is not None,
+                 np.array([ceiling if ceiling is not None else 0.0]), *limits, done)
+    return NS(offset=offset[:, 0], rate=rate[:, 0], command=command[0], error=error[0],
+              previous=previous[0], done=bool(done[0]))
+
+
+def test_a_nan_hidden_gap_is_dropped_after_one_step_as_numpys_sign_rule_did():
+    # np.sign(NaN) is NaN, and NaN != NaN: the step the numpy limiter took counted a NaN gap
+    # as crossed, so it was zero from the next step on
+    after = _transition([NAN], [0.0], [0.5], 1.0, 0.0)
+    assert after.offset.tolist() == [0.0] and after.rate.tolist() == [0.0]
+    assert math.isnan(after.command) and math.isnan(after.error) and not after.done
+
+
+def test_collision_braking_counts_the_link_in_the_gap():
+    # 100 - 80 odometers, link 3 m, length 5 m ahead: a bumper gap of 18 m; closing 10 m/s:
+    # 100 / (2 x (18 - 2)) = 3.125 m/s^2 (a link taken off instead: 12 m, 5 m/s^2)
+    position, ahead = np.array([100.0, 80.0]), np.array([-1, 0])
+    link, length = np.array([NAN, 3.0]), np.array([5.0, 5.0])
+    command = np.array([0.0, 0.0])
+    n = k.collision_braking(command, np.array([1]), np.array([False, True]), ahead, position,
+                            link, length, np.array([10.0, 20.0]))
+    assert n == 1 and command[1] == -3.125
+
+
+def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlled=(False, True),
+              position=(100.0, 0.0), speed=(20.0, 20.0), previous=0.0, offset=0.0, rate=0.0,
+              sensitivity=0.0):
+    """shape_and_actuate on two slots: 0 a leader, 1 a CAV in transition behind it (one
+    hidden gap ``offset`` at ``rate``, its limiter's last command ``previous``; jerk 2.5
+    m/s^3, accel 2 m/s^2, gap rate 1.5 m/s and accel 0.5 m/s^2 at 0.1 s), no ceiling, stop,
+    merge or top speed; returns (command, urgent, offset, rate) after it."""
+    i = np.intp
+    command = np.array(command, dtype=float)
+    urgent = np.array(urgent, dtype=bool)
+    tr_offset, tr_rate = np.array([[offset]]), np.array([[rate]])
+    none_i, none_f = np.zeros(0, dtype=i), np.zeros(0)
+    k.shape_and_actuate(
+        command, np.zeros(2), none_i, np.array([1], dtype=i), check_urgent, False, urgent,
+        np.array([-1, 0], dtype=i), np.array(position), np.array([NAN, 0.0]), np.full(2, 5.0),
+        np.array(speed),
+        np.array([1], dtype=i), tr_offset, tr_rate, np.array([[sensitivity]]),
+        np.array([previous]), np.full(2, 4.5), np.array([2.5, 2.0, 1.5, 0.5, 0.1]),
+        np.zeros(1, dtype=bool), np.zeros(1, dtype=bool), False, none_f, np.zeros(2, dtype=bool),
+        none_i, none_f, np.zeros(2, dtype=bool), np.array(is_controlled, dtype=bool),
+        none_i, none_f, np.full(2, -4.5), np.full(2, 2.6),
+        none_i, np.full(2, 30.0), np.ones(2), np.full(2, 0.05), np.zeros(2), np.full(2, 0.05),
+        np.zeros(2), np.array(speed), np.full(2, NAN))
+    return command, urgent, tr_offset[0, 0], tr_rate[0, 0]
+
+
+def test_a_transition_brakes_at_once_only_where_the_step_found_it_closing_fast():
+    # 95 m behind at the same speed: not urgent, so the law's -3 comes at bounded jerk
+    command, urgent, *_ = _pipeline([NAN, -3.0])
+    assert command[1] == -0.25 and not urgent[1]
+    # 5 m behind (a bumper gap of 0 m): urgent, the -3 at once
+    command, urgent, *_ = _pipeline([NAN, -3.0], position=(100.0, 95.0))
+    assert command[1] == -3.0 and urgent[1]
+    # the step did not check (no collision watch, no transition urgency): a stale urgent flag
+    # is not read
+    command, *_ = _pipeline([NAN, -3.0], check_urgent=False, urgent=(False, True))
+    assert command[1] == -0.25
+    # nor is one of a slot SUMO drives (not controlled)
+    command, *_ = _pipeline([NAN, -3.0], position=(100.0, 95.0), is_controlled=(False, False))
+    assert command[1] == -0.25
+
+
+def test_the_pipeline_hands_the_transition_its_limits_in_order():
+    # jerk: 0.25 a step up from 1.0; accel: 2.0 m/s^2 caps 1.9 + 0.25 (before the vType's 2.6)
+    assert _pipeline([NAN, 3.0], previous=1.0)[0][1] == 1.25
+    assert _pipeline([NAN, 3.0], previous=1.9)[0][1] == 2.0
+    # a 10 m hidden gap at -1.48 m/s: the curve's sqrt(2 x 0.5 x 10) = 3.16 is above the
+    # 1.5 m/s gap rate, reached within the 0.05 m/s a step of 0.5 m/s^2: -1.5, 10 - 0.15 m
+    *_, offset, rate = _pipeline([NAN, 0.0], offset=10.0, rate=-1.48)
+    assert rate == pytest.approx(-1.5, abs=1e-15) and offset == pytest.approx(9.85, abs=1e-12)
+    # from rest: 0.05 m/s a step, 0.005 m moved
+    *_, offset, rate = _pipeline([NAN, 0.0], offset=10.0)
+    assert rate == -0.05 and offset == pytest.approx(9.995, abs=1e-12)
