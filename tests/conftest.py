@@ -51,15 +51,41 @@ def _loadgroup(config) -> bool:
         getattr(config.option, "dist", "no") == "loadgroup")
 
 
+_WARM = "from sumo_platoon.core.jit import kernels; kernels().warm()"
+_WARM_LOCK_ENV = "SUMO_PLATOON_TEST_WARM_LOCK"
+
+
+def _warm_in_background(config) -> None:
+    """The numba warm-up in a child process that holds an flock on a file until it is done;
+    the xdist workers (started meanwhile) take the lock before their first test
+    (``pytest_collection_finish``), so that they collect while it compiles."""
+    import fcntl
+    import tempfile
+
+    fd, path = tempfile.mkstemp(prefix="sumo-platoon-warm-")
+    fcntl.flock(fd, fcntl.LOCK_EX)  # held from now on by the child's copy of this file
+    child = subprocess.Popen(
+        [sys.executable, "-c", f"import os; {_WARM}; os.write({fd}, b'ok')"],
+        pass_fds=(fd,), env=_env(), cwd=str(REPO))
+    os.close(fd)
+    os.environ[_WARM_LOCK_ENV] = path  # the workers inherit it
+    config.add_cleanup(lambda: (child.wait(), os.unlink(path)))
+
+
 def pytest_configure(config):
     if not hasattr(config, "workerinput"):
-        # the fleet's kernels compiled into numba's on-disk cache once, before any worker
-        # or subprocess starts: on a fresh checkout (CI) every process that built a fleet
+        # the fleet's kernels compiled into numba's on-disk cache once, before any test's
+        # process builds a fleet: on a fresh checkout (CI) every process that built a fleet
         # compiled them at once otherwise, ~6 s CPU each, long enough under load that a
-        # sweep signalled during its workers' warm-up missed its 30 s exit deadline
-        from sumo_platoon.core.jit import kernels
+        # sweep signalled during its workers' warm-up missed its 30 s exit deadline. Under
+        # xdist it compiles (~10 s CPU on a fresh checkout) while the workers collect
+        # (~15 s CPU each: imports, assertion rewriting), not before they start.
+        if _distributed(config):
+            _warm_in_background(config)
+        else:
+            from sumo_platoon.core.jit import kernels
 
-        kernels().warm()
+            kernels().warm()
     if _distributed(config):
         if os.environ.get("SUMO_PLATOON_REGENERATE_DOCS") == "1":
             # three files rewrite parts of docs/robustness.md: one process at a time
@@ -75,6 +101,23 @@ SHARED_RUNS = {
     "test_engine_dynamic.py": "flow_corridor_150",
     "test_measures_streaming.py": "flow_corridor_150",
 }
+
+
+def pytest_collection_finish(session):
+    """An xdist worker waits here for the controller's numba warm-up (_warm_in_background);
+    if that failed, the worker warms up itself (and shows why it fails)."""
+    path = os.environ.get(_WARM_LOCK_ENV)
+    if not path or not hasattr(session.config, "workerinput"):
+        return
+    import fcntl
+
+    with open(path, "rb") as f:
+        fcntl.flock(f, fcntl.LOCK_SH)
+        done = f.read() == b"ok"
+    if not done:
+        from sumo_platoon.core.jit import kernels
+
+        kernels().warm()
 
 
 def pytest_collection_modifyitems(config, items):
@@ -178,7 +221,9 @@ def pytest_runtest_protocol(item, nextitem):
         return (yield)
     finally:
         line = json.dumps({"test": item.nodeid, "cpu_s": round(_process_cpu_s() - cpu_s, 3),
-                           "wall_s": round(time.perf_counter() - wall_s, 3)})
+                           "wall_s": round(time.perf_counter() - wall_s, 3),
+                           "end": round(time.time(), 3),
+                           "worker": os.environ.get("PYTEST_XDIST_WORKER", "")})
         with open(RUN_LOG, "a", encoding="utf-8") as f:
             f.write(line + "\n")
 
@@ -187,7 +232,8 @@ def _log_run(argv: list[str], started_s: float, test: str) -> None:
     cpu = os.times()
     line = json.dumps({"argv": argv, "wall_s": round(time.perf_counter() - started_s, 3),
                        "cpu_s": round(cpu.user + cpu.system + cpu.children_user + cpu.children_system, 3),
-                       "test": test})
+                       "test": test, "end": round(time.time(), 3),
+                       "worker": os.environ.get("PYTEST_XDIST_WORKER", "")})
     with open(RUN_LOG, "a", encoding="utf-8") as f:
         f.write(line + "\n")
 
@@ -237,6 +283,32 @@ def run_cli(argv: list[str], timeout_s: float = 120.0,
         with open(out, encoding="utf-8", errors="replace") as f_out, \
                 open(err, encoding="utf-8", errors="replace") as f_err:
             return subprocess.CompletedProcess(argv, proc.exitcode, f_out.read(), f_err.read())
+
+
+class ForkedSubprocess:
+    """A stand-in for a tool's ``subprocess`` module (``monkeypatch.setattr(tool,
+    "subprocess", ForkedSubprocess())``): its ``run`` of ``[sys.executable, "-m",
+    "sumo_platoon", *ARGV]`` is ``run_cli(ARGV)`` (the same ``main(ARGV)`` in a process of
+    its own, forked from the warm server: no fresh interpreter's ~1.2 s CPU of imports),
+    with the command's ``cwd`` and ``timeout`` and the same CompletedProcess; any other
+    command, an ``env`` that changes more than PYTHONPATH (the server has this checkout on
+    its path already), and everything else is subprocess's own."""
+
+    def __getattr__(self, name):
+        return getattr(subprocess, name)
+
+    @staticmethod
+    def run(cmd, *args, **kwargs):
+        argv = [str(c) for c in cmd]
+        env = kwargs.get("env")
+        same_env = env is None or ({k: v for k, v in env.items() if k != "PYTHONPATH"}
+                                   == {k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+        if (argv[:3] != [sys.executable, "-m", "sumo_platoon"] or args or not same_env
+                or set(kwargs) - {"capture_output", "text", "env", "cwd", "timeout"}):
+            return subprocess.run(cmd, *args, **kwargs)
+        proc = run_cli(argv[3:], timeout_s=kwargs.get("timeout") or 120.0,
+                       cwd=kwargs.get("cwd") or REPO)
+        return subprocess.CompletedProcess(cmd, proc.returncode, proc.stdout, proc.stderr)
 
 
 def run_engine(scenario: Path, run_dir: Path, overrides=(), args=("--no-moe",),

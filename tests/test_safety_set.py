@@ -22,6 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from conftest import ForkedSubprocess
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -67,7 +68,10 @@ def results(request, tmp_path_factory) -> dict:
                 and getattr(item, "originalname", "") in SHARED_RUN_TESTS):
             wanted.append(name)
     work = tmp_path_factory.mktemp("safety")
-    with ThreadPoolExecutor(max_workers=2) as pool:
+    # the plugin's runs (tools/safety_bench.py run_plugin: python -m sumo_platoon run) are
+    # forked from conftest's warm server rather than started as fresh interpreters
+    with pytest.MonkeyPatch.context() as mp, ThreadPoolExecutor(max_workers=2) as pool:
+        mp.setattr(bench, "subprocess", ForkedSubprocess())
         return dict(zip(wanted, pool.map(lambda n: bench.bench_scenario(n, work), wanted),
                         strict=True))
 

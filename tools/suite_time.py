@@ -51,12 +51,54 @@ def summary(lines: list[dict]) -> str:
     return "\n".join(out)
 
 
+def timeline(lines: list[dict], last: int = 8) -> str:
+    """Per xdist worker (from the lines' ``end`` and ``worker``): its first start and last
+    end against the suite's first start, the wall its tests took, the wall it stood idle
+    between them (fixture set-up and teardown between tests count as idle here), its CPU
+    (tests and the runs they forked), and the files it ran last (each file's span)."""
+    tests = [r for r in lines if "argv" not in r and "end" in r]
+    if not tests:
+        return "(no per-test end stamps: a log from before they were written)"
+    t0 = min(r["end"] - r["wall_s"] for r in tests)
+    by_worker: dict[str, list[dict]] = defaultdict(list)
+    for r in tests:
+        by_worker[r.get("worker") or "main"].append(r)
+    runs_cpu: dict[str, float] = defaultdict(float)
+    for r in lines:
+        if "argv" in r:
+            runs_cpu[r.get("worker") or "main"] += r["cpu_s"]
+    out = [f"{'worker':>8} {'start':>7} {'end':>7} {'tests_s':>8} {'idle_s':>7} {'cpu_s':>7}"]
+    spans: dict[str, list[tuple[float, float, str]]] = {}
+    for w in sorted(by_worker):
+        rows = sorted(by_worker[w], key=lambda r: r["end"])
+        start, end = rows[0]["end"] - rows[0]["wall_s"] - t0, rows[-1]["end"] - t0
+        busy = sum(r["wall_s"] for r in rows)
+        cpu = sum(r["cpu_s"] for r in rows) + runs_cpu[w]
+        out.append(f"{w:>8} {start:7.1f} {end:7.1f} {busy:8.1f} {end - start - busy:7.1f} "
+                   f"{cpu:7.1f}")
+        files: list[tuple[float, float, str]] = []
+        for r in rows:
+            name = _file(r["test"])
+            a, b = r["end"] - r["wall_s"] - t0, r["end"] - t0
+            if files and files[-1][2] == name:
+                files[-1] = (files[-1][0], b, name)
+            else:
+                files.append((a, b, name))
+        spans[w] = files
+    for w, files in sorted(spans.items()):
+        out.append(f"{w}: last files (start-end s):")
+        out += [f"  {a:7.1f} {b:7.1f} {b - a:6.1f}  {name}" for a, b, name in files[-last:]]
+    return "\n".join(out)
+
+
 def main(argv: list[str]) -> int:
     if len(argv) != 1:
         print(__doc__, file=sys.stderr)
         return 2
     with open(argv[0], encoding="utf-8") as f:
-        print(summary([json.loads(line) for line in f if line.strip()]))
+        lines = [json.loads(line) for line in f if line.strip()]
+    print(summary(lines))
+    print(timeline(lines))
     return 0
 
 
