@@ -257,10 +257,9 @@ def _cli_in_child(argv: list[str], cwd: str, out: str, err: str, test: str = "")
     os._exit(code)
 
 
-def run_cli(argv: list[str], timeout_s: float = 120.0,
-            cwd: Path | str = REPO) -> subprocess.CompletedProcess:
-    """``python -m sumo_platoon ARGV`` in ``cwd`` (the repository unless told), in a process
-    of its own."""
+def _forked(target, args: tuple, timeout_s: float, what: list[str]) -> tuple[int, str, str]:
+    """``target(*args, out, err, test)`` in a process forked from the warm server, its
+    standard output and error sent to files: (exit code, stdout, stderr)."""
     global _forkserver
     import multiprocessing
     import tempfile
@@ -272,17 +271,26 @@ def run_cli(argv: list[str], timeout_s: float = 120.0,
         _forkserver.set_forkserver_preload(list(_CLI_PRELOAD))
     with tempfile.TemporaryDirectory(prefix="sumo-platoon-cli-") as tmp:
         out, err = os.path.join(tmp, "stdout"), os.path.join(tmp, "stderr")
-        proc = _forkserver.Process(target=_cli_in_child, args=(list(argv), str(cwd), out, err,
-                                                             os.environ.get("PYTEST_CURRENT_TEST", "")))
+        proc = _forkserver.Process(target=target, args=(*args, out, err,
+                                                        os.environ.get("PYTEST_CURRENT_TEST", "")))
         proc.start()
         proc.join(timeout_s)
         if proc.exitcode is None:
             proc.kill()
             proc.join()
-            raise subprocess.TimeoutExpired(["sumo-platoon", *argv], timeout_s)
+            raise subprocess.TimeoutExpired(what, timeout_s)
         with open(out, encoding="utf-8", errors="replace") as f_out, \
                 open(err, encoding="utf-8", errors="replace") as f_err:
-            return subprocess.CompletedProcess(argv, proc.exitcode, f_out.read(), f_err.read())
+            return proc.exitcode, f_out.read(), f_err.read()
+
+
+def run_cli(argv: list[str], timeout_s: float = 120.0,
+            cwd: Path | str = REPO) -> subprocess.CompletedProcess:
+    """``python -m sumo_platoon ARGV`` in ``cwd`` (the repository unless told), in a process
+    of its own."""
+    code, out, err = _forked(_cli_in_child, (list(argv), str(cwd)), timeout_s,
+                             ["sumo-platoon", *argv])
+    return subprocess.CompletedProcess(argv, code, out, err)
 
 
 class ForkedSubprocess:
@@ -332,10 +340,39 @@ def flow_corridor_150(tmp_path_factory) -> EngineRun:
                       args=(), timeout_s=600, check=False)
 
 
+def _code_in_child(code: str, out: str, err: str, test: str = "") -> None:
+    """The body of ``python -c CODE`` (in the repository) in a process forked from the
+    server: a traceback and exit code 1 for an exception, SystemExit's code for an exit."""
+    os.chdir(REPO)
+    for fd, path in ((1, out), (2, err)):
+        os.dup2(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644), fd)
+    import traceback
+
+    started_s = time.perf_counter()
+    try:
+        exec(compile(code, "<string>", "exec"), {"__name__": "__main__"})
+        status = 0
+    except SystemExit as exc:
+        status = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+        if not isinstance(exc.code, int | None):
+            print(exc.code, file=sys.stderr)
+    except BaseException:
+        traceback.print_exc()
+        status = 1
+    sys.stdout.flush()
+    sys.stderr.flush()
+    if RUN_LOG:
+        _log_run(["-c", code.strip().splitlines()[0] if code.strip() else ""], started_s, test)
+    os._exit(status)
+
+
 def run_python(code: str, timeout_s: float = 120.0) -> subprocess.CompletedProcess:
-    """A Python snippet in its own process (for runs that patch something first)."""
-    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          timeout=timeout_s, env=_env(), cwd=str(REPO))
+    """A Python snippet in its own process (for runs that patch something first), in the
+    repository, as ``python -c CODE`` would run it; forked from the warm server of
+    ``run_cli`` (the package's engine, CLI, numpy, pandas and libsumo imported there, not
+    started): what the snippet patches is patched in its process alone, before it runs."""
+    status, out, err = _forked(_code_in_child, (code,), timeout_s, [sys.executable, "-c", code])
+    return subprocess.CompletedProcess([sys.executable, "-c", code], status, out, err)
 
 
 def write_scenario(directory: Path, name: str, body: str) -> Path:
