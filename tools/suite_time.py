@@ -8,8 +8,12 @@ The log holds a line per test (the pytest process's CPU and the processes it wai
 and a line per run forked from conftest's server (whose CPU no parent waits for). Per file:
 CPU seconds (both kinds added), the forked runs' share, wall seconds; then the forked runs
 made more than once with the same arguments (the run folder aside), which a shared fixture
-could make once. A machine shared with other work stretches wall time, not CPU time, so
-CPU is the number to compare before and after a change.
+could make once; then, per xdist worker, when it started and ended, the wall its tests took
+and the wall it stood idle between them, its CPU, and its last files (each file's span):
+whether one worker finished long before the other. A machine shared with other work
+stretches wall time, not CPU time, so CPU is the number to compare before and after a
+change. ``time`` (or any process-tree total) misses the forked runs: the server reaps them
+and outlives no wait of the pytest processes; their CPU is only in this log.
 """
 
 from __future__ import annotations
