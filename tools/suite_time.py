@@ -13,7 +13,7 @@ and the wall it stood idle between them, its CPU, and its last files (each file'
 whether one worker finished long before the other. A machine shared with other work
 stretches wall time, not CPU time, so CPU is the number to compare before and after a
 change. ``time`` (or any process-tree total) misses the forked runs: the server reaps them
-and outlives no wait of the pytest processes; their CPU is only in this log.
+and no pytest process waits for the server; their CPU is only in this log.
 """
 
 from __future__ import annotations
