@@ -217,3 +217,54 @@ def test_stability_precheck_warns_and_strict_refuses(tmp_path):
     zoh = run_engine(SCENARIOS / "stable-5.1.toml", tmp_path / "zoh",
                      overrides=["duration_s=5"], args=("--no-moe",))
     assert "the loop as run (step 0.1 s, lag zoh) amplifies the tail: |a_n/a_0| = 1.0019" in zoh.stderr
+
+
+def test_interrupt_behind_finds_the_ctrl_c_an_error_was_raised_from_or_during():
+    from sumo_platoon.signals import Interrupted
+    from sumo_platoon.sumo.engine import interrupt_behind
+
+    ctrl_c = KeyboardInterrupt()
+    try:
+        try:
+            raise ctrl_c
+        except KeyboardInterrupt:
+            raise SystemError("returned a result with an exception set")  # noqa: B904
+    except SystemError as exc:
+        assert interrupt_behind(exc) is ctrl_c  # during: its __context__
+    term = Interrupted(signal.SIGTERM)
+    assert interrupt_behind(RuntimeError("x").with_traceback(None)) is None
+    caused = RuntimeError("wrapped")
+    caused.__cause__ = ValueError("inner")
+    caused.__cause__.__context__ = term
+    assert interrupt_behind(caused) is term  # two links down, from
+    assert interrupt_behind(ValueError("a bug")) is None
+
+
+def test_a_ctrl_c_that_a_c_call_turned_into_an_error_still_ends_the_run_as_interrupted(tmp_path):
+    """Ctrl-C landing inside a C extension (numba loading a kernel from its cache did this
+    in a loaded test run) can surface as a SystemError: the run is "interrupted", its
+    outputs kept, and the interrupt raised again (the CLI's exit code 130), not an
+    internal error."""
+    from sumo_platoon.scenario import load_scenario
+    from sumo_platoon.sumo.engine import Engine, RunOptions, StepObserver
+
+    class CtrlCInC(StepObserver):
+        def stepped(self, engine, state, step):
+            if step == 20:
+                try:
+                    raise KeyboardInterrupt
+                except KeyboardInterrupt:
+                    raise SystemError("<built-in function x> returned a result with an "  # noqa: B904
+                                      "exception set")
+
+    path = write_scenario(tmp_path, "short", SHORT % {"duration": 10.0})
+    out = tmp_path / "run"
+    with pytest.raises(KeyboardInterrupt):
+        Engine(load_scenario(path), out, RunOptions(compute_moe=False),
+               observers=[CtrlCInC()]).run()
+    m = json.loads((out / "manifest.json").read_text())
+    assert m["status"] == "failed"
+    assert m["reason"] == "interrupted (Ctrl-C) at step 20 (t = 2 s)", m["reason"]
+    assert m["steps"] == 20
+    fcd = pd.read_parquet(out / "fcd.parquet")  # SUMO closed: its outputs kept
+    assert fcd["timestep_time"].max() == pytest.approx(2.1, abs=0.11)
