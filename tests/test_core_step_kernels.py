@@ -58,16 +58,18 @@ def test_the_overrule_check_counts_told_overruled_and_emergencies():
     off = np.ones(4, dtype=bool)
     assert k.overrule_check(speed, told, commanded, off) == (3, 2)
     assert off.tolist() == [False, True, True, False] and commanded.tolist() == [1, 1, 1, 0]
-    slots, told_at, accel_at, emergency = k.overruled_slots(
-        off, 2, speed, previous, 0.1, told, max_decel, overruled, emergencies)
+    slots, told_at, accel_at = np.empty(2, dtype=np.intp), np.empty(2), np.empty(2)
+    emergency = np.zeros(2, dtype=bool)
+    k.overruled_slots(off, speed, previous, 0.1, told, max_decel, overruled, emergencies, slots,
+                      told_at, accel_at, emergency)
     assert slots.tolist() == [1, 2] and told_at.tolist() == [20.5, 6.0]
     assert accel_at == pytest.approx([-10.0, -10.0])  # (20 - 21) / 0.1, (5 - 6) / 0.1
     assert emergency.tolist() == [True, True]  # 10 m/s^2 > 4.5
     assert overruled.tolist() == [0, 1, 1, 0] and emergencies.tolist() == [0, 1, 1, 0]
     # a braking within the vehicle's own limit is no emergency
     max_decel[:] = 20.0
-    *_, emergency = k.overruled_slots(off, 2, speed, previous, 0.1, told, max_decel, overruled,
-                                      emergencies)
+    k.overruled_slots(off, speed, previous, 0.1, told, max_decel, overruled, emergencies, slots,
+                      told_at, accel_at, emergency)
     assert emergency.tolist() == [False, False] and emergencies.tolist() == [0, 1, 1, 0]
     # nothing told, nothing overruled
     told[:] = NAN

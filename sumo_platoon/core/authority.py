@@ -85,10 +85,13 @@ class Authority:
         self.total_commanded += n_sent
         if not n_off:
             return _NO_SLOTS
-        overruled, self.last_told_mps, self.last_accel_mps2, self.last_emergency = \
-            self._kernels.overruled_slots(self.off, n_off, speed_mps, previous_speed_mps,
-                                          float(step_s), self.told_mps, max_decel_mps2,
-                                          self.overruled, self.emergencies)
+        overruled = np.empty(n_off, dtype=np.intp)
+        self.last_told_mps, self.last_accel_mps2 = np.empty(n_off), np.empty(n_off)
+        self.last_emergency = np.empty(n_off, dtype=bool)
+        self._kernels.overruled_slots(self.off, speed_mps, previous_speed_mps, float(step_s),
+                                      self.told_mps, max_decel_mps2, self.overruled,
+                                      self.emergencies, overruled, self.last_told_mps,
+                                      self.last_accel_mps2, self.last_emergency)
         self.total_overruled += overruled.size
         self.total_emergencies += int(np.count_nonzero(self.last_emergency))
         return overruled

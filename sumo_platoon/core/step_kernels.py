@@ -53,7 +53,7 @@ LIMITERS = (
 )
 
 
-@njit(inline="always")
+@njit
 def _min(a, b):
     """np.minimum of two floats: a NaN on either side wins."""
     if a != a or b != b:
@@ -61,7 +61,7 @@ def _min(a, b):
     return a if a <= b else b
 
 
-@njit(inline="always")
+@njit
 def _max(a, b):
     """np.maximum of two floats: a NaN on either side wins."""
     if a != a or b != b:
@@ -69,7 +69,7 @@ def _max(a, b):
     return a if a >= b else b
 
 
-@njit(inline="always")
+@njit
 def _sign(x):
     if x > 0.0:
         return 1.0
@@ -102,15 +102,13 @@ def overrule_check(speed, told, commanded, off):
 
 
 @njit
-def overruled_slots(off, n_off, speed, previous_speed, step_s, told, max_decel, overruled,
-                    emergencies):
-    """The slots ``overrule_check`` marked, counted (``overruled``), with what they were
-    told, the acceleration SUMO realised and which braked past their deceleration
-    (counted in ``emergencies``)."""
-    slots = np.empty(n_off, dtype=np.intp)
-    told_at = np.empty(n_off)
-    accel_at = np.empty(n_off)
-    emergency = np.zeros(n_off, dtype=np.bool_)
+def overruled_slots(off, speed, previous_speed, step_s, told, max_decel, overruled,
+                    emergencies, slots, told_at, accel_at, emergency):
+    """The slots ``overrule_check`` marked (``off``), counted (``overruled``), into
+    ``slots``, with what they were told (``told_at``), the acceleration SUMO realised
+    (``accel_at``) and whether they braked past their deceleration (``emergency``, counted
+    in ``emergencies``); the four are as long as ``off`` has marks (the caller allocates
+    them: an allocation here would cost its typing at the first compile)."""
     k = 0
     for s in range(off.size):
         if not off[s]:
@@ -120,11 +118,11 @@ def overruled_slots(off, n_off, speed, previous_speed, step_s, told, max_decel, 
         a = (speed[s] - previous_speed[s]) / step_s
         accel_at[k] = a
         overruled[s] += 1
-        if -a > max_decel[s] + 1e-9:
-            emergency[k] = True
+        e = -a > max_decel[s] + 1e-9
+        emergency[k] = e
+        if e:
             emergencies[s] += 1
         k += 1
-    return slots, told_at, accel_at, emergency
 
 
 @njit(inline="always")
@@ -460,7 +458,8 @@ def warm() -> None:
     off = b.copy()
     remember(f, f.copy(), 0.1, told, counts, off, f.copy(), np.zeros((2, 3, 1)), 0, 1, f,
              none_i, none_f)
-    overruled_slots(off, 0, f, f, 0.1, told, f, counts.copy(), counts.copy())
+    overruled_slots(off, f, f, 0.1, told, f, counts.copy(), counts.copy(), none_i, none_f,
+                    none_f.copy(), np.zeros(0, dtype=np.bool_))
     out = np.zeros((2, 1))
     weighted_sum(np.zeros(6), 0, np.zeros((1, 1), dtype=np.intp), np.zeros((2, 1, 1)),
                  np.zeros((2, 1)), 1, out)
