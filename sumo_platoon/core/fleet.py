@@ -158,7 +158,8 @@ class Fleet(FleetSlots, FleetFormation, FleetComm):
         self._urgent = np.zeros(0, dtype=bool)  # per slot, this step: closing fast
         self._in_transition = np.zeros(0, dtype=bool)  # per slot: scratch of the ceiling
         self._kernels = kernels()
-        self._kernels.warm()  # compiled before the engine's timed loop, once per process
+        # compiled before the engine's timed loop, once per process
+        self._kernels.warm(comm=self.comm is not None)
         self._resize(capacity)
         self.steps = 0
 

@@ -442,13 +442,20 @@ def links_moved(cav_slots, ahead, front_to_front_m, position, link_before, ahead
 
 
 _warm = False
+_warm_comm = False
 
 
-def warm() -> None:
+def warm(comm: bool = False) -> None:
     """Compile (or load from numba's cache) the pipelines the fleet's step calls, on a
     slot of each array type the fleet passes, so that no run pays the compiler inside its
-    timed loop and a sweep's workers forked after this pay it never. Once per process."""
-    global _warm
+    timed loop and a sweep's workers forked after this pay it never. Once per process.
+    ``comm``: also what only a fleet with a link model calls (the cruise pace ahead of
+    the braking ceiling); a run without one does not compile it (about 0.15 s of the first
+    compile)."""
+    global _warm, _warm_comm
+    if comm and not _warm_comm:
+        cruise_pace(np.zeros(1), np.zeros(0, dtype=np.intp))
+        _warm_comm = True
     if _warm:
         return
     f, i, b = np.zeros(1), np.zeros(1, dtype=np.intp), np.zeros(1, dtype=np.bool_)
@@ -463,7 +470,6 @@ def warm() -> None:
     out = np.zeros((2, 1))
     weighted_sum(np.zeros(6), 0, np.zeros((1, 1), dtype=np.intp), np.zeros((2, 1, 1)),
                  np.zeros((2, 1)), 1, out)
-    cruise_pace(out[0], none_i)
     grid = np.zeros((1, 0))
     shape_and_actuate(out[0], out[1], none_i, i, True, True, b.copy(), i - 1, f, f, f, f,
                       none_i, grid, grid.copy(), grid.copy(), none_f, f, np.ones(5),
