@@ -115,26 +115,53 @@ def compute_moe_chunked(chunks: Chunks, columns: set[str], vehicles: Sequence[Ma
                         lag_method: str | None = None) -> pd.DataFrame | None:
     """``compute_moe`` of the FCD ``chunks(columns)`` yields (``fcd_chunks.iter_fcd_chunks``
     on a file), whose columns are ``columns``; None when its times are not in order."""
+    tables = compute_moe_chunked_for(
+        chunks, columns, vehicles, [conventions or moe.MoeConventions()],
+        passing_times_s=passing_times_s, detector_position_m=detector_position_m,
+        step_s=step_s, vehicle_length_m=vehicle_length_m, actuation_lag_s=actuation_lag_s,
+        lag_method=lag_method)
+    return None if tables is None else tables[0]
+
+
+def compute_moe_chunked_for(chunks: Chunks, columns: set[str],
+                            vehicles: Sequence[Mapping[str, Any]],
+                            conventions: Sequence[moe.MoeConventions], *,
+                            passing_times_s: Mapping[str, float] | None = None,
+                            detector_position_m: float | None = None,
+                            step_s: float | None = None,
+                            vehicle_length_m: float | Mapping[str, float] = 5.0,
+                            actuation_lag_s: Mapping[str, float] | None = None,
+                            lag_method: str | None = None) -> list[pd.DataFrame] | None:
+    """``compute_moe_chunked`` under each of ``conventions``, one table each (in order), the
+    first pass over the FCD (the time grid and the start positions, which no convention
+    changes) made once for all; None when its times are not in order."""
     try:
-        return _compute(chunks, columns, vehicles, passing_times_s, detector_position_m, step_s,
-                        vehicle_length_m, conventions or moe.MoeConventions(), actuation_lag_s,
-                        lag_method)
+        check = _check_vehicles(vehicles)
+        first = _first_pass(chunks, columns, vehicles, check)
+        return [_compute(chunks, columns, vehicles, passing_times_s, detector_position_m,
+                         step_s, vehicle_length_m, c, actuation_lag_s, lag_method, first)
+                for c in conventions]
     except _NotStreamable:
         return None
+
+
+def _check_vehicles(vehicles: Sequence[Mapping[str, Any]]) -> list[str]:
+    """The vehicles' ids (a ParameterError for none, or one twice)."""
+    if not vehicles:
+        raise ParameterError("compute_moe: no vehicles given")
+    ids = [str(v["id"]) for v in vehicles]
+    if len(set(ids)) != len(ids):
+        raise ParameterError("compute_moe: a vehicle id appears twice in the vehicle list")
+    return ids
 
 
 def _compute(chunks: Chunks, columns: set[str], vehicles: Sequence[Mapping[str, Any]],
              passing_times_s: Mapping[str, float] | None, detector_position_m: float | None,
              step_s: float | None, vehicle_length_m: float | Mapping[str, float],
              c: moe.MoeConventions, actuation_lag_s: Mapping[str, float] | None,
-             lag_method: str | None) -> pd.DataFrame:
-    if not vehicles:
-        raise ParameterError("compute_moe: no vehicles given")
-    ids = [str(v["id"]) for v in vehicles]
-    if len(set(ids)) != len(ids):
-        raise ParameterError("compute_moe: a vehicle id appears twice in the vehicle list")
+             lag_method: str | None, first: dict[str, Any]) -> pd.DataFrame:
+    ids = first["ids"]
     n = len(ids)
-    first = _first_pass(chunks, columns, vehicles, ids)
     times, pos_col, start = first["times"], first["pos_col"], first["start"]
     if step_s is None:
         if times.size < 2:
@@ -273,7 +300,7 @@ def _first_pass(chunks: Chunks, columns: set[str], vehicles: Sequence[Mapping[st
         raise OutputReadError("FCD has neither odometer_m, a single-lane pos_m nor x_m to measure gaps with")
     if pos_col == moe.ROUTE_POSITION:
         start = _resolve_starts(start, together, own, lanes)
-    return {"times": grid, "pos_col": pos_col, "start": start}
+    return {"times": grid, "pos_col": pos_col, "start": start, "ids": ids}
 
 
 def _starts_in(part: pd.DataFrame, cols: np.ndarray, together: np.ndarray, own: np.ndarray,

@@ -27,7 +27,7 @@ from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.manifest import MANIFEST_NAME
 from sumo_platoon.measures.moe import MoeConventions, compute_moe, moe_column
-from sumo_platoon.measures.moe_stream import compute_moe_chunked
+from sumo_platoon.measures.moe_stream import compute_moe_chunked, compute_moe_chunked_for
 from sumo_platoon.outputs.detectors import passing_times_s, read_instant
 from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 from sumo_platoon.outputs.fcd_chunks import file_columns, iter_fcd_chunks
@@ -204,6 +204,17 @@ def streamed_moe(path: Path, **inputs: Any) -> pd.DataFrame:
     if table is None:
         table = compute_moe(read_fcd(path), **inputs)
     return table
+
+
+def streamed_moes(path: Path, conventions: list[MoeConventions], **inputs: Any) -> list[pd.DataFrame]:
+    """``streamed_moe`` under each of ``conventions`` (one table each, in order), the FCD's
+    first pass made once for all of them."""
+    tables = compute_moe_chunked_for(lambda cols: iter_fcd_chunks(path, cols),
+                                     file_columns(path), conventions=conventions, **inputs)
+    if tables is None:
+        fcd = read_fcd(path)
+        tables = [compute_moe(fcd, **inputs, conventions=c) for c in conventions]
+    return tables
 
 
 def _jsonable(value: Any) -> Any:

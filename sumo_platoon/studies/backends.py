@@ -101,7 +101,7 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
         detector_positions_m,
         read_manifest,
         run_lag_method,
-        streamed_moe,
+        streamed_moes,
         vehicle_lags_s,
     )
     from sumo_platoon.outputs.detectors import passing_times_s, read_instant
@@ -110,7 +110,7 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
     manifest = read_manifest(run_dir)
     measures = {**measure_conventions(_manifest_conventions(manifest)), **measures}
     vehicles = manifest["vehicles"]
-    fcd = find_fcd(run_dir)  # streamed, once per convention (measures/moe_stream.py)
+    fcd = find_fcd(run_dir)  # streamed (measures/moe_stream.py), its first pass once for both
     positions = detector_positions_m(manifest)
     downstream = max(positions) if positions else None
     passing = None
@@ -127,9 +127,10 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
     kw = dict(passing_times_s=passing, detector_position_m=downstream, step_s=step_s,
               vehicle_length_m=lengths, actuation_lag_s=vehicle_lags_s(manifest),
               lag_method=run_lag_method(manifest))
-    return (streamed_moe(fcd, vehicles=vehicles, **kw, conventions=MoeConventions(**measures)),
-            streamed_moe(fcd, vehicles=vehicles, **kw,
-                         conventions=MoeConventions(**_paper_conventions(measures))))
+    moe, moe_paper = streamed_moes(fcd, [MoeConventions(**measures),
+                                         MoeConventions(**_paper_conventions(measures))],
+                                   vehicles=vehicles, **kw)
+    return moe, moe_paper
 
 
 def _manifest_conventions(manifest: dict[str, Any]) -> str:
