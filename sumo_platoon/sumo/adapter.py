@@ -162,6 +162,7 @@ class SumoAdapter:
             "getArrivedIDList", "getStartingTeleportIDList", "getParkingStartingVehiclesIDList"))
         self._came_lists = tuple(getattr(raw, f"simulation_{name}", getattr(sim, name)) for name in (
             "getDepartedIDList", "getEndingTeleportIDList", "getParkingEndingVehiclesIDList"))
+        self._gone: tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]] | None = None
         self._get_collisions = getattr(raw, "simulation_getCollisions", sim.getCollisions)
         # libsumo.simulationStep wraps this with TraCI's step listeners, which the engine
         # does not use (TraCI, for the GUI, keeps its own)
@@ -182,6 +183,7 @@ class SumoAdapter:
         except Exception as exc:  # libsumo says only "Process Error"; SUMO's words are elsewhere
             raise SimulationError(f"SUMO refused to start: {_why_sumo_refuses(command) or exc}") from exc
         self._running = True
+        self._gone = None
 
     def close(self) -> None:
         """Close SUMO so it flushes its outputs; safe to call twice or after a failed start."""
@@ -202,6 +204,8 @@ class SumoAdapter:
             self._simulation_step(0.0)
         except self._errors as exc:
             raise SimulationError(f"SUMO failed in simulationStep at t = {self.time_s():g} s: {exc}") from exc
+        finally:
+            self._gone = None  # the lists of the step before are gone with it
 
     def time_s(self) -> float:
         """The label of the state just read (SUMO's getTime() minus one step)."""
@@ -213,9 +217,12 @@ class SumoAdapter:
 
     def gone_by_kind(self) -> tuple[tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
         """(arrived, started a teleport, parked) in the last step: ``left_and_entered``'s
-        first list by kind."""
-        arrived, teleported, parked = self._gone_lists
-        return tuple(arrived()), tuple(teleported()), tuple(parked())
+        first list by kind. Read from SUMO once a step: the incident watch asks after the
+        step, the membership's ``left_and_entered`` before the next one."""
+        if self._gone is None:
+            arrived, teleported, parked = self._gone_lists
+            self._gone = tuple(arrived()), tuple(teleported()), tuple(parked())
+        return self._gone
 
     def emergency_decel_mps2(self, vehicle_id: str) -> float:
         """The emergencyDecel of the vehicle's vType (NaN if SUMO no longer has it)."""
@@ -232,9 +239,9 @@ class SumoAdapter:
         """The vehicles that left the network's driving in the last step (arrived, started
         a teleport, parked) and those that entered it (departed, ended a teleport, left a
         parking place): six ID lists, read through the SWIG built-ins (one per step)."""
-        arrived, teleported, parked = self._gone_lists
+        arrived, teleported, parked = self.gone_by_kind()
         departed, reappeared, unparked = self._came_lists
-        return arrived() + teleported() + parked(), departed() + reappeared() + unparked()
+        return arrived + teleported + parked, departed() + reappeared() + unparked()
 
     def take_control(self, vehicle_ids: Sequence[str],
                      lane_change_mode: int = LANE_CHANGE_MODE_NONE,
