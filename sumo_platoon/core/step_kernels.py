@@ -6,9 +6,12 @@ them; a slot is a vehicle), compiled by numba (``core/jit.py``) and tested alone
 calls: ``remember`` (what SUMO realised, into the history), the slot controller
 (``weighted_sum``: the laws) and ``shape_and_actuate`` (every limiter in the order of
 ``LIMITERS``, then the actuation lag). One call from Python runs a pipeline: numba
-inlines the stages into it, without Python's cost per call, which was the whole cost of
-the numpy step at small fleets (about 40 numpy calls of 0.5-1.5 us each on arrays of 16;
-docs/performance.md).
+inlines the stages into it (``inline="always"``: each stage is called once there), without
+Python's cost per call, which was the whole cost of the numpy step at small fleets (about
+40 numpy calls of 0.5-1.5 us each on arrays of 16; docs/performance.md). The helpers
+``_min``, ``_max`` and ``_sign``, called at some 30 places, are compiled once each and
+left to LLVM to inline: inlined by numba, each call site copied their IR and typed it
+again, a third of the first compile.
 
 The arithmetic is the numpy step's, in its order, operation for operation: the same
 sequential sums (``einsum`` over a layout's slots and ``np.add.reduce`` over a
