@@ -161,6 +161,41 @@ def test_xml_fcd_streams_to_the_same_table(flow_run, tmp_path):
     _same(new, compute_moe(read_fcd(path), **inputs, conventions=conv))
 
 
+def test_several_conventions_share_one_first_pass_and_equal_separate_calls(flow_run):
+    """A sweep point's two tables (studies/backends.py): one call, the FCD's first pass made
+    once, each table equal to its own call bit for bit."""
+    from sumo_platoon.measures.run import streamed_moe, streamed_moes
+
+    path = flow_run / "fcd.parquet"
+    inputs = _inputs_but_fcd(flow_run, None)
+    own = MoeConventions(**_with_run_set(flow_run, {}))
+    paper = MoeConventions(**{**_with_run_set(flow_run, {}), "vtmicro_convention": "paper",
+                              "passing_times": "step"})
+    passes = []
+    first_pass = moe_stream._first_pass
+
+    def counted(*a, **kw):
+        passes.append(1)
+        return first_pass(*a, **kw)
+
+    moe_stream._first_pass = counted
+    try:
+        tables = moe_stream.compute_moe_chunked_for(_chunked(path, 997), file_columns(path),
+                                                    conventions=[own, paper], **inputs)
+    finally:
+        moe_stream._first_pass = first_pass
+    assert len(passes) == 1 and len(tables) == 2
+    for table, conv in zip(tables, (own, paper), strict=True):
+        alone = moe_stream.compute_moe_chunked(_chunked(path, 997), file_columns(path),
+                                               **inputs, conventions=conv)
+        pd.testing.assert_frame_equal(table, alone, check_exact=True)
+    for table, conv in zip(streamed_moes(path, [own, paper], **inputs), (own, paper),
+                           strict=True):
+        pd.testing.assert_frame_equal(table, streamed_moe(path, **inputs, conventions=conv),
+                                      check_exact=True)
+    assert not tables[0].equals(tables[1])  # the conventions do differ
+
+
 def test_times_out_of_order_fall_back_to_the_sorted_frame(flow_run, tmp_path):
     fcd = read_fcd(flow_run / "fcd.parquet")
     shuffled = fcd.sample(frac=1.0, random_state=3).reset_index(drop=True)
@@ -174,6 +209,10 @@ def test_times_out_of_order_fall_back_to_the_sorted_frame(flow_run, tmp_path):
     assert moe_stream.compute_moe_chunked(_chunked(path, 5000), file_columns(path), **inputs,
                                           conventions=conv) is None
     _same(moe_table_for_run(d), _old_moe(flow_run))
+    from sumo_platoon.measures.run import streamed_moes  # several conventions: the same fallback
+
+    (table,) = streamed_moes(path, [conv], **inputs)
+    _same(table, _old_moe(flow_run))
 
 
 # -- memory: the peak of post-processing does not grow with the run -----------------------
