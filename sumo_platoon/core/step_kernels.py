@@ -6,9 +6,12 @@ them; a slot is a vehicle), compiled by numba (``core/jit.py``) and tested alone
 calls: ``remember`` (what SUMO realised, into the history), the slot controller
 (``weighted_sum``: the laws) and ``shape_and_actuate`` (every limiter in the order of
 ``LIMITERS``, then the actuation lag). One call from Python runs a pipeline: numba
-inlines the stages into it, without Python's cost per call, which was the whole cost of
-the numpy step at small fleets (about 40 numpy calls of 0.5-1.5 us each on arrays of 16;
-docs/performance.md).
+inlines the stages into it (``inline="always"``: each stage is called once there), without
+Python's cost per call, which was the whole cost of the numpy step at small fleets (about
+40 numpy calls of 0.5-1.5 us each on arrays of 16; docs/performance.md). The helpers
+``_min``, ``_max`` and ``_sign``, called at some 30 places, are compiled once each and
+left to LLVM to inline: inlined by numba, each call site copied their IR and typed it
+again, a third of the first compile.
 
 The arithmetic is the numpy step's, in its order, operation for operation: the same
 sequential sums (``einsum`` over a layout's slots and ``np.add.reduce`` over a
@@ -53,7 +56,7 @@ LIMITERS = (
 )
 
 
-@njit(inline="always")
+@njit
 def _min(a, b):
     """np.minimum of two floats: a NaN on either side wins."""
     if a != a or b != b:
@@ -61,7 +64,7 @@ def _min(a, b):
     return a if a <= b else b
 
 
-@njit(inline="always")
+@njit
 def _max(a, b):
     """np.maximum of two floats: a NaN on either side wins."""
     if a != a or b != b:
@@ -69,7 +72,7 @@ def _max(a, b):
     return a if a >= b else b
 
 
-@njit(inline="always")
+@njit
 def _sign(x):
     if x > 0.0:
         return 1.0
@@ -102,15 +105,13 @@ def overrule_check(speed, told, commanded, off):
 
 
 @njit
-def overruled_slots(off, n_off, speed, previous_speed, step_s, told, max_decel, overruled,
-                    emergencies):
-    """The slots ``overrule_check`` marked, counted (``overruled``), with what they were
-    told, the acceleration SUMO realised and which braked past their deceleration
-    (counted in ``emergencies``)."""
-    slots = np.empty(n_off, dtype=np.intp)
-    told_at = np.empty(n_off)
-    accel_at = np.empty(n_off)
-    emergency = np.zeros(n_off, dtype=np.bool_)
+def overruled_slots(off, speed, previous_speed, step_s, told, max_decel, overruled,
+                    emergencies, slots, told_at, accel_at, emergency):
+    """The slots ``overrule_check`` marked (``off``), counted (``overruled``), into
+    ``slots``, with what they were told (``told_at``), the acceleration SUMO realised
+    (``accel_at``) and whether they braked past their deceleration (``emergency``, counted
+    in ``emergencies``); the four are as long as ``off`` has marks (the caller allocates
+    them: an allocation here would cost its typing at the first compile)."""
     k = 0
     for s in range(off.size):
         if not off[s]:
@@ -120,11 +121,11 @@ def overruled_slots(off, n_off, speed, previous_speed, step_s, told, max_decel, 
         a = (speed[s] - previous_speed[s]) / step_s
         accel_at[k] = a
         overruled[s] += 1
-        if -a > max_decel[s] + 1e-9:
-            emergency[k] = True
+        e = -a > max_decel[s] + 1e-9
+        emergency[k] = e
+        if e:
             emergencies[s] += 1
         k += 1
-    return slots, told_at, accel_at, emergency
 
 
 @njit(inline="always")
@@ -444,13 +445,20 @@ def links_moved(cav_slots, ahead, front_to_front_m, position, link_before, ahead
 
 
 _warm = False
+_warm_comm = False
 
 
-def warm() -> None:
+def warm(comm: bool = False) -> None:
     """Compile (or load from numba's cache) the pipelines the fleet's step calls, on a
     slot of each array type the fleet passes, so that no run pays the compiler inside its
-    timed loop and a sweep's workers forked after this pay it never. Once per process."""
-    global _warm
+    timed loop and a sweep's workers forked after this pay it never. Once per process.
+    ``comm``: also what only a fleet with a link model calls (the cruise pace ahead of
+    the braking ceiling); a run without one does not compile it (about 0.15 s of the first
+    compile)."""
+    global _warm, _warm_comm
+    if comm and not _warm_comm:
+        cruise_pace(np.zeros(1), np.zeros(0, dtype=np.intp))
+        _warm_comm = True
     if _warm:
         return
     f, i, b = np.zeros(1), np.zeros(1, dtype=np.intp), np.zeros(1, dtype=np.bool_)
@@ -460,11 +468,11 @@ def warm() -> None:
     off = b.copy()
     remember(f, f.copy(), 0.1, told, counts, off, f.copy(), np.zeros((2, 3, 1)), 0, 1, f,
              none_i, none_f)
-    overruled_slots(off, 0, f, f, 0.1, told, f, counts.copy(), counts.copy())
+    overruled_slots(off, f, f, 0.1, told, f, counts.copy(), counts.copy(), none_i, none_f,
+                    none_f.copy(), np.zeros(0, dtype=np.bool_))
     out = np.zeros((2, 1))
     weighted_sum(np.zeros(6), 0, np.zeros((1, 1), dtype=np.intp), np.zeros((2, 1, 1)),
                  np.zeros((2, 1)), 1, out)
-    cruise_pace(out[0], none_i)
     grid = np.zeros((1, 0))
     shape_and_actuate(out[0], out[1], none_i, i, True, True, b.copy(), i - 1, f, f, f, f,
                       none_i, grid, grid.copy(), grid.copy(), none_f, f, np.ones(5),
