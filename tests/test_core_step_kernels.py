@@ -361,8 +361,11 @@ def test_an_emergency_is_a_braking_past_the_vehicles_deceleration_by_more_than_1
     max_decel = np.array([4.5, exactly, 4.5 - 1.005e-9, 4.5 - 0.995e-9])
     overruled, emergencies = np.zeros(4, dtype=np.int64), np.zeros(4, dtype=np.int64)
     told[3] = 11.0
-    slots, told_at, _, emergency = k.overruled_slots(off, 4, speed, previous, 0.5, told,
-                                                     max_decel, overruled, emergencies)
+    slots, told_at = np.zeros(4, dtype=np.intp), np.zeros(4)
+    accel_at, emergency = np.zeros(4), np.zeros(4, dtype=bool)
+    k.overruled_slots(off, speed, previous, 0.5, told, max_decel, overruled, emergencies,
+                      slots, told_at, accel_at, emergency)
+    assert accel_at.tolist() == [-4.5] * 4
     assert slots.tolist() == [0, 1, 2, 3] and told_at.tolist() == [12.0, 12.0, 12.0, 11.0]
     # at its deceleration, at exactly 1e-9 past it and 0.995e-9 past: none; 1.005e-9: one
     assert emergency.tolist() == [False, False, True, False]
