@@ -261,3 +261,26 @@ def test_comm_table():
         comm_params_from_dict({"blend_s": 0}, where="x.toml [comm]")
     with pytest.raises(ParameterError, match=r"\[comm\]: must be a table of keys, got list"):
         comm_params_from_dict([("seed", 1)])
+
+
+def test_a_comm_value_of_the_wrong_kind_is_refused_with_its_key():
+    # a number's field given "none" (which only the optional fields take) or a string
+    with pytest.raises(ParameterError, match=r"^\[comm\]: CommParams.loss_probability = 'none': "
+                                             r"must be a number$"):
+        comm_params_from_dict({"loss_probability": "none"})
+    with pytest.raises(ParameterError, match=r"CommParams.timeout_s = '0.5': must be a number$"):
+        comm_params_from_dict({"timeout_s": "0.5"})
+    with pytest.raises(ParameterError, match=r"CommParams.latency_max_s = True: must be a number$"):
+        comm_params_from_dict({"latency_max_s": True})
+    # an optional field says it may be unset; the seed must be whole; the model a string
+    with pytest.raises(ParameterError, match=r"CommParams.beacon_period_s = 'off': must be a "
+                                             r'number or "none" \(unset\)$'):
+        comm_params_from_dict({"beacon_period_s": "off"})
+    with pytest.raises(ParameterError, match=r"CommParams.seed = 1.5: must be a whole number$"):
+        comm_params_from_dict({"seed": 1.5})
+    with pytest.raises(ParameterError, match=r"CommParams.loss_model = 1: must be a string$"):
+        comm_params_from_dict({"loss_model": 1})
+    # the right kinds pass: ints for floats, "none" for an optional field, None itself
+    p = comm_params_from_dict({"timeout_s": 1, "beacon_period_s": "none",
+                               "range_loss_start_m": None, "seed": 3, "loss_model": "none"})
+    assert (p.timeout_s, p.beacon_period_s, p.range_loss_start_m, p.seed) == (1, None, None, 3)

@@ -222,6 +222,26 @@ class CommParams:
 
 
 COMM_KEYS: tuple[str, ...] = tuple(f.name for f in fields(CommParams))
+_DEFAULTS: dict[str, Any] = {f.name: f.default for f in fields(CommParams)}
+
+
+def _check_type(where: str, key: str, value: Any) -> None:
+    """A ``[comm]`` value of the wrong kind (a string where a number belongs, "none" for a
+    field that has no "unset"), refused with its key: CommParams' own bounds would fail on
+    the comparison, with a message that names neither the key nor the value."""
+    default = _DEFAULTS[key]
+    if isinstance(default, str):
+        if not isinstance(value, str):
+            raise ParameterError(f"{where}: CommParams.{key} = {value!r}: must be a string")
+        return
+    if value is None and default is None:
+        return
+    whole = isinstance(default, int) and not isinstance(default, float)
+    number = isinstance(value, int) if whole else isinstance(value, (int, float))
+    if isinstance(value, bool) or not number:
+        kind = "a whole number" if whole else "a number"
+        unset = ' or "none" (unset)' if default is None else ""
+        raise ParameterError(f"{where}: CommParams.{key} = {value!r}: must be {kind}{unset}")
 
 
 def comm_params_from_dict(table: dict[str, Any], where: str = "[comm]") -> CommParams:
@@ -237,7 +257,9 @@ def comm_params_from_dict(table: dict[str, Any], where: str = "[comm]") -> CommP
         close = difflib.get_close_matches(key, COMM_KEYS, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else f"; known keys: {', '.join(COMM_KEYS)}"
         raise ParameterError(f"{where}: unknown key {key!r}{hint}")
-    values = {k: (None if v == "none" and k != "loss_model" else v) for k, v in table.items()}
+    values = {k: (None if v == "none" and _DEFAULTS[k] is None else v) for k, v in table.items()}
+    for key, value in values.items():  # before CommParams compares them with its bounds
+        _check_type(where, key, value)
     try:
         return CommParams(**values)
     except ParameterError as exc:
