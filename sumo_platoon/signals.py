@@ -48,6 +48,20 @@ def describe(exc: BaseException) -> str:
     return "interrupted (Ctrl-C)"
 
 
+def interrupt_behind(exc: BaseException) -> KeyboardInterrupt | None:
+    """The Ctrl-C (or a signal's ``Interrupted``) an exception was raised while
+    handling, if any: a C extension interrupted mid-call may answer with an error of its
+    own (numba loading a kernel from its cache raised ``SystemError``), which is still the
+    user's interrupt (exit code 130, "interrupted"), not a bug."""
+    seen: set[int] = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return exc
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return None
+
+
 _state = threading.local()
 
 

@@ -220,8 +220,7 @@ def test_stability_precheck_warns_and_strict_refuses(tmp_path):
 
 
 def test_interrupt_behind_finds_the_ctrl_c_an_error_was_raised_from_or_during():
-    from sumo_platoon.signals import Interrupted
-    from sumo_platoon.sumo.engine import interrupt_behind
+    from sumo_platoon.signals import Interrupted, interrupt_behind
 
     ctrl_c = KeyboardInterrupt()
     try:

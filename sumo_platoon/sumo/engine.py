@@ -164,7 +164,7 @@ class Engine:
         except SumoPlatoonError as exc:
             status, reason = "failed", f"{type(exc).__name__}: {exc}"
         except Exception as exc:  # a bug: record it, keep the outputs, then let it surface
-            interrupt = interrupt_behind(exc)
+            interrupt = signals.interrupt_behind(exc)
             if interrupt is not None:  # Ctrl-C inside a C call that turned it into an error
                 exc = interrupt
                 reason = signals.describe(interrupt)
@@ -412,16 +412,3 @@ def _compute_moe(run_dir: Path) -> dict:
         return {**out, "moe_error": f"{type(exc).__name__}: {exc}"}
     return {**out, "moe": "moe.json"}
 
-
-def interrupt_behind(exc: BaseException) -> KeyboardInterrupt | None:
-    """The Ctrl-C (or SIGTERM's ``signals.Interrupted``) an exception was raised while
-    handling, if any: a C extension interrupted mid-call may answer with an error of its
-    own (numba loading a kernel from its cache raised ``SystemError``), which is still the
-    user's interrupt (exit code 130, "interrupted"), not a bug."""
-    seen: set[int] = set()
-    while exc is not None and id(exc) not in seen:
-        if isinstance(exc, KeyboardInterrupt):
-            return exc
-        seen.add(id(exc))
-        exc = exc.__cause__ or exc.__context__
-    return None
