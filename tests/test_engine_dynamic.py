@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import run_engine
+from conftest import built_network, run_engine
 
 ROOT = Path(__file__).resolve().parents[1]
 CFG = ROOT / "scenarios" / "flow_corridor" / "flow.sumocfg"
@@ -138,6 +138,31 @@ def test_control_lanes_keep_the_engine_to_its_lanes(tmp_path):
     assert authority["run"] == pytest.approx(
         1 - authority["overruled_vehicle_steps"] / authority["commanded_vehicle_steps"])
     assert 0.9 < authority["run"] <= 1.0
+
+
+def test_a_head_back_on_the_controlled_edges_leads_its_platoon_again(tmp_path):
+    """control_lanes = e_a, e_c with 50 m of e_gap between: the head is SUMO's on e_gap
+    while its follower, still on e_a, has it ahead; back on e_c it is the engine's again,
+    forms a platoon, and the follower joins it there. Before, its return crashed the run
+    (a handover of a slot without a vehicle, libsumo's "invalid null reference")."""
+    folder = built_network(tmp_path, "gap_edge")
+    out = tmp_path / "run"
+    run_engine(folder / "gap_edge.sumocfg", out, overrides=['control_lanes=["e_a", "e_c"]'])
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["n_collisions"] == 0
+    events = pd.read_csv(out / "platoons.csv")
+    head = events[events["vehicle"] == "c1"]
+    assert head["event"].tolist() == ["form", "leave", "form", "leave"]
+    # SUMO's for the 50 m of e_gap at 30 m/s: 1.7 s
+    left, back = head["time_s"].iloc[1], head["time_s"].iloc[2]
+    assert back - left == pytest.approx(50.0 / 30.0, abs=0.15)
+    again = head["platoon"].iloc[2]
+    joined = events[(events["vehicle"] == "c2") & (events["event"] == "join")
+                    & (events["platoon"] == again)]
+    assert len(joined) >= 1 and back <= joined["time_s"].min() < back + 5.0
+    driven = {r["id"]: r["commanded_steps"] for r in manifest["vehicles"]}
+    # c1 on e_a and e_c (2 km of its 2.05 at 30 m/s), less its 1.7 s on e_gap
+    assert driven["c1"] > 600
 
 
 def test_the_stage_clock_times_each_stage_of_the_loop_and_no_more_than_the_run(flow_run):

@@ -118,6 +118,7 @@ TESTS: dict[str, list[str]] = {
                                               "tests/test_core_formation_merge.py",
                                               "tests/test_comm_fleet.py"]
        for part in ("slots", "formation", "roles", "comm", "safety")},
+    "sumo_platoon/sumo/membership.py": ["tests/test_sumo_membership.py"],
     "sumo_platoon/sumo/road_rules.py": ["tests/test_sumo_road_rules.py",
                                         "tests/test_engine_stops.py", "tests/test_engine_lights.py",
                                         "tests/test_engine_limits.py"],

@@ -74,7 +74,7 @@ class Membership:
             self._refresh_views(state)
         return changed
 
-    def admit(self, state: RunState, vid: str, params, communicates: bool = False) -> int:
+    def admit(self, state: RunState, vid: str, params, communicates: bool = False) -> None:
         ad, fleet = self.adapter, state.fleet
         step_s = self.scenario.step_s
         length, min_gap, accel, decel = ad.vehicle_geometry(vid)
@@ -86,7 +86,7 @@ class Membership:
                                state.plan.max_decel(decel),
                                state.plan.max_speed(min(limit * factor, vtype_max)),
                                speed_factor=factor, vtype_max_speed_mps=vtype_max)
-            slot = fleet.admit_cav(vid, params, info, float(spd[0]), float(odo[0]))
+            fleet.admit_cav(vid, params, info, float(spd[0]), float(odo[0]))
             stop = ad.next_stop(vid)
             if stop is not None:
                 state.stops[vid] = stop
@@ -99,11 +99,10 @@ class Membership:
                                            "length_m": length})
         else:
             info = VehicleInfo(length, min_gap, communicates=communicates)
-            slot = fleet.admit_other(vid, info, float(spd[0]), float(odo[0]))
+            fleet.admit_other(vid, info, float(spd[0]), float(odo[0]))
             state.records.setdefault(vid, {"id": vid, "kind": "profile" if communicates
                                            else "other", "length_m": length})
         state.membership_changed = True
-        return slot
 
     def release(self, state: RunState, vid: str, events: PlatoonEventLog, t: float,
                 detail: str = "") -> None:
@@ -163,6 +162,11 @@ class Membership:
                                      strict=True) if inside(lane)]
         for vid in back:
             state.outside.discard(vid)
+            if vid in fleet.slot_of:
+                # a CAV behind it had it ahead meanwhile, so it holds a non-member's slot:
+                # freed first, else the CAV's slot would share its id and the orphan
+                # release below would free the CAV's instead (a crash at the next handover)
+                self.release(state, vid, events, t)
             self.admit(state, vid, plan.cav_params(vid, ad.vehicle_type(vid)))
         if state.membership_changed:
             self._refresh_views(state)
