@@ -17,7 +17,11 @@ time at which the state just read is valid.
 
 from __future__ import annotations
 
+import functools
 import math
+import os
+import signal
+import sys
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -109,17 +113,166 @@ except Exception as exc:
     sys.exit(1)
 libsumo.close()
 """
+# The child is a fork of this process where that is safe (_fork_is_safe): a fresh
+# interpreter spent ~0.58 s CPU on each check, 0.54 s of it importing libsumo, which a fork
+# inherits (imported here once a process). macOS keeps the fresh interpreter, as CPython's
+# multiprocessing does since 3.8 (its system libraries may run threads a fork does not
+# carry over), and Windows has no fork.
+_FORK_PLATFORM = hasattr(os, "fork") and sys.platform != "darwin"
 
 
 def sumo_one_step(args: Sequence[str], timeout_s: float, cwd: str | None = None) -> tuple[int, str]:
-    """(exit code, SUMO's messages) of SUMO started with ``args`` and stepped once, in a
-    child process; the options' own end is kept."""
+    """(exit code, SUMO's messages: its stderr, then its stdout) of SUMO started with
+    ``args`` and stepped once, in a child process; the options' own end is kept. A
+    signal's death is its negative number (-11: SIGSEGV), as subprocess gives it; past
+    ``timeout_s`` the child is killed and ``subprocess.TimeoutExpired`` raised."""
+    if _fork_is_safe():
+        return _one_step_forked(args, timeout_s, cwd)
+    return _one_step_fresh(args, timeout_s, cwd)
+
+
+def _one_step_fresh(args: Sequence[str], timeout_s: float, cwd: str | None) -> tuple[int, str]:
     import subprocess
-    import sys
 
     proc = subprocess.run([sys.executable, "-c", _ONE_STEP, *args], capture_output=True,
                           text=True, timeout=timeout_s, cwd=cwd)
     return proc.returncode, proc.stderr + proc.stdout
+
+
+def _fork_is_safe() -> bool:
+    """A fork may run the check: the platform has a safe fork and this process runs no
+    simulation of its own (the child would inherit it, and libsumo runs one at a time)."""
+    if not _FORK_PLATFORM:
+        return False
+    import libsumo  # paid once a process; the run that follows the check imports it anyway
+
+    try:
+        return not libsumo.simulation.isLoaded()
+    except Exception:  # pragma: no cover - a build without isLoaded: do not guess
+        return False
+
+
+@functools.cache
+def _libc_fflush():
+    """C's fflush, to empty stdio's buffers (SUMO's std::cout writes through them) before
+    the fork (the child must not write the parent's pending bytes) and before the child's
+    os._exit (which flushes nothing); None where ctypes cannot find it."""
+    try:
+        import ctypes
+
+        flush = ctypes.CDLL(None).fflush
+    except (ImportError, OSError, AttributeError):  # pragma: no cover
+        return None
+    flush.argtypes = [ctypes.c_void_p]
+    return flush
+
+
+def _one_step_forked(args: Sequence[str], timeout_s: float, cwd: str | None) -> tuple[int, str]:
+    import subprocess
+    import tempfile
+    import time
+    import warnings
+
+    import libsumo
+
+    flush = _libc_fflush()
+    command = ["sumo", *args]
+    with tempfile.TemporaryDirectory(prefix="sumo-platoon-step-") as tmp:
+        out_path, err_path = os.path.join(tmp, "stdout"), os.path.join(tmp, "stderr")
+        # what this process has buffered is written once, by it, not again by the child
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (AttributeError, OSError, ValueError):
+                pass
+        if flush is not None:
+            flush(None)
+        with warnings.catch_warnings():
+            # Python 3.12+ warns of a fork in a process with threads (tqdm, numba, Dask):
+            # the child below only calls libsumo and os, no lock another thread may hold
+            warnings.simplefilter("ignore", DeprecationWarning)
+            pid = os.fork()
+        if pid == 0:  # pragma: no cover - the child (its coverage is not collected)
+            _one_step_child(libsumo, command, out_path, err_path, cwd, flush)
+        status = _wait_or_kill(pid, time.monotonic() + timeout_s)
+        texts = []
+        for path in (err_path, out_path):
+            try:
+                with open(path, encoding="utf-8", errors="replace") as f:
+                    texts.append(f.read())
+            except FileNotFoundError:  # killed before it opened them
+                texts.append("")
+    if status is None:
+        raise subprocess.TimeoutExpired(command, timeout_s, output=texts[1], stderr=texts[0])
+    return os.waitstatus_to_exitcode(status), texts[0] + texts[1]
+
+
+def _one_step_child(libsumo, command: list[str], out_path: str, err_path: str,
+                    cwd: str | None, flush) -> None:
+    """The forked child: SUMO's messages (written by C++ straight to fds 1 and 2) into the
+    files, one step, and os._exit, so that none of the parent's atexit handlers, buffers
+    or finally blocks runs here. Only libsumo and os: another thread of the parent may
+    have held a lock (a stream's, logging's) at the fork, which no one here would release."""
+    code = 1
+    try:
+        # the parent's Python handlers (the engine's, a sweep's) are not this child's: a
+        # Ctrl-C or SIGTERM to the group ends it, and the parent reports it
+        for number in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(number, signal.SIG_DFL)
+        # nor is a faulthandler the parent enabled (pytest's): SUMO's crash is the child's
+        # exit status, not a Python traceback on the parent's stderr
+        faulthandler = sys.modules.get("faulthandler")
+        if faulthandler is not None:
+            faulthandler.disable()
+        for fd, path in ((1, out_path), (2, err_path)):
+            os.dup2(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600), fd)
+        if cwd is not None:
+            os.chdir(cwd)
+        try:
+            libsumo.start(command)
+            libsumo.simulationStep()
+        except Exception as exc:
+            os.write(2, f"Error: {exc}\n".encode("utf-8", "replace"))
+        else:
+            libsumo.close()
+            code = 0
+    except BaseException:  # a Ctrl-C, a failed dup2: not the parent's business to go on here
+        code = 1
+    finally:
+        if flush is not None:
+            flush(None)
+        os._exit(code)
+
+
+def _wait_or_kill(pid: int, deadline: float) -> int | None:
+    """The child's wait status, or None after killing it at ``deadline``; the child is
+    reaped whatever happens here (a Ctrl-C while waiting kills it too)."""
+    import time
+
+    pause = 0.002
+    try:
+        while True:
+            done, status = os.waitpid(pid, os.WNOHANG)
+            if done:
+                return status
+            left = deadline - time.monotonic()
+            if left <= 0:
+                break
+            time.sleep(min(pause, left))
+            pause = min(pause * 2, 0.05)
+    except BaseException:
+        _kill(pid)
+        raise
+    _kill(pid)
+    return None
+
+
+def _kill(pid: int) -> None:
+    try:
+        os.kill(pid, signal.SIGKILL)
+    except ProcessLookupError:  # pragma: no cover - gone already
+        pass
+    os.waitpid(pid, 0)
 
 
 class SumoAdapter:

@@ -1,0 +1,205 @@
+"""The pre-run check's child (sumo/adapter.py, ``sumo_one_step``): SUMO started with the
+options and stepped once in a process of its own, forked from this one where that is safe,
+a fresh interpreter (the fallback: macOS, Windows, a process running a simulation) else.
+
+Both paths must give the same (exit code, messages) on SUMO's refusals, its crash
+(a variableSpeedSign whose file is missing: SIGSEGV after SUMO's message), and a timeout;
+the fork must not run the parent's atexit handlers or write its buffered output again.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import threading
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+from conftest import NETWORKS, REPO, run_python
+
+from sumo_platoon.scenario.model import OutputSpec, Scenario
+from sumo_platoon.sumo import adapter
+from sumo_platoon.sumo.options import dry_check_config, sumo_dry_check
+
+DATA = REPO / "tests" / "data"
+
+
+@pytest.fixture(params=["fork", "fresh"])
+def path(request, monkeypatch) -> str:
+    """Each test on both paths; each path made sure of: the fork path may not start a
+    fresh interpreter, the fresh one may not fork."""
+    if request.param == "fork":
+        assert adapter._fork_is_safe()  # Linux, no simulation in this process
+
+        def no_fresh(*args, **kwargs):
+            raise AssertionError("the fork path started a fresh interpreter")
+        monkeypatch.setattr(adapter, "_one_step_fresh", no_fresh)
+    else:
+        monkeypatch.setattr(adapter, "_FORK_PLATFORM", False)
+
+        def no_fork(*args, **kwargs):
+            raise AssertionError("the fresh path forked")
+        monkeypatch.setattr(adapter, "_one_step_forked", no_fork)
+    return request.param
+
+
+@pytest.fixture()
+def folders(tmp_path) -> dict[str, Path]:
+    """The shipped test configurations, the net by absolute path: as given, with a route
+    that does not exist, and with the variable speed sign's file missing."""
+    out = {}
+    for name, source, cfg in (("opts", "sumocfg_options", "user.sumocfg"),
+                              ("vss", "vss_file", "vss.sumocfg")):
+        folder = tmp_path / name
+        shutil.copytree(DATA / source, folder)
+        text = (folder / cfg).read_text().replace("../../../networks", str(NETWORKS))
+        (folder / cfg).write_text(text)
+        out[name] = folder / cfg
+    bad = tmp_path / "badroute"
+    shutil.copytree(tmp_path / "opts", bad)
+    rou = bad / "user.rou.xml"
+    rou.write_text(rou.read_text().replace('route="routeRight"', 'route="nowhere"'))
+    out["badroute"] = bad / "user.sumocfg"
+    missing = tmp_path / "vss_missing"
+    shutil.copytree(tmp_path / "vss", missing)
+    shutil.rmtree(missing / "defs")
+    out["vss_missing"] = missing / "vss.sumocfg"
+    return out
+
+
+def test_sumo_accepts_a_good_configuration(path, folders, tmp_path):
+    code, text = adapter.sumo_one_step(["-c", str(folders["opts"]), "--no-warnings", "true",
+                                        "--fcd-output", str(tmp_path / "x.xml")], 60)
+    assert (code, text) == (0, "")
+    assert (tmp_path / "x.xml").is_file()  # SUMO ran and closed its output
+
+
+def test_an_error_sumo_reports_and_goes_on_from(path, folders):
+    code, text = adapter.sumo_one_step(["-c", str(folders["opts"]), "--no-warnings", "true",
+                                        "--collision.action", "explode"], 60)
+    assert (code, text) == (0, "Error: Invalid collision.action 'explode'.\n")
+
+
+def test_a_load_error_exits_1_with_sumos_message(path, folders):
+    code, text = adapter.sumo_one_step(["-c", str(folders["badroute"]), "--no-warnings", "true"], 60)
+    assert (code, text) == (1, "Error: The route 'nowhere' for flow 'f' is not known.\n")
+
+
+def test_bad_options_give_every_line_of_sumos_message_and_the_cwd_is_the_childs(path, tmp_path):
+    (tmp_path / "here.net.xml").write_text("")
+    code, text = adapter.sumo_one_step(["-n", "here.net.xml"], 60, cwd=str(tmp_path))
+    assert code == 1 and "here.net.xml" in text and "not accessible" not in text  # found in cwd
+    code, text = adapter.sumo_one_step(["--no-such-option", "1"], 60)
+    assert (code, text) == (1, "Error: On processing option '--no-such-option':\n"
+                            " No option with the name 'no-such-option' exists.\n"
+                            "Error: The parameter '1' is not allowed in this context.\n"
+                            " Switch or parameter name expected.\n"
+                            "Error: Could not parse commandline options.\n")
+
+
+def test_sumos_crash_is_a_signal_death_with_its_message(path, folders):
+    # SUMO prints its message, then libsumo ends the process with SIGSEGV
+    cfg = folders["vss_missing"]
+    code, text = adapter.sumo_one_step(["-c", str(cfg), "--no-warnings", "true"], 60,
+                                       cwd=str(cfg.parent))
+    assert code == -11
+    assert text == f"Error: Cannot read file '{cfg.parent / 'defs/vss.def.xml'}'!\nError: Process Error\n"
+    # the callers keep SUMO's line and drop the bare "Process Error"
+    message = dry_check_config(cfg)
+    assert message is not None and message.startswith("Error: Cannot read file '")
+    assert message.endswith("defs/vss.def.xml'!") and "Process Error" not in message
+    assert dry_check_config(folders["vss"]) is None  # the file there: accepted
+
+
+def test_the_dry_check_on_both_paths(path, folders):
+    cfg = folders["opts"]
+    scenario = Scenario(name="u", source=cfg, network=NETWORKS / "short.net.xml", sumocfg=cfg,
+                        duration_s=20.0, outputs=OutputSpec(fcd=False))
+    assert sumo_dry_check(scenario) is None
+    message = sumo_dry_check(replace(scenario, sumo_args=("--collision.action", "explode")))
+    assert message == "Error: Invalid collision.action 'explode'."
+
+
+def test_a_check_past_its_timeout_is_killed_and_said(path, folders, monkeypatch):
+    if path == "fork":
+        import libsumo
+
+        # the fork inherits this process's libsumo, patched: its one step never ends
+        monkeypatch.setattr(libsumo, "simulationStep", lambda: time.sleep(60))
+    else:
+        monkeypatch.setattr(adapter, "_ONE_STEP", "import time; time.sleep(60)")
+    started = time.monotonic()
+    with pytest.raises(subprocess.TimeoutExpired) as err:
+        adapter.sumo_one_step(["-c", str(folders["opts"])], 1.0)
+    assert 1.0 <= time.monotonic() - started < 10
+    assert err.value.timeout == 1.0
+    started = time.monotonic()
+    message = dry_check_config(folders["opts"], timeout_s=0.5)
+    assert 0.5 <= time.monotonic() - started < 10
+    assert message.startswith("could not run sumo to check the options: Command '")
+    assert message.endswith("' timed out after 0.5 seconds")
+
+
+def test_the_fork_runs_no_atexit_handler_and_writes_no_buffered_output_twice(tmp_path):
+    # in a process of its own (forked from conftest's server): its stdout is a file, so
+    # Python's and C's buffers both hold what was printed until a flush; its handlers run
+    # once, when it calls them at its end (run_python's process leaves with os._exit)
+    ran = tmp_path / "atexit.txt"
+    snippet = f"""
+import atexit, ctypes
+from sumo_platoon.sumo import adapter
+atexit.register(lambda: open({str(ran)!r}, "a").write("atexit ran\\n"))
+print("python line", end="")
+ctypes.CDLL(None).printf(b"C line|")
+code, text = adapter.sumo_one_step(["--no-such-option", "1"], 60)
+assert adapter._fork_is_safe()
+print("|", code, "C line" in text or "python line" in text)
+atexit._run_exitfuncs()
+"""
+    proc = run_python(snippet)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout == "python lineC line|| 1 False\n"
+    assert ran.read_text() == "atexit ran\n"
+
+
+def test_a_process_running_a_simulation_checks_in_a_fresh_interpreter():
+    snippet = f"""
+import libsumo
+from sumo_platoon.sumo import adapter
+assert adapter._fork_is_safe()
+libsumo.start(["sumo", "-n", {str(NETWORKS / "short.net.xml")!r}, "--end", "5"])
+assert not adapter._fork_is_safe()
+calls = []
+fresh = adapter._one_step_fresh
+adapter._one_step_fresh = lambda *a: calls.append(a) or fresh(*a)
+code, text = adapter.sumo_one_step(["--no-such-option", "1"], 60)
+libsumo.simulationStep()  # this process's own simulation goes on
+print(code, len(calls), libsumo.simulation.getTime())
+libsumo.close()
+assert adapter._fork_is_safe()
+"""
+    proc = run_python(snippet)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout == "1 1 1.0\n"
+
+
+def test_a_thread_writing_all_the_time_does_not_hold_up_the_forked_child(folders):
+    # the child touches no Python stream: a lock a writing thread held at the fork is not
+    # waited for (the check used to print to sys.stderr in its own interpreter)
+    stop = threading.Event()
+
+    def chatter():
+        import sys
+
+        while not stop.is_set():
+            sys.stderr.write(".")
+    thread = threading.Thread(target=chatter, daemon=True)
+    thread.start()
+    try:
+        results = [adapter.sumo_one_step(["-c", str(folders["badroute"])], 20) for _ in range(5)]
+    finally:
+        stop.set()
+        thread.join()
+    assert results == [(1, "Error: The route 'nowhere' for flow 'f' is not known.\n")] * 5
