@@ -74,6 +74,11 @@ def test_sumo_accepts_a_good_configuration(path, folders, tmp_path):
                                         "--fcd-output", str(tmp_path / "x.xml")], 60)
     assert (code, text) == (0, "")
     assert (tmp_path / "x.xml").is_file()  # SUMO ran and closed its output
+    # what SUMO writes to its stdout comes after its stderr
+    code, text = adapter.sumo_one_step(["-c", str(folders["opts"]), "--verbose", "true",
+                                        "--collision.action", "explode"], 60)
+    assert code == 0 and text.startswith("Error: Invalid collision.action 'explode'.\n")
+    assert f"Loading net-file from '{NETWORKS / 'short.net.xml'}' ... done" in text
 
 
 def test_an_error_sumo_reports_and_goes_on_from(path, folders):
@@ -144,15 +149,22 @@ def test_a_check_past_its_timeout_is_killed_and_said(path, folders, monkeypatch)
 
 def test_the_fork_runs_no_atexit_handler_and_writes_no_buffered_output_twice(tmp_path):
     # in a process of its own (forked from conftest's server): its stdout is a file, so
-    # Python's and C's buffers both hold what was printed until a flush; its handlers run
+    # Python's and C's buffers hold what was printed until a flush; its atexit handlers run
     # once, when it calls them at its end (run_python's process leaves with os._exit)
     ran = tmp_path / "atexit.txt"
     snippet = f"""
 import atexit, ctypes
 from sumo_platoon.sumo import adapter
 atexit.register(lambda: open({str(ran)!r}, "a").write("atexit ran\\n"))
+libc = ctypes.CDLL(None)
+stdout = ctypes.c_void_p.in_dll(libc, "stdout")
+# C's stdout fully buffered, in a buffer of its own (PYTHONUNBUFFERED made it unbuffered)
+buffer = ctypes.create_string_buffer(4096)
+libc.setvbuf.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_size_t]
+libc.setvbuf(stdout, buffer, 0, 4096)  # 0: _IOFBF
+libc.fputs.argtypes = [ctypes.c_char_p, ctypes.c_void_p]
 print("python line", end="")
-ctypes.CDLL(None).printf(b"C line|")
+libc.fputs(b"C line|", stdout)
 code, text = adapter.sumo_one_step(["--no-such-option", "1"], 60)
 assert adapter._fork_is_safe()
 print("|", code, "C line" in text or "python line" in text)
