@@ -196,7 +196,7 @@ def engine_command(scenario: Path, run_dir: Path, overrides=(), args=("--no-moe"
 _CLI_PRELOAD = ("sumo_platoon.cli.main", "sumo_platoon.cli.run_cmd", "sumo_platoon.sumo.engine",
                 "sumo_platoon.api", "sumo_platoon.precheck", "sumo_platoon.measures.run",
                 "sumo_platoon.outputs.verify", "sumo_platoon.outputs.fcd", "libsumo",
-                "pyarrow.parquet", "pandas", "conftest")
+                "pyarrow.parquet", "pandas", "conftest", "forkserver_warm")
 _forkserver = None
 # SUMO_PLATOON_RUN_LOG=FILE: each run_cli run appends a JSON line (argv, wall and CPU
 # seconds, the test that asked): how the suite's SUMO time is spent, and which runs repeat.
@@ -262,6 +262,7 @@ def _forked(target, args: tuple, timeout_s: float, what: list[str]) -> tuple[int
     standard output and error sent to files: (exit code, stdout, stderr)."""
     global _forkserver
     import multiprocessing
+    import multiprocessing.forkserver
     import tempfile
 
     if _forkserver is None:
@@ -269,6 +270,16 @@ def _forked(target, args: tuple, timeout_s: float, what: list[str]) -> tuple[int
             sys.path.insert(0, str(REPO))
         _forkserver = multiprocessing.get_context("forkserver")
         _forkserver.set_forkserver_preload(list(_CLI_PRELOAD))
+        # the server imports its preload with '' (its cwd) first on its path: Python 3.11
+        # does not give it the sys.path it sends, and skips a module it cannot find
+        # silently, so it starts in tests/ to find conftest and forkserver_warm (each run
+        # imported conftest, pytest with it, itself; and the kernels were never preloaded)
+        here = os.getcwd()
+        os.chdir(Path(__file__).resolve().parent)
+        try:
+            multiprocessing.forkserver.ensure_running()
+        finally:
+            os.chdir(here)
     with tempfile.TemporaryDirectory(prefix="sumo-platoon-cli-") as tmp:
         out, err = os.path.join(tmp, "stdout"), os.path.join(tmp, "stderr")
         proc = _forkserver.Process(target=target, args=(*args, out, err,
