@@ -28,8 +28,9 @@ DATA = REPO / "tests" / "data"
 
 @pytest.fixture(params=["fork", "fresh"])
 def path(request, monkeypatch) -> str:
-    """Each test on both paths; each path made sure of: the fork path may not start a
-    fresh interpreter, the fresh one may not fork."""
+    """A test on both paths (``fork``: the fork path only; a fresh interpreter costs about
+    0.5 s CPU a check), each made sure of: the fork path may not start a fresh
+    interpreter, the fresh one may not fork."""
     if request.param == "fork":
         assert adapter._fork_is_safe()  # Linux, no simulation in this process
 
@@ -43,6 +44,16 @@ def path(request, monkeypatch) -> str:
             raise AssertionError("the fresh path forked")
         monkeypatch.setattr(adapter, "_one_step_forked", no_fork)
     return request.param
+
+
+@pytest.fixture()
+def fork(monkeypatch) -> str:
+    assert adapter._fork_is_safe()
+
+    def no_fresh(*args, **kwargs):
+        raise AssertionError("the fork path started a fresh interpreter")
+    monkeypatch.setattr(adapter, "_one_step_fresh", no_fresh)
+    return "fork"
 
 
 @pytest.fixture()
@@ -69,7 +80,7 @@ def folders(tmp_path) -> dict[str, Path]:
     return out
 
 
-def test_sumo_accepts_a_good_configuration(path, folders, tmp_path):
+def test_sumo_accepts_a_good_configuration(fork, folders, tmp_path):
     code, text = adapter.sumo_one_step(["-c", str(folders["opts"]), "--no-warnings", "true",
                                         "--fcd-output", str(tmp_path / "x.xml")], 60)
     assert (code, text) == (0, "")
@@ -92,7 +103,7 @@ def test_a_load_error_exits_1_with_sumos_message(path, folders):
     assert (code, text) == (1, "Error: The route 'nowhere' for flow 'f' is not known.\n")
 
 
-def test_bad_options_give_every_line_of_sumos_message_and_the_cwd_is_the_childs(path, tmp_path):
+def test_bad_options_give_every_line_of_sumos_message_and_the_cwd_is_the_childs(fork, tmp_path):
     (tmp_path / "here.net.xml").write_text("")
     code, text = adapter.sumo_one_step(["-n", "here.net.xml"], 60, cwd=str(tmp_path))
     assert code == 1 and "here.net.xml" in text and "not accessible" not in text  # found in cwd
@@ -111,20 +122,20 @@ def test_sumos_crash_is_a_signal_death_with_its_message(path, folders):
                                        cwd=str(cfg.parent))
     assert code == -11
     assert text == f"Error: Cannot read file '{cfg.parent / 'defs/vss.def.xml'}'!\nError: Process Error\n"
-    # the callers keep SUMO's line and drop the bare "Process Error"
-    message = dry_check_config(cfg)
-    assert message is not None and message.startswith("Error: Cannot read file '")
-    assert message.endswith("defs/vss.def.xml'!") and "Process Error" not in message
-    assert dry_check_config(folders["vss"]) is None  # the file there: accepted
 
 
-def test_the_dry_check_on_both_paths(path, folders):
+def test_the_dry_check_keeps_sumos_lines(fork, folders):
     cfg = folders["opts"]
     scenario = Scenario(name="u", source=cfg, network=NETWORKS / "short.net.xml", sumocfg=cfg,
                         duration_s=20.0, outputs=OutputSpec(fcd=False))
     assert sumo_dry_check(scenario) is None
     message = sumo_dry_check(replace(scenario, sumo_args=("--collision.action", "explode")))
     assert message == "Error: Invalid collision.action 'explode'."
+    # SUMO's crash: the callers keep SUMO's line and drop the bare "Process Error"
+    message = dry_check_config(folders["vss_missing"])
+    assert message is not None and message.startswith("Error: Cannot read file '")
+    assert message.endswith("defs/vss.def.xml'!") and "Process Error" not in message
+    assert dry_check_config(folders["vss"]) is None  # the file there: accepted
 
 
 def test_a_check_past_its_timeout_is_killed_and_said(path, folders, monkeypatch):
