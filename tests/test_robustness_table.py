@@ -28,7 +28,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import sumolib
-from conftest import check_doc_block
+from conftest import check_doc_block, run_cli
 
 from sumo_platoon.cli.main import main
 
@@ -245,12 +245,12 @@ positions_m = [600.0]
 
 
 def _runs(ws: Path, *argvs: list[str]) -> None:
-    """Real runs, each in a process of its own (libsumo: one simulation a process), at once."""
-    procs = [subprocess.Popen([sys.executable, "-m", "sumo_platoon", *argv], cwd=ws,
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT) for argv in argvs]
-    for proc in procs:
-        out, _ = proc.communicate(timeout=120)
-        assert proc.returncode == 0, out.decode()
+    """Real runs, each in a process of its own (libsumo: one simulation a process), forked
+    from conftest's warm server one after the other (two fresh interpreters at once cost
+    about 1 s CPU each of imports more, and the suite is CPU-bound)."""
+    for argv in argvs:
+        proc = run_cli(argv, cwd=ws)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
 def _copy_run(ws: Path, src: str, dst: str) -> Path:
