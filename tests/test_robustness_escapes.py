@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import check_doc_block, run_cli
+from conftest import check_doc_block, run_cli, run_python
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs" / "robustness.md"
@@ -49,13 +49,14 @@ def _env() -> dict[str, str]:
 
 
 def cli(cwd: Path, *argv: str, code: str | None = None) -> tuple[int, str]:
-    """``sumo-platoon ARGV`` in ``cwd`` (or the Python ``code`` there, in a fresh
-    interpreter); (exit, stderr)."""
+    """``sumo-platoon ARGV`` in ``cwd`` (or the Python ``code`` there, as ``python -c CODE
+    ARGV`` runs it, in a process forked from conftest's warm server: what it patches is
+    looked up at run time); (exit, stderr)."""
     if code is None:
         proc = run_cli(list(argv), timeout_s=300, cwd=cwd)
         return proc.returncode, proc.stderr
-    proc = subprocess.run([sys.executable, "-c", code, *argv], cwd=cwd, env=_env(),
-                          capture_output=True, text=True, timeout=300)
+    proc = run_python(f"import os, sys\nos.chdir({str(cwd)!r})\nsys.argv[1:] = {list(argv)!r}\n"
+                      + code, timeout_s=300)
     return proc.returncode, proc.stderr
 
 
