@@ -192,7 +192,8 @@ def engine_command(scenario: Path, run_dir: Path, overrides=(), args=("--no-moe"
 
 # What a `sumo-platoon run` imports: loaded once in a fork server, so that each run's own
 # process (forked from it: libsumo is loaded there but never started) does not pay a fresh
-# interpreter's ~0.9 s of imports. The same as studies/zygote.py does for sweep points.
+# interpreter's ~0.9 s of imports. The same as studies/zygote.py does for sweep points;
+# forkserver_warm, last, also loads what a sweep's worker slot loads (the fleet's kernels).
 _CLI_PRELOAD = ("sumo_platoon.cli.main", "sumo_platoon.cli.run_cmd", "sumo_platoon.sumo.engine",
                 "sumo_platoon.api", "sumo_platoon.precheck", "sumo_platoon.measures.run",
                 "sumo_platoon.outputs.verify", "sumo_platoon.outputs.fcd", "libsumo",
