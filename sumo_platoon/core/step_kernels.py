@@ -444,6 +444,25 @@ def links_moved(cav_slots, ahead, front_to_front_m, position, link_before, ahead
     return n
 
 
+
+# -- the incident watch (sumo/incidents.py), after every SUMO step ---------------------
+@njit
+def hard_braking(speed, slots, before, dt, now, decel, hard):
+    """now[j] = speed[slots[j]]; decel[j] = (before[j] - now[j]) / dt, numpy's expression
+    (NaN where nothing was before); the indices j past 1 m/s^2 into ``hard``; returns how
+    many (one call where the watch made six numpy calls a step)."""
+    n = 0
+    for j in range(slots.size):
+        v = speed[slots[j]]
+        now[j] = v
+        d = (before[j] - v) / dt
+        decel[j] = d
+        if d > 1.0:
+            hard[n] = j
+            n += 1
+    return n
+
+
 _warm = False
 _warm_comm = False
 
@@ -482,4 +501,5 @@ def warm(comm: bool = False) -> None:
     leaders_ahead(f, 1.0, i.copy(), i.copy())
     front_to_front(f, i, i, f, f, f.copy())
     links_moved(i, i, f, f, f, i, 0.01, f.copy(), b.copy())
+    hard_braking(f, i, f, 0.1, f.copy(), f.copy(), i.copy())
     _warm = True

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sumo_platoon.core.jit import kernels
 from sumo_platoon.sumo.observers import StepObserver
 from sumo_platoon.sumo.outputs_setup import CAV_DECEL_MPS2, CAV_EMERGENCY_DECEL_MPS2
 
@@ -49,7 +50,11 @@ class IncidentWatch(StepObserver):
     _bound: dict[str, float] = field(default_factory=dict)
     _ids: list[str] | None = None
     _speeds: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    _spare: np.ndarray = field(default_factory=lambda: np.zeros(0))  # the speeds' next buffer
+    _decel: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    _hard: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
     _time_s: float = float("nan")
+    _kernels: object = None  # core/step_kernels.py, on the first comparison
 
     def _note(self, kind: str, time_s: float, vehicle: str, what: str) -> None:
         self.counts[kind] += 1
@@ -92,9 +97,12 @@ class IncidentWatch(StepObserver):
         """Compare the CAV speeds the engine sensed at ``time_s`` with the step before."""
         if time_s == self._time_s:
             return
-        # every step, after SUMO's: each numpy call here costs 5-10 us on cold caches, so
-        # as few as there can be (fancy indexing copies already; NaN - x raises nothing)
-        ids, speeds = state.cav_ids, state.fleet.speed_mps[state.cav_slots]
+        # every step, after SUMO's: a numpy call here costs 5-10 us on the caches SUMO's
+        # step left cold, so one compiled call (core/step_kernels.py) does the gather, the
+        # decelerations and the test; the speeds go into the buffer of two steps ago
+        ids, slots = state.cav_ids, state.cav_slots
+        n = len(ids)
+        speeds = self._spare if self._spare.size == n else np.empty(n)
         if self._ids is not None and ids and self._time_s == self._time_s:  # not NaN
             dt = time_s - self._time_s
             if ids is self._ids:
@@ -102,9 +110,14 @@ class IncidentWatch(StepObserver):
             else:
                 old = dict(zip(self._ids, self._speeds.tolist(), strict=True))
                 before = np.array([old.get(v, np.nan) for v in ids])
-            decel = (before - speeds) / dt
-            hard = (decel > 1.0).nonzero()[0]
-            for j in hard.tolist() if hard.size else ():  # the few braking hard: their bound
+            if self._decel.size != n:
+                self._decel, self._hard = np.empty(n), np.empty(n, dtype=np.intp)
+            decel = self._decel
+            if self._kernels is None:
+                self._kernels = kernels()
+            n_hard = self._kernels.hard_braking(state.fleet.speed_mps, slots, before, dt,
+                                                speeds, decel, self._hard)
+            for j in self._hard[:n_hard].tolist() if n_hard else ():  # the few: their bound
                 vid = ids[j]
                 if vid not in self._bound:
                     self._bound[vid] = emergency_bound_mps2(engine.adapter.emergency_decel_mps2(vid))
@@ -113,6 +126,9 @@ class IncidentWatch(StepObserver):
                                f"braked at {decel[j]:.4g} m/s^2 (from {before[j]:.4g} to "
                                f"{speeds[j]:.4g} m/s in {dt:g} s), past its vType's "
                                f"{self._bound[vid]:g} m/s^2")
+        else:
+            np.take(state.fleet.speed_mps, slots, out=speeds)
+        self._spare = self._speeds
         self._ids, self._speeds, self._time_s = ids, speeds, time_s
 
     def finished(self, engine, state) -> None:
