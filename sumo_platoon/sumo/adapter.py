@@ -494,12 +494,14 @@ class SumoAdapter:
         except self._errors as exc:
             raise SimulationError(f"reading the vehicles at t = {self.time_s():g} s failed: {exc}") from exc
 
-    def set_speeds(self, vehicle_ids: Sequence[str], speed_mps: np.ndarray) -> None:
+    def set_speeds(self, vehicle_ids: Sequence[str], speed_mps: np.ndarray | list[float]) -> None:
         """One setSpeed per vehicle (SUMO has no batch setter); applies in the next step."""
         if len(vehicle_ids) != len(speed_mps):
             raise ValueError("one speed per vehicle")
+        if isinstance(speed_mps, np.ndarray):
+            speed_mps = speed_mps.tolist()
         try:
-            deque(map(self._set_speed, vehicle_ids, speed_mps.tolist()), maxlen=0)
+            deque(map(self._set_speed, vehicle_ids, speed_mps), maxlen=0)
         except self._errors as exc:
             raise SimulationError(f"setSpeed failed at t = {self.time_s():g} s: {exc}") from exc
 

@@ -120,6 +120,7 @@ class Engine:
         self.clock = StageClock()  # the manifest's timing_s
         self._odometer, self._speed = np.zeros(0), np.zeros(0)  # sensed, when not in place
         self._limits_every = 0  # steps between two reads of the CAVs' speed limits
+        self._opening_gaps = False  # lanes that end or close: CAVs open gaps for mergers
         if self.options.gui:  # CAVs coloured by platoon and role (docs/engine.md, legend)
             from sumo_platoon.sumo.gui_colours import PlatoonColours
 
@@ -149,6 +150,7 @@ class Engine:
         self.overrules = OverruleLog(self.files.staged(OVERRULES_CSV))
         ending, closable = state.plan.merge_lanes
         self.gaps = GapOpening(self.adapter, ending, closable)
+        self._opening_gaps = bool(self.gaps)  # fixed for the run: no call a step to ask
         t0 = time.perf_counter()
         status, reason = "ok", None
         reraise: BaseException | None = None
@@ -244,8 +246,9 @@ class Engine:
         self._limits_every = (max(1, int(round(SPEED_LIMIT_REFRESH_S / step_s)))
                               if state.plan.saturate else 0)
         sense, form, decide, actuate, sumo_step, after_step = self._stages()
+        start_s, stop_when_empty = state.start_time_s, state.plan.stop_when_empty
         for k in range(n_steps + 1):
-            t = state.start_time_s + k * step_s
+            t = start_s + k * step_s
             fleet_changed = sense(state, events, t)
             form(state, events, t, k, fleet_changed)
             target = decide(state, log, events, t, k)
@@ -259,7 +262,7 @@ class Engine:
             after_step(state)
             for observer in self.observers:
                 observer.stepped(self, state, k)
-            if state.plan.stop_when_empty and self.adapter.vehicles_expected() == 0:
+            if stop_when_empty and self.adapter.vehicles_expected() == 0:
                 state.steps_done = k + 1
                 state.warnings.append(f"SUMO's demand ended at t = {t + step_s:g} s, "
                                       f"before the planned {n_steps} steps")
@@ -301,11 +304,11 @@ class Engine:
         fleet = state.fleet
         if k % state.plan.formation_every_steps == 0 or fleet_changed:
             self.members.form(state, events, t)
-        else:
+        elif fleet.controlled_changed:  # the usual step: nothing to refresh, no call
             self.members.refresh_controlled(state)
         if self._limits_every and k % self._limits_every == 0 and state.controlled_ids:
             self.members.road.refresh_speed_limits(state)
-        if self.gaps:
+        if self._opening_gaps:
             fleet.set_merge_caps(*self.gaps.caps(fleet))
 
     def _decide(self, state: RunState, log: EngineLog, events: PlatoonEventLog, t: float,
@@ -318,7 +321,7 @@ class Engine:
         if self.options.comm_outages:
             fleet.silence(self._silent(state, t))
         if state.actor_accels_mps2 is not None:  # a profile leader's own, broadcast
-            result = fleet.step(state.actor_accels_mps2[:, k], state.actor_slots)
+            result = fleet.step(state.actor_accels_mps2[k], state.actor_slots)
         else:
             result = fleet.step()
         comm_events = fleet.take_comm_events()
@@ -327,7 +330,8 @@ class Engine:
         if result.overruled.size:
             self.overrules.add(t, fleet, result.overruled, fleet.authority,
                                self.adapter.overrule_context)
-        self.members.refresh_controlled(state)  # a degradation may re-plan inside the step
+        if fleet.controlled_changed:  # a degradation may re-plan inside the step
+            self.members.refresh_controlled(state)
         ctrl = state.controlled_slots
         if log.enabled:
             log.add(t, state.controlled_ids, result.command_mps2[ctrl],
@@ -335,10 +339,13 @@ class Engine:
         return result.controlled_next_speed_mps
 
     def _actuate(self, state: RunState, target: np.ndarray, k: int) -> None:
-        """The controlled CAVs' next speeds; a profile leader's is its profile's."""
-        self.adapter.set_speeds(state.controlled_ids, target)
+        """The controlled CAVs' next speeds; a profile leader's is its profile's (one
+        call to the adapter for both, in that order)."""
         if state.actor_ids:
-            self.adapter.set_speeds(state.actor_ids, state.actor_speeds_mps[:, k + 1])
+            self.adapter.set_speeds(state.controlled_ids + state.actor_ids,
+                                    target.tolist() + state.actor_speeds_mps[k + 1].tolist())
+        else:
+            self.adapter.set_speeds(state.controlled_ids, target)
 
     def _silent(self, state: RunState, t: float) -> list[int]:
         """The slots of the scripted outages' senders silent at ``t`` (a few per run)."""
