@@ -169,20 +169,27 @@ def weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
     """Command and spacing error of every slot (``core/control.py``'s layout): slot t of
     column v reads the history sample at ``base + offsets[t, v]``, positions (t <
     ``n_positions``) relative to the column's own newest one; out[q, v] = sum over t of
-    weights[q, t, v] x sample, plus constant[q, v] (einsum's order: t ascending from 0)."""
+    weights[q, t, v] x sample, plus constant[q, v] (einsum's order: t ascending from 0).
+
+    Term by term over every column (t outer): ``offsets[t]`` and ``weights[q, t]`` are read
+    in memory order. Column by column (each column's terms 8 kB apart at 1,024 slots) the
+    same sums took 82 us a call against 17 on warm caches (1,024 slots, 8 terms); each
+    column's sum still adds its terms in t order, so the result is the same to the bit."""
     n_terms, n = offsets.shape
     for v in range(n):
-        own = flat[base + v]  # the newest row's POSITION block comes first
-        c = 0.0
-        e = 0.0
-        for t in range(n_terms):
+        out[0, v] = 0.0
+        out[1, v] = 0.0
+    for t in range(n_terms):
+        relative = t < n_positions
+        for v in range(n):
             sample = flat[base + offsets[t, v]]
-            if t < n_positions:
-                sample = sample - own
-            c += weights[0, t, v] * sample
-            e += weights[1, t, v] * sample
-        out[0, v] = c + constant[0, v]
-        out[1, v] = e + constant[1, v]
+            if relative:
+                sample = sample - flat[base + v]  # the newest row's POSITION block first
+            out[0, v] += weights[0, t, v] * sample
+            out[1, v] += weights[1, t, v] * sample
+    for v in range(n):
+        out[0, v] = out[0, v] + constant[0, v]
+        out[1, v] = out[1, v] + constant[1, v]
 
 
 # -- shape: the limiters ---------------------------------------------------------------
