@@ -407,6 +407,31 @@ def test_collision_braking_counts_the_link_in_the_gap():
     assert n == 1 and command[1] == -3.125
 
 
+def _slot_table(**rows) -> np.ndarray:
+    """The fleet's per-slot rows (step_kernels.SLOT_ROWS), each given by name."""
+    assert sorted(rows) == sorted(k.SLOT_ROWS)
+    return np.array([rows[name] for name in k.SLOT_ROWS], dtype=float)
+
+
+def test_the_slot_rows_are_the_fleets_arrays_views_of_one_table_after_a_resize():
+    from sumo_platoon.core.fleet import Fleet, VehicleInfo
+
+    f = Fleet(0.1, capacity=2)
+    for j in range(3):  # the third outgrows the two slots: the arrays double
+        f.admit_other(f"v{j}", VehicleInfo(4.0 + j, max_speed_mps=30.0 + j), 10.0 + j, 50.0 * j)
+    assert f.capacity == 4 and f._slot_table.shape == (len(k.SLOT_ROWS), 4)
+    for row, name in enumerate(k.SLOT_ROWS):
+        a = getattr(f, name)
+        assert a.base is f._slot_table and np.shares_memory(a, f._slot_table[row])
+    # what each slot was given survived the doubling, in its row
+    assert f._slot_table[k.LENGTH_ROW, :3].tolist() == [4.0, 5.0, 6.0]
+    assert f._slot_table[k.SPEED_ROW, :3].tolist() == [10.0, 11.0, 12.0]
+    assert f._slot_table[k.MAX_SPEED_ROW].tolist() == [30.0, 31.0, 32.0, np.inf]
+    assert np.isnan(f._slot_table[k.LINK_ROW]).all()
+    assert [k.SLOT_ROWS[r] for r in (k.POSITION_ROW, k.PREVIOUS_SPEED_ROW, k.NEXT_ROW)] == [
+        "odometer_m", "_prev_speed", "_next"]
+
+
 def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlled=(False, True),
               position=(100.0, 0.0), speed=(20.0, 20.0), previous=0.0, offset=0.0, rate=0.0,
               sensitivity=0.0):
@@ -419,17 +444,19 @@ def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlle
     urgent = np.array(urgent, dtype=bool)
     tr_offset, tr_rate = np.array([[offset]]), np.array([[rate]])
     none_i, none_f = np.zeros(0, dtype=i), np.zeros(0)
+    table = _slot_table(odometer_m=position, speed_mps=speed, link_m=(NAN, 0.0),
+                        length_m=(5.0, 5.0), max_accel=(2.6, 2.6), _neg_max_decel=(-4.5, -4.5),
+                        max_speed=(30.0, 30.0), _top_speed_factor=(1.0, 1.0),
+                        _accel_to_speed=(0.05, 0.05), _accel=(0.0, 0.0),
+                        _command_to_speed=(0.05, 0.05), _next=(0.0, 0.0), _prev_speed=speed)
     k.shape_and_actuate(
         command, np.zeros(2), none_i, np.array([1], dtype=i), check_urgent, False, urgent,
-        np.array([-1, 0], dtype=i), np.array(position), np.array([NAN, 0.0]), np.full(2, 5.0),
-        np.array(speed),
+        np.array([-1, 0], dtype=i), table,
         np.array([1], dtype=i), tr_offset, tr_rate, np.array([[sensitivity]]),
         np.array([previous]), np.full(2, 4.5), np.array([2.5, 2.0, 1.5, 0.5, 0.1]),
         np.zeros(1, dtype=bool), np.zeros(1, dtype=bool), False, none_f, np.zeros(2, dtype=bool),
         none_i, none_f, np.zeros(2, dtype=bool), np.array(is_controlled, dtype=bool),
-        none_i, none_f, np.full(2, -4.5), np.full(2, 2.6),
-        none_i, np.full(2, 30.0), np.ones(2), np.full(2, 0.05), np.zeros(2), np.full(2, 0.05),
-        np.zeros(2), np.array(speed), np.full(2, NAN))
+        none_i, none_f, none_i, np.full(2, NAN))
     return command, urgent, tr_offset[0, 0], tr_rate[0, 0]
 
 

@@ -167,9 +167,9 @@ class Fleet(FleetSlots, FleetFormation, FleetRoles, FleetComm, FleetSafety):
             known = np.ascontiguousarray(known, dtype=np.intp)
             known_accel_mps2 = np.ascontiguousarray(known_accel_mps2, dtype=float)
         n_sent, n_off = kernels.remember(
-            speed, self._prev_speed, self.step_s, authority.told_mps, authority.commanded,
-            authority.off, self._accel, history.buffer, history.advance(), history.capacity,
-            self.odometer_m, known, known_accel_mps2)
+            self._slot_table, self.step_s, authority.told_mps, authority.commanded,
+            authority.off, history.buffer, history.advance(), history.capacity, known,
+            known_accel_mps2)
         overruled = authority.record(n_sent, n_off, speed, self._prev_speed, self.step_s,
                                      self.max_decel)
         extra_age = None
@@ -191,14 +191,11 @@ class Fleet(FleetSlots, FleetFormation, FleetRoles, FleetComm, FleetSafety):
         told_sumo, finite, collisions, stops = kernels.shape_and_actuate(
             command, error, cruising, ctrl,
             bool(ctrl.size) and (self.collision_braking or active),
-            self.collision_braking, self._urgent, self.ahead, self.odometer_m, self.link_m,
-            self.length_m, speed, *transitions.state(), ceiling is not None,
+            self.collision_braking, self._urgent, self.ahead, self._slot_table,
+            *transitions.state(), ceiling is not None,
             _NO_VALUES if ceiling is None else ceiling, self._in_transition,
             self._stop_slots, self._stop_distance_m, self._stop_engaged, self.is_controlled,
-            self._capped_for_merge, self._merge_cap_mps2, self._neg_max_decel, self.max_accel,
-            self._capped, self.max_speed, self._top_speed_factor, self._accel_to_speed,
-            self._accel, self._command_to_speed, self._next, self._prev_speed,
-            authority.told_mps)
+            self._capped_for_merge, self._merge_cap_mps2, self._capped, authority.told_mps)
         if active:
             transitions.finish()
         self.collision_brakings += collisions

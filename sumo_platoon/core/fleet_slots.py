@@ -57,6 +57,14 @@ class FleetSlots:
         self._accel = np.zeros(capacity)
         self._next = np.full(capacity, np.nan)
         self._part = np.zeros(capacity)
+        # the arrays the compiled step reads, as rows of one table (a view each): its
+        # pipelines take one argument for the thirteen (core/step_kernels.SLOT_ROWS)
+        rows = self._kernels.SLOT_ROWS
+        table = np.empty((len(rows), capacity))
+        for row, name in enumerate(rows):
+            table[row] = getattr(self, name)
+            setattr(self, name, table[row])
+        self._slot_table = table
         self._controlled_slots = np.flatnonzero(self.is_controlled)
         self.ids.extend([None] * (capacity - old))
         self._free.extend(range(capacity - 1, old - 1, -1))

@@ -55,6 +55,17 @@ LIMITERS = (
     "top_speed",  # its top speed, as a bound on the command
 )
 
+# The fleet's per-slot float arrays the pipelines read, as the rows of one (13, capacity)
+# table (core/fleet_slots.py; each array is a view of its row): one argument per call
+# instead of thirteen, as numba's dispatcher types and unboxes every argument of every
+# call (about 0.1 us each, more on the caches SUMO's step left cold)
+SLOT_ROWS = ("odometer_m", "speed_mps", "link_m", "length_m", "max_accel", "_neg_max_decel",
+             "max_speed", "_top_speed_factor", "_accel_to_speed", "_accel",
+             "_command_to_speed", "_next", "_prev_speed")
+(POSITION_ROW, SPEED_ROW, LINK_ROW, LENGTH_ROW, MAX_ACCEL_ROW, NEG_MAX_DECEL_ROW,
+ MAX_SPEED_ROW, TOP_FACTOR_ROW, ACCEL_TO_SPEED_ROW, ACCEL_ROW, COMMAND_TO_SPEED_ROW,
+ NEXT_ROW, PREVIOUS_SPEED_ROW) = range(13)
+
 
 @njit
 def _min(a, b):
@@ -153,10 +164,13 @@ def history_row(rows, row, capacity, position, speed, accel, known, known_accel)
 
 
 @njit
-def remember(speed, previous_speed, step_s, told, commanded, off, accel, rows, row,
-             capacity, position, known, known_accel):
+def remember(slot_table, step_s, told, commanded, off, rows, row, capacity, known,
+             known_accel):
     """The stage before the laws: the overrule check, the sensed accelerations, the
-    history's new row; returns ``overrule_check``'s counts."""
+    history's new row; returns ``overrule_check``'s counts. ``slot_table``: the fleet's
+    per-slot rows (``SLOT_ROWS``)."""
+    speed, previous_speed = slot_table[SPEED_ROW], slot_table[PREVIOUS_SPEED_ROW]
+    accel, position = slot_table[ACCEL_ROW], slot_table[POSITION_ROW]
     counts = overrule_check(speed, told, commanded, off)
     sensed_accel(speed, previous_speed, step_s, accel)
     history_row(rows, row, capacity, position, speed, accel, known, known_accel)
@@ -357,17 +371,23 @@ def told_speeds(controlled, nxt, told):
 # -- the pipeline after remember -------------------------------------------------------
 @njit
 def shape_and_actuate(command, error, cruising, controlled, check_urgent, collision, urgent,
-                      ahead, position, link, length, speed,
+                      ahead, slot_table,
                       tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous,
                       tr_max_decel, tr_limits, tr_done, tr_urgent,
                       has_ceiling, ceiling, in_transition,
                       stop_slots, stop_distance, stop_engaged, is_controlled,
-                      merge_slots, merge_caps, neg_max_decel, max_accel,
-                      capped, max_speed, top_factor, accel_to_speed, accel,
-                      command_to_speed, nxt, previous_speed, told):
+                      merge_slots, merge_caps, capped, told):
     """Every limiter, in the order of LIMITERS, then the lag; returns (what SUMO is told,
     all finite, collision brakings, stop brakings). ``tr_limits``: (max_jerk, max_accel,
-    gap_rate, gap_accel, step_s) of the transitions."""
+    gap_rate, gap_accel, step_s) of the transitions; ``slot_table``: the fleet's per-slot
+    rows (``SLOT_ROWS``)."""
+    position, link = slot_table[POSITION_ROW], slot_table[LINK_ROW]
+    length, speed = slot_table[LENGTH_ROW], slot_table[SPEED_ROW]
+    neg_max_decel, max_accel = slot_table[NEG_MAX_DECEL_ROW], slot_table[MAX_ACCEL_ROW]
+    max_speed, top_factor = slot_table[MAX_SPEED_ROW], slot_table[TOP_FACTOR_ROW]
+    accel_to_speed, accel = slot_table[ACCEL_TO_SPEED_ROW], slot_table[ACCEL_ROW]
+    command_to_speed, nxt = slot_table[COMMAND_TO_SPEED_ROW], slot_table[NEXT_ROW]
+    previous_speed = slot_table[PREVIOUS_SPEED_ROW]
     cruise_pace(command, cruising)
     if check_urgent:
         closing_fast(controlled, ahead, position, link, length, speed, urgent)
@@ -492,19 +512,18 @@ def warm(comm: bool = False) -> None:
     counts = np.zeros(1, dtype=np.int64)
     told = np.full(1, np.nan)
     off = b.copy()
-    remember(f, f.copy(), 0.1, told, counts, off, f.copy(), np.zeros((2, 3, 1)), 0, 1, f,
-             none_i, none_f)
+    table = np.zeros((len(SLOT_ROWS), 1))
+    remember(table, 0.1, told, counts, off, np.zeros((2, 3, 1)), 0, 1, none_i, none_f)
     overruled_slots(off, f, f, 0.1, told, f, counts.copy(), counts.copy(), none_i, none_f,
                     none_f.copy(), np.zeros(0, dtype=np.bool_))
     out = np.zeros((2, 1))
     weighted_sum(np.zeros(6), 0, np.zeros((1, 1), dtype=np.intp), np.zeros((2, 1, 1)),
                  np.zeros((2, 1)), 1, out)
     grid = np.zeros((1, 0))
-    shape_and_actuate(out[0], out[1], none_i, i, True, True, b.copy(), i - 1, f, f, f, f,
+    shape_and_actuate(out[0], out[1], none_i, i, True, True, b.copy(), i - 1, table,
                       none_i, grid, grid.copy(), grid.copy(), none_f, f, np.ones(5),
                       np.zeros(0, dtype=np.bool_), np.zeros(0, dtype=np.bool_), False, none_f,
-                      b.copy(), none_i, none_f, b.copy(), b, none_i, none_f, f, f,
-                      none_i, f, f, f, f, f, f.copy(), f.copy(), told)
+                      b.copy(), none_i, none_f, b.copy(), b, none_i, none_f, none_i, told)
     leaders_ahead(f, 1.0, i.copy(), i.copy())
     front_to_front(f, i, i, f, f, f.copy())
     links_moved(i, i, f, f, f, i, 0.01, f.copy(), b.copy())
