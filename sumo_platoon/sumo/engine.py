@@ -321,7 +321,7 @@ class Engine:
         if self.options.comm_outages:
             fleet.silence(self._silent(state, t))
         if state.actor_accels_mps2 is not None:  # a profile leader's own, broadcast
-            result = fleet.step(state.actor_accels_mps2[k], state.actor_slots)
+            result = fleet.step(state.actor_accels_mps2[:, k], state.actor_slots)
         else:
             result = fleet.step()
         comm_events = fleet.take_comm_events()
@@ -343,7 +343,7 @@ class Engine:
         call to the adapter for both, in that order)."""
         if state.actor_ids:
             self.adapter.set_speeds(state.controlled_ids + state.actor_ids,
-                                    target.tolist() + state.actor_speeds_mps[k + 1].tolist())
+                                    target.tolist() + state.actor_speeds_mps[:, k + 1].tolist())
         else:
             self.adapter.set_speeds(state.controlled_ids, target)
 

@@ -130,13 +130,12 @@ class Membership:
         state.sense_slots_contiguous = bool(n == 0 or state.sense_slots[-1] == n - 1)
         cav = np.array(sorted(s for s in fleet.params), dtype=np.intp)
         state.cav_slots, state.cav_ids = cav, [fleet.ids[s] for s in cav]
-        # the profile leaders' speeds (and broadcast accelerations) as (step, actor) tables:
-        # a step's row is contiguous, read without a copy
+        # the profile leaders' speeds (and broadcast accelerations) as (actor, step) tables
         plan, actors = state.plan, state.actor_ids
         state.actor_slots = np.array([fleet.slot_of[v] for v in actors], dtype=np.intp)
-        state.actor_speeds_mps = np.array([plan.actor_speeds_mps[v] for v in actors]).T.copy()
+        state.actor_speeds_mps = np.array([plan.actor_speeds_mps[v] for v in actors])
         told = plan.actor_accels_mps2
-        state.actor_accels_mps2 = (np.array([told[v] for v in actors]).T.copy()
+        state.actor_accels_mps2 = (np.array([told[v] for v in actors])
                                    if told and actors else None)
         state.membership_changed = False
 

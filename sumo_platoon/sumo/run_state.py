@@ -39,8 +39,8 @@ class RunState:
     controlled_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
     actor_ids: list[str] = field(default_factory=list)  # profile-driven vehicles present
     actor_slots: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.intp))
-    actor_speeds_mps: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # (step, actor)
-    actor_accels_mps2: np.ndarray | None = None  # (step, actor)
+    actor_speeds_mps: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    actor_accels_mps2: np.ndarray | None = None
     membership_changed: bool = True
     outside: set = field(default_factory=set)  # CAVs off the controlled lanes: SUMO's own
     checked: set = field(default_factory=set)  # (platoon id, size) already pre-checked
