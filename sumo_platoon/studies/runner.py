@@ -268,7 +268,9 @@ def prepare(out_dir: Path, points: Sequence[SweepPoint], invalid: dict[str, str]
             continue
         (pdir / FAILED_JSON).unlink(missing_ok=True)  # stale: this point runs again
         (pdir / DONE_JSON).unlink(missing_ok=True)
-        write_json_atomic(pdir / POINT_JSON, p.to_json())
+        # not fsynced: every invocation writes it again before the point runs, and a
+        # finished point never reads it (114 fsyncs, 0.4 s before the reproduction's first point)
+        write_json_atomic(pdir / POINT_JSON, p.to_json(), durable=False)
         todo.append(p)
     return todo, results, reused
 

@@ -6,7 +6,9 @@ earlier points and ends after a failure (``serve_points``). The folder protocol:
 
 - ``point.json``: what to run (written by the scheduler);
 - ``attempts.log``: one line per start of this point (tests count them);
-- ``done.json``: the completed marker, written last and atomically; a point that has it
+- ``done.json``: the completed marker, written last and atomically, after every file the
+  point wrote through ``atomic.write_*_atomic`` is on disk (fsynced together at the end of
+  the point, ``atomic.deferred_sync``; a failed fsync fails the point); a point that has it
   is never run again;
 - ``failed.json``: the error of the last failed attempt.
 
@@ -92,7 +94,7 @@ def run_one(point_dir: Path) -> int:
     _stall_if_asked(doc)
 
     from sumo_platoon import signals
-    from sumo_platoon.atomic import write_json_atomic
+    from sumo_platoon.atomic import deferred_sync, write_json_atomic
     from sumo_platoon.studies.backends import run_point
     from sumo_platoon.studies.sweep import SweepPoint
 
@@ -102,11 +104,14 @@ def run_one(point_dir: Path) -> int:
     shutil.rmtree(point_dir / "run", ignore_errors=True)
     t0 = time.perf_counter()
     try:
-        if "scenario" not in doc:
-            run_point(point, point_dir / "run")
-        else:  # a packed point (studies/bundle.py): its inputs are in this folder
-            run_point(point, point_dir / "run", scenario=scenario_of_task(doc, point_dir),
-                      base_dir=point_dir)
+        # the run's files are fsynced together when the block ends (atomic.deferred_sync),
+        # not one by one as each is written; done.json comes only after they are on disk
+        with deferred_sync():
+            if "scenario" not in doc:
+                run_point(point, point_dir / "run")
+            else:  # a packed point (studies/bundle.py): its inputs are in this folder
+                run_point(point, point_dir / "run", scenario=scenario_of_task(doc, point_dir),
+                          base_dir=point_dir)
     except KeyboardInterrupt as exc:  # SIGTERM from the scheduler: recorded, then die by it
         write_json_atomic(point_dir / FAILED_JSON, {
             "status": "failed", "error": f"interrupted ({exc})", "pid": os.getpid()})

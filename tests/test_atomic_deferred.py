@@ -1,0 +1,163 @@
+"""Deferred fsyncs (atomic.deferred_sync) and a sweep point's done.json after its files' fsync.
+
+A sweep point's worker writes its run folder's files without an fsync each and fsyncs them
+together at the end of the point; ``done.json``, the marker that makes a resume skip the
+point, must never be written before they are on disk, and a failed fsync must fail the
+point. The point runs the reference backend (the worker's protocol, not the physics).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from sumo_platoon import atomic
+from sumo_platoon.atomic import deferred_sync, write_json_atomic, write_text_atomic
+from sumo_platoon.errors import OutputWriteError
+from sumo_platoon.manifest import MANIFEST_NAME
+from sumo_platoon.rundir import MOE_CSV, MOE_PAPER_CSV
+from sumo_platoon.studies.sweep import SweepPoint
+from sumo_platoon.studies.worker import DONE_JSON, FAILED_JSON, POINT_JSON, run_one
+
+REPO = Path(__file__).resolve().parents[1]
+BASE = REPO / "scenarios" / "scenario1-hybrid.toml"
+
+
+def _inode(path: Path) -> tuple[int, int]:
+    st = os.stat(path)
+    return st.st_dev, st.st_ino
+
+
+@pytest.fixture
+def fsyncs(monkeypatch):
+    """Every os.fsync as the (device, inode) it was for, in order; with ``fail`` set, an
+    fsync of a file whose path (as the kernel names it now) ends with it raises EIO."""
+    log: list[tuple[int, int]] = []
+    real = os.fsync
+    state = {"fail": None}
+
+    def fsync(fd):
+        st = os.fstat(fd)
+        key = (st.st_dev, st.st_ino)
+        if state["fail"] and os.readlink(f"/proc/self/fd/{fd}").endswith(state["fail"]):
+            raise OSError(5, "Input/output error")
+        log.append(key)
+        real(fd)
+
+    monkeypatch.setattr(atomic.os, "fsync", fsync)
+    return log, state
+
+
+def _open_fds() -> int:
+    return len(os.listdir("/proc/self/fd"))
+
+
+def test_outside_a_block_each_file_is_fsynced_as_it_is_written(tmp_path, fsyncs):
+    log, _ = fsyncs
+    write_text_atomic(tmp_path / "a.txt", "a\n")
+    assert log == [_inode(tmp_path / "a.txt")]
+    write_json_atomic(tmp_path / "b.json", {"b": 1}, durable=False)  # no fsync at all
+    assert log == [_inode(tmp_path / "a.txt")]
+    assert json.loads((tmp_path / "b.json").read_text()) == {"b": 1}
+
+
+def test_a_block_fsyncs_the_last_version_of_each_file_at_its_end(tmp_path, fsyncs):
+    log, _ = fsyncs
+    fds = _open_fds()
+    with deferred_sync():
+        write_text_atomic(tmp_path / "m.json", "first\n")
+        write_text_atomic(tmp_path / "m.json", "second\n")  # replaced: only this one counts
+        staging = tmp_path / "staging"
+        staging.mkdir()
+        write_text_atomic(staging / "r.xml", "<r/>\n")
+        (staging / "r.xml").rename(tmp_path / "r.xml")  # published later, still the one synced
+        write_text_atomic(tmp_path / "x.csv", "x\n", durable=False)
+        assert log == []  # nothing synced inside the block
+        assert (tmp_path / "m.json").read_text() == "second\n"  # but every file in place
+    assert sorted(log) == sorted([_inode(tmp_path / "m.json"), _inode(tmp_path / "r.xml")])
+    assert _open_fds() == fds  # the held descriptors are closed
+
+
+def test_a_failed_fsync_at_the_end_of_a_block_names_the_file(tmp_path, fsyncs):
+    log, state = fsyncs
+    fds = _open_fds()
+    with pytest.raises(OutputWriteError, match=r"moe\.csv: cannot write the file to disk: "
+                                                r"Input/output error"):
+        with deferred_sync():
+            write_text_atomic(tmp_path / "moe.csv", "a\n")
+            write_text_atomic(tmp_path / "ok.json", "{}\n")
+            state["fail"] = "/moe.csv"
+    assert log == [_inode(tmp_path / "ok.json")]  # the others were still tried
+    assert _open_fds() == fds
+
+
+def test_a_block_that_raises_syncs_nothing_and_leaks_nothing(tmp_path, fsyncs):
+    log, _ = fsyncs
+    fds = _open_fds()
+    with pytest.raises(ValueError, match="boom"), deferred_sync():
+        write_text_atomic(tmp_path / "a.txt", "a\n")
+        raise ValueError("boom")
+    assert log == []
+    assert _open_fds() == fds
+    write_text_atomic(tmp_path / "b.txt", "b\n")  # the block is closed: back to fsync at once
+    assert log == [_inode(tmp_path / "b.txt")]
+
+
+def _point_dir(tmp_path: Path) -> Path:
+    point = SweepPoint(index=0, base=BASE, values={"platoon.n": 4},
+                       overrides={"platoon.n": 4, "duration_s": 10.0}, backend="reference",
+                       measures={})
+    pdir = tmp_path / "runs" / point.point_id
+    pdir.mkdir(parents=True)
+    write_json_atomic(pdir / POINT_JSON, point.to_json())
+    return pdir
+
+
+def test_done_json_comes_after_the_fsync_of_the_points_files(tmp_path, fsyncs, monkeypatch):
+    log, _ = fsyncs
+    events: list[tuple[str, object]] = []
+    real_replace = os.replace
+
+    def replace(src, dst):
+        real_replace(src, dst)
+        events.append(("publish", Path(dst).name))
+        if Path(dst).name == DONE_JSON:
+            events.append(("fsynced before done.json", list(log)))
+
+    monkeypatch.setattr(atomic.os, "replace", replace)
+    pdir = _point_dir(tmp_path)
+    log.clear()
+    assert run_one(pdir) == 0
+    run = pdir / "run"
+    files = {name: _inode(run / name) for name in (MOE_CSV, MOE_PAPER_CSV, MANIFEST_NAME)}
+    before_done = next(v for k, v in events if k == "fsynced before done.json")
+    for name, key in files.items():
+        assert key in before_done, f"{name} was not on disk before done.json"
+    # and they were synced at the end of the point, not as each was written: none of them
+    # is fsynced before the last of them is published
+    published = [v for k, v in events if k == "publish"]
+    last_write = max(published.index(n) for n in files)
+    assert published[last_write + 1:] == [DONE_JSON]
+    assert log[-1] == _inode(pdir / DONE_JSON)  # done.json itself durable
+    assert json.loads((pdir / DONE_JSON).read_text())["status"] == "ok"
+
+
+def test_a_failed_fsync_fails_the_point_without_done_json(tmp_path, fsyncs):
+    log, state = fsyncs
+    pdir = _point_dir(tmp_path)
+    state["fail"] = "/run/" + MOE_PAPER_CSV
+    assert run_one(pdir) == 1
+    assert not (pdir / DONE_JSON).exists()  # a resume runs the point again
+    failed = json.loads((pdir / FAILED_JSON).read_text())
+    assert failed["status"] == "failed"
+    assert failed["error"].startswith("OutputWriteError: ")
+    assert failed["error"].endswith(f"run/{MOE_PAPER_CSV}: cannot write the file to disk: "
+                                    "Input/output error")
+    # the same point with a disk that works is done
+    state["fail"] = None
+    assert run_one(pdir) == 0
+    assert json.loads((pdir / DONE_JSON).read_text())["status"] == "ok"
+    assert not (pdir / FAILED_JSON).exists()
