@@ -355,22 +355,34 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
     idle: list[WorkerSlot] = []
     slots: list[WorkerSlot] = []  # every slot started, so none outlives the sweep
     ok = failed = 0
+    finished: list[tuple[SweepPoint, dict[str, Any]]] = []  # settled, not yet recorded
+
+    def start_pending() -> None:
+        while pending and len(running) < jobs:
+            p = pending.pop(0)
+            running[_start(point_dir(out_dir, p), start_method, idle, slots)] = p
+
     try:
         while pending or running:
-            while pending and len(running) < jobs:
-                p = pending.pop(0)
-                running[_start(point_dir(out_dir, p), start_method, idle, slots)] = p
+            start_pending()
             ended = _ended(running)
             for worker, returncode in ended:
                 p = running.pop(worker)
-                status = settle(point_dir(out_dir, p), returncode)
-                ok += status.get("status") == "ok"
-                failed += status.get("status") != "ok"
-                results.record(p, status)
-                results.write_soon()
-                on_progress(ok + failed)
+                finished.append((p, settle(point_dir(out_dir, p), returncode)))
                 if isinstance(worker, WorkerSlot) and worker.reusable:
                     idle.append(worker)
+            # the freed workers start their next points before the finished ones are
+            # recorded: recording (both MOE tables read back, results*.csv now and then)
+            # took 10-40 ms a point here while the worker that had just finished waited
+            start_pending()
+            while finished:
+                p, status = finished[0]
+                results.record(p, status)
+                finished.pop(0)
+                ok += status.get("status") == "ok"
+                failed += status.get("status") != "ok"
+                results.write_soon()
+                on_progress(ok + failed)
             if not ended:
                 _wait(list(running))
     except KeyboardInterrupt:
@@ -379,7 +391,11 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
         _stop([*running, *(s for s in slots if s not in running)])
         slots = []
         # a worker may have finished between the last poll and the interruption, or its
-        # point been half-recorded when Ctrl-C came: its done.json is the truth
+        # point been settled but not recorded when Ctrl-C came: its done.json is the truth
+        for p, status in finished:
+            if status.get("status") != "ok" and p.point_id not in results.rows:
+                failed += 1
+                results.record(p, status)
         for p in todo:
             done = _read_json(point_dir(out_dir, p) / DONE_JSON)
             recorded = results.rows.get(p.point_id, {}).get("status") == "ok"
