@@ -132,15 +132,20 @@ def compute_moe_chunked_for(chunks: Chunks, columns: set[str],
                             vehicle_length_m: float | Mapping[str, float] = 5.0,
                             actuation_lag_s: Mapping[str, float] | None = None,
                             lag_method: str | None = None) -> list[pd.DataFrame] | None:
-    """``compute_moe_chunked`` under each of ``conventions``, one table each (in order), the
-    first pass over the FCD (the time grid and the start positions, which no convention
-    changes) made once for all; None when its times are not in order."""
+    """``compute_moe_chunked`` under each of ``conventions``, one table each (in order); None
+    when the FCD's times are not in order. Both passes over the FCD are made once for all:
+    the first (the time grid and the start positions) depends on no convention, and the
+    second computes what no convention changes (the dense arrays, gaps, TTC, jerk, DR)
+    once and, for each distinct reading, only what it changes (VT-Micro's totals under its
+    convention, TET and TIT under their TTC* and form, the stepped passings). Every
+    accumulator sees the same operations in the same order as in a pass of its own, so each
+    table is the one ``compute_moe_chunked`` gives under its convention, to the bit."""
     try:
         check = _check_vehicles(vehicles)
         first = _first_pass(chunks, columns, vehicles, check)
-        return [_compute(chunks, columns, vehicles, passing_times_s, detector_position_m,
-                         step_s, vehicle_length_m, c, actuation_lag_s, lag_method, first)
-                for c in conventions]
+        return _compute(chunks, columns, vehicles, passing_times_s, detector_position_m,
+                        step_s, vehicle_length_m, list(conventions), actuation_lag_s,
+                        lag_method, first)
     except _NotStreamable:
         return None
 
@@ -155,11 +160,18 @@ def _check_vehicles(vehicles: Sequence[Mapping[str, Any]]) -> list[str]:
     return ids
 
 
+def _crossing(c: moe.MoeConventions, passing_times_s: Mapping[str, float] | None,
+              detector_position_m: float | None) -> bool:
+    """Whether ``c``'s Q takes its passings from the FCD (stepped, or no detector events)."""
+    return ((passing_times_s is None or c.passing_times == "step")
+            and detector_position_m is not None)
+
+
 def _compute(chunks: Chunks, columns: set[str], vehicles: Sequence[Mapping[str, Any]],
              passing_times_s: Mapping[str, float] | None, detector_position_m: float | None,
              step_s: float | None, vehicle_length_m: float | Mapping[str, float],
-             c: moe.MoeConventions, actuation_lag_s: Mapping[str, float] | None,
-             lag_method: str | None, first: dict[str, Any]) -> pd.DataFrame:
+             conventions: list[moe.MoeConventions], actuation_lag_s: Mapping[str, float] | None,
+             lag_method: str | None, first: dict[str, Any]) -> list[pd.DataFrame]:
     ids = first["ids"]
     n = len(ids)
     times, pos_col, start = first["times"], first["pos_col"], first["start"]
@@ -175,17 +187,20 @@ def _compute(chunks: Chunks, columns: set[str], vehicles: Sequence[Mapping[str, 
     if not groups:
         raise ParameterError("compute_moe: no platoon member (member >= 1) among the vehicles")
 
-    acc = {s: np.zeros(n) for s in vtmicro.SPECIES}
-    acc.update(clamped=np.zeros(n, dtype=np.int64), finite=np.zeros(n, dtype=np.int64),
-               speed_sum_mps=np.zeros(n), exposed=np.zeros(n, dtype=np.int64), tit=np.zeros(n),
-               jmax=np.full(n, np.nan), min_ttc=np.full(n, np.inf),
-               ttc_finite=np.zeros(n, dtype=bool))
+    # what no convention changes, once; what one does, once per distinct reading
+    shared = dict(speed_sum_mps=np.zeros(n), jmax=np.full(n, np.nan),
+                  min_ttc=np.full(n, np.inf), ttc_finite=np.zeros(n, dtype=bool))
+    energy = {c.vtmicro_convention: {**{s: np.zeros(n) for s in vtmicro.SPECIES},
+                                     "clamped": np.zeros(n, dtype=np.int64),
+                                     "finite": np.zeros(n, dtype=np.int64)}
+              for c in conventions}
+    safety = {(c.ttc_star_s, c.tit_form): {"exposed": np.zeros(n, dtype=np.int64),
+                                           "tit": np.zeros(n)} for c in conventions}
+    crossings = {c.passing_times: _Crossings(n, detector_position_m, c.passing_times)
+                 for c in conventions if _crossing(c, passing_times_s, detector_position_m)}
     last_accel = np.full(n, np.nan)  # each vehicle's last finite acceleration (jerk)
     prev_speed = np.full(n, np.nan)  # the speeds of the step before (accel from speeds)
     has_accel = "accel_mps2" in columns
-    crossing = ((passing_times_s is None or c.passing_times == "step")
-                and detector_position_m is not None)
-    cross = _Crossings(n, detector_position_m, c.passing_times) if crossing else None
     pairs = sorted({(ids.index(g.last), ids.index(g.vehicle0)) for g in groups
                     if g.last is not None and g.vehicle0 is not None})
     dr = {p: _DrAccumulator() for p in pairs}
@@ -209,38 +224,47 @@ def _compute(chunks: Chunks, columns: set[str], vehicles: Sequence[Mapping[str, 
             gap = d.ahead(pos) - d.ahead(np.broadcast_to(length[u], pos.shape)) - pos
             closing = ttc.ttc_s(gap, speed, d.ahead(speed))
             del gap
-            pieces = vtmicro.totals_by_column(speed, accel, step_s, c.vtmicro_convention)
-            for s in vtmicro.SPECIES:
-                acc[s][u] += pieces[s]
-            clamped, finite = vtmicro.clamped_counts_by_column(speed, accel, c.vtmicro_convention)
-            acc["clamped"][u] += clamped
-            acc["finite"][u] += finite
-            acc["speed_sum_mps"][u] += np.nansum(speed, axis=0)
-            acc["exposed"][u] += ttc.exposed_counts_by_column(closing, c.ttc_star_s)
-            acc["tit"][u] += ttc.tit_sums_by_column(closing, c.ttc_star_s, c.tit_form)
+            for convention, acc in energy.items():
+                pieces = vtmicro.totals_by_column(speed, accel, step_s, convention)
+                for s in vtmicro.SPECIES:
+                    acc[s][u] += pieces[s]
+                clamped, finite = vtmicro.clamped_counts_by_column(speed, accel, convention)
+                acc["clamped"][u] += clamped
+                acc["finite"][u] += finite
+            shared["speed_sum_mps"][u] += np.nansum(speed, axis=0)
+            for (ttc_star_s, tit_form), acc in safety.items():
+                acc["exposed"][u] += ttc.exposed_counts_by_column(closing, ttc_star_s)
+                acc["tit"][u] += ttc.tit_sums_by_column(closing, ttc_star_s, tit_form)
             # the last finite acceleration before the chunk continues each vehicle's series
             j = jerk.max_jerk_by_column_mps3(np.vstack([last_accel[u][np.newaxis, :], accel]), step_s)
-            acc["jmax"][u] = np.fmax(acc["jmax"][u], j)
+            shared["jmax"][u] = np.fmax(shared["jmax"][u], j)
             seen, last = _last_finite(accel)
             last_accel[u[seen]] = last[seen]
             with np.errstate(invalid="ignore"):
                 low = np.where(np.isnan(closing), np.inf, closing).min(axis=0, initial=np.inf)
-            acc["min_ttc"][u] = np.minimum(acc["min_ttc"][u], low)
-            acc["ttc_finite"][u] |= np.isfinite(closing).any(axis=0)
-            if cross is not None:
+            shared["min_ttc"][u] = np.minimum(shared["min_ttc"][u], low)
+            shared["ttc_finite"][u] |= np.isfinite(closing).any(axis=0)
+            for cross in crossings.values():
                 cross.add(d.times, pos, u)
             where = {int(k): j for j, k in enumerate(u)}
             for (a, b), accumulator in dr.items():
                 if a in where and b in where:
                     accumulator.add(accel[:, where[a]], accel[:, where[b]])
-    if cross is not None:
-        passing_times_s = {vid: float(cross.result[k]) for k, vid in enumerate(ids)}
 
     def dr_of(last: int, vehicle0: int) -> float:
         return dr[(last, vehicle0)].ratio()
 
-    return moe.moe_rows(vehicles, groups, acc, passing_times_s, dr_of, step_s, c,
-                        actuation_lag_s, lag_method)
+    tables = []
+    for c in conventions:
+        passing = passing_times_s
+        if c.passing_times in crossings and _crossing(c, passing_times_s, detector_position_m):
+            result = crossings[c.passing_times].result
+            passing = {vid: float(result[k]) for k, vid in enumerate(ids)}
+        # a dict of its own: moe_rows rebinds "jmax" under the "lag" jerk reading
+        acc = {**energy[c.vtmicro_convention], **safety[(c.ttc_star_s, c.tit_form)], **shared}
+        tables.append(moe.moe_rows(vehicles, groups, acc, passing, dr_of, step_s, c,
+                                   actuation_lag_s, lag_method))
+    return tables
 
 
 def _first_pass(chunks: Chunks, columns: set[str], vehicles: Sequence[Mapping[str, Any]],
