@@ -2,9 +2,9 @@
 
 - a worker that finished a point gets its next point before the scheduler records the
   finished one (recording reads both MOE tables back: 10-40 ms the worker waited);
-- ``parallel.in_background``: one call in a forked child started at once (Figure 2 while
-  the sweep starts), its value or its error back in the parent;
-- ``parallel.start_all``: the figures drawing while the parent writes the tables.
+- ``parallel.Painters``: the figures' processes forked before the sweep (Figure 2 drawn
+  while the sweep starts), the other figures drawing while the parent writes the tables,
+  each call's value or error back in the parent.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from sumo_platoon.studies import runner
-from sumo_platoon.studies.parallel import in_background, start_all
+from sumo_platoon.studies.parallel import Painters
 from sumo_platoon.studies.runner import run_points
 from sumo_platoon.studies.sweep import SweepPoint
 
@@ -62,47 +62,10 @@ def _pid_and(value: int) -> tuple[int, int]:
     return os.getpid(), value * value
 
 
-def _slow_pid(seconds: float) -> int:
-    time.sleep(seconds)
-    return os.getpid()
-
-
-def test_in_background_runs_in_a_child_and_brings_back_value_and_error():
-    call = in_background(_pid_and, (3,), jobs=2)
-    pid, value = call.result()
-    assert value == 9
-    assert pid != os.getpid()
-    with pytest.raises(ValueError, match="negative: -2"):
-        in_background(_pid_and, (-2,), jobs=2).result()
-    # one job: nothing forked, the call runs here when its result is asked for
-    pid, value = in_background(_pid_and, (4,), jobs=1).result()
-    assert (pid, value) == (os.getpid(), 16)
-
-
 def _slow_unless_in(pid: int) -> int:
     if os.getpid() != pid:
         time.sleep(30.0)
     return os.getpid()
-
-
-def test_a_background_child_that_was_killed_has_its_call_run_here():
-    call = in_background(_slow_unless_in, (os.getpid(),), jobs=2)
-    os.kill(call._process.pid, signal.SIGKILL)
-    t0 = time.monotonic()
-    assert call.result() == os.getpid()  # no answer from the child: computed here
-    assert time.monotonic() - t0 < 10
-
-
-def test_a_background_call_ignores_ctrl_c_and_close_stops_it():
-    call = in_background(_slow_pid, (0.5,), jobs=2)
-    os.kill(call._process.pid, signal.SIGINT)  # the parent decides what Ctrl-C means
-    assert call.result() != os.getpid()
-    slow = in_background(_slow_pid, (30.0,), jobs=2)
-    process = slow._process
-    t0 = time.monotonic()
-    slow.close()
-    assert time.monotonic() - t0 < 10
-    assert process.exitcode == -signal.SIGKILL
 
 
 def _touch_then_pid(path: str) -> int:
@@ -110,14 +73,90 @@ def _touch_then_pid(path: str) -> int:
     return os.getpid()
 
 
-def test_start_all_runs_while_the_parent_works_and_keeps_the_order(tmp_path):
-    files = [tmp_path / f"{k}.txt" for k in range(3)]
-    calls = start_all([(_touch_then_pid, (str(f),)) for f in files], jobs=2)
-    deadline = time.monotonic() + 20
-    while not all(f.exists() for f in files) and time.monotonic() < deadline:
-        time.sleep(0.02)  # the parent's own work; the calls run meanwhile
-    assert all(f.exists() for f in files)  # before results() was asked
-    pids = calls.results()
-    assert len(pids) == 3 and os.getpid() not in pids
-    here = start_all([(_touch_then_pid, (str(f),)) for f in files], jobs=1).results()
-    assert here == [os.getpid()] * 3
+def _imported(name: str) -> bool:
+    import sys
+
+    return name in sys.modules
+
+
+def test_painters_run_calls_in_their_processes_in_order_while_the_parent_works(tmp_path):
+    files = [tmp_path / f"{k}.txt" for k in range(5)]
+    with Painters(2, warm=("email.mime.text",)) as painters:
+        # forked at once: they import what they are told before any call comes
+        assert painters.results() == []
+        painters.submit(_imported, ("email.mime.text",))
+        assert painters.results() == [True]
+        for f in files:
+            painters.submit(_touch_then_pid, (str(f),))
+        deadline = time.monotonic() + 20
+        while not all(f.exists() for f in files[:2]) and time.monotonic() < deadline:
+            time.sleep(0.02)  # the parent's own work; the calls run meanwhile
+        # one call per painter started at once, before results() was asked; the others
+        # wait for a free painter (handed out by submit and results)
+        assert all(f.exists() for f in files[:2])
+        pids = painters.results()
+        assert len(pids) == 5 and os.getpid() not in pids and len(set(pids)) <= 2
+        painters.submit(_pid_and, (3,))
+        painters.submit(_pid_and, (4,))
+        assert [v for _, v in painters.results()] == [9, 16]  # in submission order
+        processes = [p for p, _ in painters._processes]
+    assert all(p.exitcode == 0 for p in processes)  # asked to end, and ended
+
+
+def test_a_painters_error_is_raised_here_and_one_job_runs_here(tmp_path):
+    with Painters(2) as painters:
+        painters.submit(_pid_and, (-2,))
+        with pytest.raises(ValueError, match="negative: -2"):
+            painters.results()
+    with Painters(1) as painters:  # one job: nothing forked, the calls run in results()
+        painters.submit(_pid_and, (5,))
+        assert painters._processes == []
+        assert painters.results() == [(os.getpid(), 25)]
+
+
+def test_a_killed_painter_has_its_call_run_here_and_close_stops_a_busy_one():
+    with Painters(2) as painters:
+        painters.submit(_slow_unless_in, (os.getpid(),))
+        (victim, conn), = [(p, c) for p, c in painters._processes if c in painters._busy]
+        os.kill(victim.pid, signal.SIGKILL)
+        t0 = time.monotonic()
+        assert painters.results() == [os.getpid()]  # no answer from it: computed here
+        assert time.monotonic() - t0 < 10
+        painters.submit(_pid_and, (2,))  # the other painter still works
+        assert painters.results()[0][1] == 4
+    busy = Painters(2)
+    busy.submit(_slow_unless_in, (os.getpid(),))
+    process = next(p for p, c in busy._processes if c in busy._busy)
+    os.kill(process.pid, signal.SIGINT)  # Ctrl-C is the parent's: the painter goes on
+    time.sleep(0.3)
+    assert process.is_alive()
+    t0 = time.monotonic()
+    busy.close()  # nobody waits for its call any more: killed, not waited for 30 s
+    assert time.monotonic() - t0 < 10
+    assert process.exitcode == -signal.SIGKILL
+
+
+def test_records_are_to_dict_records_value_for_value_and_type_for_type():
+    import numpy as np
+    import pandas as pd
+
+    table = pd.DataFrame({
+        "scope": ["platoon", "platoon", "system"],
+        "platoon": pd.array([0, 1, None], dtype="Int64"),
+        "n_members": [4, 4, 8],
+        "Q_vehps": [1.25, np.nan, 0.1 + 0.2],
+        "ok": [True, False, True],
+        "note": ["a", None, "c"],
+    })
+    # what read_csv gives (numpy and string columns), and a nullable integer column
+    for frame in (table.drop(columns="platoon"), table):
+        expected = frame.to_dict("records")
+        got = runner._records(frame)
+        assert [list(r) for r in got] == [list(r) for r in expected]  # the columns' order
+        for g, e in zip(got, expected, strict=True):
+            for key in e:
+                assert type(g[key]) is type(e[key]), key
+                assert g[key] is e[key] or g[key] == e[key] or (g[key] != g[key] and e[key] != e[key])
+        assert got[2]["Q_vehps"] == 0.1 + 0.2 and type(got[0]["n_members"]) is int
+        assert runner._records(frame.iloc[:0]) == []
+    assert runner._records(table)[2]["platoon"] is None  # as pandas boxes Int64's NA

@@ -3,12 +3,14 @@
 Each call runs in a child forked from this process, so it sees every module already
 imported here (``warm`` names more to import first, once, instead of once per child) and
 the arguments are pickled only to reach it. Its return value comes back pickled; an
-exception it raises is raised here by ``call_all`` (or ``Calls.results``), as if the call
-had run here. Off Linux (no fork) or with one job, the calls run here one after another.
+exception it raises is raised here, as if the call had run here. Off Linux (no fork) or
+with one job, the calls run here one after another.
 
-``start_all`` returns while the calls run, so this process can do its own work meanwhile;
-``in_background`` runs one call in a single forked child started at once (the
-reproduction's Figure 2, drawn on the core the sweep's start leaves idle).
+``call_all`` runs a list of calls and returns when all are done. ``Painters`` forks its
+processes when it is made, long before the calls come: the reproduction makes it before
+its sweep, so the processes import matplotlib and draw Figure 2 on the core the sweep's
+start leaves idle, and at the end take the other figures while this process writes the
+tables (a pool made there cost 0.45 s of imports on one core before the first figure).
 """
 
 from __future__ import annotations
@@ -19,6 +21,8 @@ import signal
 from collections.abc import Callable, Sequence
 from typing import Any
 
+Call = tuple[Callable[..., Any], tuple]
+
 
 def _forking(jobs: int, n_calls: int) -> bool:
     from sumo_platoon.studies.runner import default_start_method
@@ -26,102 +30,141 @@ def _forking(jobs: int, n_calls: int) -> bool:
     return jobs > 1 and n_calls > 1 and default_start_method() == "fork"
 
 
-class Calls:
-    """Calls started by ``start_all``; ``results()`` waits for them, in the given order."""
-
-    def __init__(self, calls: Sequence[tuple[Callable[..., Any], tuple]], jobs: int) -> None:
-        self._calls = list(calls)
-        self._pool = None
-        self._futures: list[Any] = []
-        if _forking(jobs, len(self._calls)):
-            import multiprocessing
-            from concurrent.futures import ProcessPoolExecutor
-
-            self._pool = ProcessPoolExecutor(max_workers=min(int(jobs), len(self._calls)),
-                                             mp_context=multiprocessing.get_context("fork"))
-            self._futures = [self._pool.submit(f, *args) for f, args in self._calls]
-
-    def results(self) -> list[Any]:
-        if self._pool is None:
-            return [f(*args) for f, args in self._calls]
-        with self._pool:
-            return [fut.result() for fut in self._futures]
-
-
-def start_all(calls: Sequence[tuple[Callable[..., Any], tuple]], jobs: int,
-              warm: Sequence[str] = ()) -> Calls:
-    """The calls of ``call_all`` started, ``jobs`` at a time; their results from
-    ``.results()`` (here, one after another, when forking is not possible)."""
+def call_all(calls: Sequence[Call], jobs: int, warm: Sequence[str] = ()) -> list[Any]:
+    """``[f(*args) for f, args in calls]``, ``jobs`` calls at a time, in the given order."""
     for name in warm:
         importlib.import_module(name)
-    return Calls(calls, jobs)
+    if not _forking(jobs, len(calls)):
+        return [f(*args) for f, args in calls]
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=min(int(jobs), len(calls)),
+                             mp_context=multiprocessing.get_context("fork")) as pool:
+        futures = [pool.submit(f, *args) for f, args in calls]
+        return [fut.result() for fut in futures]
 
 
-def call_all(calls: Sequence[tuple[Callable[..., Any], tuple]], jobs: int,
-             warm: Sequence[str] = ()) -> list[Any]:
-    """``[f(*args) for f, args in calls]``, ``jobs`` calls at a time, in the given order."""
-    return start_all(calls, jobs, warm).results()
-
-
-def _serve_one(conn: Any, f: Callable[..., Any], args: tuple) -> None:
-    # Ctrl-C is the parent's to handle (a sweep records what finished); this call is short
+def _serve(conn: Any, warm: Sequence[str]) -> None:
+    """A painter: import ``warm``, then run each (f, args) received, answering
+    ("ok", value) or ("error", exception), until a None or the pipe's end."""
+    # Ctrl-C is the parent's to handle (an interrupted sweep still writes what finished)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        out = ("ok", f(*args))
-    except Exception as exc:  # noqa: BLE001 - raised again in the parent by result()
-        out = ("error", exc)
-    try:
-        conn.send(out)
-    except Exception as exc:  # noqa: BLE001 - a value or an error that does not pickle
-        conn.send(("error", RuntimeError(f"{f.__name__}: its result could not be sent back: {exc}")))
+    for name in warm:
+        importlib.import_module(name)
+    while True:
+        try:
+            msg = conn.recv()
+        except (EOFError, OSError):
+            break
+        if msg is None:
+            break
+        f, args = msg
+        try:
+            out = ("ok", f(*args))
+        except Exception as exc:  # noqa: BLE001 - raised again in the parent
+            out = ("error", exc)
+        try:
+            conn.send(out)
+        except Exception as exc:  # noqa: BLE001 - a value or an error that does not pickle
+            conn.send(("error", RuntimeError(f"{f.__name__}: its result could not be sent "
+                                             f"back: {exc}")))
     conn.close()
 
 
-class Background:
-    """One call running in a forked child (``in_background``); ``result()`` waits for it."""
+class Painters:
+    """``jobs`` processes forked now, each importing ``warm``; ``submit`` hands them calls
+    (to a free one at once, else queued until ``submit`` or ``results`` finds one free),
+    ``results`` waits for every call submitted and returns their values in submission
+    order. A call's exception is raised by ``results``; a process that died
+    (killed) has its call run here instead. Without fork, or with one job, the calls run
+    here in ``results``. ``close`` ends the processes (a context manager does it)."""
 
-    def __init__(self, f: Callable[..., Any], args: tuple, fork: bool) -> None:
-        self._f, self._args = f, args
-        self._process = self._conn = None
-        if fork:
-            import multiprocessing
+    def __init__(self, jobs: int, warm: Sequence[str] = ()) -> None:
+        self._calls: list[Call] = []
+        self._results: dict[int, Any] = {}
+        self._queue: list[int] = []
+        self._free: list[Any] = []
+        self._busy: dict[Any, int] = {}  # connection -> index of the call it runs
+        self._processes: list[Any] = []
+        if not _forking(jobs, 2):
+            return
+        import multiprocessing
 
-            ctx = multiprocessing.get_context("fork")
-            self._conn, theirs = ctx.Pipe(duplex=False)
-            self._process = ctx.Process(target=_serve_one, args=(theirs, f, args), daemon=True)
-            self._process.start()
-            theirs.close()  # only the child holds the sending end: its death is an EOF here
+        ctx = multiprocessing.get_context("fork")
+        for _ in range(int(jobs)):
+            ours, theirs = ctx.Pipe()
+            process = ctx.Process(target=_serve, args=(theirs, tuple(warm)), daemon=True)
+            process.start()
+            theirs.close()  # only the painter holds its end: its death is an EOF here
+            self._processes.append((process, ours))
+            self._free.append(ours)
 
-    def result(self) -> Any:
-        """The call's value, or its exception raised here; a child that died without an
-        answer (killed) has the call run here instead."""
-        if self._process is None:
-            return self._f(*self._args)
-        try:
-            kind, value = self._conn.recv()
-        except (EOFError, OSError):
-            kind, value = "lost", None
-        finally:
-            self._conn.close()
-            self._process.join()
-            self._process = None
-        if kind == "ok":
-            return value
-        if kind == "error":
-            raise value
-        return self._f(*self._args)
+    def __enter__(self) -> Painters:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def submit(self, f: Callable[..., Any], args: tuple) -> None:
+        self._calls.append((f, args))
+        self._queue.append(len(self._calls) - 1)
+        self._dispatch()
+
+    def _dispatch(self) -> None:
+        while self._queue and self._free:
+            conn = self._free.pop(0)
+            index = self._queue.pop(0)
+            try:
+                conn.send(self._calls[index])
+            except OSError:  # the painter is gone: the call waits for another (or here)
+                self._queue.insert(0, index)
+                continue
+            self._busy[conn] = index
+
+    def results(self) -> list[Any]:
+        from multiprocessing.connection import wait
+
+        while self._busy or self._queue:
+            if not self._busy and not self._free:  # every painter is gone: here
+                for index in self._queue:
+                    f, args = self._calls[index]
+                    self._results[index] = f(*args)
+                self._queue = []
+                break
+            for conn in wait(list(self._busy)):
+                index = self._busy.pop(conn)
+                try:
+                    kind, value = conn.recv()
+                except (EOFError, OSError):
+                    kind, value = "lost", None
+                if kind == "ok":
+                    self._results[index] = value
+                    self._free.append(conn)
+                elif kind == "error":
+                    self._free.append(conn)
+                    raise value
+                else:  # the painter died with the call: run it here
+                    f, args = self._calls[index]
+                    self._results[index] = f(*args)
+            self._dispatch()
+        out = [self._results[k] for k in range(len(self._calls))]
+        self._calls, self._results = [], {}
+        return out
 
     def close(self) -> None:
-        """Stop the child if it still runs (the caller no longer wants the result)."""
-        if self._process is not None:
+        """End the painters: asked by a None, killed if they do not end within 5 s (one
+        still drawing a call nobody waits for any more is killed at once)."""
+        for process, conn in self._processes:
+            if conn in self._busy:
+                with contextlib.suppress(OSError):
+                    process.kill()
             with contextlib.suppress(OSError):
-                self._process.kill()
-            self._process.join()
-            self._conn.close()
-            self._process = None
-
-
-def in_background(f: Callable[..., Any], args: tuple, jobs: int) -> Background:
-    """``f(*args)`` started in a forked child at once, when ``jobs`` > 1 and the platform
-    forks; otherwise run here by ``result()``."""
-    return Background(f, args, _forking(jobs, 2))
+                conn.send(None)
+        for process, conn in self._processes:
+            process.join(5.0)
+            if process.is_alive():
+                process.kill()
+                process.join()
+            conn.close()
+        self._processes, self._free, self._busy = [], [], {}

@@ -33,7 +33,7 @@ import pandas as pd
 
 from sumo_platoon.atomic import write_json_atomic, write_text_atomic
 from sumo_platoon.errors import ScenarioError
-from sumo_platoon.studies.parallel import Calls
+from sumo_platoon.studies.parallel import Painters
 from sumo_platoon.studies.ranking import ranking_markdown, ranking_table
 from sumo_platoon.studies.runner import SweepOutcome, run_points
 from sumo_platoon.studies.sweep import SweepPoint
@@ -187,23 +187,26 @@ def _study_figure(comp: pd.DataFrame, out_dir: Path) -> dict[str, Path]:
     return plot_reproduction(comp, out_dir)
 
 
-def _start_figures(outcome: SweepOutcome, comp: pd.DataFrame, out_dir: Path,
-                   jobs: int) -> Calls:
-    """Figure 3 and a study figure per table (ours beside the paper's), ``jobs`` at a
-    time, started: drawing them one after another took about 9 s of one core, as long as a
-    third of the study's runs (matplotlib's text and tick layout, not the PNG encoding).
-    The caller writes the tables while they draw."""
-    from sumo_platoon.studies.parallel import start_all
+PLOT_MODULES = ("sumo_platoon.plotting.stability_plot", "sumo_platoon.plotting.study_plots",
+                "sumo_platoon.plotting.sweep_plots")  # Agg chosen and pyplot imported once
 
+
+def _submit_figures(painters: Painters, outcome: SweepOutcome, comp: pd.DataFrame,
+                    out_dir: Path) -> None:
+    """Figure 3 and a study figure per table (ours beside the paper's) handed to the
+    painters, the largest first: drawing them one after another took about 9 s of one
+    core, as long as a third of the study's runs (matplotlib's text and tick layout, not
+    the PNG encoding). The caller writes the tables while they draw."""
     calls: list[tuple[Callable[..., dict[str, Path]], tuple]] = []
     done = comp[np.isfinite(comp["ours"])]
     if len(done):  # each measure against n, ours beside the paper's; most panels first
         sizes = done.groupby("table").size().sort_values(ascending=False, kind="stable")
         calls += [(_study_figure, (done[done["table"] == t], out_dir)) for t in sizes.index]
-    calls += [(_figure3, (outcome.results, out_dir))]
-    warm = ("sumo_platoon.plotting.stability_plot", "sumo_platoon.plotting.study_plots",
-            "sumo_platoon.plotting.sweep_plots")  # Agg chosen and pyplot imported once
-    return start_all(calls, jobs, warm=warm)
+    # Figure 3 (about 1 s, as long as Table 4's figure) after the two largest: last, it
+    # was drawn alone after the others
+    calls.insert(min(2, len(calls)), (_figure3, (outcome.results, out_dir)))
+    for f, args in calls:
+        painters.submit(f, args)
 
 
 def _figure_files(parts: Sequence[dict[str, Path]]) -> dict[str, Path]:
@@ -235,38 +238,33 @@ def run_reproduction(out_dir: str | Path, *, jobs: int = 2, backend: str = "sumo
                      vtmicro: str = "paper", conventions: str = "default",
                      progress: Callable[[int, int], None] | None = None,
                      on_status: Callable[[SweepPoint, dict], None] | None = None) -> Reproduction:
-    from sumo_platoon.studies.parallel import in_background
-
     t0 = time.perf_counter()
     cpu0 = _cpu_s()
     out_dir = Path(out_dir)
     points = study_points(backend, n_values, scenarios, platoons, fixed=fixed,
                           conventions=conventions)
-    figure_jobs = jobs if scheduler is None else 1
-    # Figure 2 needs no run: drawn (1.2 s of CPU with its imports) while this process
-    # prepares the sweep and warms the workers' modules, which leaves the other core idle
-    figure2 = in_background(_figure2, (out_dir,), figure_jobs)
-    try:
+    # the figures' processes, forked before the sweep: they import matplotlib and draw
+    # Figure 2 (no run needed; 1.2 s of CPU in all) on the core the sweep's start leaves
+    # idle while this process prepares the points and warms the workers' modules
+    with Painters(jobs if scheduler is None else 1, warm=PLOT_MODULES) as painters:
+        painters.submit(_figure2, (out_dir,))
         # on Dask only the Figure 3 runs come back whole (their FCD and engine log are plotted)
         outcome = run_points(points, out_dir / "sweep", jobs=jobs, scheduler=scheduler,
                              progress=progress, on_status=on_status,
                              fetch_runs=lambda p: p.values.get("study") == "figure3")
-    except BaseException:
-        figure2.close()
-        raise
-    results = outcome.results
-    tables_results = results[results.get("study") == "tables"] if "study" in results else results
-    comp = comparison(tables_results, vtmicro=vtmicro)
-    figures = _start_figures(outcome, comp, out_dir, figure_jobs)
-    # the tables are written while the figures draw
-    comp_phys = comparison(tables_results, vtmicro="physical")
-    files = write_tables(comp, out_dir)
-    write_text_atomic(out_dir / "comparison.csv", comp.to_csv(index=False))
-    write_text_atomic(out_dir / "comparison_physical.csv", comp_phys.to_csv(index=False))
-    rank = ranking_table(comp[np.isfinite(comp["ours"])])
-    write_text_atomic(out_dir / "ranking.csv", rank.to_csv(index=False))
-    write_text_atomic(out_dir / "ranking.md", ranking_markdown(rank))
-    files.update(_figure_files([figure2.result(), *figures.results()]))
+        results = outcome.results
+        tables_results = results[results.get("study") == "tables"] if "study" in results else results
+        comp = comparison(tables_results, vtmicro=vtmicro)
+        _submit_figures(painters, outcome, comp, out_dir)
+        # the tables are written while the figures draw
+        comp_phys = comparison(tables_results, vtmicro="physical")
+        files = write_tables(comp, out_dir)
+        write_text_atomic(out_dir / "comparison.csv", comp.to_csv(index=False))
+        write_text_atomic(out_dir / "comparison_physical.csv", comp_phys.to_csv(index=False))
+        rank = ranking_table(comp[np.isfinite(comp["ours"])])
+        write_text_atomic(out_dir / "ranking.csv", rank.to_csv(index=False))
+        write_text_atomic(out_dir / "ranking.md", ranking_markdown(rank))
+        files.update(_figure_files(painters.results()))
     wall_s = time.perf_counter() - t0
     cpu_s = _cpu_s() - cpu0
     info = {"cpu_s": cpu_s, "load_average_1min_at_end": os.getloadavg()[0],"finished_utc": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"), "wall_s": wall_s,

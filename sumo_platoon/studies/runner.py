@@ -143,6 +143,17 @@ def _read_moe_tables(pdir: Path) -> tuple[pd.DataFrame | None, pd.DataFrame | No
     return out[0], out[1]
 
 
+def _records(table: pd.DataFrame) -> list[dict[str, Any]]:
+    """``table.to_dict("records")``, the same Python values and types, from one object
+    array: pandas' own takes an ``iloc`` per column, 2.7 against 0.4 ms for a MOE table of
+    3 rows and 29 columns, three times a point, in the scheduler beside the workers."""
+    if any(isinstance(t, pd.api.extensions.ExtensionDtype) and not isinstance(t, pd.StringDtype)
+           for t in table.dtypes):  # pandas boxes their missing values its own way (NA -> None)
+        return table.to_dict("records")
+    columns = list(table.columns)
+    return [dict(zip(columns, row, strict=True)) for row in table.to_numpy(dtype=object).tolist()]
+
+
 def _measure_row(pdir: Path, tables: tuple[pd.DataFrame | None, pd.DataFrame | None] | None = None
                  ) -> dict[str, Any]:
     """The system row's measures unprefixed, each platoon's as ``p{k}.<column>``, plus the
@@ -156,7 +167,7 @@ def _measure_row(pdir: Path, tables: tuple[pd.DataFrame | None, pd.DataFrame | N
         if table is None:
             continue
         # the system row first, so its columns lead the table
-        for rec in sorted(table.to_dict("records"), key=lambda r: r["scope"] != "system"):
+        for rec in sorted(_records(table), key=lambda r: r["scope"] != "system"):
             prefix = "" if rec["scope"] == "system" else f"p{int(rec['platoon'])}."
             for k, v in rec.items():
                 if k in skip or k.startswith("conv_") or (only_paper and "_paper" not in k):
@@ -171,7 +182,7 @@ def _long_rows(pdir: Path, base: dict[str, Any], moe: pd.DataFrame | None = None
         moe = _read_moe_tables(pdir)[0]
     if moe is None:
         return [dict(base)]
-    return [{**base, **rec} for rec in moe.to_dict("records")]
+    return [{**base, **rec} for rec in _records(moe)]
 
 
 class _Results:
