@@ -28,7 +28,7 @@ from sumo_platoon.errors import OutputReadError
 from sumo_platoon.manifest import MANIFEST_NAME
 from sumo_platoon.measures.moe import MoeConventions, compute_moe, moe_column
 from sumo_platoon.measures.moe_stream import compute_moe_chunked, compute_moe_chunked_for
-from sumo_platoon.outputs.detectors import passing_times_s, read_instant
+from sumo_platoon.outputs.detectors import instant_passing_times_s
 from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 from sumo_platoon.outputs.fcd_chunks import file_columns, iter_fcd_chunks
 from sumo_platoon.rundir import MOE_CSV, MOE_JSON
@@ -164,7 +164,7 @@ def _inputs_but_fcd(d: Path, measurement_position_m: float | None) -> dict[str, 
         instant = _instant_file(d, downstream)
     passing = None
     if instant is not None:
-        passing = passing_times_s(read_instant(instant)).to_dict()
+        passing = instant_passing_times_s(instant)
     return {
         "vehicles": manifest["vehicles"], "passing_times_s": passing,
         "detector_position_m": downstream, "step_s": _step_s(manifest),

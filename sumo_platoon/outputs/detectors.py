@@ -14,6 +14,7 @@ numbers when they parse as numbers.
 
 from __future__ import annotations
 
+import re
 from typing import Literal
 
 import numpy as np
@@ -187,13 +188,17 @@ def read_detector(path: PathLike) -> tuple[DetectorKind, pd.DataFrame]:
     return kind, _frame(path, kind)
 
 
-def _checked(path: PathLike, kind: str) -> pd.DataFrame:
+def _check_kind(path: PathLike, kind: str) -> None:
     found = detector_kind(path)
     root, child, _ = first_child(path)
     if found is not None and found != kind:
         raise OutputReadError(f"{path}: holds {found} detector output, not {kind}")
     if found is None and child is not None:
         raise OutputReadError(f"{path}: root <{root}> with <{child}> records is not {kind} output")
+
+
+def _checked(path: PathLike, kind: str) -> pd.DataFrame:
+    _check_kind(path, kind)
     return _frame(path, kind)
 
 
@@ -201,3 +206,26 @@ def passing_times_s(instant: pd.DataFrame) -> pd.Series:
     """First ``enter`` time of each vehicle at the loop(s) of ``instant``, indexed by vehicle."""
     enter = instant[instant["state"] == "enter"]
     return enter.groupby("vehicle")["time_s"].min()
+
+
+_PLAIN_DECIMAL = re.compile(r"-?[0-9]+(\.[0-9]+)?")
+
+
+def instant_passing_times_s(path: PathLike) -> dict[str, float]:
+    """``passing_times_s(read_instant(path)).to_dict()``, the same file checks and values,
+    read straight from the records: the frame and its dtype conversions cost 10 ms of a
+    sweep point's 40 ms of measures for a 6 KB file. A record without a time, state or
+    vehicle, or with a time that is not a plain decimal (SUMO writes ``12.34``), takes
+    the frame's path, so what pandas makes of it stays the answer."""
+    _check_kind(path, "instant")
+    first: dict[str, float] = {}
+    for _tag, attrs, _ctx in iter_records(path, ("instantOut",), expect_root=("instantE1",)):
+        time, state, vehicle = attrs.get("time"), attrs.get("state"), attrs.get("vehID")
+        if time is None or state is None or vehicle is None or not _PLAIN_DECIMAL.fullmatch(time):
+            return passing_times_s(read_instant(path)).to_dict()
+        if state != "enter":
+            continue
+        t = float(time)  # a plain decimal: the value pandas' to_numeric gives it
+        if vehicle not in first or t < first[vehicle]:
+            first[vehicle] = t
+    return {vehicle: first[vehicle] for vehicle in sorted(first)}  # groupby's order

@@ -104,7 +104,7 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
         streamed_moes,
         vehicle_lags_s,
     )
-    from sumo_platoon.outputs.detectors import passing_times_s, read_instant
+    from sumo_platoon.outputs.detectors import instant_passing_times_s
     from sumo_platoon.outputs.fcd import find_fcd
 
     manifest = read_manifest(run_dir)
@@ -121,7 +121,7 @@ def _run_folder_moe(run_dir: Path, measures: dict[str, Any]) -> tuple[pd.DataFra
             except ValueError:
                 continue
             if abs(at_m - downstream) < 1e-6:
-                passing = passing_times_s(read_instant(path)).to_dict()
+                passing = instant_passing_times_s(path)
     lengths = {str(v["id"]): float(v.get("length_m", 5.0)) for v in vehicles}
     step_s = manifest.get("step_s") or (manifest.get("scenario") or {}).get("step_s")
     kw = dict(passing_times_s=passing, detector_position_m=downstream, step_s=step_s,
