@@ -357,7 +357,9 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
               start_method: str | None = None) -> tuple[int, int, bool]:
     """Run ``todo`` with ``jobs`` at once: on Linux in worker slots forked from this warm
     process, each running points in turn (studies/slots.py); elsewhere one fresh
-    interpreter per point."""
+    interpreter per point. A worker that finished gets its next point before the finished
+    one is recorded (``done.json`` read back, then the row and the tables), so this
+    process's bookkeeping runs beside the workers, not between two of a slot's points."""
     start_method = start_method or default_start_method()
     if start_method == "fork":
         preload()
