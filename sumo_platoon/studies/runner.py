@@ -143,6 +143,17 @@ def _read_moe_tables(pdir: Path) -> tuple[pd.DataFrame | None, pd.DataFrame | No
     return out[0], out[1]
 
 
+def _records(table: pd.DataFrame) -> list[dict[str, Any]]:
+    """``table.to_dict("records")``, the same Python values and types, from one object
+    array: pandas' own takes an ``iloc`` per column, 2.7 against 0.4 ms for a MOE table of
+    3 rows and 29 columns, three times a point, in the scheduler beside the workers."""
+    if any(isinstance(t, pd.api.extensions.ExtensionDtype) and not isinstance(t, pd.StringDtype)
+           for t in table.dtypes):  # pandas boxes their missing values its own way (NA -> None)
+        return table.to_dict("records")
+    columns = list(table.columns)
+    return [dict(zip(columns, row, strict=True)) for row in table.to_numpy(dtype=object).tolist()]
+
+
 def _measure_row(pdir: Path, tables: tuple[pd.DataFrame | None, pd.DataFrame | None] | None = None
                  ) -> dict[str, Any]:
     """The system row's measures unprefixed, each platoon's as ``p{k}.<column>``, plus the
@@ -156,7 +167,7 @@ def _measure_row(pdir: Path, tables: tuple[pd.DataFrame | None, pd.DataFrame | N
         if table is None:
             continue
         # the system row first, so its columns lead the table
-        for rec in sorted(table.to_dict("records"), key=lambda r: r["scope"] != "system"):
+        for rec in sorted(_records(table), key=lambda r: r["scope"] != "system"):
             prefix = "" if rec["scope"] == "system" else f"p{int(rec['platoon'])}."
             for k, v in rec.items():
                 if k in skip or k.startswith("conv_") or (only_paper and "_paper" not in k):
@@ -171,7 +182,7 @@ def _long_rows(pdir: Path, base: dict[str, Any], moe: pd.DataFrame | None = None
         moe = _read_moe_tables(pdir)[0]
     if moe is None:
         return [dict(base)]
-    return [{**base, **rec} for rec in moe.to_dict("records")]
+    return [{**base, **rec} for rec in _records(moe)]
 
 
 class _Results:
@@ -268,7 +279,9 @@ def prepare(out_dir: Path, points: Sequence[SweepPoint], invalid: dict[str, str]
             continue
         (pdir / FAILED_JSON).unlink(missing_ok=True)  # stale: this point runs again
         (pdir / DONE_JSON).unlink(missing_ok=True)
-        write_json_atomic(pdir / POINT_JSON, p.to_json())
+        # not fsynced: every invocation writes it again before the point runs, and a
+        # finished point never reads it (114 fsyncs, 0.4 s before the reproduction's first point)
+        write_json_atomic(pdir / POINT_JSON, p.to_json(), durable=False)
         todo.append(p)
     return todo, results, reused
 
@@ -344,7 +357,9 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
               start_method: str | None = None) -> tuple[int, int, bool]:
     """Run ``todo`` with ``jobs`` at once: on Linux in worker slots forked from this warm
     process, each running points in turn (studies/slots.py); elsewhere one fresh
-    interpreter per point."""
+    interpreter per point. A worker that finished gets its next point before the finished
+    one is recorded (``done.json`` read back, then the row and the tables), so this
+    process's bookkeeping runs beside the workers, not between two of a slot's points."""
     start_method = start_method or default_start_method()
     if start_method == "fork":
         preload()
@@ -353,22 +368,34 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
     idle: list[WorkerSlot] = []
     slots: list[WorkerSlot] = []  # every slot started, so none outlives the sweep
     ok = failed = 0
+    finished: list[tuple[SweepPoint, dict[str, Any]]] = []  # settled, not yet recorded
+
+    def start_pending() -> None:
+        while pending and len(running) < jobs:
+            p = pending.pop(0)
+            running[_start(point_dir(out_dir, p), start_method, idle, slots)] = p
+
     try:
         while pending or running:
-            while pending and len(running) < jobs:
-                p = pending.pop(0)
-                running[_start(point_dir(out_dir, p), start_method, idle, slots)] = p
+            start_pending()
             ended = _ended(running)
             for worker, returncode in ended:
                 p = running.pop(worker)
-                status = settle(point_dir(out_dir, p), returncode)
-                ok += status.get("status") == "ok"
-                failed += status.get("status") != "ok"
-                results.record(p, status)
-                results.write_soon()
-                on_progress(ok + failed)
+                finished.append((p, settle(point_dir(out_dir, p), returncode)))
                 if isinstance(worker, WorkerSlot) and worker.reusable:
                     idle.append(worker)
+            # the freed workers start their next points before the finished ones are
+            # recorded: recording (both MOE tables read back, results*.csv now and then)
+            # took 10-40 ms a point here while the worker that had just finished waited
+            start_pending()
+            while finished:
+                p, status = finished[0]
+                results.record(p, status)
+                finished.pop(0)
+                ok += status.get("status") == "ok"
+                failed += status.get("status") != "ok"
+                results.write_soon()
+                on_progress(ok + failed)
             if not ended:
                 _wait(list(running))
     except KeyboardInterrupt:
@@ -377,7 +404,11 @@ def run_local(out_dir: Path, todo: Sequence[SweepPoint], results: _Results, jobs
         _stop([*running, *(s for s in slots if s not in running)])
         slots = []
         # a worker may have finished between the last poll and the interruption, or its
-        # point been half-recorded when Ctrl-C came: its done.json is the truth
+        # point been settled but not recorded when Ctrl-C came: its done.json is the truth
+        for p, status in finished:
+            if status.get("status") != "ok" and p.point_id not in results.rows:
+                failed += 1
+                results.record(p, status)
         for p in todo:
             done = _read_json(point_dir(out_dir, p) / DONE_JSON)
             recorded = results.rows.get(p.point_id, {}).get("status") == "ok"
