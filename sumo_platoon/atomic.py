@@ -28,6 +28,7 @@ import contextlib
 import json
 import os
 import tempfile
+import threading
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -38,9 +39,18 @@ from sumo_platoon.errors import OutputWriteError
 PUBLISHED_MODE = 0o644
 # at most this many fsyncs in flight at the end of a deferred_sync block
 SYNC_THREADS = 8
-# the open deferred_sync blocks, innermost last: the final path of each file written -> a
-# descriptor of its last version (an earlier one replaced under the same name needs none)
-_deferred: list[dict[Path, int]] = []
+# the open deferred_sync blocks of each thread, innermost last: the final path of each file
+# written -> a descriptor of its last version (an earlier one replaced under the same name
+# needs none). Per thread: points run side by side in one process (threads of a Dask
+# worker) must not sync each other's files, nor defer a write made outside their blocks
+_local = threading.local()
+
+
+def _open_blocks() -> list[dict[Path, int]]:
+    blocks = getattr(_local, "blocks", None)
+    if blocks is None:
+        blocks = _local.blocks = []
+    return blocks
 
 
 def _reason(exc: OSError) -> str:
@@ -104,8 +114,9 @@ def _make_durable(fh: Any, path: Path, durable: bool) -> None:
     fh.flush()
     if not durable:
         return
-    if _deferred:
-        held = _deferred[-1]
+    blocks = _open_blocks()
+    if blocks:
+        held = blocks[-1]
         earlier = held.pop(path, None)
         if earlier is not None:
             os.close(earlier)
@@ -140,14 +151,15 @@ def deferred_sync() -> Iterator[None]:
     """The ``write_*_atomic`` calls of the block fsync their files together at its end
     (see the module): when the block has ended without an error, all are on disk."""
     held: dict[Path, int] = {}
-    _deferred.append(held)
+    blocks = _open_blocks()
+    blocks.append(held)
     try:
         yield
-        _deferred.pop()
+        blocks.pop()
         fsync_all([(fd, path) for path, fd in held.items()])
     finally:
-        if _deferred and _deferred[-1] is held:  # the block raised before its own pop
-            _deferred.pop()
+        if blocks and blocks[-1] is held:  # the block raised before its own pop
+            blocks.pop()
         for fd in held.values():
             os.close(fd)
 

@@ -106,6 +106,30 @@ def test_a_block_that_raises_syncs_nothing_and_leaks_nothing(tmp_path, fsyncs):
     assert log == [_inode(tmp_path / "b.txt")]
 
 
+def test_another_threads_write_is_not_deferred_into_this_threads_block(tmp_path, fsyncs):
+    """Points side by side in one process (a Dask worker's threads): a write outside any
+    block is fsynced at once, not held for a block another thread has open."""
+    import threading
+
+    log, _ = fsyncs
+    inside, written = threading.Event(), threading.Event()
+
+    def other():
+        inside.wait()
+        write_text_atomic(tmp_path / "other.txt", "o\n")
+        written.set()
+
+    thread = threading.Thread(target=other)
+    thread.start()
+    with deferred_sync():
+        write_text_atomic(tmp_path / "mine.txt", "m\n")
+        inside.set()
+        written.wait(10)
+        assert log == [_inode(tmp_path / "other.txt")]  # synced at once, in its thread
+    thread.join()
+    assert log == [_inode(tmp_path / "other.txt"), _inode(tmp_path / "mine.txt")]
+
+
 def _point_dir(tmp_path: Path) -> Path:
     point = SweepPoint(index=0, base=BASE, values={"platoon.n": 4},
                        overrides={"platoon.n": 4, "duration_s": 10.0}, backend="reference",
