@@ -126,6 +126,7 @@ TESTS: dict[str, list[str]] = {
                                    "tests/test_comm_surface.py", "tests/test_core_fleet.py"],
     # the fleet's step, compiled: the stages' own tests and the fleet's and transitions'
     "sumo_platoon/core/step_kernels.py": ["tests/test_core_step_kernels.py",
+                                          "tests/test_incidents_kernel.py",
                                           "tests/test_core_formation_kernels.py",
                                           "tests/test_core_control.py",
                                           "tests/test_core_transition.py",
@@ -133,6 +134,13 @@ TESTS: dict[str, list[str]] = {
                                           "tests/test_core_fleet.py",
                                           "tests/test_core_fleet_closing_plan.py",
                                           "tests/test_core_authority_merging.py"],
+    # the incident watch on stand-ins (test_engine_incidents' other tests run SUMO)
+    "sumo_platoon/sumo/incidents.py": [
+        "tests/test_incidents_kernel.py",
+        "tests/test_engine_incidents.py::"
+        "test_the_bound_is_the_vtype_emergency_decel_or_9_for_the_engines_placeholder",
+        "tests/test_engine_incidents.py::"
+        "test_braking_just_past_the_bound_is_noted_just_below_is_not"],
     # the checks both scenario readers share: the schema's rules walked, then the readers'
     "sumo_platoon/scenario/checks.py": ["tests/test_scenario_schema_checks.py",
                                         "tests/test_scenario_loader.py",
