@@ -35,6 +35,15 @@ def test_hard_braking_none_past_the_threshold():
     assert n == 0  # 0.9 m/s^2 and an acceleration
 
 
+def test_hard_braking_exactly_one_mps2_is_not_hard_the_next_double_is():
+    # over dt = 1 s to 0 m/s the deceleration is the speed before, bit for bit
+    hard = np.empty(2, dtype=SLOT)
+    n = k.hard_braking(np.zeros(2), np.array([0, 1], dtype=SLOT),
+                       np.array([1.0, np.nextafter(1.0, 2.0)]), 1.0, np.empty(2),
+                       np.empty(2), hard)
+    assert n == 1 and hard[0] == 1
+
+
 def test_hard_braking_equals_the_numpy_expressions():
     rng = np.random.default_rng(24)
     speed = rng.uniform(0.0, 35.0, 64)
