@@ -161,3 +161,91 @@ def test_a_failed_fsync_fails_the_point_without_done_json(tmp_path, fsyncs):
     assert run_one(pdir) == 0
     assert json.loads((pdir / DONE_JSON).read_text())["status"] == "ok"
     assert not (pdir / FAILED_JSON).exists()
+
+
+def test_ensure_dir_makes_the_folder_and_returns_it_as_a_path(tmp_path):
+    target = tmp_path / "a" / "b"
+    made = atomic.ensure_dir(str(target))
+    assert made == target and isinstance(made, Path)
+    assert target.is_dir()
+    assert atomic.ensure_dir(target) == target  # already there: the same path back
+
+
+def test_a_nested_block_fsyncs_its_own_files_at_its_own_end(tmp_path, fsyncs):
+    log, _ = fsyncs
+    with deferred_sync():
+        write_text_atomic(tmp_path / "outer.txt", "o\n")
+        with deferred_sync():
+            write_text_atomic(tmp_path / "inner.txt", "i\n")
+        # the inner block has ended: its file is on disk, the outer one's still waits
+        assert log == [_inode(tmp_path / "inner.txt")]
+    assert log == [_inode(tmp_path / "inner.txt"), _inode(tmp_path / "outer.txt")]
+
+
+def _fsync_threads(monkeypatch, n_items: int, tmp_path: Path) -> tuple[set[str], int]:
+    """(names of the threads that ran the fsyncs, most fsyncs in flight at once) of
+    ``fsync_all`` over ``n_items`` files, each fsync taking 0.2 s."""
+    import threading
+    import time
+
+    lock = threading.Lock()
+    state = {"now": 0, "most": 0}
+    names: set[str] = set()
+
+    def fsync(fd):
+        with lock:
+            state["now"] += 1
+            state["most"] = max(state["most"], state["now"])
+            names.add(threading.current_thread().name)
+        time.sleep(0.2)
+        with lock:
+            state["now"] -= 1
+
+    monkeypatch.setattr(atomic.os, "fsync", fsync)
+    items = []
+    for k in range(n_items):
+        fd = os.open(tmp_path / f"f{k}", os.O_WRONLY | os.O_CREAT, 0o600)
+        items.append((fd, tmp_path / f"f{k}"))
+    try:
+        atomic.fsync_all(items)
+    finally:
+        for fd, _ in items:
+            os.close(fd)
+    return names, state["most"]
+
+
+def test_fsync_all_runs_at_most_8_fsyncs_at_once(tmp_path, monkeypatch):
+    names, most = _fsync_threads(monkeypatch, 20, tmp_path)
+    assert most == 8  # 20 files: 8 threads, never 9
+    names, most = _fsync_threads(monkeypatch, 3, tmp_path)
+    assert most == 3 and len(names) == 3
+
+
+def test_fsync_all_syncs_a_single_file_in_the_calling_thread(tmp_path, monkeypatch):
+    import threading
+
+    here = threading.current_thread().name
+    names, most = _fsync_threads(monkeypatch, 1, tmp_path)
+    assert names == {here} and most == 1  # no pool for one fsync
+    names, most = _fsync_threads(monkeypatch, 2, tmp_path)
+    assert here not in names and most == 2  # two: the pool's threads
+    assert _fsync_threads(monkeypatch, 0, tmp_path) == (set(), 0)
+
+
+def test_a_nested_block_that_raises_leaves_the_outer_block_its_own(tmp_path, fsyncs):
+    log, _ = fsyncs
+    with deferred_sync():
+        with pytest.raises(RuntimeError), deferred_sync():
+            write_text_atomic(tmp_path / "inner.txt", "i\n")
+            raise RuntimeError("inner")
+        assert log == []  # the failed block synced nothing
+        write_text_atomic(tmp_path / "outer.txt", "o\n")  # held by the outer block again
+        assert log == []
+    assert log == [_inode(tmp_path / "outer.txt")]
+    assert atomic._deferred == []
+
+
+def test_write_json_atomic_writes_json_indented_by_2_with_a_final_newline(tmp_path):
+    path = tmp_path / "p.json"
+    write_json_atomic(path, {"a": 1, "b": [2], "when": Path("x")}, durable=False)
+    assert path.read_text() == '{\n  "a": 1,\n  "b": [\n    2\n  ],\n  "when": "x"\n}\n'

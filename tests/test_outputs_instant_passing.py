@@ -49,6 +49,12 @@ def _instant(tmp_path: Path, records: str) -> Path:
      '<instantOut id="d" time="2.5" state="enter" vehID="b"/>\n', {"a": 10.0, "b": 2.5}),
     ('<instantOut id="d" state="enter" vehID="a"/>\n'
      '<instantOut id="d" time="2.5" state="enter" vehID="a"/>\n', {"a": 2.5}),
+    # a record without a vehicle (the frame drops it), with a time float() would read
+    # (1_0) where pandas keeps the column's strings
+    ('<instantOut id="d" time="1.5" state="enter"/>\n'
+     '<instantOut id="d" time="2.5" state="enter" vehID="a"/>\n', {"a": 2.5}),
+    ('<instantOut id="d" time="1_0" state="enter" vehID="a"/>\n'
+     '<instantOut id="d" time="2.5" state="enter" vehID="b"/>\n', {"a": "1_0", "b": "2.5"}),
 ])
 def test_odd_files_give_what_the_frame_path_gives(tmp_path, records, expected):
     path = _instant(tmp_path, records)
@@ -63,3 +69,12 @@ def test_a_file_of_another_kind_is_refused_as_read_instant_refuses_it():
         read_instant(path)
     with pytest.raises(OutputReadError, match="holds e1 detector output, not instant"):
         instant_passing_times_s(path)
+
+
+@pytest.mark.parametrize("first, then", [("0.0", "-0.0"), ("-0.0", "0.0")])
+def test_of_two_equal_times_the_later_records_is_kept_as_the_frame_keeps_it(tmp_path, first, then):
+    path = _instant(tmp_path, f'<instantOut id="d" time="{first}" state="enter" vehID="a"/>\n'
+                              f'<instantOut id="d" time="{then}" state="enter" vehID="a"/>\n')
+    sign = math.copysign(1.0, float(then))
+    assert math.copysign(1.0, passing_times_s(read_instant(path))["a"]) == sign
+    assert math.copysign(1.0, instant_passing_times_s(path)["a"]) == sign

@@ -173,3 +173,66 @@ def test_any_cut_is_a_clear_error_or_a_frame(reader, name, tmp_path):
             assert str(path) in str(exc)
         else:
             assert hasattr(frame, "columns")
+
+
+# --- detector kinds and -1 read by hand ---------------------------------------------
+
+
+def _detector_file(tmp_path: Path, root: str, record: str) -> Path:
+    path = tmp_path / "det.xml"
+    path.write_text(f'<?xml version="1.0"?>\n<{root}>\n    {record}\n</{root}>\n')
+    return path
+
+
+@pytest.mark.parametrize("root, record, kind", [
+    # each kind told by either of its two attributes alone
+    ("detector", '<interval begin="0" end="5" id="d" nVehContrib="2"/>', "e1"),
+    ("detector", '<interval begin="0" end="5" id="d" harmonicMeanSpeed="9.5"/>', "e1"),
+    ("detector", '<interval begin="0" end="5" id="d" sampledSeconds="3.5"/>', "e2"),
+    ("detector", '<interval begin="0" end="5" id="d" meanMaxJamLengthInMeters="0"/>', "e2"),
+    ("e3Detector", '<interval begin="0" end="5" id="d" meanTravelTime="12.5"/>', "e3"),
+    ("detector", '<interval begin="0" end="5" id="d" vehicleSum="4"/>', "e3"),
+    # none of them, another record, another root: not a detector output
+    ("detector", '<interval begin="0" end="5" id="d" flow="100"/>', None),
+    ("detector", '<edge begin="0" end="5" id="d" nVehContrib="2"/>', None),
+    ("meandata", '<interval begin="0" end="5" id="d" nVehContrib="2"/>', None),
+])
+def test_detector_kind_by_hand(tmp_path, root, record, kind):
+    assert detectors.detector_kind(_detector_file(tmp_path, root, record)) == kind
+
+
+def test_read_detector_gives_the_kind_and_its_frame(tmp_path):
+    path = _detector_file(tmp_path, "e3Detector",
+                          '<interval begin="0" end="5" id="d" meanTravelTime="12.5" '
+                          'meanSpeed="-1" meanTimeLoss="0" vehicleSum="4"/>')
+    kind, frame = detectors.read_detector(path)
+    assert kind == "e3"
+    assert list(frame["mean_travel_time_s"]) == [12.5] and list(frame["vehicle_sum"]) == [4.0]
+    assert np.isnan(frame["mean_speed_mps"].iloc[0])  # E3's -1: nothing measured
+    assert frame["mean_time_loss_s"].iloc[0] == 0.0
+    with pytest.raises(OutputReadError, match="not an E1, instant E1, E2 or E3"):
+        detectors.read_detector(DATA / "fcd.xml")
+
+
+def test_minus_one_is_missing_only_below_0_and_every_mean_column_only_for_e3(tmp_path):
+    # E1: speed -1 is "nothing measured"; 0 and 0.5 m/s are speeds
+    path = _detector_file(tmp_path, "detector",
+                          '<interval begin="0" end="5" id="d" nVehContrib="1" speed="-1"/>\n'
+                          '<interval begin="5" end="10" id="d" nVehContrib="1" speed="0"/>\n'
+                          '<interval begin="10" end="15" id="d" nVehContrib="1" speed="0.5"/>')
+    speeds = detectors.read_e1(path)["speed_mps"].to_numpy()
+    assert np.isnan(speeds[0]) and list(speeds[1:]) == [0.0, 0.5]
+    # E2's mean_* columns other than the listed two keep -1 (a number there), E3's do not
+    path = _detector_file(tmp_path, "detector",
+                          '<interval begin="0" end="5" id="d" sampledSeconds="1" '
+                          'meanOccupancy="-1" meanHaltingDuration="-1"/>')
+    e2 = detectors.read_e2(path)
+    assert e2["mean_occupancy_pct"].iloc[0] == -1.0
+    assert e2["mean_halting_duration_s"].iloc[0] == -1.0
+    path = _detector_file(tmp_path, "e3Detector",
+                          '<interval begin="0" end="5" id="d" meanTravelTime="-1" '
+                          'meanHaltsPerVehicle="-1" vehicleSum="-1"/>')
+    _, e3 = detectors.read_detector(path)
+    assert np.isnan(e3["mean_travel_time_s"].iloc[0])
+    assert np.isnan(e3["mean_halts_per_vehicle"].iloc[0])
+    assert e3["vehicle_sum"].iloc[0] == -1.0  # not a mean_* column

@@ -144,6 +144,18 @@ TESTS: dict[str, list[str]] = {
     "sumo_platoon/sumo/run_summary.py": ["tests/test_sumo_run_summary.py"],
     "sumo_platoon/sumo/run_entry.py": ["tests/test_sumo_run_entry.py",
                                        "tests/test_sumo_conventions_small.py"],
+    # the atomic writes and their deferred fsync (no SUMO: temporary files, a patched fsync)
+    "sumo_platoon/atomic.py": ["tests/test_atomic_deferred.py", "tests/test_robustness_atomic.py"],
+    # the detector readers: the committed small output files under tests/data
+    "sumo_platoon/outputs/detectors.py": ["tests/test_outputs_instant_passing.py",
+                                          "tests/test_outputs_readers.py"],
+    # the streamed MOE: both read the flow corridor's 150 s SUMO run (conftest), no fast test
+    "sumo_platoon/measures/moe_stream.py": ["tests/test_measures_shared_pass.py",
+                                            "tests/test_measures_streaming.py"],
+    # the sweep's scheduler and the figures' processes: stand-in workers, forked painters
+    "sumo_platoon/studies/runner.py": ["tests/test_studies_overlap.py",
+                                       "tests/test_studies_slots.py"],
+    "sumo_platoon/studies/parallel.py": ["tests/test_studies_overlap.py"],
 }
 
 # (AST operator class, its text, the class it becomes)

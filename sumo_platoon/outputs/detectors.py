@@ -226,6 +226,8 @@ def instant_passing_times_s(path: PathLike) -> dict[str, float]:
         if state != "enter":
             continue
         t = float(time)  # a plain decimal: the value pandas' to_numeric gives it
-        if vehicle not in first or t < first[vehicle]:
+        # <=: of two equal times the later record's, as the frame's groupby min keeps it
+        # (they differ only as 0.0 and -0.0)
+        if vehicle not in first or t <= first[vehicle]:
             first[vehicle] = t
     return {vehicle: first[vehicle] for vehicle in sorted(first)}  # groupby's order
