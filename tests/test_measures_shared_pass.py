@@ -61,3 +61,31 @@ def test_tables_of_one_shared_pass_equal_a_pass_each_to_the_bit(flow_run):
     assert not tables[1]["TET_s"].equals(tables[2]["TET_s"])  # TTC* 1000 s against the default 2 s
     assert not tables[0]["Jmax_mps3"].equals(tables[3]["Jmax_mps3"])  # lag reading, scope
     assert "TIT_s2" in tables[3].columns
+
+
+def test_tables_of_one_shared_pass_equal_the_whole_frame_computation(flow_run):
+    """Each convention's table against compute_moe on the whole frame (a code path of its
+    own), so that a wrong shared step, which both sides of the test above share, fails
+    too: the detector's passings where the convention reads them, the stepped crossings
+    where it does not."""
+    from sumo_platoon.measures.moe import compute_moe
+    from sumo_platoon.outputs.fcd import read_fcd
+
+    path = flow_run / "fcd.parquet"
+    inputs = _inputs_but_fcd(flow_run, None)
+    # a detector's passings (this run has no loop): 2 s apart, not where the FCD crosses
+    ids = [v["id"] for v in inputs["vehicles"]]
+    inputs.update(passing_times_s={vid: 20.0 + 2.0 * k for k, vid in enumerate(ids)},
+                  detector_position_m=1500.0)
+    own = MoeConventions(**_with_run_set(flow_run, {}))
+    assert own.passing_times != "step"
+    conventions = [own, replace(own, vtmicro_convention="paper", passing_times="step",
+                                ttc_star_s=1000.0, tit_form="minderhoud")]
+    tables = moe_stream.compute_moe_chunked_for(
+        lambda cols: iter_fcd_chunks(path, cols, rows_per_chunk=997), file_columns(path),
+        conventions=conventions, **inputs)
+    fcd = read_fcd(path)
+    for table, conv in zip(tables, conventions, strict=True):
+        whole = compute_moe(fcd, **inputs, conventions=conv)
+        pd.testing.assert_frame_equal(table, whole, check_exact=False, rtol=1e-12, atol=0)
+    assert not tables[0]["Q_vehps"].equals(tables[1]["Q_vehps"])  # detector against stepped

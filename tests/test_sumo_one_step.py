@@ -226,3 +226,57 @@ def test_a_thread_writing_all_the_time_does_not_hold_up_the_forked_child(folders
         stop.set()
         thread.join()
     assert results == [(1, "Error: The route 'nowhere' for flow 'f' is not known.\n")] * 5
+
+
+def test_the_fork_is_refused_off_a_fork_platform_and_where_libsumo_cannot_tell(monkeypatch):
+    import libsumo
+
+    assert adapter._fork_is_safe() is True
+    monkeypatch.setattr(adapter, "_FORK_PLATFORM", False)
+    assert adapter._fork_is_safe() is False  # macOS, Windows: the fresh interpreter
+    monkeypatch.setattr(adapter, "_FORK_PLATFORM", True)
+
+    def unknown():
+        raise RuntimeError("a build without isLoaded")
+    monkeypatch.setattr(libsumo.simulation, "isLoaded", unknown)
+    assert adapter._fork_is_safe() is False  # do not guess
+
+
+def test_the_messages_are_sumos_stderr_then_its_stdout(path):
+    code, text = adapter.sumo_one_step(["-n", str(NETWORKS / "short.net.xml"), "-r",
+                                        "no-such.rou.xml", "--verbose"], 60)
+    assert code == 1
+    error = "Error: The route file 'no-such.rou.xml' is not accessible.\n"
+    assert text.startswith(error) and text.count(error) == 1  # stderr, once
+    assert text[len(error):].startswith("Loading net-file from ")  # then stdout, once
+    assert text.count("Loading net-file from ") == 1
+
+
+def test_a_child_that_cannot_open_its_message_files_exits_with_1(tmp_path):
+    import os
+
+    import libsumo
+
+    missing = tmp_path / "no-such-folder"
+    pid = os.fork()
+    if pid == 0:  # the child: os._exit whatever happens
+        adapter._one_step_child(libsumo, ["sumo"], str(missing / "out"), str(missing / "err"),
+                                None, None)
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 1  # not 0 (a pass), not another code
+
+
+def test_a_child_past_its_deadline_is_killed_and_reaped():
+    import os
+
+    pid = os.fork()
+    if pid == 0:  # a child that would take 30 s
+        try:
+            time.sleep(30.0)
+        finally:
+            os._exit(0)
+    t0 = time.monotonic()
+    assert adapter._wait_or_kill(pid, t0 + 0.3) is None
+    assert 0.3 <= time.monotonic() - t0 < 5.0
+    with pytest.raises(ChildProcessError):  # reaped: no zombie left behind
+        os.waitpid(pid, os.WNOHANG)
