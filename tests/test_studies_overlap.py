@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from sumo_platoon.studies import runner
-from sumo_platoon.studies.parallel import Painters
+from sumo_platoon.studies.parallel import Painters, call_all
 from sumo_platoon.studies.runner import run_points
 from sumo_platoon.studies.sweep import SweepPoint
 
@@ -160,3 +160,36 @@ def test_records_are_to_dict_records_value_for_value_and_type_for_type():
         assert got[2]["Q_vehps"] == 0.1 + 0.2 and type(got[0]["n_members"]) is int
         assert runner._records(frame.iloc[:0]) == []
     assert runner._records(table)[2]["platoon"] is None  # as pandas boxes Int64's NA
+
+
+def test_call_all_forks_for_two_calls_and_two_jobs_and_runs_one_call_or_one_job_here():
+    here = os.getpid()
+    calls = [(_pid_and, (2,)), (_pid_and, (3,)), (_pid_and, (4,))]
+    forked = call_all(calls, 2, warm=("email.mime.text",))
+    assert [v for _, v in forked] == [4, 9, 16]  # in the given order
+    assert here not in {pid for pid, _ in forked}
+    assert call_all(calls, 1) == [(here, 4), (here, 9), (here, 16)]  # one job: here
+    assert call_all(calls[:1], 2) == [(here, 4)]  # one call: no pool for it
+    assert call_all([], 2) == []
+    with pytest.raises(ValueError, match="negative: -1"):
+        call_all([(_pid_and, (1,)), (_pid_and, (-1,))], 2)
+
+
+def test_records_take_pandas_own_path_only_for_extension_columns_other_than_strings(monkeypatch):
+    import pandas as pd
+
+    calls = []
+    real = pd.DataFrame.to_dict
+
+    def to_dict(self, *args, **kwargs):
+        calls.append(list(self.columns))
+        return real(self, *args, **kwargs)
+    monkeypatch.setattr(pd.DataFrame, "to_dict", to_dict)
+    numpy_table = pd.DataFrame({"scope": ["system"], "Q_vehps": [0.5], "n": [3]})
+    assert runner._records(numpy_table) == [{"scope": "system", "Q_vehps": 0.5, "n": 3}]
+    strings = numpy_table.astype({"scope": "string"})
+    assert runner._records(strings) == [{"scope": "system", "Q_vehps": 0.5, "n": 3}]
+    assert calls == []  # numpy and string columns: the one object array
+    nullable = numpy_table.astype({"n": "Int64"})
+    assert runner._records(nullable) == [{"scope": "system", "Q_vehps": 0.5, "n": 3}]
+    assert calls == [["scope", "Q_vehps", "n"]]  # a nullable integer: pandas' own
