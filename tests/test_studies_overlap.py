@@ -193,3 +193,50 @@ def test_records_take_pandas_own_path_only_for_extension_columns_other_than_stri
     nullable = numpy_table.astype({"n": "Int64"})
     assert runner._records(nullable) == [{"scope": "system", "Q_vehps": 0.5, "n": 3}]
     assert calls == [["scope", "Q_vehps", "n"]]  # a nullable integer: pandas' own
+
+
+@pytest.mark.parametrize("first_fails", [False, True])
+def test_a_point_settled_but_not_recorded_at_ctrl_c_is_recorded_and_counted_once(
+        tmp_path, monkeypatch, first_fails):
+    import json
+
+    from sumo_platoon.studies.runner import point_dir
+
+    points = _points(2)
+    if first_fails:  # a SUMO-driven leader with the base's profile: refused in the worker
+        points[0] = SweepPoint(index=0, base=BASE, values={"platoon.n": 3},
+                               overrides={"platoon.n": 3, "duration_s": 5.0, "leader.kind": "sumo"},
+                               backend="reference", measures={})
+    real_record = runner._Results.record
+    calls = []
+
+    def record(self, point, status):
+        calls.append(point.point_id)
+        if len(calls) == 1:  # Ctrl-C after the point settled, before its row
+            raise KeyboardInterrupt
+        return real_record(self, point, status)
+
+    monkeypatch.setattr(runner._Results, "record", record)
+    out = tmp_path / "sweep"
+    outcome = run_points(points, out, jobs=1)
+    assert outcome.interrupted
+    rows = outcome.results.set_index("point_id")["status"]
+    assert rows[points[0].point_id] == ("failed" if first_fails else "ok")
+    assert calls.count(points[0].point_id) == 2  # the interrupted call, then once more
+    done = [p for p in points if (point_dir(out, p) / "done.json").exists()
+            and json.loads((point_dir(out, p) / "done.json").read_text())["status"] == "ok"]
+    assert outcome.n_ok == len(done)  # each finished point counted once
+    assert outcome.n_failed == int(first_fails)
+
+
+def test_a_points_row_leads_with_the_system_measures_then_each_platoons(tmp_path):
+    import numpy as np
+    import pandas as pd
+
+    moe = pd.DataFrame({"scope": ["platoon", "platoon", "system"], "platoon": [1.0, 0.0, np.nan],
+                        "Q_vehps": [0.25, 0.5, 0.75], "conv_vtmicro": ["x", "x", "x"]})
+    paper = moe.assign(fuel_paper=[1.0, 2.0, 3.0])
+    row = runner._measure_row(tmp_path, tables=(moe, paper))
+    assert list(row.items()) == [
+        ("Q_vehps", 0.75), ("p1.Q_vehps", 0.25), ("p0.Q_vehps", 0.5),  # system first
+        ("fuel_paper", 3.0), ("p1.fuel_paper", 1.0), ("p0.fuel_paper", 2.0)]
