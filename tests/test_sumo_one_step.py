@@ -280,3 +280,20 @@ def test_a_child_past_its_deadline_is_killed_and_reaped():
     assert 0.3 <= time.monotonic() - t0 < 5.0
     with pytest.raises(ChildProcessError):  # reaped: no zombie left behind
         os.waitpid(pid, os.WNOHANG)
+
+
+def test_a_timed_out_fork_gives_what_sumo_wrote_as_the_errors_output_and_stderr(
+        fork, monkeypatch):
+    import os
+
+    import libsumo
+
+    def start(command):  # SUMO writing to both streams, then never ending its step
+        os.write(1, b"on stdout\n")
+        os.write(2, b"on stderr\n")
+        time.sleep(60)
+    monkeypatch.setattr(libsumo, "start", start)
+    with pytest.raises(subprocess.TimeoutExpired) as err:
+        adapter.sumo_one_step(["--end", "1"], 1.0)
+    assert err.value.output == "on stdout\n"
+    assert err.value.stderr == "on stderr\n"
