@@ -266,7 +266,7 @@ def test_a_nested_block_that_raises_leaves_the_outer_block_its_own(tmp_path, fsy
         write_text_atomic(tmp_path / "outer.txt", "o\n")  # held by the outer block again
         assert log == []
     assert log == [_inode(tmp_path / "outer.txt")]
-    assert atomic._deferred == []
+    assert atomic._open_blocks() == []
 
 
 def test_write_json_atomic_writes_json_indented_by_2_with_a_final_newline(tmp_path):
