@@ -257,7 +257,7 @@ def _compute(chunks: Chunks, columns: set[str], vehicles: Sequence[Mapping[str, 
     tables = []
     for c in conventions:
         passing = passing_times_s
-        if c.passing_times in crossings and _crossing(c, passing_times_s, detector_position_m):
+        if c.passing_times in crossings:  # _crossing(c, ...) held for its reading
             result = crossings[c.passing_times].result
             passing = {vid: float(result[k]) for k, vid in enumerate(ids)}
         # a dict of its own: moe_rows rebinds "jmax" under the "lag" jerk reading
