@@ -27,7 +27,7 @@ from sumo_platoon.atomic import write_text_atomic
 from sumo_platoon.errors import OutputReadError
 from sumo_platoon.manifest import MANIFEST_NAME
 from sumo_platoon.measures.moe import MoeConventions, compute_moe, moe_column
-from sumo_platoon.measures.moe_stream import compute_moe_chunked, compute_moe_chunked_for
+from sumo_platoon.measures.moe_stream import compute_moe_chunked_for
 from sumo_platoon.outputs.detectors import instant_passing_times_s
 from sumo_platoon.outputs.fcd import find_fcd, read_fcd
 from sumo_platoon.outputs.fcd_chunks import file_columns, iter_fcd_chunks
@@ -199,11 +199,8 @@ def streamed_moe(path: Path, **inputs: Any) -> pd.DataFrame:
     """``compute_moe(read_fcd(path), **inputs)`` with the FCD streamed: the peak is a
     chunk's, not the file's (measures/moe_stream.py); a file whose times go back (not
     SUMO's) is read whole and sorted."""
-    table = compute_moe_chunked(lambda cols: iter_fcd_chunks(path, cols), file_columns(path),
-                                **inputs)
-    if table is None:
-        table = compute_moe(read_fcd(path), **inputs)
-    return table
+    conventions = inputs.pop("conventions", None) or MoeConventions()
+    return streamed_moes(path, [conventions], **inputs)[0]
 
 
 def streamed_moes(path: Path, conventions: list[MoeConventions], **inputs: Any) -> list[pd.DataFrame]:
