@@ -26,6 +26,9 @@ from sumo_platoon.core.laws import cs_coefficients, cs_command_mps2, ctg_command
 from sumo_platoon.core.topology import Topology
 from sumo_platoon.errors import ParameterError
 
+_NO_TERMS = np.zeros(0, dtype=np.intp)
+_NO_WEIGHTS = np.zeros(0)
+
 
 def topology_terms(topology: Topology, step_s: float, interpolate: bool):
     """The terms of every law of the corridor, and the constant (2, n): NaN for vehicles
@@ -219,31 +222,36 @@ class SlotController:
         if n_pos > self._n_positions or n_other > self._n_others:
             self._resize(self._capacity, max(n_pos, self._n_positions),
                          max(n_other, self._n_others))
-        self.clear(slot)
-        rows = np.concatenate([np.arange(n_pos), self._n_positions + np.arange(n_other)])
-        self._target[rows, slot] = np.asarray(targets, dtype=np.intp)[layout.target]
-        self._quantity[rows, slot] = layout.quantity
-        self._delay[rows, slot] = layout.delay_steps
-        if term_links is not None:
-            self._link[rows, slot] = term_links
-        self._weights[0, rows, slot] = layout.command_weight
-        self._weights[1, rows, slot] = layout.error_weight
-        is_position = layout.quantity == POSITION
-        anchor = np.asarray(anchors_m, dtype=float)[layout.target[is_position]]
-        self._constant[0, slot] = layout.constant[0] + layout.command_weight[is_position] @ anchor
-        self._constant[1, slot] = layout.constant[1] + layout.error_weight[is_position] @ anchor
-        self._offsets[:, slot] = self._history.plan(
-            self._target[:, slot], self._quantity[:, slot], self._delay[:, slot])
+        if term_links is None:
+            term_links = np.full(layout.target.size, -1, dtype=np.intp)
+        self._lay(slot, n_pos, np.asarray(targets, dtype=np.intp), layout.target,
+                  layout.quantity, layout.delay_steps, term_links, layout.command_weight,
+                  layout.error_weight)
+        # a layout holds its positions first (core/roles.py), so they are its first n_pos
+        anchor = np.asarray(anchors_m, dtype=float)[layout.target[:n_pos]]
+        self._constant[0, slot] = layout.constant[0] + layout.command_weight[:n_pos] @ anchor
+        self._constant[1, slot] = layout.constant[1] + layout.error_weight[:n_pos] @ anchor
 
     def clear(self, slot: int) -> None:
-        self._target[:, slot] = slot
-        self._quantity[:, slot] = POSITION
-        self._delay[:, slot] = 0
-        self._link[:, slot] = -1
-        self._aged = None
-        self._weights[:, :, slot] = 0.0
+        self._lay(slot, 0, _NO_TERMS, _NO_TERMS, _NO_TERMS, _NO_TERMS, _NO_TERMS, _NO_WEIGHTS,
+                  _NO_WEIGHTS)
         self._constant[:, slot] = np.nan
-        self._offsets[:, slot] = self._history.plan(slot, POSITION, 0)
+
+    def _lay(self, slot: int, n_pos: int, role_targets, layout_target, layout_quantity,
+             layout_delay, term_links, command_weight, error_weight) -> None:
+        """One compiled call (``step_kernels.lay_column``): the column emptied, the terms
+        laid in, its look-ups planned, as ``StateHistory.plan`` would."""
+        history = self._history
+        self._aged = None
+        deepest = self._kernels.lay_column(
+            slot, n_pos, self._n_positions, role_targets, layout_target, layout_quantity,
+            layout_delay, np.asarray(term_links, dtype=np.intp), command_weight, error_weight,
+            self._target, self._quantity, self._delay, self._link, self._weights,
+            self._offsets, POSITION, history.capacity, 3 * history.n_vehicles,
+            history.n_vehicles)
+        if deepest >= 0:
+            raise ParameterError(f"a delayed look-up of {deepest} steps exceeds the history "
+                                 f"of {history.capacity - 1}")
 
     def __call__(self, extra_age_steps: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(command, spacing error) of every slot, NaN where no law drives it; reused arrays.

@@ -12,6 +12,8 @@ the platoon).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from sumo_platoon.comm.fleet_links import degraded_time_gap_s
@@ -26,6 +28,12 @@ from sumo_platoon.core.roles import (
     sensor_only_spec,
 )
 from sumo_platoon.params import PlatoonParams
+
+
+@functools.lru_cache(maxsize=256)
+def _delay_steps(delay_s: tuple[float, ...], step_s: float, interpolate: bool) -> list[float]:
+    """A role's delays in steps (``delay_in_steps``), once per distinct role."""
+    return delay_in_steps(delay_s, step_s, interpolate).tolist()
 
 
 class FleetRoles:
@@ -176,25 +184,45 @@ class FleetRoles:
             self._log_modes(modes_changed)
 
     def _begin_transitions(self, slots: np.ndarray) -> None:
-        """Each new role's spacing errors to its targets, now (the history holds this step)."""
+        """Each new role's spacing errors to its targets, now (the history holds this step):
+        the roles' targets laid end to end, so that the look-ups and the errors are one
+        numpy pass for every slot re-planned together (element for element the same sums)."""
+        begun, cruising, ends = [], [], []
+        targets, delays, anchors, spacing_m, time_gap_s, owners, ctg = [], [], [], [], [], [], []
         for slot in slots.tolist():
-            spec, targets, anchors = self._roles[slot]
+            spec, role_targets, role_anchors = self._roles[slot]
             if spec.law == "cruise":
-                self.transitions.end(np.array([slot]))
+                cruising.append(slot)
                 continue
-            delays = delay_in_steps(spec.delay_s, self.step_s, self.interpolate)
-            pos = self.history.positions_at(np.array(targets[1:]), delays)
-            # CTG: the same own-speed time gap the law uses; CS: none
-            errors = (pos + np.array(anchors[1:]) - self.odometer_m[slot]
-                      - np.array(spec.spacing_m) - np.array(spec.time_gap_s) * self.speed_mps[slot])
-            if spec.law == "ctg":
-                # too far back (a positive error) is not hidden from a CTG law: it closes in
-                # at its own pace, within the limiter's accel and jerk (overdamped: with the
-                # presets' gains its poles are real), instead of at the hidden gap's 2 m/s,
-                # which held a head formed 90 m back at its predecessor's speed for 36 s
-                errors = np.minimum(errors, 0.0)
-            layout = row_layout(spec, self.step_s, self.interpolate)
-            self.transitions.begin(slot, errors, layout.gap_sensitivity, float(self._accel[slot]))
+            begun.append(slot)
+            n = len(role_targets) - 1
+            targets += role_targets[1:]
+            anchors += role_anchors[1:]
+            delays += _delay_steps(spec.delay_s, self.step_s, self.interpolate)
+            spacing_m += spec.spacing_m
+            time_gap_s += spec.time_gap_s
+            owners += [slot] * n
+            ctg += [spec.law == "ctg"] * n
+            ends.append(len(owners))
+        if cruising:
+            self.transitions.end(np.array(cruising, dtype=np.intp))
+        if not begun:
+            return
+        owner = np.array(owners, dtype=np.intp)
+        pos = self.history.positions_at(np.array(targets, dtype=np.intp), np.array(delays))
+        # CTG: the same own-speed time gap the law uses; CS: none
+        errors = (pos + np.array(anchors) - self.odometer_m[owner] - np.array(spacing_m)
+                  - np.array(time_gap_s) * self.speed_mps[owner])
+        # too far back (a positive error) is not hidden from a CTG law: it closes in at its
+        # own pace, within the limiter's accel and jerk (overdamped: with the presets' gains
+        # its poles are real), instead of at the hidden gap's 2 m/s, which held a head
+        # formed 90 m back at its predecessor's speed for 36 s
+        is_ctg = np.array(ctg)
+        errors[is_ctg] = np.minimum(errors[is_ctg], 0.0)
+        layouts = [row_layout(self._roles[s][0], self.step_s, self.interpolate) for s in begun]
+        self.transitions.begin_many(begun, [errors[a:b] for a, b in zip([0, *ends[:-1]], ends, strict=True)],
+                                    [layout.gap_sensitivity for layout in layouts],
+                                    self._accel[begun].tolist())
 
     def _derive_controlled(self) -> None:
         """The slot lists the step works on, from the per-slot flags: every controlled

@@ -472,6 +472,41 @@ def links_moved(cav_slots, ahead, front_to_front_m, position, link_before, ahead
 
 
 
+# -- the slot controller's columns (core/control.py), at a re-plan ---------------------
+@njit
+def lay_column(slot, n_pos, n_positions, role_targets, layout_target, layout_quantity,
+               layout_delay, term_links, command_weight, error_weight, target, quantity,
+               delay, link, weights, offsets, own_quantity, capacity, row_size, n_vehicles):
+    """Column ``slot`` emptied (every term its own ``own_quantity`` now, unweighted,
+    sensed), then a role's terms laid in: its first ``n_pos`` terms (positions) into rows
+    0.., the rest from row ``n_positions``, each reading the slot of its role target
+    ``role_targets[layout_target[j]]``, received on ``term_links[j]``; then the column's
+    history offsets (``StateHistory.plan``). Returns the deepest delay in the column if
+    one lies outside the history's 0..capacity - 1 steps, else -1."""
+    for t in range(target.shape[0]):
+        target[t, slot] = slot
+        quantity[t, slot] = own_quantity
+        delay[t, slot] = 0
+        link[t, slot] = -1
+        weights[0, t, slot] = 0.0
+        weights[1, t, slot] = 0.0
+    for j in range(layout_target.size):
+        row = j if j < n_pos else n_positions + j - n_pos
+        target[row, slot] = role_targets[layout_target[j]]
+        quantity[row, slot] = layout_quantity[j]
+        delay[row, slot] = layout_delay[j]
+        link[row, slot] = term_links[j]
+        weights[0, row, slot] = command_weight[j]
+        weights[1, row, slot] = error_weight[j]
+    deepest, outside = 0, False
+    for t in range(target.shape[0]):
+        d = delay[t, slot]
+        deepest = max(deepest, d)
+        outside = outside or d < 0 or d > capacity - 1
+        offsets[t, slot] = (capacity - d) * row_size + quantity[t, slot] * n_vehicles + target[t, slot]
+    return deepest if outside else -1
+
+
 # -- the incident watch (sumo/incidents.py), after every SUMO step ---------------------
 @njit
 def hard_braking(speed, slots, before, dt, now, decel, hard):
@@ -528,4 +563,8 @@ def warm(comm: bool = False) -> None:
     front_to_front(f, i, i, f, f, f.copy())
     links_moved(i, i, f, f, f, i, 0.01, f.copy(), b.copy())
     hard_braking(f, i, f, 0.1, f.copy(), f.copy(), i.copy())
+    grid_i = np.zeros((1, 1), dtype=np.intp)
+    lay_column(0, 0, 0, i, none_i, none_i, none_i, none_i, none_f, none_f, grid_i,
+               grid_i.copy(), grid_i.copy(), grid_i.copy(), np.zeros((2, 1, 1)),
+               grid_i.copy(), 0, 2, 3, 1)
     _warm = True

@@ -102,28 +102,43 @@ class Transitions:
         """Start a transition on ``slot`` whose new law sees ``spacing_errors_m`` (one per
         target, this step) with command ``sensitivity`` to each desired spacing; returns
         whether it did (errors all within ``start_tolerance_m`` need none)."""
-        self.end(np.array([slot]))
-        errors = np.asarray(spacing_errors_m, dtype=float)
-        errors = np.where(np.isfinite(errors), errors, 0.0)
-        if not np.any(np.abs(errors) > self.params.start_tolerance_m):
-            return False
-        n = max(errors.size, self._offset.shape[0])
+        return self.begin_many([slot], [spacing_errors_m], [sensitivity], [accel_mps2])[0]
 
-        def column(values) -> np.ndarray:
-            out = np.zeros((n, 1))
-            out[: len(values), 0] = values
-            return out
+    def begin_many(self, slots: list[int], spacing_errors_m: list[np.ndarray],
+                   sensitivities: list[np.ndarray], accels_mps2) -> list[bool]:
+        """``begin`` of several slots at once (each once), their columns appended in the
+        given order: the fleet's re-plan starts a platoon's new roles together, and the
+        columns' arrays are rebuilt once, not once per slot (a split re-plans up to ten)."""
+        self.end(np.asarray(slots, dtype=np.intp))
+        tolerance = self.params.start_tolerance_m
+        started, columns = [], []
+        for slot, errors, sensitivity, accel in zip(slots, spacing_errors_m, sensitivities,
+                                                    accels_mps2, strict=True):
+            errors = np.asarray(errors, dtype=float)
+            errors = np.where(np.isfinite(errors), errors, 0.0)
+            begins = bool(np.any(np.abs(errors) > tolerance))
+            started.append(begins)
+            if begins:
+                columns.append((int(slot), errors, np.asarray(sensitivity, dtype=float),
+                                float(accel)))
+        if not columns:
+            return started
+        n = max(self._offset.shape[0], *(errors.size for _, errors, _, _ in columns))
+        offset, sensitivity = np.zeros((n, len(columns))), np.zeros((n, len(columns)))
+        for j, (_, errors, slot_sensitivity, _) in enumerate(columns):
+            offset[: errors.size, j] = errors
+            sensitivity[: slot_sensitivity.size, j] = slot_sensitivity
 
         def widened(a: np.ndarray) -> np.ndarray:
             return np.vstack([a, np.zeros((n - a.shape[0], a.shape[1]))]) if a.shape[0] < n else a
 
-        self._rows = np.append(self._rows, slot)
-        self._offset = np.hstack([widened(self._offset), column(errors)])
-        self._rate = np.hstack([widened(self._rate), np.zeros((n, 1))])
-        self._sensitivity = np.hstack([widened(self._sensitivity), column(sensitivity)])
-        self._previous = np.append(self._previous, float(accel_mps2))
+        self._rows = np.append(self._rows, np.array([c[0] for c in columns], dtype=np.intp))
+        self._offset = np.hstack([widened(self._offset), offset])
+        self._rate = np.hstack([widened(self._rate), np.zeros(offset.shape)])
+        self._sensitivity = np.hstack([widened(self._sensitivity), sensitivity])
+        self._previous = np.append(self._previous, [c[3] for c in columns])
         self._scratch()
-        return True
+        return started
 
     def end(self, slots: np.ndarray) -> None:
         if self._rows.size == 0:
