@@ -352,3 +352,60 @@ def test_padding_grown_into_a_column_is_not_aged_by_a_link():
     for extra in (None, np.array([1]), np.array([2])):
         u = controller(extra)[0]
         assert u[2] == pytest.approx(want, rel=1e-12) and np.isfinite(u[0])
+
+
+# -- the compiled column writer (core/step_kernels.lay_column) on hand numbers ---------------
+def _garbage_columns(n_rows, capacity):
+    shape = (n_rows, capacity)
+    return (np.full(shape, 7, dtype=np.intp), np.full(shape, 2, dtype=np.intp),
+            np.full(shape, 9, dtype=np.intp), np.full(shape, 5, dtype=np.intp),
+            np.full((2, *shape), 3.5), np.full(shape, -99, dtype=np.intp))
+
+
+def test_a_column_is_emptied_then_laid_and_planned_by_hand():
+    from sumo_platoon.core import step_kernels as k
+
+    target, quantity, delay, link, weights, offsets = _garbage_columns(5, 6)
+    # history: capacity 4 steps, 6 vehicles, row of 18 samples; positions in rows 0..2
+    deepest = k.lay_column(
+        3, 2, 3, np.array([3, 1, 0]), np.array([1, 2, 0]), np.array([0, 0, 1]),
+        np.array([1, 3, 0]), np.array([-1, 2, -1]), np.array([0.5, -0.25, 2.0]),
+        np.array([1.0, 0.0, -1.0]), target, quantity, delay, link, weights, offsets,
+        0, 4, 18, 6)
+    assert deepest == -1
+    col = slice(None), 3
+    assert target[col].tolist() == [1, 0, 3, 3, 3]  # two positions, the own speed in row 3
+    assert quantity[col].tolist() == [0, 0, 0, 1, 0]
+    assert delay[col].tolist() == [1, 3, 0, 0, 0]
+    assert link[col].tolist() == [-1, 2, -1, -1, -1]
+    assert weights[0, :, 3].tolist() == [0.5, -0.25, 0.0, 2.0, 0.0]
+    assert weights[1, :, 3].tolist() == [1.0, 0.0, 0.0, -1.0, 0.0]
+    # (capacity - delay) x row size + quantity x vehicles + target, as StateHistory.plan
+    assert offsets[col].tolist() == [3 * 18 + 1, 1 * 18 + 0, 4 * 18 + 3, 4 * 18 + 6 + 3,
+                                     4 * 18 + 3]
+    # the other columns are untouched
+    assert (target[:, [0, 1, 2, 4, 5]] == 7).all() and (offsets[:, [0, 5]] == -99).all()
+
+
+def test_a_column_reports_a_delay_outside_the_history_both_sides():
+    from sumo_platoon.core import step_kernels as k
+
+    def lay(delay_steps):
+        target, quantity, delay, link, weights, offsets = _garbage_columns(2, 2)
+        return k.lay_column(0, 1, 1, np.array([0, 1]), np.array([1, 0]), np.array([0, 1]),
+                            np.array(delay_steps), np.array([-1, -1]), np.ones(2), np.ones(2),
+                            target, quantity, delay, link, weights, offsets, 0, 4, 6, 2)
+
+    assert lay([3, 0]) == -1  # capacity - 1: the deepest sample the history holds
+    assert lay([4, 0]) == 4
+    assert lay([2, 5]) == 5
+    assert lay([-1, 0]) == 0  # below zero: outside too (reported by the deepest, 0)
+
+
+def test_a_history_exactly_deep_enough_takes_the_column():
+    history = StateHistory(3, 0.3, STEP)  # capacity 5: delays up to 4 steps
+    controller = SlotController(history)
+    spec = _specs()["ctg"]
+    controller.assign(2, row_layout(replace(spec, delay_s=(0.1, 0.4)), STEP, False),
+                      np.array([2, 1, 0]), np.zeros(3))
+    assert int(controller._delay[:, 2].max()) == history.capacity - 1

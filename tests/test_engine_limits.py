@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pandas as pd
 import pytest
-from conftest import built_network, run_engine
+from conftest import built_network, run_engine, run_python
 
 
 @pytest.fixture(scope="module")
@@ -41,3 +41,33 @@ def test_the_head_is_at_the_new_limit_where_it_begins(limits):
         assert follower["vehicle_acceleration"].min() >= -4.5 - 1e-9  # within its decel
         late = follower.loc[entered + 40.0:, "vehicle_speed"]
         assert late.to_numpy() == pytest.approx(20.0, abs=0.1)  # and settled behind it
+
+
+def test_a_limit_is_read_with_the_speed_factor_sumo_holds_now(tmp_path):
+    """SUMO's allowed speed is min(limit x factor, maxSpeed); the adapter divides it by the
+    factor, which it reads once a vehicle and forgets when taking or giving back control
+    changes it. c1: speedFactor 1.25, maxSpeed 40, on the 30 m/s edge: 37.5 / 1.25 = 30;
+    taken with the factor scaled by 1.2, 40 (capped) / 1.5; given back, 30 again. A factor
+    kept from before either change would give 40 / 1.25 = 32, then 37.5 / 1.5 = 25."""
+    folder = built_network(tmp_path, "limits")
+    routes = (folder / "limits.rou.xml").read_text()
+    (folder / "limits.rou.xml").write_text(routes.replace('speedFactor="1"', 'speedFactor="1.25"'))
+    code = f"""
+from sumo_platoon.sumo.adapter import SumoAdapter
+ad = SumoAdapter()
+ad.start(["sumo", "-c", {str(folder / "limits.sumocfg")!r}, "--no-step-log", "true"], 0.1)
+ad.step()
+print("own", *ad.speed_limits(["c1"]))
+ad.take_control(["c1"], speed_factor_scale=1.2)
+print("taken", *ad.speed_limits(["c1"]))
+ad.release_control(["c1"])
+print("released", *ad.speed_limits(["c1"]))
+ad.close()
+"""
+    proc = run_python(code)
+    assert proc.returncode == 0, proc.stderr
+    lines = {ln.split()[0]: [float(x) for x in ln.split()[1:]] for ln in proc.stdout.splitlines()
+             if ln.split() and ln.split()[0] in ("own", "taken", "released")}
+    assert lines["own"] == pytest.approx([30.0], abs=1e-9)
+    assert lines["taken"] == pytest.approx([40.0 / 1.5], abs=1e-9)
+    assert lines["released"] == pytest.approx([30.0], abs=1e-9)

@@ -327,6 +327,9 @@ class SumoAdapter:
         self._lane_change_mode_before: dict[str, int] = {}
         self._tau_before: dict[str, float] = {}
         self._speed_factor_before: dict[str, float] = {}
+        # each controlled vehicle's speed factor as SUMO holds it now: only take_control
+        # and release_control change it, so the once-a-second limits need not read it
+        self._speed_factor_now: dict[str, float] = {}
 
     # -- life cycle ---------------------------------------------------------------------
     def start(self, command: Sequence[str], step_s: float) -> None:
@@ -415,6 +418,7 @@ class SumoAdapter:
                 if speed_factor_scale != 1.0:
                     factor = self._speed_factor_before.setdefault(vid, v.getSpeedFactor(vid))
                     v.setSpeedFactor(vid, factor * speed_factor_scale)
+                    self._speed_factor_now.pop(vid, None)
         except self._errors as exc:
             raise SimulationError(f"cannot take control of a vehicle: {exc}") from exc
 
@@ -430,6 +434,7 @@ class SumoAdapter:
                     v.setTau(vid, self._tau_before.pop(vid))
                 if vid in self._speed_factor_before:
                     v.setSpeedFactor(vid, self._speed_factor_before.pop(vid))
+                self._speed_factor_now.pop(vid, None)
         except self._errors as exc:
             raise SimulationError(f"cannot hand a vehicle back to SUMO: {exc}") from exc
 
@@ -437,6 +442,7 @@ class SumoAdapter:
         self._lane_change_mode_before.pop(vehicle_id, None)
         self._tau_before.pop(vehicle_id, None)
         self._speed_factor_before.pop(vehicle_id, None)
+        self._speed_factor_now.pop(vehicle_id, None)
 
     def leaders(self, vehicle_ids: Sequence[str], range_m: float) -> list[tuple[str, float]]:
         """SUMO's leader of each vehicle and the gap to it (bumper to bumper minus the
@@ -475,12 +481,15 @@ class SumoAdapter:
             raise SimulationError(f"vehicle {vehicle_id!r} cannot be read: {exc}") from exc
 
     def speed_limits(self, vehicle_ids: Sequence[str]) -> list[float]:
-        """The lane's speed limit for each vehicle where it is now (two calls each; the
-        division by the factor as in ``free_road_speed``)."""
+        """The lane's speed limit for each vehicle where it is now (getAllowedSpeed, divided
+        by the speed factor as in ``free_road_speed``; the factor read once a vehicle)."""
+        factors = self._speed_factor_now
         try:
-            return [a / f for a, f in zip(map(self._get_allowed_speed, vehicle_ids),
-                                          map(self._t.vehicle.getSpeedFactor, vehicle_ids),
-                                          strict=True)]
+            missing = [vid for vid in vehicle_ids if vid not in factors]
+            factors.update(zip(missing, map(self._t.vehicle.getSpeedFactor, missing),
+                               strict=True))
+            return [a / factors[vid] for vid, a in zip(
+                vehicle_ids, map(self._get_allowed_speed, vehicle_ids), strict=True)]
         except self._errors as exc:
             raise SimulationError(f"getAllowedSpeed failed at t = {self.time_s():g} s: {exc}") from exc
 
