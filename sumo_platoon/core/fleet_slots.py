@@ -181,8 +181,8 @@ class FleetSlots:
 
     def tracked(self) -> tuple[list[str], np.ndarray]:
         """Ids and slots of every vehicle with a slot (for sensing)."""
-        slots = np.array(sorted(self.slot_of.values()), dtype=np.intp)
-        return [self.ids[s] for s in slots], slots
+        slots = sorted(self.slot_of.values())
+        return [self.ids[s] for s in slots], np.array(slots, dtype=np.intp)
 
     def sensed_views(self, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The odometers and speeds of slots 0 .. n-1, to be filled in place with what SUMO

@@ -127,8 +127,8 @@ class Membership:
         state.sense_ids, state.sense_slots = fleet.tracked()
         n = state.sense_slots.size
         state.sense_slots_contiguous = bool(n == 0 or state.sense_slots[-1] == n - 1)
-        cav = np.array(sorted(s for s in fleet.params), dtype=np.intp)
-        state.cav_slots, state.cav_ids = cav, [fleet.ids[s] for s in cav]
+        cav = sorted(fleet.params)
+        state.cav_slots, state.cav_ids = np.array(cav, dtype=np.intp), [fleet.ids[s] for s in cav]
         # the profile leaders' speeds (and broadcast accelerations) as (actor, step) tables
         plan, actors = state.plan, state.actor_ids
         state.actor_slots = np.array([fleet.slot_of[v] for v in actors], dtype=np.intp)
