@@ -249,7 +249,7 @@ class SlotController:
             self._target, self._quantity, self._delay, self._link, self._weights,
             self._offsets, POSITION, history.capacity, 3 * history.n_vehicles,
             history.n_vehicles)
-        if deepest >= 0:
+        if deepest != -1:  # the kernel says -1 when every delay lies inside
             raise ParameterError(f"a delayed look-up of {deepest} steps exceeds the history "
                                  f"of {history.capacity - 1}")
 
