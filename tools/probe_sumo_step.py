@@ -199,6 +199,8 @@ def _trip_statistics(xml_text: str) -> dict:
 
 
 def _child_replay(args) -> list[float]:
+    import shutil
+
     import libsumo
     import libsumo._libsumo as swig
 
@@ -229,6 +231,7 @@ def _child_replay(args) -> list[float]:
                 pass
     libsumo.close()
     replayed = _trip_statistics(Path(out, ".incomplete", "statistics.xml").read_text("utf-8"))
+    shutil.rmtree(out, ignore_errors=True)
     if replayed != engine_counts:  # the probe's premise: SUMO did the engine's run again
         raise SystemExit(f"the replay drove another run than the engine's: {replayed} "
                          f"against {engine_counts}")
