@@ -219,9 +219,9 @@ class FleetRoles:
         # formed 90 m back at its predecessor's speed for 36 s
         is_ctg = np.array(ctg)
         errors[is_ctg] = np.minimum(errors[is_ctg], 0.0)
+        per_slot = [errors[a:b] for a, b in zip([0, *ends[:-1]], ends, strict=True)]
         layouts = [row_layout(self._roles[s][0], self.step_s, self.interpolate) for s in begun]
-        self.transitions.begin_many(begun, [errors[a:b] for a, b in zip([0, *ends[:-1]], ends, strict=True)],
-                                    [layout.gap_sensitivity for layout in layouts],
+        self.transitions.begin_many(begun, per_slot, [layout.gap_sensitivity for layout in layouts],
                                     self._accel[begun].tolist())
 
     def _derive_controlled(self) -> None:
