@@ -1,29 +1,29 @@
-"""The engine's StageClock (sumo/observers.py): it wraps each stage of the step loop and
-sums the seconds spent inside it; what the loop does between two stages counts in none."""
+"""The engine's StageClock (sumo/observers.py): the loop reads it at each boundary between
+two stages and sums the seconds of each; what the loop does between two stages (the
+progress callback, the observers' ``stepped``) counts in none."""
 
 from __future__ import annotations
 
 import pytest
+from conftest import built_network
 
 from sumo_platoon.sumo.observers import STAGES, StageClock, StepObserver
 
 
-def test_each_stage_counts_only_the_time_inside_its_own_calls():
-    ticks = iter([10.0, 10.5, 11.5, 13.5, 20.0, 20.25, 21.25, 22.0])
-    clock = StageClock(clock=lambda: next(ticks))
+def test_laps_add_up_stage_by_stage():
+    clock = StageClock(clock=lambda: 0.0)
     assert clock.spent_s == dict.fromkeys(STAGES, 0.0)
-    sense = clock.wrap("sense", lambda x: x + 1)
-    decide = clock.wrap("decide", lambda x, y: x * y)
-    for _ in range(2):
-        assert sense(1) == 2  # the stage's own result, its arguments passed on
-        assert decide(3, 4) == 12
-    # 10.5 -> 11.5 and 13.5 -> 20 (between the stages, between the steps) count nowhere
-    assert clock.spent_s == {**dict.fromkeys(STAGES, 0.0), "sense": 0.75, "decide": 2.75}
+    clock.add((0.5, 0.25, 2.0, 0.0, 8.0, 0.125))
+    clock.add((0.5, 0.0, 1.0, 4.0, 0.0, 0.125))
+    assert clock.spent_s == {"sense": 1.0, "form": 0.25, "decide": 3.0, "actuate": 4.0,
+                             "sumo_step": 8.0, "after_step": 0.25}
 
 
-def test_a_stage_the_loop_does_not_have_is_refused():
-    with pytest.raises(ValueError, match="'decision'.*sense, form, decide"):
-        StageClock().wrap("decision", lambda: None)
+def test_laps_of_another_number_of_stages_are_refused():
+    with pytest.raises(ValueError, match="5 laps for the loop's 6 stages .sense, form"):
+        StageClock().add((1.0,) * 5)
+    with pytest.raises(ValueError, match="7 laps"):
+        StageClock().add((1.0,) * 7)
 
 
 def test_an_observer_leaves_a_stage_as_it_is_unless_it_wraps_it():
@@ -35,3 +35,55 @@ def test_an_observer_leaves_a_stage_as_it_is_unless_it_wraps_it():
 
 def test_the_stages_are_the_manifest_s_timing_keys():
     assert STAGES == ("sense", "form", "decide", "actuate", "sumo_step", "after_step")
+
+
+# each stage of a real run advances a pretend clock by its own binary-exact amount; what
+# lies between the stages advances it by far more, and must count nowhere
+_INSIDE_S = {"sense": 1.0, "form": 2.0, "decide": 4.0, "actuate": 8.0, "sumo_step": 16.0,
+             "after_step": 32.0}
+_BETWEEN_S = 1024.0
+
+
+class _PretendTime(StepObserver):
+    def __init__(self):
+        self.now_s = 0.0
+        self.calls = dict.fromkeys(STAGES, 0)
+
+    def read(self) -> float:
+        return self.now_s
+
+    def wrap(self, stage, run_stage):
+        def timed(*args):
+            self.now_s += _INSIDE_S[stage]
+            self.calls[stage] += 1
+            return run_stage(*args)
+
+        return timed
+
+    def stepped(self, engine, state, step):
+        self.now_s += _BETWEEN_S
+
+    def progress(self, k, n):
+        self.now_s += _BETWEEN_S
+
+
+def test_a_real_run_counts_each_stage_s_own_time_and_nothing_between(tmp_path):
+    from sumo_platoon.scenario.sumocfg import load_sumocfg
+    from sumo_platoon.sumo.engine import Engine, RunOptions
+
+    folder = built_network(tmp_path, "limits")
+    sc = load_sumocfg(folder / "limits.sumocfg", ["duration_s=3"])
+    pretend = _PretendTime()
+    engine = Engine(sc, tmp_path / "run", RunOptions(compute_moe=False,
+                                                     progress=pretend.progress),
+                    observers=[pretend])
+    engine.clock = StageClock(clock=pretend.read)
+    result = engine.run()
+    assert result.manifest["status"] == "ok", result.manifest.get("reason")
+    # 30 steps: sense, form and decide also run at the last state, which is not stepped
+    assert pretend.calls == {"sense": 31, "form": 31, "decide": 31, "actuate": 30,
+                             "sumo_step": 30, "after_step": 30}
+    assert result.manifest["timing_s"] == {
+        stage: pretend.calls[stage] * _INSIDE_S[stage] for stage in STAGES}
+    # and the time between the stages was there: 30 steps and the progress calls
+    assert pretend.now_s > 30 * _BETWEEN_S

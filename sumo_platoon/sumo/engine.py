@@ -14,7 +14,7 @@
         decide      Fleet.step: history, slot controller, transitions, lag -> v[k+1]
         actuate     setSpeed on the controlled CAVs; a profile leader gets profile(t_{k+1})
         advance     simulationStep; collisions; step observers (sumo/observers.py: each
-                    may wrap the stages; the StageClock's wrappers time them)
+                    may wrap the stages); the StageClock's laps time each stage
     finish   : close SUMO (it flushes), publish its files, write the manifest and measures
 
 On the paper's corridor SUMO moves a vehicle whose speed was set to v[k+1] by its step
@@ -247,35 +247,54 @@ class Engine:
                               if state.plan.saturate else 0)
         sense, form, decide, actuate, sumo_step, after_step = self._stages()
         start_s, stop_when_empty = state.start_time_s, state.plan.stop_when_empty
-        for k in range(n_steps + 1):
-            t = start_s + k * step_s
-            fleet_changed = sense(state, events, t)
-            form(state, events, t, k, fleet_changed)
-            target = decide(state, log, events, t, k)
-            state.steps_done = k
-            if progress is not None and k % 50 == 0:
-                progress(k, n_steps)
-            if k == n_steps:
-                break
-            actuate(state, target, k)
-            sumo_step()
-            after_step(state)
-            for observer in self.observers:
-                observer.stepped(self, state, k)
-            if stop_when_empty and self.adapter.vehicles_expected() == 0:
-                state.steps_done = k + 1
-                state.warnings.append(f"SUMO's demand ended at t = {t + step_s:g} s, "
-                                      f"before the planned {n_steps} steps")
-                break
+        read = self.clock.read
+        # the stage clock's laps, in the order of STAGES: one read at each boundary
+        s_sense = s_form = s_decide = s_actuate = s_sumo = s_after = 0.0
+        try:
+            for k in range(n_steps + 1):
+                t = start_s + k * step_s
+                t0 = read()
+                fleet_changed = sense(state, events, t)
+                t1 = read()
+                form(state, events, t, k, fleet_changed)
+                t2 = read()
+                target = decide(state, log, events, t, k)
+                t3 = read()
+                s_sense += t1 - t0
+                s_form += t2 - t1
+                s_decide += t3 - t2
+                state.steps_done = k
+                if progress is not None and k % 50 == 0:
+                    progress(k, n_steps)
+                    t3 = read()
+                if k == n_steps:
+                    break
+                actuate(state, target, k)
+                t4 = read()
+                sumo_step()
+                t5 = read()
+                after_step(state)
+                s_after += read() - t5
+                s_sumo += t5 - t4
+                s_actuate += t4 - t3
+                for observer in self.observers:
+                    observer.stepped(self, state, k)
+                if stop_when_empty and self.adapter.vehicles_expected() == 0:
+                    state.steps_done = k + 1
+                    state.warnings.append(f"SUMO's demand ended at t = {t + step_s:g} s, "
+                                          f"before the planned {n_steps} steps")
+                    break
+        finally:
+            self.clock.add((s_sense, s_form, s_decide, s_actuate, s_sumo, s_after))
 
     def _stages(self) -> list[Callable]:
         """The loop's stages in the order of ``STAGES``, each as every observer wraps it
-        (the stage clock first, innermost: it times the stage alone)."""
+        (the stage clock times each stage with its wrappers, sumo/observers.py)."""
         stages = []
         for name, run_stage in zip(STAGES, (self._sense, self._form, self._decide,
                                             self._actuate, self.adapter.step,
                                             self._after_step), strict=True):
-            for observer in (self.clock, *self.observers):
+            for observer in self.observers:
                 wrap = getattr(observer, "wrap", None)  # an observer of the hooks alone
                 if wrap is not None:
                     run_stage = wrap(name, run_stage)

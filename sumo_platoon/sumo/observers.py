@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -35,27 +35,23 @@ class StepObserver:
         pass
 
 
-class StageClock(StepObserver):
+class StageClock:
     """Seconds spent in each stage of the step loop, summed over the steps (the manifest's
-    ``timing_s``), by wrapping each stage: the loop itself reads no clock. What lies
-    between the stages (the progress callback, the other observers' ``stepped``) is in
-    none; the engine wraps the stages with this clock first, so another observer's own
-    wrapper is outside it."""
+    ``timing_s``): a lap clock. The loop reads ``read`` at each boundary between two stages
+    (seven reads a step) and hands its laps over with ``add`` when it ends, so nothing
+    stands between the loop and its stages: the wrappers this clock once put around every
+    stage cost 3-4 % of a 10-CAV step (docs/performance.md, "Sixth pass"). What the loop
+    does between two stages (the progress callback, the observers' ``stepped``) counts in
+    none; another observer's wrapper around a stage counts in that stage."""
 
     def __init__(self, clock: Callable[[], float] = time.perf_counter):
         self.spent_s: dict[str, float] = dict.fromkeys(STAGES, 0.0)
-        self._clock = clock
+        self.read = clock
 
-    def wrap(self, stage: str, run_stage: Callable) -> Callable:
-        if stage not in self.spent_s:
-            raise ValueError(f"stage {stage!r}: the loop's stages are {', '.join(STAGES)}")
-        spent, clock = self.spent_s, self._clock
-
-        def timed(*args):
-            start = clock()
-            out = run_stage(*args)
-            spent[stage] += clock() - start
-            return out
-
-        timed.__name__ = timed.__qualname__ = f"timed_{stage}"
-        return timed
+    def add(self, laps_s: Sequence[float]) -> None:
+        """Add one run's seconds per stage, in the order of ``STAGES``."""
+        if len(laps_s) != len(STAGES):
+            raise ValueError(f"{len(laps_s)} laps for the loop's {len(STAGES)} stages "
+                             f"({', '.join(STAGES)})")
+        for stage, seconds in zip(STAGES, laps_s, strict=True):
+            self.spent_s[stage] += seconds
