@@ -34,7 +34,7 @@ def test_the_kernels_constants_are_the_fleets():
 def test_every_named_limiter_is_a_stage_called_in_its_order():
     import inspect
 
-    pipeline = getattr(k.shape_and_actuate, "py_func", k.shape_and_actuate)
+    pipeline = getattr(k._shape_and_actuate, "py_func", k._shape_and_actuate)
     body = inspect.getsource(pipeline).split('"""')[2]  # after the docstring
     at = [body.find(f" {name}(") for name in k.LIMITERS]
     assert all(a >= 0 for a in at), dict(zip(k.LIMITERS, at, strict=True))
@@ -217,12 +217,12 @@ def test_next_speed_is_the_lag_relation_never_below_zero():
 
 
 def test_told_speeds_keeps_what_was_told_and_flags_non_finite():
-    told = np.array([1.0, 2.0, 3.0])
-    out, finite = k.told_speeds(np.array([2, 0]), np.array([7.0, NAN, 9.0]), told)
-    assert out.tolist() == [9.0, 7.0] and finite
+    told, out = np.array([1.0, 2.0, 3.0]), np.full(2, -1.0)
+    assert k.told_speeds(np.array([2, 0]), np.array([7.0, NAN, 9.0]), told, out)
+    assert out.tolist() == [9.0, 7.0]
     assert told[0] == 7.0 and math.isnan(told[1]) and told[2] == 9.0
-    _, finite = k.told_speeds(np.array([1]), np.array([7.0, np.inf, 9.0]), told)
-    assert not finite
+    assert not k.told_speeds(np.array([1]), np.array([7.0, np.inf, 9.0]), told, out[:1])
+    assert out.tolist() == [np.inf, 7.0]
 
 
 def test_the_braking_ceiling_binds_outside_transitions_only():
@@ -231,15 +231,11 @@ def test_the_braking_ceiling_binds_outside_transitions_only():
     assert command[:2].tolist() == [-1.0, 0.0] and math.isnan(command[2])
 
 
-@pytest.mark.skipif(os.environ.get("NUMBA_DISABLE_JIT") == "1", reason="nothing compiled")
-def test_warm_compiles_the_signatures_the_fleet_uses():
+def _drive_a_fleet(comm=None) -> None:
     from sumo_platoon.core.fleet import Fleet, VehicleInfo
     from sumo_platoon.presets import preset
 
-    k.warm()
-    before = {f: len(getattr(k, f).signatures) for f in ("remember", "overruled_slots",
-                                                         "weighted_sum", "shape_and_actuate")}
-    f = Fleet(0.1, collision_braking=True, free_road="cruise")
+    f = Fleet(0.1, collision_braking=True, free_road="cruise", comm=comm)
     lead = f.admit_other("l", VehicleInfo(5.0, communicates=True), 20.0, 100.0)
     cav = f.admit_cav("c", preset("hybrid-5.2", size=2), VehicleInfo(5.0, max_speed_mps=30.0),
                       20.0, 70.0)
@@ -249,6 +245,27 @@ def test_warm_compiles_the_signatures_the_fleet_uses():
     for _ in range(3):
         f.step(np.array([0.5]), np.array([lead]))
         f.step()
+    assert f.controlled_slots.tolist() == [cav]
+
+
+@pytest.mark.skipif(os.environ.get("NUMBA_DISABLE_JIT") == "1", reason="nothing compiled")
+def test_warm_compiles_the_signatures_the_fleet_uses():
+    k.warm()
+    before = {f: len(getattr(k, f).signatures) for f in ("remember", "overruled_slots",
+                                                         "law_and_shape")}
+    _drive_a_fleet()
+    after = {name: len(getattr(k, name).signatures) for name in before}
+    assert after == before and all(n == 1 for n in after.values())
+
+
+@pytest.mark.skipif(os.environ.get("NUMBA_DISABLE_JIT") == "1", reason="nothing compiled")
+def test_warm_with_a_link_model_compiles_the_law_and_the_limiters_apart():
+    from sumo_platoon.comm.params import CommParams
+
+    k.warm(comm=True)
+    names = ("remember", "weighted_sum", "cruise_pace", "shape_and_actuate")
+    before = {f: len(getattr(k, f).signatures) for f in names}
+    _drive_a_fleet(CommParams())
     after = {name: len(getattr(k, name).signatures) for name in before}
     assert after == before and all(n == 1 for n in after.values())
 
@@ -456,7 +473,7 @@ def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlle
         np.array([previous]), np.full(2, 4.5), np.array([2.5, 2.0, 1.5, 0.5, 0.1]),
         np.zeros(1, dtype=bool), np.zeros(1, dtype=bool), False, none_f, np.zeros(2, dtype=bool),
         none_i, none_f, np.zeros(2, dtype=bool), np.array(is_controlled, dtype=bool),
-        none_i, none_f, none_i, np.full(2, NAN))
+        none_i, none_f, none_i, np.full(2, NAN), np.zeros(1))
     return command, urgent, tr_offset[0, 0], tr_rate[0, 0]
 
 
@@ -487,3 +504,53 @@ def test_the_pipeline_hands_the_transition_its_limits_in_order():
     # from rest: 0.05 m/s a step, 0.005 m moved
     *_, offset, rate = _pipeline([NAN, 0.0], offset=10.0)
     assert rate == -0.05 and offset == pytest.approx(9.995, abs=1e-12)
+
+
+def _limiter_inputs(urgent_close: bool) -> tuple:
+    """The limiters' arguments after the command and the error (see ``_pipeline``): slot 0
+    a leader, slot 1 a CAV in transition behind it (5 m behind when ``urgent_close``)."""
+    i = np.intp
+    none_i, none_f = np.zeros(0, dtype=i), np.zeros(0)
+    speed = (20.0, 19.0)
+    table = _slot_table(odometer_m=(100.0, 95.0 if urgent_close else 60.0), speed_mps=speed,
+                        link_m=(NAN, 0.0), length_m=(5.0, 5.0), max_accel=(2.6, 2.6),
+                        _neg_max_decel=(-4.5, -4.5), max_speed=(30.0, 30.0),
+                        _top_speed_factor=(1.0, 1.0), _accel_to_speed=(0.05, 0.05),
+                        _accel=(0.1, -0.2), _command_to_speed=(0.05, 0.05), _next=(0.0, 0.0),
+                        _prev_speed=speed)
+    return (none_i, np.array([1], dtype=i), True, True, np.zeros(2, dtype=bool),
+            np.array([-1, 0], dtype=i), table, np.array([1], dtype=i), np.array([[-3.0]]),
+            np.array([[0.5]]), np.array([[0.25]]), np.array([0.3]), np.full(2, 4.5),
+            np.array([2.5, 2.0, 1.5, 0.5, 0.1]), np.zeros(1, dtype=bool),
+            np.zeros(1, dtype=bool), False, none_f, np.zeros(2, dtype=bool), none_i, none_f,
+            np.zeros(2, dtype=bool), np.array([False, True]), none_i, none_f,
+            np.array([1], dtype=i), np.full(2, NAN), np.full(1, -7.0))
+
+
+@pytest.mark.parametrize("urgent_close", [False, True])
+def test_the_law_and_the_limiters_in_one_call_are_the_two_calls_to_the_bit(urgent_close):
+    import copy
+
+    n = 2
+    rng = np.random.default_rng(7)
+    flat = np.concatenate([[100.0, 60.0], [20.0, 19.0], [0.1, -0.2]])
+    offsets = np.array([[0, 1], [0, 2], [2, 3]])  # slot 1 reads slot 0's position and speed
+    weights = rng.normal(size=(2, 3, n))
+    constant = rng.normal(size=(2, n))
+    apart = copy.deepcopy(_limiter_inputs(urgent_close))
+    out_apart = np.empty((2, n))
+    k.weighted_sum(flat, 0, offsets, weights, constant, 2, out_apart)
+    result_apart = k.shape_and_actuate(out_apart[0], out_apart[1], *apart)
+    together = copy.deepcopy(_limiter_inputs(urgent_close))
+    out_together = np.empty((2, n))
+    result_together = k.law_and_shape(flat, 0, offsets, weights, constant, 2, out_together,
+                                      *together)
+    assert result_together == result_apart
+    assert np.array_equal(out_together, out_apart, equal_nan=True)
+    for a, b in zip(apart, together, strict=True):  # every array the limiters write
+        assert np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True)
+    # what SUMO is told: the CAV's next speed, there and in the overrule check's record
+    told_out, told, table = together[-1], together[-2], together[6]
+    assert told_out[0] == table[k.NEXT_ROW, 1] == told[1] != -7.0
+    assert math.isnan(told[0])
+    assert together[4][1] == urgent_close  # the urgent flag the step found

@@ -68,16 +68,16 @@ def test_nan_in_the_loop_names_vehicle_step_and_quantity(tmp_path):
     code = f"""
 import numpy as np
 import sumo_platoon.core.control as control
-original = control.SlotController.__call__
+original = control.SlotController.law_inputs
 calls = [0]
-def poisoned(self, *args, **kwargs):
-    command, error = original(self, *args, **kwargs)
+def poisoned(self):
+    *law, out = original(self)
     calls[0] += 1
     if calls[0] > 20:  # from step 20 on, vehicle index 2's law returns NaN
-        command = command.copy()
-        command[2] = np.nan  # slot 2: p0.v2, the third vehicle to depart
-    return command, error
-control.SlotController.__call__ = poisoned
+        law[4] = law[4].copy()  # the layout's constants
+        law[4][0, 2] = np.nan  # slot 2: p0.v2, the third vehicle to depart
+    return (*law, out)
+control.SlotController.law_inputs = poisoned
 from sumo_platoon.cli.main import main
 raise SystemExit(main(["run", {str(path)!r}, "--out", {str(out)!r}, "--quiet", "--no-moe"]))
 """

@@ -205,6 +205,8 @@ class SlotController:
         self._capacity, self._n_positions, self._n_others = capacity, n_positions, n_others
         self._offsets = self._history.plan(target, quantity, delay)
         self._out = np.empty((2, capacity))
+        # the last step's (command, spacing error) per slot, the rows of ``_out``
+        self.command_mps2, self.spacing_error_m = self._out
 
     def grow(self) -> None:
         """Follow the history after it was resized to more vehicles."""
@@ -263,7 +265,15 @@ class SlotController:
         self._kernels.weighted_sum(history.flat, history.newest_base,
                                    self.offsets(extra_age_steps), self._weights,
                                    self._constant, self._n_positions, self._out)
-        return self._out[0], self._out[1]
+        return self.command_mps2, self.spacing_error_m
+
+    def law_inputs(self) -> tuple:
+        """What ``core.step_kernels.law_and_shape`` computes this step's laws from, in its
+        order (every look-up at its planned delay; the results go into ``command_mps2``
+        and ``spacing_error_m``)."""
+        history = self._history
+        return (history.flat, history.newest_base, self._offsets, self._weights,
+                self._constant, self._n_positions, self._out)
 
     def offsets(self, extra_age_steps: np.ndarray | None = None) -> np.ndarray:
         """The planned look-ups, or with ``extra_age_steps`` the aged ones (see

@@ -179,23 +179,31 @@ class Fleet(FleetSlots, FleetFormation, FleetRoles, FleetComm, FleetSafety):
         if self._new_roles.size:  # reads the history's new row, not the command
             self._begin_transitions(self._new_roles)
             self._new_roles = self._new_roles[:0]
-        command, error = self.controller(extra_age)
-        cruising, ceiling = self._cruising, None
-        if self.comm is not None and np.count_nonzero(self.comm.effective):
-            # the ceiling counts what it lowers below the law's own pace
-            kernels.cruise_pace(command, cruising)
-            cruising, ceiling = _NO_SLOTS, self._braking_ceiling(command)
         transitions = self.transitions
         active = transitions.any_active
-        ctrl = self._controlled_slots
-        told_sumo, finite, collisions, stops = kernels.shape_and_actuate(
-            command, error, cruising, ctrl,
-            bool(ctrl.size) and (self.collision_braking or active),
+        ctrl, told_sumo = self._controlled_slots, self._told_sumo
+        law = None
+        cruising, has_ceiling, ceiling = self._cruising, False, _NO_VALUES
+        if self.comm is None:  # the laws and the limiters in one compiled call
+            law = self.controller.law_inputs()
+            command, error = self.controller.command_mps2, self.controller.spacing_error_m
+        else:  # the braking ceiling between them, from the law's command
+            command, error = self.controller(extra_age)
+            if np.count_nonzero(self.comm.effective):
+                # the ceiling counts what it lowers below the law's own pace
+                kernels.cruise_pace(command, cruising)
+                cruising, has_ceiling, ceiling = _NO_SLOTS, True, self._braking_ceiling(command)
+        limiters = (
+            cruising, ctrl, bool(ctrl.size) and (self.collision_braking or active),
             self.collision_braking, self._urgent, self.ahead, self._slot_table,
-            *transitions.state(), ceiling is not None,
-            _NO_VALUES if ceiling is None else ceiling, self._in_transition,
-            self._stop_slots, self._stop_distance_m, self._stop_engaged, self.is_controlled,
-            self._capped_for_merge, self._merge_cap_mps2, self._capped, authority.told_mps)
+            *transitions.state(), has_ceiling, ceiling, self._in_transition, self._stop_slots,
+            self._stop_distance_m, self._stop_engaged, self.is_controlled,
+            self._capped_for_merge, self._merge_cap_mps2, self._capped, authority.told_mps,
+            told_sumo)
+        if law is not None:
+            finite, collisions, stops = kernels.law_and_shape(*law, *limiters)
+        else:
+            finite, collisions, stops = kernels.shape_and_actuate(command, error, *limiters)
         if active:
             transitions.finish()
         self.collision_brakings += collisions

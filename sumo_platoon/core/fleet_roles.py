@@ -228,5 +228,6 @@ class FleetRoles:
         """The slot lists the step works on, from the per-slot flags: every controlled
         slot, those with a top speed, those under the cruise law."""
         ctrl = self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._told_sumo = np.empty(ctrl.size)  # the step's speeds for SUMO, in ctrl's order
         self._capped = ctrl[np.isfinite(self.max_speed[ctrl])]
         self._cruising = ctrl[self._is_cruising[ctrl]]

@@ -66,6 +66,7 @@ class FleetSlots:
             setattr(self, name, table[row])
         self._slot_table = table
         self._controlled_slots = np.flatnonzero(self.is_controlled)
+        self._told_sumo = np.empty(self._controlled_slots.size)  # what SUMO is told
         self.ids.extend([None] * (capacity - old))
         self._free.extend(range(capacity - 1, old - 1, -1))
         if old:

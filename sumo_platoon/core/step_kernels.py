@@ -2,10 +2,12 @@
 
 Each stage is a small function on the fleet's per-slot arrays (``core/fleet.py`` holds
 them; a slot is a vehicle), compiled by numba (``core/jit.py``) and tested alone
-(tests/test_core_step_kernels.py). ``Fleet.step`` gathers its arrays and makes three
-calls: ``remember`` (what SUMO realised, into the history), the slot controller
-(``weighted_sum``: the laws) and ``shape_and_actuate`` (every limiter in the order of
-``LIMITERS``, then the actuation lag). One call from Python runs a pipeline: numba
+(tests/test_core_step_kernels.py). ``Fleet.step`` gathers its arrays and makes two
+calls: ``remember`` (what SUMO realised, into the history) and ``law_and_shape`` (the
+slot controller's laws, ``_weighted_sum``, then every limiter in the order of
+``LIMITERS`` and the actuation lag, ``_shape_and_actuate``); with a link model, whose
+braking ceiling Python computes from the law's command, the two halves are called apart
+(``weighted_sum``, ``shape_and_actuate``). One call from Python runs a pipeline: numba
 inlines the stages into it (``inline="always"``: each stage is called once there), without
 Python's cost per call, which was the whole cost of the numpy step at small fleets (about
 40 numpy calls of 0.5-1.5 us each on arrays of 16; docs/performance.md). The helpers
@@ -180,6 +182,13 @@ def remember(slot_table, step_s, told, commanded, off, rows, row, capacity, know
 # -- decide ----------------------------------------------------------------------------
 @njit
 def weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
+    """``_weighted_sum`` alone (the slot controller's call where the link model ages the
+    look-ups between the history and the law; ``law_and_shape`` otherwise)."""
+    _weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
+
+
+@njit(inline="always")
+def _weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
     """Command and spacing error of every slot (``core/control.py``'s layout): slot t of
     column v reads the history sample at ``base + offsets[t, v]``, positions (t <
     ``n_positions``) relative to the column's own newest one; out[q, v] = sum over t of
@@ -352,10 +361,11 @@ def next_speed(accel_to_speed, accel, command_to_speed, command, speed, out):
 
 
 @njit(inline="always")
-def told_speeds(controlled, nxt, told):
-    """What SUMO is told (the controlled slots' next speeds, in their order) and whether
-    all of it is finite; ``told`` per slot keeps it for the next overrule check."""
-    out = np.empty(controlled.size)
+def told_speeds(controlled, nxt, told, out):
+    """What SUMO is told (the controlled slots' next speeds, in their order, into ``out``)
+    and whether all of it is finite; ``told`` per slot keeps it for the next overrule
+    check. ``out`` is the caller's: an array made here would be boxed for Python at every
+    call (a look-up of its type by numba, about 0.5 us)."""
     finite = True
     for s in range(told.size):
         told[s] = np.nan
@@ -365,22 +375,55 @@ def told_speeds(controlled, nxt, told):
         told[s] = nxt[s]
         if not math.isfinite(nxt[s]):
             finite = False
-    return out, finite
+    return finite
 
 
 # -- the pipeline after remember -------------------------------------------------------
 @njit
+def law_and_shape(flat, base, offsets, weights, constant, n_positions, out,
+                  cruising, controlled, check_urgent, collision, urgent, ahead, slot_table,
+                  tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous, tr_max_decel,
+                  tr_limits, tr_done, tr_urgent, has_ceiling, ceiling, in_transition,
+                  stop_slots, stop_distance, stop_engaged, is_controlled, merge_slots,
+                  merge_caps, capped, told, told_out):
+    """The laws (``_weighted_sum`` into ``out``: command, spacing error), then
+    ``_shape_and_actuate`` on them: the fleet's step after remember, in one call, where
+    no link model stands between the two (one dispatch of numba's instead of two, and no
+    Python between them). Returns what ``_shape_and_actuate`` does."""
+    _weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
+    return _shape_and_actuate(
+        out[0], out[1], cruising, controlled, check_urgent, collision, urgent, ahead, slot_table,
+        tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous, tr_max_decel, tr_limits,
+        tr_done, tr_urgent, has_ceiling, ceiling, in_transition, stop_slots, stop_distance,
+        stop_engaged, is_controlled, merge_slots, merge_caps, capped, told, told_out)
+
+
+@njit
 def shape_and_actuate(command, error, cruising, controlled, check_urgent, collision, urgent,
-                      ahead, slot_table,
-                      tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous,
-                      tr_max_decel, tr_limits, tr_done, tr_urgent,
-                      has_ceiling, ceiling, in_transition,
-                      stop_slots, stop_distance, stop_engaged, is_controlled,
-                      merge_slots, merge_caps, capped, told):
-    """Every limiter, in the order of LIMITERS, then the lag; returns (what SUMO is told,
-    all finite, collision brakings, stop brakings). ``tr_limits``: (max_jerk, max_accel,
-    gap_rate, gap_accel, step_s) of the transitions; ``slot_table``: the fleet's per-slot
-    rows (``SLOT_ROWS``)."""
+                      ahead, slot_table, tr_rows, tr_offset, tr_rate, tr_sensitivity,
+                      tr_previous, tr_max_decel, tr_limits, tr_done, tr_urgent, has_ceiling,
+                      ceiling, in_transition, stop_slots, stop_distance, stop_engaged,
+                      is_controlled, merge_slots, merge_caps, capped, told, told_out):
+    """``_shape_and_actuate`` alone (after a link model's braking ceiling, which Python
+    computes from the law's command; ``law_and_shape`` otherwise)."""
+    return _shape_and_actuate(
+        command, error, cruising, controlled, check_urgent, collision, urgent, ahead, slot_table,
+        tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous, tr_max_decel, tr_limits,
+        tr_done, tr_urgent, has_ceiling, ceiling, in_transition, stop_slots, stop_distance,
+        stop_engaged, is_controlled, merge_slots, merge_caps, capped, told, told_out)
+
+
+@njit(inline="always")
+def _shape_and_actuate(command, error, cruising, controlled, check_urgent, collision, urgent,
+                       ahead, slot_table, tr_rows, tr_offset, tr_rate, tr_sensitivity,
+                       tr_previous, tr_max_decel, tr_limits, tr_done, tr_urgent, has_ceiling,
+                       ceiling, in_transition, stop_slots, stop_distance, stop_engaged,
+                       is_controlled, merge_slots, merge_caps, capped, told, told_out):
+    """Every limiter, in the order of LIMITERS, then the lag; SUMO's speeds into
+    ``told_out`` (one per controlled slot, in their order); returns (all finite, collision
+    brakings, stop brakings). ``tr_limits``: (max_jerk, max_accel, gap_rate, gap_accel,
+    step_s) of the transitions; ``slot_table``: the fleet's per-slot rows
+    (``SLOT_ROWS``)."""
     position, link = slot_table[POSITION_ROW], slot_table[LINK_ROW]
     length, speed = slot_table[LENGTH_ROW], slot_table[SPEED_ROW]
     neg_max_decel, max_accel = slot_table[NEG_MAX_DECEL_ROW], slot_table[MAX_ACCEL_ROW]
@@ -417,10 +460,10 @@ def shape_and_actuate(command, error, cruising, controlled, check_urgent, collis
     top_speed(command, capped, max_speed, top_factor, speed, accel_to_speed, accel,
               command_to_speed)
     next_speed(accel_to_speed, accel, command_to_speed, command, speed, nxt)
-    told_sumo, finite = told_speeds(controlled, nxt, told)
+    finite = told_speeds(controlled, nxt, told, told_out)
     for s in range(speed.size):
         previous_speed[s] = speed[s]
-    return told_sumo, finite, n_collision, n_stop
+    return finite, n_collision, n_stop
 
 
 # -- sense: who is ahead (the engine's formation step, every formation step) -----------
@@ -537,28 +580,32 @@ def warm(comm: bool = False) -> None:
     the braking ceiling); a run without one does not compile it (about 0.15 s of the first
     compile)."""
     global _warm, _warm_comm
-    if comm and not _warm_comm:
+    f, i, b = np.zeros(1), np.zeros(1, dtype=np.intp), np.zeros(1, dtype=np.bool_)
+    none_i, none_f = np.zeros(0, dtype=np.intp), np.zeros(0)
+    told = np.full(1, np.nan)
+    table = np.zeros((len(SLOT_ROWS), 1))
+    out = np.zeros((2, 1))
+    grid = np.zeros((1, 0))
+    # the limiters' arguments after the command and the error, as the fleet passes them
+    shape = (none_i, i, True, True, b.copy(), i - 1, table, none_i, grid, grid.copy(),
+             grid.copy(), none_f, f, np.ones(5), np.zeros(0, dtype=np.bool_),
+             np.zeros(0, dtype=np.bool_), False, none_f, b.copy(), none_i, none_f, b.copy(), b,
+             none_i, none_f, none_i, told, f.copy())
+    law = (np.zeros(6), 0, np.zeros((1, 1), dtype=np.intp), np.zeros((2, 1, 1)),
+           np.zeros((2, 1)), 1, out)
+    if comm and not _warm_comm:  # the law and the limiters apart, the cruise pace between
         cruise_pace(np.zeros(1), np.zeros(0, dtype=np.intp))
+        weighted_sum(*law)
+        shape_and_actuate(out[0], out[1], *shape)
         _warm_comm = True
     if _warm:
         return
-    f, i, b = np.zeros(1), np.zeros(1, dtype=np.intp), np.zeros(1, dtype=np.bool_)
-    none_i, none_f = np.zeros(0, dtype=np.intp), np.zeros(0)
     counts = np.zeros(1, dtype=np.int64)
-    told = np.full(1, np.nan)
     off = b.copy()
-    table = np.zeros((len(SLOT_ROWS), 1))
     remember(table, 0.1, told, counts, off, np.zeros((2, 3, 1)), 0, 1, none_i, none_f)
     overruled_slots(off, f, f, 0.1, told, f, counts.copy(), counts.copy(), none_i, none_f,
                     none_f.copy(), np.zeros(0, dtype=np.bool_))
-    out = np.zeros((2, 1))
-    weighted_sum(np.zeros(6), 0, np.zeros((1, 1), dtype=np.intp), np.zeros((2, 1, 1)),
-                 np.zeros((2, 1)), 1, out)
-    grid = np.zeros((1, 0))
-    shape_and_actuate(out[0], out[1], none_i, i, True, True, b.copy(), i - 1, table,
-                      none_i, grid, grid.copy(), grid.copy(), none_f, f, np.ones(5),
-                      np.zeros(0, dtype=np.bool_), np.zeros(0, dtype=np.bool_), False, none_f,
-                      b.copy(), none_i, none_f, b.copy(), b, none_i, none_f, none_i, told)
+    law_and_shape(*law, *shape)
     leaders_ahead(f, 1.0, i.copy(), i.copy())
     front_to_front(f, i, i, f, f, f.copy())
     links_moved(i, i, f, f, f, i, 0.01, f.copy(), b.copy())
