@@ -284,12 +284,23 @@ def test_only_what_builds_a_fleet_imports_the_compiler():
         "from sumo_platoon.core.fleet import Fleet\n"
         "Fleet(0.1)\n"
         "print('numba' in sys.modules)\n"
+        # a fleet without a link model compiles the law and the limiters as one call only
+        "from sumo_platoon.comm.params import CommParams\n"
+        "from sumo_platoon.core import step_kernels as k\n"
+        "def count(): return [len(f.signatures) for f in (k.law_and_shape, k.weighted_sum,\n"
+        "                                                 k.shape_and_actuate, k.cruise_pace)]\n"
+        "print(count())\n"
+        "Fleet(0.1, comm=CommParams())\n"
+        "print(count())\n"
     )
     env = {key: v for key, v in os.environ.items() if key != "NUMBA_DISABLE_JIT"}
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
                           timeout=300)
     assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.strip().splitlines()[-1] == "True"
+    imported, alone, with_links = proc.stdout.strip().splitlines()[-3:]
+    assert imported == "True"
+    assert alone == "[1, 0, 0, 0]"
+    assert with_links == "[1, 1, 1, 1]"
 
 
 DRIVE = """
