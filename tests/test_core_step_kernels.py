@@ -34,7 +34,7 @@ def test_the_kernels_constants_are_the_fleets():
 def test_every_named_limiter_is_a_stage_called_in_its_order():
     import inspect
 
-    pipeline = getattr(k._shape_and_actuate, "py_func", k._shape_and_actuate)
+    pipeline = getattr(k.shape_and_actuate, "py_func", k.shape_and_actuate)
     body = inspect.getsource(pipeline).split('"""')[2]  # after the docstring
     at = [body.find(f" {name}(") for name in k.LIMITERS]
     assert all(a >= 0 for a in at), dict(zip(k.LIMITERS, at, strict=True))
@@ -284,7 +284,8 @@ def test_only_what_builds_a_fleet_imports_the_compiler():
         "from sumo_platoon.core.fleet import Fleet\n"
         "Fleet(0.1)\n"
         "print('numba' in sys.modules)\n"
-        # a fleet without a link model compiles the law and the limiters as one call only
+        # a fleet without a link model compiles the law and the limiters as one call (and
+        # the two it calls), not the cruise pace
         "from sumo_platoon.comm.params import CommParams\n"
         "from sumo_platoon.core import step_kernels as k\n"
         "def count(): return [len(f.signatures) for f in (k.law_and_shape, k.weighted_sum,\n"
@@ -299,7 +300,8 @@ def test_only_what_builds_a_fleet_imports_the_compiler():
     assert proc.returncode == 0, proc.stderr
     imported, alone, with_links = proc.stdout.strip().splitlines()[-3:]
     assert imported == "True"
-    assert alone == "[1, 0, 0, 0]"
+    # (the two halves come with it when it is compiled, not when it is loaded from the cache)
+    assert alone in ("[1, 0, 0, 0]", "[1, 1, 1, 0]")
     assert with_links == "[1, 1, 1, 1]"
 
 

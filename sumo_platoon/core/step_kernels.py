@@ -4,8 +4,8 @@ Each stage is a small function on the fleet's per-slot arrays (``core/fleet.py``
 them; a slot is a vehicle), compiled by numba (``core/jit.py``) and tested alone
 (tests/test_core_step_kernels.py). ``Fleet.step`` gathers its arrays and makes two
 calls: ``remember`` (what SUMO realised, into the history) and ``law_and_shape`` (the
-slot controller's laws, ``_weighted_sum``, then every limiter in the order of
-``LIMITERS`` and the actuation lag, ``_shape_and_actuate``); with a link model, whose
+slot controller's laws, ``weighted_sum``, then every limiter in the order of
+``LIMITERS`` and the actuation lag, ``shape_and_actuate``); with a link model, whose
 braking ceiling Python computes from the law's command, the two halves are called apart
 (``weighted_sum``, ``shape_and_actuate``). One call from Python runs a pipeline: numba
 inlines the stages into it (``inline="always"``: each stage is called once there), without
@@ -182,13 +182,6 @@ def remember(slot_table, step_s, told, commanded, off, rows, row, capacity, know
 # -- decide ----------------------------------------------------------------------------
 @njit
 def weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
-    """``_weighted_sum`` alone (the slot controller's call where the link model ages the
-    look-ups between the history and the law; ``law_and_shape`` otherwise)."""
-    _weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
-
-
-@njit(inline="always")
-def _weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
     """Command and spacing error of every slot (``core/control.py``'s layout): slot t of
     column v reads the history sample at ``base + offsets[t, v]``, positions (t <
     ``n_positions``) relative to the column's own newest one; out[q, v] = sum over t of
@@ -386,16 +379,19 @@ def law_and_shape(flat, base, offsets, weights, constant, n_positions, out,
                   tr_limits, tr_done, tr_urgent, has_ceiling, ceiling, in_transition,
                   stop_slots, stop_distance, stop_engaged, is_controlled, merge_slots,
                   merge_caps, capped, told, told_out):
-    """The laws (``_weighted_sum`` into ``out``: command, spacing error), then
-    ``_shape_and_actuate`` on them: the fleet's step after remember, in one call, where
-    no link model stands between the two (one dispatch of numba's instead of two, and no
-    Python between them). Returns what ``_shape_and_actuate`` does."""
-    _weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
-    return _shape_and_actuate(
-        out[0], out[1], cruising, controlled, check_urgent, collision, urgent, ahead, slot_table,
-        tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous, tr_max_decel, tr_limits,
-        tr_done, tr_urgent, has_ceiling, ceiling, in_transition, stop_slots, stop_distance,
-        stop_engaged, is_controlled, merge_slots, merge_caps, capped, told, told_out)
+    """The laws (``weighted_sum`` into ``out``: command, spacing error), then
+    ``shape_and_actuate`` on them: the fleet's step after remember in one call from Python
+    where no link model stands between the two (one dispatch of numba's instead of two,
+    and no Python between them). Both are compiled once, as functions of their own that
+    this one calls (inlined here, the pipeline's compile took 0.3 s longer); returns what
+    ``shape_and_actuate`` does."""
+    weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
+    return shape_and_actuate(
+        out[0], out[1], cruising, controlled, check_urgent, collision, urgent, ahead,
+        slot_table, tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous, tr_max_decel,
+        tr_limits, tr_done, tr_urgent, has_ceiling, ceiling, in_transition, stop_slots,
+        stop_distance, stop_engaged, is_controlled, merge_slots, merge_caps, capped, told,
+        told_out)
 
 
 @njit
@@ -404,26 +400,12 @@ def shape_and_actuate(command, error, cruising, controlled, check_urgent, collis
                       tr_previous, tr_max_decel, tr_limits, tr_done, tr_urgent, has_ceiling,
                       ceiling, in_transition, stop_slots, stop_distance, stop_engaged,
                       is_controlled, merge_slots, merge_caps, capped, told, told_out):
-    """``_shape_and_actuate`` alone (after a link model's braking ceiling, which Python
-    computes from the law's command; ``law_and_shape`` otherwise)."""
-    return _shape_and_actuate(
-        command, error, cruising, controlled, check_urgent, collision, urgent, ahead, slot_table,
-        tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous, tr_max_decel, tr_limits,
-        tr_done, tr_urgent, has_ceiling, ceiling, in_transition, stop_slots, stop_distance,
-        stop_engaged, is_controlled, merge_slots, merge_caps, capped, told, told_out)
-
-
-@njit(inline="always")
-def _shape_and_actuate(command, error, cruising, controlled, check_urgent, collision, urgent,
-                       ahead, slot_table, tr_rows, tr_offset, tr_rate, tr_sensitivity,
-                       tr_previous, tr_max_decel, tr_limits, tr_done, tr_urgent, has_ceiling,
-                       ceiling, in_transition, stop_slots, stop_distance, stop_engaged,
-                       is_controlled, merge_slots, merge_caps, capped, told, told_out):
     """Every limiter, in the order of LIMITERS, then the lag; SUMO's speeds into
     ``told_out`` (one per controlled slot, in their order); returns (all finite, collision
     brakings, stop brakings). ``tr_limits``: (max_jerk, max_accel, gap_rate, gap_accel,
     step_s) of the transitions; ``slot_table``: the fleet's per-slot rows
-    (``SLOT_ROWS``)."""
+    (``SLOT_ROWS``). Called from Python after a link model's braking ceiling, which
+    Python computes from the law's command; from ``law_and_shape`` otherwise."""
     position, link = slot_table[POSITION_ROW], slot_table[LINK_ROW]
     length, speed = slot_table[LENGTH_ROW], slot_table[SPEED_ROW]
     neg_max_decel, max_accel = slot_table[NEG_MAX_DECEL_ROW], slot_table[MAX_ACCEL_ROW]
@@ -595,6 +577,8 @@ def warm(comm: bool = False) -> None:
            np.zeros((2, 1)), 1, out)
     if comm and not _warm_comm:  # the law and the limiters apart, the cruise pace between
         cruise_pace(np.zeros(1), np.zeros(0, dtype=np.intp))
+        # compiled with law_and_shape (which calls them); loaded with it from the cache,
+        # they are not, until called from Python themselves
         weighted_sum(*law)
         shape_and_actuate(out[0], out[1], *shape)
         _warm_comm = True
