@@ -252,7 +252,7 @@ def _drive_a_fleet(comm=None) -> None:
 def test_warm_compiles_the_signatures_the_fleet_uses():
     k.warm()
     before = {f: len(getattr(k, f).signatures) for f in ("remember", "overruled_slots",
-                                                         "law_and_shape")}
+                                                         "shape_and_actuate")}
     _drive_a_fleet()
     after = {name: len(getattr(k, name).signatures) for name in before}
     assert after == before and all(n == 1 for n in after.values())
@@ -284,12 +284,11 @@ def test_only_what_builds_a_fleet_imports_the_compiler():
         "from sumo_platoon.core.fleet import Fleet\n"
         "Fleet(0.1)\n"
         "print('numba' in sys.modules)\n"
-        # a fleet without a link model compiles the law and the limiters as one call (and
-        # the two it calls), not the cruise pace
+        # a fleet without a link model compiles the limiters with the law inside only
         "from sumo_platoon.comm.params import CommParams\n"
         "from sumo_platoon.core import step_kernels as k\n"
-        "def count(): return [len(f.signatures) for f in (k.law_and_shape, k.weighted_sum,\n"
-        "                                                 k.shape_and_actuate, k.cruise_pace)]\n"
+        "def count(): return [len(f.signatures) for f in (k.shape_and_actuate,\n"
+        "                                                 k.weighted_sum, k.cruise_pace)]\n"
         "print(count())\n"
         "Fleet(0.1, comm=CommParams())\n"
         "print(count())\n"
@@ -300,9 +299,8 @@ def test_only_what_builds_a_fleet_imports_the_compiler():
     assert proc.returncode == 0, proc.stderr
     imported, alone, with_links = proc.stdout.strip().splitlines()[-3:]
     assert imported == "True"
-    # (the two halves come with it when it is compiled, not when it is loaded from the cache)
-    assert alone in ("[1, 0, 0, 0]", "[1, 1, 1, 0]")
-    assert with_links == "[1, 1, 1, 1]"
+    assert alone == "[1, 0, 0]"
+    assert with_links == "[1, 1, 1]"
 
 
 DRIVE = """
@@ -462,6 +460,11 @@ def test_the_slot_rows_are_the_fleets_arrays_views_of_one_table_after_a_resize()
         "odometer_m", "_prev_speed", "_next"]
 
 
+# the law's inputs of a call that does not run it (run_law False): never read
+_NO_LAW = (np.zeros(0), 0, np.zeros((0, 2), dtype=np.intp), np.zeros((2, 0, 2)),
+           np.zeros((2, 2)), 0)
+
+
 def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlled=(False, True),
               position=(100.0, 0.0), speed=(20.0, 20.0), previous=0.0, offset=0.0, rate=0.0,
               sensitivity=0.0):
@@ -479,15 +482,16 @@ def _pipeline(command, *, check_urgent=True, urgent=(False, False), is_controlle
                         max_speed=(30.0, 30.0), _top_speed_factor=(1.0, 1.0),
                         _accel_to_speed=(0.05, 0.05), _accel=(0.0, 0.0),
                         _command_to_speed=(0.05, 0.05), _next=(0.0, 0.0), _prev_speed=speed)
+    out = np.stack([command, np.zeros(2)])  # the law's command and error, shaped in place
     k.shape_and_actuate(
-        command, np.zeros(2), none_i, np.array([1], dtype=i), check_urgent, False, urgent,
+        False, *_NO_LAW, out, none_i, np.array([1], dtype=i), check_urgent, False, urgent,
         np.array([-1, 0], dtype=i), table,
         np.array([1], dtype=i), tr_offset, tr_rate, np.array([[sensitivity]]),
         np.array([previous]), np.full(2, 4.5), np.array([2.5, 2.0, 1.5, 0.5, 0.1]),
         np.zeros(1, dtype=bool), np.zeros(1, dtype=bool), False, none_f, np.zeros(2, dtype=bool),
         none_i, none_f, np.zeros(2, dtype=bool), np.array(is_controlled, dtype=bool),
         none_i, none_f, none_i, np.full(2, NAN), np.zeros(1))
-    return command, urgent, tr_offset[0, 0], tr_rate[0, 0]
+    return out[0], urgent, tr_offset[0, 0], tr_rate[0, 0]
 
 
 def test_a_transition_brakes_at_once_only_where_the_step_found_it_closing_fast():
@@ -541,7 +545,7 @@ def _limiter_inputs(urgent_close: bool) -> tuple:
 
 
 @pytest.mark.parametrize("urgent_close", [False, True])
-def test_the_law_and_the_limiters_in_one_call_are_the_two_calls_to_the_bit(urgent_close):
+def test_the_law_run_by_the_limiters_call_is_the_law_called_alone_to_the_bit(urgent_close):
     import copy
 
     n = 2
@@ -553,11 +557,13 @@ def test_the_law_and_the_limiters_in_one_call_are_the_two_calls_to_the_bit(urgen
     apart = copy.deepcopy(_limiter_inputs(urgent_close))
     out_apart = np.empty((2, n))
     k.weighted_sum(flat, 0, offsets, weights, constant, 2, out_apart)
-    result_apart = k.shape_and_actuate(out_apart[0], out_apart[1], *apart)
+    # the link model's path: the law from Python, then the limiters (NaN law inputs: unread)
+    unread = (np.full(6, NAN), 0, offsets, np.full((2, 3, n), NAN), np.full((2, n), NAN), 2)
+    result_apart = k.shape_and_actuate(False, *unread, out_apart, *apart)
     together = copy.deepcopy(_limiter_inputs(urgent_close))
     out_together = np.empty((2, n))
-    result_together = k.law_and_shape(flat, 0, offsets, weights, constant, 2, out_together,
-                                      *together)
+    result_together = k.shape_and_actuate(True, flat, 0, offsets, weights, constant, 2,
+                                          out_together, *together)
     assert result_together == result_apart
     assert np.array_equal(out_together, out_apart, equal_nan=True)
     for a, b in zip(apart, together, strict=True):  # every array the limiters write

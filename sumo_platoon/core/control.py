@@ -268,9 +268,10 @@ class SlotController:
         return self.command_mps2, self.spacing_error_m
 
     def law_inputs(self) -> tuple:
-        """What ``core.step_kernels.law_and_shape`` computes this step's laws from, in its
-        order (every look-up at its planned delay; the results go into ``command_mps2``
-        and ``spacing_error_m``)."""
+        """What ``core.step_kernels.shape_and_actuate`` computes this step's laws from, in
+        its order (every look-up at its planned delay), and ``out``, whose rows are
+        ``command_mps2`` and ``spacing_error_m``: the law's results, which the limiters
+        shape in place."""
         history = self._history
         return (history.flat, history.newest_base, self._offsets, self._weights,
                 self._constant, self._n_positions, self._out)

@@ -182,28 +182,22 @@ class Fleet(FleetSlots, FleetFormation, FleetRoles, FleetComm, FleetSafety):
         transitions = self.transitions
         active = transitions.any_active
         ctrl, told_sumo = self._controlled_slots, self._told_sumo
-        law = None
         cruising, has_ceiling, ceiling = self._cruising, False, _NO_VALUES
-        if self.comm is None:  # the laws and the limiters in one compiled call
-            law = self.controller.law_inputs()
-            command, error = self.controller.command_mps2, self.controller.spacing_error_m
-        else:  # the braking ceiling between them, from the law's command
+        run_law = self.comm is None  # then the laws and the limiters are one compiled call
+        if not run_law:  # the braking ceiling between them, from the law's command
             command, error = self.controller(extra_age)
             if np.count_nonzero(self.comm.effective):
                 # the ceiling counts what it lowers below the law's own pace
                 kernels.cruise_pace(command, cruising)
                 cruising, has_ceiling, ceiling = _NO_SLOTS, True, self._braking_ceiling(command)
-        limiters = (
-            cruising, ctrl, bool(ctrl.size) and (self.collision_braking or active),
-            self.collision_braking, self._urgent, self.ahead, self._slot_table,
-            *transitions.state(), has_ceiling, ceiling, self._in_transition, self._stop_slots,
-            self._stop_distance_m, self._stop_engaged, self.is_controlled,
-            self._capped_for_merge, self._merge_cap_mps2, self._capped, authority.told_mps,
-            told_sumo)
-        if law is not None:
-            finite, collisions, stops = kernels.law_and_shape(*law, *limiters)
-        else:
-            finite, collisions, stops = kernels.shape_and_actuate(command, error, *limiters)
+        finite, collisions, stops = kernels.shape_and_actuate(
+            run_law, *self.controller.law_inputs(), cruising, ctrl,
+            bool(ctrl.size) and (self.collision_braking or active), self.collision_braking,
+            self._urgent, self.ahead, self._slot_table, *transitions.state(), has_ceiling,
+            ceiling, self._in_transition, self._stop_slots, self._stop_distance_m,
+            self._stop_engaged, self.is_controlled, self._capped_for_merge,
+            self._merge_cap_mps2, self._capped, authority.told_mps, told_sumo)
+        command, error = self.controller.command_mps2, self.controller.spacing_error_m
         if active:
             transitions.finish()
         self.collision_brakings += collisions

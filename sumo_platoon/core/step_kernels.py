@@ -3,11 +3,11 @@
 Each stage is a small function on the fleet's per-slot arrays (``core/fleet.py`` holds
 them; a slot is a vehicle), compiled by numba (``core/jit.py``) and tested alone
 (tests/test_core_step_kernels.py). ``Fleet.step`` gathers its arrays and makes two
-calls: ``remember`` (what SUMO realised, into the history) and ``law_and_shape`` (the
-slot controller's laws, ``weighted_sum``, then every limiter in the order of
-``LIMITERS`` and the actuation lag, ``shape_and_actuate``); with a link model, whose
-braking ceiling Python computes from the law's command, the two halves are called apart
-(``weighted_sum``, ``shape_and_actuate``). One call from Python runs a pipeline: numba
+calls: ``remember`` (what SUMO realised, into the history) and ``shape_and_actuate``
+(the slot controller's laws, ``_weighted_sum``, then every limiter in the order of
+``LIMITERS`` and the actuation lag); with a link model, whose braking ceiling Python
+computes from the law's command, the law is a call of its own before it
+(``weighted_sum``). One call from Python runs a pipeline: numba
 inlines the stages into it (``inline="always"``: each stage is called once there), without
 Python's cost per call, which was the whole cost of the numpy step at small fleets (about
 40 numpy calls of 0.5-1.5 us each on arrays of 16; docs/performance.md). The helpers
@@ -182,6 +182,13 @@ def remember(slot_table, step_s, told, commanded, off, rows, row, capacity, know
 # -- decide ----------------------------------------------------------------------------
 @njit
 def weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
+    """``_weighted_sum`` alone: the slot controller's call where the link model ages the
+    look-ups (``shape_and_actuate`` runs it itself otherwise)."""
+    _weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
+
+
+@njit(inline="always")
+def _weighted_sum(flat, base, offsets, weights, constant, n_positions, out):
     """Command and spacing error of every slot (``core/control.py``'s layout): slot t of
     column v reads the history sample at ``base + offsets[t, v]``, positions (t <
     ``n_positions``) relative to the column's own newest one; out[q, v] = sum over t of
@@ -373,39 +380,24 @@ def told_speeds(controlled, nxt, told, out):
 
 # -- the pipeline after remember -------------------------------------------------------
 @njit
-def law_and_shape(flat, base, offsets, weights, constant, n_positions, out,
-                  cruising, controlled, check_urgent, collision, urgent, ahead, slot_table,
-                  tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous, tr_max_decel,
-                  tr_limits, tr_done, tr_urgent, has_ceiling, ceiling, in_transition,
-                  stop_slots, stop_distance, stop_engaged, is_controlled, merge_slots,
-                  merge_caps, capped, told, told_out):
-    """The laws (``weighted_sum`` into ``out``: command, spacing error), then
-    ``shape_and_actuate`` on them: the fleet's step after remember in one call from Python
-    where no link model stands between the two (one dispatch of numba's instead of two,
-    and no Python between them). Both are compiled once, as functions of their own that
-    this one calls (inlined here, the pipeline's compile took 0.3 s longer); returns what
-    ``shape_and_actuate`` does."""
-    weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
-    return shape_and_actuate(
-        out[0], out[1], cruising, controlled, check_urgent, collision, urgent, ahead,
-        slot_table, tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous, tr_max_decel,
-        tr_limits, tr_done, tr_urgent, has_ceiling, ceiling, in_transition, stop_slots,
-        stop_distance, stop_engaged, is_controlled, merge_slots, merge_caps, capped, told,
-        told_out)
-
-
-@njit
-def shape_and_actuate(command, error, cruising, controlled, check_urgent, collision, urgent,
-                      ahead, slot_table, tr_rows, tr_offset, tr_rate, tr_sensitivity,
-                      tr_previous, tr_max_decel, tr_limits, tr_done, tr_urgent, has_ceiling,
-                      ceiling, in_transition, stop_slots, stop_distance, stop_engaged,
-                      is_controlled, merge_slots, merge_caps, capped, told, told_out):
-    """Every limiter, in the order of LIMITERS, then the lag; SUMO's speeds into
-    ``told_out`` (one per controlled slot, in their order); returns (all finite, collision
-    brakings, stop brakings). ``tr_limits``: (max_jerk, max_accel, gap_rate, gap_accel,
-    step_s) of the transitions; ``slot_table``: the fleet's per-slot rows
-    (``SLOT_ROWS``). Called from Python after a link model's braking ceiling, which
-    Python computes from the law's command; from ``law_and_shape`` otherwise."""
+def shape_and_actuate(run_law, flat, base, offsets, weights, constant, n_positions, out,
+                      cruising, controlled, check_urgent, collision, urgent, ahead,
+                      slot_table, tr_rows, tr_offset, tr_rate, tr_sensitivity, tr_previous,
+                      tr_max_decel, tr_limits, tr_done, tr_urgent, has_ceiling, ceiling,
+                      in_transition, stop_slots, stop_distance, stop_engaged, is_controlled,
+                      merge_slots, merge_caps, capped, told, told_out):
+    """With ``run_law`` the laws first (``_weighted_sum`` into ``out``, the slot
+    controller's layout); then every limiter, in the order of LIMITERS, on the command and
+    spacing error in ``out`` and the lag; SUMO's speeds into ``told_out`` (one per
+    controlled slot, in their order); returns (all finite, collision brakings, stop
+    brakings). Without a link model the fleet's step after remember is this one call;
+    with one, Python runs the law itself (``weighted_sum``, its look-ups aged) and the
+    braking ceiling from its command before it. ``tr_limits``: (max_jerk, max_accel,
+    gap_rate, gap_accel, step_s) of the transitions; ``slot_table``: the fleet's per-slot
+    rows (``SLOT_ROWS``)."""
+    if run_law:
+        _weighted_sum(flat, base, offsets, weights, constant, n_positions, out)
+    command, error = out[0], out[1]
     position, link = slot_table[POSITION_ROW], slot_table[LINK_ROW]
     length, speed = slot_table[LENGTH_ROW], slot_table[SPEED_ROW]
     neg_max_decel, max_accel = slot_table[NEG_MAX_DECEL_ROW], slot_table[MAX_ACCEL_ROW]
@@ -568,19 +560,11 @@ def warm(comm: bool = False) -> None:
     table = np.zeros((len(SLOT_ROWS), 1))
     out = np.zeros((2, 1))
     grid = np.zeros((1, 0))
-    # the limiters' arguments after the command and the error, as the fleet passes them
-    shape = (none_i, i, True, True, b.copy(), i - 1, table, none_i, grid, grid.copy(),
-             grid.copy(), none_f, f, np.ones(5), np.zeros(0, dtype=np.bool_),
-             np.zeros(0, dtype=np.bool_), False, none_f, b.copy(), none_i, none_f, b.copy(), b,
-             none_i, none_f, none_i, told, f.copy())
     law = (np.zeros(6), 0, np.zeros((1, 1), dtype=np.intp), np.zeros((2, 1, 1)),
            np.zeros((2, 1)), 1, out)
-    if comm and not _warm_comm:  # the law and the limiters apart, the cruise pace between
+    if comm and not _warm_comm:  # the law apart, the cruise pace between it and the rest
         cruise_pace(np.zeros(1), np.zeros(0, dtype=np.intp))
-        # compiled with law_and_shape (which calls them); loaded with it from the cache,
-        # they are not, until called from Python themselves
         weighted_sum(*law)
-        shape_and_actuate(out[0], out[1], *shape)
         _warm_comm = True
     if _warm:
         return
@@ -589,7 +573,11 @@ def warm(comm: bool = False) -> None:
     remember(table, 0.1, told, counts, off, np.zeros((2, 3, 1)), 0, 1, none_i, none_f)
     overruled_slots(off, f, f, 0.1, told, f, counts.copy(), counts.copy(), none_i, none_f,
                     none_f.copy(), np.zeros(0, dtype=np.bool_))
-    law_and_shape(*law, *shape)
+    shape_and_actuate(True, *law, none_i, i, True, True, b.copy(), i - 1, table, none_i, grid,
+                      grid.copy(), grid.copy(), none_f, f, np.ones(5),
+                      np.zeros(0, dtype=np.bool_), np.zeros(0, dtype=np.bool_), False, none_f,
+                      b.copy(), none_i, none_f, b.copy(), b, none_i, none_f, none_i, told,
+                      f.copy())
     leaders_ahead(f, 1.0, i.copy(), i.copy())
     front_to_front(f, i, i, f, f, f.copy())
     links_moved(i, i, f, f, f, i, 0.01, f.copy(), b.copy())
