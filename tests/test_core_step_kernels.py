@@ -566,6 +566,12 @@ def test_the_law_run_by_the_limiters_call_is_the_law_called_alone_to_the_bit(urg
                                           out_together, *together)
     assert result_together == result_apart
     assert np.array_equal(out_together, out_apart, equal_nan=True)
+    # the spacing error the step reports: the law's, less the hidden gap of slot 1's
+    # transition (-3 m); slot 0, in none, keeps the law's
+    law_only = np.empty((2, n))
+    k.weighted_sum(flat, 0, offsets, weights, constant, 2, law_only)
+    assert out_together[1, 1] == law_only[1, 1] - (-3.0) != law_only[1, 1]
+    assert out_together[1, 0] == law_only[1, 0]
     for a, b in zip(apart, together, strict=True):  # every array the limiters write
         assert np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True)
     # what SUMO is told: the CAV's next speed, there and in the overrule check's record
