@@ -18,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import sumolib
-from conftest import REPO, run_engine
+from conftest import REPO, built_network, run_engine
 from lxml import etree
 
 from sumo_platoon.errors import ScenarioError
@@ -173,6 +173,31 @@ def test_the_same_flow_in_a_configuration_without_an_end_loads(tmp_path):
     scenario = load_sumocfg(cfg)  # SUMO's check included
     assert scenario.duration_s == 3600.0
     assert scenario.description.startswith("the configuration has no end")
+
+
+def test_a_configuration_without_an_end_stops_when_sumos_demand_is_exhausted(tmp_path):
+    """tests/data/limits without its end: the plan runs up to an hour, the engine stops at
+    the step after which SUMO expects no vehicle, and says so. The three CAVs drive from
+    280-300 m to the end of the 3 km road, 900 m at 30 m/s then 1,800 m at 20: the head
+    about 120 s, the last a few seconds more."""
+    from sumo_platoon.sumo.engine import Engine, RunOptions
+
+    folder = built_network(tmp_path, "limits")
+    cfg = folder / "limits.sumocfg"
+    cfg.write_text(cfg.read_text().replace('<end value="90"/>', ""))
+    scenario = load_sumocfg(cfg)
+    result = Engine(scenario, tmp_path / "run", RunOptions(compute_moe=False)).run()
+    m = result.manifest
+    assert m["status"] == "ok", m.get("reason")
+    ended = [w for w in m["warnings"] if w.startswith("SUMO's demand ended at t = ")]
+    assert len(ended) == 1 and ended[0].endswith("s, before the planned 36000 steps")
+    t_end = float(ended[0].split("t = ")[1].split(" s")[0])
+    assert 120.0 < t_end < 130.0
+    # the steps done end there: one per 0.1 s up to the step after the last arrival
+    assert m["steps"] == round(t_end / 0.1) and m["steps_planned"] == 36000
+    assert m["simulated_s"] == pytest.approx(t_end, abs=1e-9)
+    # SUMO's own statistics at its close: every vehicle arrived, none left on the road
+    assert m["sumo_counts"]["arrived"] == 3 and m["sumo_counts"]["running"] == 0
 
 
 def test_the_check_still_passes_on_sumos_own_refusals(tmp_path):

@@ -48,6 +48,7 @@ class _PretendTime(StepObserver):
     def __init__(self):
         self.now_s = 0.0
         self.calls = dict.fromkeys(STAGES, 0)
+        self.progressed: list[tuple[int, int]] = []
 
     def read(self) -> float:
         return self.now_s
@@ -65,6 +66,7 @@ class _PretendTime(StepObserver):
 
     def progress(self, k, n):
         self.now_s += _BETWEEN_S
+        self.progressed.append((k, n))
 
 
 def test_a_real_run_counts_each_stage_s_own_time_and_nothing_between(tmp_path):
@@ -72,7 +74,7 @@ def test_a_real_run_counts_each_stage_s_own_time_and_nothing_between(tmp_path):
     from sumo_platoon.sumo.engine import Engine, RunOptions
 
     folder = built_network(tmp_path, "limits")
-    sc = load_sumocfg(folder / "limits.sumocfg", ["duration_s=3"])
+    sc = load_sumocfg(folder / "limits.sumocfg", ["duration_s=6"])
     pretend = _PretendTime()
     engine = Engine(sc, tmp_path / "run", RunOptions(compute_moe=False,
                                                      progress=pretend.progress),
@@ -80,10 +82,11 @@ def test_a_real_run_counts_each_stage_s_own_time_and_nothing_between(tmp_path):
     engine.clock = StageClock(clock=pretend.read)
     result = engine.run()
     assert result.manifest["status"] == "ok", result.manifest.get("reason")
-    # 30 steps: sense, form and decide also run at the last state, which is not stepped
-    assert pretend.calls == {"sense": 31, "form": 31, "decide": 31, "actuate": 30,
-                             "sumo_step": 30, "after_step": 30}
+    # 60 steps: sense, form and decide also run at the last state, which is not stepped
+    assert pretend.calls == {"sense": 61, "form": 61, "decide": 61, "actuate": 60,
+                             "sumo_step": 60, "after_step": 60}
     assert result.manifest["timing_s"] == {
         stage: pretend.calls[stage] * _INSIDE_S[stage] for stage in STAGES}
-    # and the time between the stages was there: 30 steps and the progress calls
-    assert pretend.now_s > 30 * _BETWEEN_S
+    # and the time between the stages was there: 60 steps and the progress every 50
+    assert pretend.progressed == [(0, 60), (50, 60)]
+    assert pretend.now_s == sum(result.manifest["timing_s"].values()) + 62 * _BETWEEN_S
