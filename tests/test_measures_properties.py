@@ -29,6 +29,15 @@ def test_outflow_never_crashes(times, reading):
     assert np.isnan(q) or q > 0
 
 
+def test_a_span_past_the_largest_double_is_no_outflow_and_no_warning():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # numpy's overflow warning would fail the test
+        assert np.isnan(outflow_vehps(np.array([-1.7e308, 0.0, 1.7e308]), "exogenous"))
+    assert outflow_vehps(np.array([0.0, 1.0, 2.0]), "exogenous") == 1.0  # 2 members in 2 s
+
+
 @FAST
 @given(series(1, 20), finite)
 def test_crossing_never_crashes(x, at):

@@ -56,7 +56,8 @@ def outflow_vehps(passing_times_s: np.ndarray, reading: str = DEFAULT_OUTFLOW_RE
         count, start = n - 1, t[1]
     else:
         count, start = n + 1, t[0]
-    interval = t[-1] - start
+    # Python floats: a span past the largest double is inf (then NaN below), not a warning
+    interval = float(t[-1]) - float(start)
     if not np.isfinite(interval) or interval <= 0 or count <= 0:
         return float("nan")
     return float(count / interval)
