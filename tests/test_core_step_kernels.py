@@ -524,8 +524,9 @@ def test_the_pipeline_hands_the_transition_its_limits_in_order():
 
 
 def _limiter_inputs(urgent_close: bool) -> tuple:
-    """The limiters' arguments after the command and the error (see ``_pipeline``): slot 0
-    a leader, slot 1 a CAV in transition behind it (5 m behind when ``urgent_close``)."""
+    """shape_and_actuate's arguments after the law's inputs and ``out`` (see
+    ``_pipeline``): slot 0 a leader, slot 1 a CAV in transition behind it (a hidden gap of
+    -3 m; 5 m behind when ``urgent_close``)."""
     i = np.intp
     none_i, none_f = np.zeros(0, dtype=i), np.zeros(0)
     speed = (20.0, 19.0)
