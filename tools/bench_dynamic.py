@@ -2,8 +2,9 @@
 
 An 8 km three-lane road (netconvert); CAVs from a flow on lane 0, human drivers (Krauss)
 on lanes 1 and 2; every mode runs the same demand in its own process (libsumo runs one
-simulation per process), rounds interleaved, and reports process CPU per vehicle-step of
-its step loop (start-up and outputs excluded), with the vehicles present counted the same
+simulation per process), rounds interleaved (every second one in the reverse order of
+modes), and reports process CPU per vehicle-step of its step loop (start-up and outputs
+excluded), with the vehicles present counted the same
 way in every mode (one ``vehicle.getIDCount`` per step):
 
 - ``native``: the CAV vType is SUMO's own CACC model; plain ``simulationStep`` loop;
@@ -238,7 +239,10 @@ def main(argv: list[str] | None = None) -> int:
         work = Path(tmp)
         prepared = {m: prepare(work, m.removesuffix(BASELINE_SUFFIX), args) for m in modes}
         for r in range(args.rounds):
-            for m in modes:
+            # every second round in the reverse order: on a machine whose speed drifts
+            # within a round, a fixed order favoured the modes run last (docs/performance.md,
+            # "Sixth pass")
+            for m in (modes if r % 2 == 0 else modes[::-1]):
                 cfg, extra = prepared[m]
                 if m.startswith("engine"):  # a fresh run folder each round
                     extra = f"{extra}-{r}{'-base' if m.endswith(BASELINE_SUFFIX) else ''}"
