@@ -4,8 +4,8 @@ An 8 km three-lane road (netconvert); CAVs from a flow on lane 0, human drivers 
 on lanes 1 and 2; every mode runs the same demand in its own process (libsumo runs one
 simulation per process), rounds interleaved (every second one in the reverse order of
 modes), and reports process CPU per vehicle-step of its step loop (start-up and outputs
-excluded), with the vehicles present counted the same
-way in every mode (one ``vehicle.getIDCount`` per step):
+excluded), with the vehicles present counted the same way in every mode (one
+``vehicle.getIDCount`` per step):
 
 - ``native``: the CAV vType is SUMO's own CACC model; plain ``simulationStep`` loop;
 - ``engine``: sumo-platoon, hybrid-5.2 laws on every CAV every step, platoons formed from
