@@ -132,14 +132,12 @@ class Fleet(FleetSlots, FleetFormation, FleetRoles, FleetComm, FleetSafety):
         self.taken: list[int] = []  # slots the engine must take from SUMO / give back
         self.freed: list[int] = []
         self.controlled_changed = False
-        self._capped = np.zeros(0, dtype=np.intp)
-        self._cruising = np.zeros(0, dtype=np.intp)  # controlled slots under the cruise law
         self._urgent = np.zeros(0, dtype=bool)  # per slot, this step: closing fast
         self._in_transition = np.zeros(0, dtype=bool)  # per slot: scratch of the ceiling
         self._kernels = kernels()
         # compiled before the engine's timed loop, once per process
         self._kernels.warm(comm=self.comm is not None)
-        self._resize(capacity)
+        self._resize(capacity)  # the slots, and the step's slot lists (_derive_controlled)
         self.steps = 0
 
     # -- decide -----------------------------------------------------------------------
@@ -182,10 +180,12 @@ class Fleet(FleetSlots, FleetFormation, FleetRoles, FleetComm, FleetSafety):
         transitions = self.transitions
         active = transitions.any_active
         ctrl, told_sumo = self._controlled_slots, self._told_sumo
+        # the laws' results, shaped in place by the limiters
+        command, error = self.controller.command_mps2, self.controller.spacing_error_m
         cruising, has_ceiling, ceiling = self._cruising, False, _NO_VALUES
         run_law = self.comm is None  # then the laws and the limiters are one compiled call
         if not run_law:  # the braking ceiling between them, from the law's command
-            command, error = self.controller(extra_age)
+            self.controller(extra_age)  # into command and error
             if np.count_nonzero(self.comm.effective):
                 # the ceiling counts what it lowers below the law's own pace
                 kernels.cruise_pace(command, cruising)
@@ -197,7 +197,6 @@ class Fleet(FleetSlots, FleetFormation, FleetRoles, FleetComm, FleetSafety):
             ceiling, self._in_transition, self._stop_slots, self._stop_distance_m,
             self._stop_engaged, self.is_controlled, self._capped_for_merge,
             self._merge_cap_mps2, self._capped, authority.told_mps, told_sumo)
-        command, error = self.controller.command_mps2, self.controller.spacing_error_m
         if active:
             transitions.finish()
         self.collision_brakings += collisions

@@ -65,8 +65,7 @@ class FleetSlots:
             table[row] = getattr(self, name)
             setattr(self, name, table[row])
         self._slot_table = table
-        self._controlled_slots = np.flatnonzero(self.is_controlled)
-        self._told_sumo = np.empty(self._controlled_slots.size)  # what SUMO is told
+        self._derive_controlled()  # the step's slot lists and buffer, on the new arrays
         self.ids.extend([None] * (capacity - old))
         self._free.extend(range(capacity - 1, old - 1, -1))
         if old:
